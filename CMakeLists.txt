@@ -1,0 +1,115 @@
+cmake_minimum_required(VERSION 3.25)
+project(adaptive_ssm LANGUAGES CXX)
+
+# Native core of the Adaptive Soft Shadows engine (Guennebaud et al., EG 2007).
+# Layout: native/core (pure C++, no GL), native/gl (EGL context, GL handles,
+# shaders), native/render (the passes), native/python (pybind11 bindings).
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(ASSM_WERROR "Treat warnings as errors" OFF)
+option(ASSM_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+find_package(glm CONFIG REQUIRED)
+find_package(OpenImageIO CONFIG REQUIRED)
+# Debian 12's OpenImageIO config names /usr/include/opencv4 even when OpenCV's
+# headers are not installed (we do not use them): drop missing include paths.
+get_target_property(_oiio_inc OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+set(_oiio_kept "")
+foreach(_dir IN LISTS _oiio_inc)
+  if(EXISTS "${_dir}")
+    list(APPEND _oiio_kept "${_dir}")
+  endif()
+endforeach()
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_kept}")
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+# Blender 3.4 on Debian uses the system interpreter: build for its ABI.
+set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python whose ABI the module targets")
+find_package(Python 3.11 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
+find_package(pybind11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+
+set(ASSM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(ASSM_WERROR)
+  list(APPEND ASSM_WARNINGS -Werror)
+endif()
+
+# --- shaders embedded at build time (see native/shaders/embed.cmake) ---------
+file(GLOB ASSM_SHADER_FILES CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/native/shaders/*.glsl ${CMAKE_SOURCE_DIR}/native/shaders/*.vert
+     ${CMAKE_SOURCE_DIR}/native/shaders/*.frag ${CMAKE_SOURCE_DIR}/native/shaders/*.comp
+     ${CMAKE_SOURCE_DIR}/native/shaders/*.h)
+set(ASSM_EMBEDDED ${CMAKE_BINARY_DIR}/generated/embedded_shaders.cpp)
+string(REPLACE ";" "|" ASSM_SHADER_LIST "${ASSM_SHADER_FILES}")
+add_custom_command(
+  OUTPUT ${ASSM_EMBEDDED}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${ASSM_EMBEDDED} "-DFILES=${ASSM_SHADER_LIST}"
+          -P ${CMAKE_SOURCE_DIR}/native/shaders/embed.cmake
+  DEPENDS ${ASSM_SHADER_FILES} ${CMAKE_SOURCE_DIR}/native/shaders/embed.cmake
+  COMMENT "Embedding GLSL sources" VERBATIM)
+
+# --- pure C++ core: no GL, testable anywhere ----------------------------------
+add_library(assm_core STATIC
+  native/core/polygon_irradiance.cpp
+  native/core/light_units.cpp
+  native/core/light_frustum.cpp
+  native/core/scene.cpp)
+target_include_directories(assm_core PUBLIC ${CMAKE_SOURCE_DIR}/native)
+target_link_libraries(assm_core PUBLIC glm::glm)
+target_compile_options(assm_core PRIVATE ${ASSM_WARNINGS})
+
+# --- GL renderer ----------------------------------------------------------------
+add_library(assm_gl STATIC
+  native/gl/egl_context.cpp
+  native/gl/program.cpp
+  native/gl/render_thread.cpp
+  native/render/gpu_scene.cpp
+  native/render/shadow_map_pass.cpp
+  native/render/gbuffer_pass.cpp
+  native/render/hard_visibility_pass.cpp
+  native/render/shade_pass.cpp
+  native/render/light_params.cpp
+  native/render/renderer.cpp
+  native/render/device.cpp
+  ${ASSM_EMBEDDED})
+target_include_directories(assm_gl PUBLIC ${CMAKE_SOURCE_DIR}/native)
+target_link_libraries(assm_gl PUBLIC assm_core PkgConfig::EPOXY Threads::Threads)
+target_compile_options(assm_gl PRIVATE ${ASSM_WARNINGS})
+
+# --- Python module: adaptive_ssm._native, placed inside the addon -------------
+pybind11_add_module(_native
+  native/python/module.cpp
+  native/python/bind_scene.cpp
+  native/python/bind_context.cpp)
+target_link_libraries(_native PRIVATE assm_gl)
+target_compile_options(_native PRIVATE ${ASSM_WARNINGS})
+set_target_properties(_native PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_SOURCE_DIR}/addon/adaptive_ssm)
+
+if(ASSM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  # Tests named *Test need no GL context; *GLTest need one (magnum's rule).
+  add_executable(assm_core_tests
+    tests/cpp/polygon_irradiance_test.cpp
+    tests/cpp/light_units_test.cpp
+    tests/cpp/light_frustum_test.cpp
+    tests/cpp/scene_test.cpp)
+  target_link_libraries(assm_core_tests PRIVATE assm_core GTest::gtest_main)
+  target_compile_options(assm_core_tests PRIVATE ${ASSM_WARNINGS})
+  gtest_discover_tests(assm_core_tests)
+
+  add_executable(assm_gl_tests
+    tests/cpp/context_gltest.cpp
+    tests/cpp/render_gltest.cpp)
+  target_link_libraries(assm_gl_tests PRIVATE assm_gl OpenImageIO::OpenImageIO GTest::gtest_main)
+  target_compile_options(assm_gl_tests PRIVATE ${ASSM_WARNINGS})
+  gtest_discover_tests(assm_gl_tests DISCOVERY_TIMEOUT 60)
+endif()

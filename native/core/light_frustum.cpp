@@ -1,0 +1,106 @@
+#include "core/light_frustum.h"
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace assm {
+namespace {
+
+// Orthonormal light frame from the light's matrix: -Z is where it shines.
+glm::mat4 light_frame(const glm::mat4& world) {
+  const glm::vec3 origin(world[3]);
+  glm::vec3 z = glm::normalize(glm::vec3(world[2]));
+  glm::vec3 x = glm::vec3(world[0]);
+  x = x - glm::dot(x, z) * z;
+  if (glm::length(x) < 1e-6f) x = std::abs(z.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+  x = glm::normalize(x - glm::dot(x, z) * z);
+  const glm::vec3 y = glm::cross(z, x);
+  glm::mat4 f(1.0f);
+  f[0] = glm::vec4(x, 0);
+  f[1] = glm::vec4(y, 0);
+  f[2] = glm::vec4(z, 0);
+  f[3] = glm::vec4(origin, 1);
+  return f;
+}
+
+glm::mat4 look_along(const glm::vec3& origin, const glm::vec3& dir) {
+  const glm::vec3 up = std::abs(dir.z) < 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+  return glm::lookAt(origin, origin + dir, up);
+}
+
+void corners(const Bounds& b, glm::vec3 out[8]) {
+  for (int c = 0; c < 8; ++c)
+    out[c] = glm::vec3((c & 1) ? b.hi.x : b.lo.x, (c & 2) ? b.hi.y : b.lo.y, (c & 4) ? b.hi.z : b.lo.z);
+}
+
+ShadowFrustum perspective(const glm::mat4& view, const Bounds& b, float max_tan) {
+  ShadowFrustum f;
+  f.view = view;
+  glm::vec3 c[8];
+  corners(b, c);
+  float z_far = 0.0f;
+  for (const glm::vec3& w : c) z_far = std::max(z_far, -(view * glm::vec4(w, 1)).z);
+  if (!(z_far > 0.0f)) return f;  // the whole scene is behind the light
+  z_far *= 1.01f;
+  const float z_near = z_far * 1e-3f;
+  float t = 0.0f;
+  for (const glm::vec3& w : c) {
+    const glm::vec3 l(view * glm::vec4(w, 1));
+    const float z = std::max(-l.z, z_near);
+    t = std::max({t, std::abs(l.x) / z, std::abs(l.y) / z});
+  }
+  t = std::clamp(t * 1.01f, 1e-3f, max_tan);
+  f.valid = true;
+  f.z_near = z_near;
+  f.z_far = z_far;
+  f.half_extent = t;
+  f.projection = glm::frustum(-t * z_near, t * z_near, -t * z_near, t * z_near, z_near, z_far);
+  return f;
+}
+
+}  // namespace
+
+ShadowFrustum fit_shadow_frustum(const Light& light, const Bounds& b) {
+  if (b.empty()) return {};
+  switch (light.type) {
+    case LightType::Area:
+      return perspective(glm::inverse(light_frame(light.world)), b, kMaxShadowTan);
+    case LightType::Spot: {
+      const float t = std::tan(0.5f * std::min(light.spot_size, 2.9f));
+      return perspective(glm::inverse(light_frame(light.world)), b, std::min(t, kMaxShadowTan));
+    }
+    case LightType::Point: {
+      // One map aimed at the scene until omnidirectional maps land (issue 5);
+      // what falls outside it is treated as lit.
+      const glm::vec3 pos(light.world[3]);
+      glm::vec3 dir = b.centre() - pos;
+      if (glm::length(dir) < 1e-6f * (1.0f + b.radius())) dir = -glm::vec3(light.world[2]);
+      return perspective(look_along(pos, glm::normalize(dir)), b, kMaxShadowTan);
+    }
+    case LightType::Sun: {
+      const glm::vec3 dir = -glm::normalize(glm::vec3(light.world[2]));
+      const float r = std::max(b.radius(), 1e-3f) * 1.01f;
+      ShadowFrustum f;
+      f.valid = true;
+      f.orthographic = true;
+      f.view = look_along(b.centre() - 2.0f * r * dir, dir);
+      f.z_near = r;  // the box's nearest point is 2r - r away
+      f.z_far = 3.0f * r;
+      f.half_extent = r;
+      f.projection = glm::ortho(-r, r, -r, r, 0.5f * r, 3.5f * r);
+      return f;
+    }
+  }
+  return {};
+}
+
+float shadow_texel_size(const ShadowFrustum& f, int resolution, float z) {
+  const float r = float(std::max(resolution, 1));
+  return f.orthographic ? 2.0f * f.half_extent / r : 2.0f * f.half_extent * z / r;
+}
+
+}  // namespace assm

@@ -1,0 +1,54 @@
+#include "core/polygon_irradiance.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+namespace assm {
+
+int clip_polygon_to_horizon(std::span<const glm::dvec3> in, const glm::dvec3& n,
+                            std::span<glm::dvec3> out) {
+  const size_t count = in.size();
+  int written = 0;
+  for (size_t i = 0; i < count; ++i) {
+    const glm::dvec3& a = in[i];
+    const glm::dvec3& b = in[(i + 1) % count];
+    const double da = glm::dot(n, a);
+    const double db = glm::dot(n, b);
+    if (da >= 0.0) out[static_cast<size_t>(written++)] = a;
+    if ((da >= 0.0) != (db >= 0.0)) {
+      const double s = da / (da - db);
+      out[static_cast<size_t>(written++)] = a + s * (b - a);
+    }
+  }
+  return written;
+}
+
+double polygon_projected_solid_angle(std::span<const glm::dvec3> vertices,
+                                     const glm::dvec3& p, const glm::dvec3& n) {
+  if (vertices.size() + 1 > static_cast<size_t>(kMaxPolygonVertices))
+    throw std::invalid_argument("polygon has too many vertices");
+  std::array<glm::dvec3, kMaxPolygonVertices> rel{};
+  for (size_t i = 0; i < vertices.size(); ++i) rel[i] = vertices[i] - p;
+  std::array<glm::dvec3, kMaxPolygonVertices> clipped{};
+  const int m = clip_polygon_to_horizon(std::span(rel.data(), vertices.size()), n, clipped);
+  if (m < 3) return 0.0;
+  // Lambert: E/L = 1/2 * sum_i theta_i * (n . Gamma_i), Gamma_i the unit
+  // normal of the plane through the eye and edge i, theta_i the edge's angle.
+  double sum = 0.0;
+  for (int i = 0; i < m; ++i) {
+    const glm::dvec3 a = glm::normalize(clipped[static_cast<size_t>(i)]);
+    const glm::dvec3 b = glm::normalize(clipped[static_cast<size_t>((i + 1) % m)]);
+    const glm::dvec3 c = glm::cross(a, b);
+    const double len = glm::length(c);
+    if (len < 1e-300) continue;
+    const double theta = std::atan2(len, glm::dot(a, b));
+    sum += theta * glm::dot(n, c / len);
+  }
+  return 0.5 * std::abs(sum);
+}
+
+}  // namespace assm

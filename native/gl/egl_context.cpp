@@ -1,0 +1,172 @@
+#include "gl/egl_context.h"
+
+#include <epoxy/gl.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+#include <utility>
+
+namespace assm::gl {
+namespace {
+
+void GLAPIENTRY on_debug_message(GLenum source, GLenum type, GLuint id, GLenum severity,
+                                 GLsizei length, const GLchar* message, const void* user) {
+  (void)source;
+  (void)length;
+  if (severity == GL_DEBUG_SEVERITY_NOTIFICATION) return;
+  auto* log = static_cast<DebugLog*>(const_cast<void*>(user));
+  log->push("GL debug (type 0x" + std::to_string(type) + ", id " + std::to_string(id) +
+            "): " + message);
+}
+
+std::string egl_error_name() {
+  return "EGL error 0x" + std::to_string(eglGetError());
+}
+
+bool has_extension(const char* list, const char* name) {
+  if (!list) return false;
+  const size_t n = std::strlen(name);
+  for (const char* p = list; (p = std::strstr(p, name)); p += n)
+    if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0')) return true;
+  return false;
+}
+
+}  // namespace
+
+Platform platform_from_string(const std::string& s) {
+  if (s.empty() || s == "auto") return Platform::Auto;
+  if (s == "device") return Platform::Device;
+  if (s == "surfaceless") return Platform::Surfaceless;
+  throw std::invalid_argument("unknown EGL platform '" + s + "' (auto, device or surfaceless)");
+}
+
+void DebugLog::push(std::string message) {
+  std::lock_guard lock(mutex_);
+  messages_.push_back(std::move(message));
+}
+
+std::vector<std::string> DebugLog::take() {
+  std::lock_guard lock(mutex_);
+  return std::exchange(messages_, {});
+}
+
+bool EglContext::try_display(EGLDisplay display, const std::string& name, bool debug,
+                             std::string& errors) {
+  if (display == EGL_NO_DISPLAY) {
+    errors += "  " + name + ": no display (" + egl_error_name() + ")\n";
+    return false;
+  }
+  EGLint major = 0, minor = 0;
+  if (!eglInitialize(display, &major, &minor)) {
+    errors += "  " + name + ": eglInitialize failed (" + egl_error_name() + ")\n";
+    return false;
+  }
+  if (!eglBindAPI(EGL_OPENGL_API)) {
+    errors += "  " + name + ": no desktop OpenGL API\n";
+    eglTerminate(display);
+    return false;
+  }
+  const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
+                            EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                            EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                            EGL_CONTEXT_OPENGL_DEBUG, debug ? EGL_TRUE : EGL_FALSE, EGL_NONE};
+  const char* exts = eglQueryString(display, EGL_EXTENSIONS);
+  EGLConfig config = EGL_NO_CONFIG_KHR;
+  if (!has_extension(exts, "EGL_KHR_no_config_context")) {
+    const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE,
+                                     EGL_PBUFFER_BIT, EGL_NONE};
+    EGLint count = 0;
+    if (!eglChooseConfig(display, config_attribs, &config, 1, &count) || count == 0) {
+      errors += "  " + name + ": no OpenGL config\n";
+      eglTerminate(display);
+      return false;
+    }
+  }
+  EGLContext ctx = eglCreateContext(display, config, EGL_NO_CONTEXT, attribs);
+  if (ctx == EGL_NO_CONTEXT) {
+    errors += "  " + name + ": no OpenGL 4.5 core context (" + egl_error_name() + ")\n";
+    eglTerminate(display);
+    return false;
+  }
+  if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx)) {
+    errors += "  " + name + ": cannot make the context current without a surface (" +
+              egl_error_name() + ")\n";
+    eglDestroyContext(display, ctx);
+    eglTerminate(display);
+    return false;
+  }
+  display_ = display;
+  context_ = ctx;
+  platform_name_ = name;
+  return true;
+}
+
+EglContext::EglContext(const ContextOptions& options, DebugLog* log) {
+  Platform platform = options.platform;
+  if (platform == Platform::Auto) {
+    const char* env = std::getenv("ASSM_EGL_PLATFORM");
+    platform = platform_from_string(env ? env : "auto");
+  }
+  std::string errors;
+  const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+  if (!has_extension(client, "EGL_EXT_platform_base"))
+    throw std::runtime_error("EGL has no EGL_EXT_platform_base: cannot pick a headless platform");
+
+  bool ok = false;
+  if (platform != Platform::Surfaceless) {
+    if (has_extension(client, "EGL_EXT_device_enumeration") &&
+        has_extension(client, "EGL_EXT_platform_device")) {
+      EGLDeviceEXT devices[16];
+      EGLint count = 0;
+      eglQueryDevicesEXT(16, devices, &count);
+      for (EGLint i = 0; i < count && !ok; ++i) {
+        const char* dev_exts = eglQueryDeviceStringEXT(devices[i], EGL_EXTENSIONS);
+        const bool hardware = !has_extension(dev_exts, "EGL_MESA_device_software") &&
+                              (has_extension(dev_exts, "EGL_EXT_device_drm") ||
+                               has_extension(dev_exts, "EGL_NV_device_cuda"));
+        const std::string name = "EGL device " + std::to_string(i);
+        if (!hardware) {
+          errors += "  " + name + ": software device, skipped\n";
+          continue;
+        }
+        EGLDisplay d = eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
+        ok = try_display(d, name, options.debug, errors);
+      }
+      if (count == 0) errors += "  EGL_PLATFORM_DEVICE_EXT: no devices\n";
+    } else {
+      errors += "  EGL_PLATFORM_DEVICE_EXT: not supported by this EGL\n";
+    }
+  }
+  if (!ok && platform != Platform::Device) {
+    if (has_extension(client, "EGL_MESA_platform_surfaceless")) {
+      EGLDisplay d = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
+                                              nullptr);
+      ok = try_display(d, "EGL_PLATFORM_SURFACELESS_MESA", options.debug, errors);
+    } else {
+      errors += "  EGL_PLATFORM_SURFACELESS_MESA: not supported by this EGL\n";
+    }
+  }
+  if (!ok) throw std::runtime_error("no usable EGL device for an OpenGL 4.5 core context; tried:\n" + errors);
+
+  renderer_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  version_ = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  if (options.debug && log) {
+    GLint flags = 0;
+    glGetIntegerv(GL_CONTEXT_FLAGS, &flags);
+    debug_ = (flags & GL_CONTEXT_FLAG_DEBUG_BIT) != 0;
+    glEnable(GL_DEBUG_OUTPUT);
+    glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+    glDebugMessageCallback(on_debug_message, log);
+  }
+}
+
+EglContext::~EglContext() {
+  if (display_ != EGL_NO_DISPLAY) {
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
+    eglTerminate(display_);
+  }
+}
+
+}  // namespace assm::gl

@@ -1,0 +1,25 @@
+#include "render/device.h"
+
+namespace assm::render {
+
+Device::Device(const gl::ContextOptions& options) : thread_(options) {
+  renderer_ = thread_.run([] { return std::make_unique<Renderer>(); });
+}
+
+Device::~Device() {
+  // GL objects die on the thread that owns the context.
+  thread_.run([this] { renderer_.reset(); });
+}
+
+RenderResult Device::render(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
+  return thread_.run([&] { return renderer_->render(scene, camera, settings); });
+}
+
+DeviceInfo Device::info() const {
+  const gl::EglContext& c = thread_.context();
+  return {c.platform_name(), c.renderer(), c.version(), c.debug()};
+}
+
+std::vector<std::string> Device::take_debug_messages() { return thread_.debug_log().take(); }
+
+}  // namespace assm::render

@@ -1,0 +1,36 @@
+#pragma once
+// The core's entry point: a render thread with its EGL context and the
+// renderer that lives on it. Every call is handed to that thread and waits
+// for it; the caller's thread never touches GL.
+#include "gl/render_thread.h"
+#include "render/renderer.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace assm::render {
+
+struct DeviceInfo {
+  std::string platform, renderer, version;
+  bool debug = false;
+};
+
+class Device {
+ public:
+  explicit Device(const gl::ContextOptions& options);  // throws if no EGL device works
+  ~Device();
+  Device(const Device&) = delete;
+  Device& operator=(const Device&) = delete;
+
+  RenderResult render(const Scene& scene, const Camera& camera, const RenderSettings& settings);
+  DeviceInfo info() const;
+  // KHR_debug messages since the last call (debug contexts only).
+  std::vector<std::string> take_debug_messages();
+
+ private:
+  gl::RenderThread thread_;
+  std::unique_ptr<Renderer> renderer_;
+};
+
+}  // namespace assm::render

@@ -1,0 +1,48 @@
+#include "render/gbuffer_pass.h"
+
+#include "gl/program.h"
+
+namespace assm::render {
+
+GBufferPass::GBufferPass() : program_(gl::make_graphics_program("gbuffer.vert", "gbuffer.frag")) {
+  u_model_ = glGetUniformLocation(program_.id(), "u_model");
+  u_normal_matrix_ = glGetUniformLocation(program_.id(), "u_normal_matrix");
+  u_mirrored_ = glGetUniformLocation(program_.id(), "u_mirrored");
+  u_material_count_ = glGetUniformLocation(program_.id(), "u_material_count");
+}
+
+void GBufferPass::resize(int width, int height) {
+  if (position_ && position_.width() == width && position_.height() == height) return;
+  position_ = gl::Texture2D(GL_RGBA32F, width, height);
+  normal_ = gl::Texture2D(GL_RGBA16F, width, height);
+  albedo_ = gl::Texture2D(GL_RGBA16F, width, height);
+  depth_ = gl::Texture2D(GL_DEPTH_COMPONENT32F, width, height);
+  fbo_ = gl::Framebuffer::create();
+  glNamedFramebufferTexture(fbo_.id(), GL_COLOR_ATTACHMENT0, position_.id(), 0);
+  glNamedFramebufferTexture(fbo_.id(), GL_COLOR_ATTACHMENT1, normal_.id(), 0);
+  glNamedFramebufferTexture(fbo_.id(), GL_COLOR_ATTACHMENT2, albedo_.id(), 0);
+  glNamedFramebufferTexture(fbo_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0);
+  const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+  glNamedFramebufferDrawBuffers(fbo_.id(), 3, buffers);
+}
+
+void GBufferPass::execute(const Scene& scene, const GpuScene& gpu, int width, int height) {
+  resize(width, height);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
+  glViewport(0, 0, width, height);
+  const float zero[4] = {0, 0, 0, 0};
+  const float one = 1.0f;
+  for (GLint i = 0; i < 3; ++i) glClearNamedFramebufferfv(fbo_.id(), GL_COLOR, i, zero);
+  glClearNamedFramebufferfv(fbo_.id(), GL_DEPTH, 0, &one);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_CULL_FACE);
+  glUseProgram(program_.id());
+  glProgramUniform1ui(program_.id(), u_material_count_, gpu.material_count());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ASSM_SSBO_MATERIALS, gpu.materials().id());
+  draw_instances(scene, gpu, program_.id(), [](const Instance& i) { return i.camera_visible; },
+                 u_model_, u_normal_matrix_, u_mirrored_);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+}  // namespace assm::render

@@ -1,0 +1,99 @@
+#include "render/gpu_scene.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+namespace assm::render {
+namespace {
+
+struct Corner {
+  glm::vec3 position;
+  glm::vec3 normal;
+};
+
+// Expands indexed triangles to corners, dropping zero-area triangles (they
+// cannot be rasterised meaningfully and their normal is undefined).
+GpuMesh upload(const Mesh& mesh) {
+  std::vector<Corner> corners;
+  std::vector<uint32_t> materials;
+  corners.reserve(mesh.triangles.size() * 3);
+  materials.reserve(mesh.triangles.size());
+  GpuMesh g;
+  g.version = mesh.version;
+  const bool smooth = !mesh.corner_normals.empty();
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const glm::uvec3 tri = mesh.triangles[t];
+    const glm::vec3 a = mesh.positions[tri.x], b = mesh.positions[tri.y], c = mesh.positions[tri.z];
+    const glm::vec3 cr = glm::cross(b - a, c - a);
+    const float scale = std::max({glm::length(b - a), glm::length(c - a), 1e-30f});
+    if (!(glm::length(cr) > 1e-7f * scale * scale)) {
+      ++g.skipped_degenerate;
+      continue;
+    }
+    const glm::vec3 face = glm::normalize(cr);
+    for (int k = 0; k < 3; ++k) {
+      glm::vec3 n = smooth ? mesh.corner_normals[3 * t + k] : face;
+      if (!(glm::length(n) > 1e-12f)) n = face;
+      corners.push_back({mesh.positions[tri[k]], n});
+    }
+    materials.push_back(mesh.material_indices.empty() ? 0u : mesh.material_indices[t]);
+  }
+  if (materials.empty()) materials.push_back(0);  // an SSBO may not be empty
+  g.corner_count = static_cast<int32_t>(corners.size());
+  g.vertices = gl::Buffer::create();
+  glNamedBufferStorage(g.vertices.id(), std::max<GLsizeiptr>(GLsizeiptr(corners.size() * sizeof(Corner)), 16),
+                       corners.empty() ? nullptr : corners.data(), 0);
+  g.triangle_materials = gl::Buffer::create();
+  glNamedBufferStorage(g.triangle_materials.id(), GLsizeiptr(materials.size() * sizeof(uint32_t)),
+                       materials.data(), 0);
+  g.vao = gl::VertexArray::create();
+  const GLuint vao = g.vao.id();
+  glVertexArrayVertexBuffer(vao, 0, g.vertices.id(), 0, sizeof(Corner));
+  glEnableVertexArrayAttrib(vao, 0);
+  glVertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, offsetof(Corner, position));
+  glVertexArrayAttribBinding(vao, 0, 0);
+  glEnableVertexArrayAttrib(vao, 1);
+  glVertexArrayAttribFormat(vao, 1, 3, GL_FLOAT, GL_FALSE, offsetof(Corner, normal));
+  glVertexArrayAttribBinding(vao, 1, 0);
+  return g;
+}
+
+}  // namespace
+
+SyncStats GpuScene::sync(const Scene& scene) {
+  SyncStats stats;
+  if (scene.uid() != scene_uid_) {  // another scene: nothing cached applies
+    meshes_.clear();
+    scene_uid_ = scene.uid();
+  }
+  for (auto it = meshes_.begin(); it != meshes_.end();)
+    it = scene.meshes().count(it->first) ? std::next(it) : meshes_.erase(it);
+  for (const auto& [id, mesh] : scene.meshes()) {
+    auto it = meshes_.find(id);
+    if (it != meshes_.end() && it->second.version == mesh.version) continue;
+    GpuMesh g = upload(mesh);
+    ++stats.meshes_uploaded;
+    stats.triangles_uploaded += mesh.triangles.size();
+    meshes_[id] = std::move(g);
+  }
+  for (const auto& [id, g] : meshes_) stats.degenerate_skipped += g.skipped_degenerate;
+
+  std::vector<glm::vec4> albedo;
+  for (const Material& m : scene.materials()) albedo.emplace_back(m.albedo, 1.0f);
+  if (albedo.empty()) albedo.emplace_back(0.8f, 0.8f, 0.8f, 1.0f);
+  material_count_ = static_cast<uint32_t>(scene.materials().size());
+  materials_ = gl::Buffer::create();
+  glNamedBufferStorage(materials_.id(), GLsizeiptr(albedo.size() * sizeof(glm::vec4)), albedo.data(), 0);
+  return stats;
+}
+
+uint64_t GpuScene::triangle_count() const {
+  uint64_t n = 0;
+  for (const auto& [id, g] : meshes_) n += uint64_t(g.corner_count / 3);
+  return n;
+}
+
+}  // namespace assm::render

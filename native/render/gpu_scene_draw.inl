@@ -1,0 +1,30 @@
+#pragma once
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/matrix.hpp>
+
+#include "shaders/gpu_types.h"
+
+namespace assm::render {
+
+template <class Filter>
+void draw_instances(const Scene& scene, const GpuScene& gpu, GLuint program, Filter filter,
+                    GLint model_uniform, GLint normal_uniform, GLint mirrored_uniform) {
+  for (const Instance& inst : scene.instances()) {
+    if (!filter(inst)) continue;
+    const GpuMesh& m = gpu.mesh(inst.mesh);
+    if (m.corner_count == 0) continue;
+    glProgramUniformMatrix4fv(program, model_uniform, 1, GL_FALSE, glm::value_ptr(inst.world));
+    if (normal_uniform >= 0) {
+      const glm::mat3 nm = glm::transpose(glm::inverse(glm::mat3(inst.world)));
+      glProgramUniformMatrix3fv(program, normal_uniform, 1, GL_FALSE, glm::value_ptr(nm));
+    }
+    if (mirrored_uniform >= 0)
+      glProgramUniform1i(program, mirrored_uniform, glm::determinant(glm::mat3(inst.world)) < 0.0f);
+    glBindVertexArray(m.vao.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ASSM_SSBO_TRIANGLE_MATERIALS, m.triangle_materials.id());
+    glDrawArrays(GL_TRIANGLES, 0, m.corner_count);
+  }
+  glBindVertexArray(0);
+}
+
+}  // namespace assm::render

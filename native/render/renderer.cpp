@@ -1,0 +1,197 @@
+#include "render/renderer.h"
+
+#include "core/light_frustum.h"
+#include "render/light_params.h"
+
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <stdexcept>
+
+namespace assm::render {
+namespace {
+
+// Frame memory the renderer allocates per camera pixel (G-buffer, v-buffer,
+// accumulators), used to refuse absurd sizes before the driver does.
+constexpr double kBytesPerPixel = 16 + 8 + 8 + 4 + 4 + 16 + 8;
+constexpr double kMaxFrameBytes = 6.0 * (1ull << 30);
+
+template <class T>
+void read_texture(const gl::Texture2D& t, GLenum format, int channels, std::vector<T>& out) {
+  out.resize(size_t(t.width()) * size_t(t.height()) * size_t(channels));
+  glGetTextureImage(t.id(), 0, format, GL_FLOAT, GLsizei(out.size() * sizeof(T)), out.data());
+}
+
+// GL images start at the bottom row; results start at the top.
+void flip_rows(std::vector<float>& data, size_t width, size_t height, size_t channels) {
+  const size_t row = width * channels;
+  for (size_t y = 0; y < height / 2; ++y)
+    std::swap_ranges(data.begin() + long(y * row), data.begin() + long((y + 1) * row),
+                     data.begin() + long((height - 1 - y) * row));
+}
+
+void check_gl(const char* stage) {
+  const GLenum e = glGetError();
+  if (e == GL_OUT_OF_MEMORY)
+    throw std::runtime_error(std::string("the GPU ran out of memory during ") + stage);
+  if (e != GL_NO_ERROR)
+    throw std::runtime_error(std::string("GL error 0x") + std::to_string(e) + " during " + stage);
+}
+
+}  // namespace
+
+Method method_from_string(const std::string& s) {
+  if (s == "NONE") return Method::None;
+  if (s == "HARD") return Method::Hard;
+  throw std::invalid_argument("unknown shadow method '" + s + "' (NONE or HARD)");
+}
+
+std::string to_string(Method m) { return m == Method::None ? "NONE" : "HARD"; }
+
+Renderer::Renderer() {
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture_size_);
+  glGetIntegerv(GL_MAX_FRAMEBUFFER_WIDTH, &max_fb_width_);
+  glGetIntegerv(GL_MAX_FRAMEBUFFER_HEIGHT, &max_fb_height_);
+  frame_ubo_ = gl::Buffer::create();
+  glNamedBufferStorage(frame_ubo_.id(), sizeof(gpu::FrameParams), nullptr, GL_DYNAMIC_STORAGE_BIT);
+  light_ubo_ = gl::Buffer::create();
+  glNamedBufferStorage(light_ubo_.id(), sizeof(gpu::LightParams), nullptr, GL_DYNAMIC_STORAGE_BIT);
+  no_shadow_map_ = gl::Texture2D(GL_R32F, 1, 1);
+  const float far = 1e30f;
+  glClearTexImage(no_shadow_map_.id(), 0, GL_RED, GL_FLOAT, &far);
+  check_gl("renderer set-up");
+}
+
+void Renderer::check_limits(const Camera& camera, const RenderSettings& s) const {
+  const auto limit = std::min({max_texture_size_, max_fb_width_, max_fb_height_});
+  if (camera.width > uint32_t(limit) || camera.height > uint32_t(limit))
+    throw std::invalid_argument("resolution " + std::to_string(camera.width) + "x" +
+                                std::to_string(camera.height) + " exceeds this GL's limit of " +
+                                std::to_string(limit) + " pixels per side");
+  if (double(camera.width) * double(camera.height) * kBytesPerPixel > kMaxFrameBytes)
+    throw std::invalid_argument("resolution " + std::to_string(camera.width) + "x" +
+                                std::to_string(camera.height) + " needs more than " +
+                                std::to_string(int(kMaxFrameBytes / (1 << 30))) +
+                                " GiB of frame buffers");
+  if (s.shadow_map_size < 16 || s.shadow_map_size > max_texture_size_)
+    throw std::invalid_argument("shadow_map_size must be in [16, " +
+                                std::to_string(max_texture_size_) + "], got " +
+                                std::to_string(s.shadow_map_size));
+  if (!(s.bias_scale >= 0.0f && s.bias_scale < 1e3f))
+    throw std::invalid_argument("bias must be in [0, 1000)");
+}
+
+RenderResult Renderer::render(const Scene& scene, const Camera& camera, const RenderSettings& s) {
+  validate(camera);
+  check_limits(camera, s);
+  scene.check_references();
+  glGetError();  // start clean: a stale error must not be blamed on this frame
+
+  RenderResult r;
+  r.width = camera.width;
+  r.height = camera.height;
+  const int w = int(camera.width), h = int(camera.height);
+  if (scene.instances().empty()) r.warnings.push_back("the scene is empty: rendering black");
+  if (scene.lights().empty()) r.warnings.push_back("the scene has no lights: rendering black");
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const SyncStats sync = gpu_scene_.sync(scene);
+  check_gl("scene upload");
+  r.counters["upload_ms"] =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  r.counters["meshes_uploaded"] = sync.meshes_uploaded;
+  r.counters["triangles_uploaded"] = double(sync.triangles_uploaded);
+  r.counters["degenerate_triangles_skipped"] = sync.degenerate_skipped;
+  r.counters["triangles"] = double(gpu_scene_.triangle_count());
+  if (sync.degenerate_skipped)
+    r.warnings.push_back(std::to_string(sync.degenerate_skipped) + " degenerate triangles skipped");
+
+  gpu::FrameParams frame{};
+  frame.view = camera.view;
+  frame.view_proj = camera.projection * camera.view;
+  const glm::mat4 inv_view = glm::inverse(camera.view);
+  const bool ortho = std::abs(camera.projection[3][3] - 1.0f) < 1e-6f;
+  frame.camera_pos = glm::vec4(glm::vec3(inv_view[3]), ortho ? 0.0f : 1.0f);
+  frame.camera_dir = glm::vec4(-glm::normalize(glm::vec3(inv_view[2])), 0.0f);
+  frame.size = glm::uvec4(camera.width, camera.height, scene.lights().size(), uint32_t(s.method));
+  glNamedBufferSubData(frame_ubo_.id(), 0, sizeof(frame), &frame);
+  glBindBufferBase(GL_UNIFORM_BUFFER, ASSM_UBO_FRAME, frame_ubo_.id());
+  glBindBufferBase(GL_UNIFORM_BUFFER, ASSM_UBO_LIGHT, light_ubo_.id());
+
+  {
+    TimedStage t(timers_, "gbuffer");
+    gbuffer_.execute(scene, gpu_scene_, w, h);
+  }
+  check_gl("the G-buffer pass");
+  shade_.clear(w, h);
+
+  const Bounds bounds = scene.bounds();
+  uint32_t shadow_maps = 0;
+  for (const Light& light : scene.lights()) {
+    const bool shadowed = s.method != Method::None && light.cast_shadow;
+    const ShadowFrustum frustum = shadowed ? fit_shadow_frustum(light, bounds) : ShadowFrustum{};
+    const gpu::LightParams lp = make_light_params(light, frustum, shadowed, s.shadow_map_size, s.bias_scale);
+    glNamedBufferSubData(light_ubo_.id(), 0, sizeof(lp), &lp);
+    const gl::Texture2D* map = &no_shadow_map_;
+    if (lp.shadow.x > 0.0f) {
+      TimedStage t(timers_, "shadow_map");
+      shadow_map_.execute(scene, gpu_scene_, s.shadow_map_size);
+      map = &shadow_map_.shadow_map();
+      ++shadow_maps;
+    }
+    {
+      TimedStage t(timers_, "visibility");
+      hard_visibility_.execute(gbuffer_.position(), gbuffer_.normal(), *map);
+    }
+    {
+      TimedStage t(timers_, "shade");
+      shade_.accumulate(gbuffer_.position(), gbuffer_.normal(), gbuffer_.albedo(),
+                        hard_visibility_.v_buffer());
+    }
+    check_gl("the light passes");
+  }
+  r.counters["shadow_maps"] = shadow_maps;
+  r.counters["lights"] = double(scene.lights().size());
+
+  const auto t1 = std::chrono::steady_clock::now();
+  std::vector<float> position, weights;
+  read_texture(shade_.radiance(), GL_RGBA, 4, r.combined);
+  read_texture(shade_.weights(), GL_RG, 2, weights);
+  read_texture(gbuffer_.position(), GL_RGBA, 4, position);
+  if (s.want_normal) {
+    std::vector<float> n4;
+    read_texture(gbuffer_.normal(), GL_RGB, 3, r.normal);
+  }
+  check_gl("read-back");
+  r.gpu_ms = timers_.collect();
+
+  const size_t n = size_t(w) * size_t(h);
+  r.visibility.resize(n);
+  if (s.want_depth) r.depth.resize(n);
+  size_t covered = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const float coverage = position[4 * i + 3];
+    r.combined[4 * i + 3] = coverage;
+    const float num = weights[2 * i], den = weights[2 * i + 1];
+    r.visibility[i] = den > 0.0f ? std::min(num / den, 1.0f) : 1.0f;
+    covered += coverage > 0.0f;
+    if (s.want_depth) {
+      const glm::vec4 p(position[4 * i], position[4 * i + 1], position[4 * i + 2], 1.0f);
+      r.depth[i] = coverage > 0.0f ? -(camera.view * p).z : 1e10f;
+    }
+  }
+  flip_rows(r.combined, size_t(w), size_t(h), 4);
+  flip_rows(r.visibility, size_t(w), size_t(h), 1);
+  if (s.want_depth) flip_rows(r.depth, size_t(w), size_t(h), 1);
+  if (s.want_normal) flip_rows(r.normal, size_t(w), size_t(h), 3);
+  r.counters["pixels"] = double(n);
+  r.counters["covered_pixels"] = double(covered);
+  r.counters["readback_ms"] =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
+  return r;
+}
+
+}  // namespace assm::render

@@ -1,0 +1,55 @@
+#pragma once
+// Per-stage GPU times from GL_TIME_ELAPSED timer queries. Stages of the same
+// name (one per light) add up. Queries do not nest: begin/end pairs only.
+#include "gl/handles.h"
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace assm::render {
+
+class StageTimers {
+ public:
+  void begin(const std::string& stage) {
+    if (used_ == pool_.size()) pool_.push_back(gl::TimerQuery::create());
+    glBeginQuery(GL_TIME_ELAPSED, pool_[used_].id());
+    names_.push_back(stage);
+  }
+  void end() {
+    glEndQuery(GL_TIME_ELAPSED);
+    ++used_;
+  }
+  // Waits for the results, returns milliseconds per stage and resets.
+  std::map<std::string, double> collect() {
+    std::map<std::string, double> ms;
+    for (size_t i = 0; i < used_; ++i) {
+      GLuint64 ns = 0;
+      glGetQueryObjectui64v(pool_[i].id(), GL_QUERY_RESULT, &ns);
+      ms[names_[i]] += double(ns) * 1e-6;
+    }
+    used_ = 0;
+    names_.clear();
+    return ms;
+  }
+
+ private:
+  std::vector<gl::TimerQuery> pool_;
+  std::vector<std::string> names_;
+  size_t used_ = 0;
+};
+
+// RAII scope for one timed stage.
+class TimedStage {
+ public:
+  TimedStage(StageTimers& t, const std::string& stage) : t_(t) { t_.begin(stage); }
+  ~TimedStage() { t_.end(); }
+  TimedStage(const TimedStage&) = delete;
+  TimedStage& operator=(const TimedStage&) = delete;
+
+ private:
+  StageTimers& t_;
+};
+
+}  // namespace assm::render

@@ -1,0 +1,23 @@
+#include "gpu_types.h"
+layout(std140, binding = ASSM_UBO_FRAME) uniform FrameBlock { FrameParams frame; };
+layout(std430, binding = ASSM_SSBO_TRIANGLE_MATERIALS) readonly buffer TriangleMaterials { uint triangle_material[]; };
+layout(std430, binding = ASSM_SSBO_MATERIALS) readonly buffer Materials { vec4 albedo[]; };
+uniform bool u_mirrored;  // the model matrix flips handedness
+uniform uint u_material_count;
+
+in vec3 v_world;
+in vec3 v_normal;
+layout(location = 0) out vec4 out_position;  // xyz world, w coverage
+layout(location = 1) out vec4 out_normal;    // xyz unit world normal facing the eye
+layout(location = 2) out vec4 out_albedo;
+
+void main() {
+  vec3 n = normalize(v_normal);
+  // Two-sided shading as in Cycles: a back face is shaded with its normal
+  // flipped towards the viewer.
+  if (gl_FrontFacing == u_mirrored) n = -n;
+  uint m = triangle_material[gl_PrimitiveID];
+  out_position = vec4(v_world, 1.0);
+  out_normal = vec4(n, 0.0);
+  out_albedo = m < u_material_count ? albedo[m] : vec4(0.8, 0.8, 0.8, 1.0);
+}

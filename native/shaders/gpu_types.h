@@ -1,0 +1,59 @@
+// Shared by the C++ core and the GLSL passes: constants and the uniform
+// blocks that cross the boundary. Layout is std140 on the GLSL side; every
+// member is a vec4, uvec4 or mat4 so that it matches glm's tight packing
+// (checked by the static_asserts below).
+#ifdef __cplusplus
+#pragma once
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+namespace assm::gpu {
+using vec4 = glm::vec4;
+using uvec4 = glm::uvec4;
+using mat4 = glm::mat4;
+#endif
+
+#define ASSM_LIGHT_POINT 0
+#define ASSM_LIGHT_SPOT 1
+#define ASSM_LIGHT_SUN 2
+#define ASSM_LIGHT_AREA 3
+
+#define ASSM_SHAPE_RECTANGLE 0
+#define ASSM_SHAPE_ELLIPSE 1
+
+// Disk and ellipse lights are shaded as this regular polygon with the same
+// area until the exact round-light integral lands (issue 5).
+#define ASSM_ELLIPSE_VERTICES 16
+#define ASSM_COMPUTE_GROUP 8
+
+// Binding points.
+#define ASSM_UBO_FRAME 0
+#define ASSM_UBO_LIGHT 1
+#define ASSM_SSBO_TRIANGLE_MATERIALS 2
+#define ASSM_SSBO_MATERIALS 3
+
+struct FrameParams {
+  mat4 view;        // world -> camera
+  mat4 view_proj;   // world -> camera clip
+  vec4 camera_pos;  // xyz world position of the eye, w 1 for perspective, 0 orthographic
+  vec4 camera_dir;  // xyz world view direction (orthographic cameras)
+  uvec4 size;       // x width, y height
+};
+
+struct LightParams {
+  vec4 position_type;    // xyz world centre, w ASSM_LIGHT_*
+  vec4 axis_u;           // xyz unit X axis of the light, w half size along it (area)
+  vec4 axis_v;           // xyz unit Y axis, w half size along it (area)
+  vec4 direction_shape;  // xyz unit emission direction (-Z), w ASSM_SHAPE_* (area)
+  vec4 emission;         // rgb: radiance (area), intensity (point, spot), irradiance (sun); w radius
+  vec4 spot;             // x cos(half cone angle), y blend width in cosine
+  mat4 shadow_view;      // world -> light space; linear depth is -z (paper section 3)
+  mat4 shadow_view_proj; // world -> shadow clip space
+  vec4 shadow;           // x 1 if shadowed, y 1 if orthographic, z texel size per unit depth
+                         // (perspective) or texel size (orthographic), w slope bias scale
+};
+
+#ifdef __cplusplus
+static_assert(sizeof(FrameParams) == 2 * 64 + 3 * 16);
+static_assert(sizeof(LightParams) == 6 * 16 + 2 * 64 + 16);
+}  // namespace assm::gpu
+#endif

@@ -1,0 +1,82 @@
+// Unshadowed irradiance of one light at a receiver (p, n). Area lights use
+// Lambert's polygon formula with the polygon clipped to the receiver's
+// horizon; the CPU twin is native/core/polygon_irradiance.cpp.
+
+#define ASSM_MAX_POLY (ASSM_ELLIPSE_VERTICES + 1)
+
+// Projected solid angle of the polygon v[0..count) given relative to p.
+float polygon_projected_solid_angle(inout vec3 v[ASSM_MAX_POLY], int count, vec3 n) {
+  // Sutherland-Hodgman against the horizon plane n.x >= 0.
+  vec3 c[ASSM_MAX_POLY + 1];
+  int m = 0;
+  for (int i = 0; i < count; ++i) {
+    vec3 a = v[i];
+    vec3 b = v[(i + 1) % count];
+    float da = dot(n, a), db = dot(n, b);
+    if (da >= 0.0) c[m++] = a;
+    if ((da >= 0.0) != (db >= 0.0)) c[m++] = a + (da / (da - db)) * (b - a);
+  }
+  if (m < 3) return 0.0;
+  float sum = 0.0;
+  for (int i = 0; i < m; ++i) {
+    vec3 a = normalize(c[i]);
+    vec3 b = normalize(c[(i + 1) % m]);
+    vec3 g = cross(a, b);
+    float len = length(g);
+    if (len > 1e-12) sum += atan(len, dot(a, b)) * dot(n, g / len);
+  }
+  return 0.5 * abs(sum);
+}
+
+float area_light_projected_solid_angle(LightParams L, vec3 p, vec3 n) {
+  vec3 centre = L.position_type.xyz;
+  // One-sided emitter: nothing behind the light's plane receives light.
+  if (dot(p - centre, L.direction_shape.xyz) <= 0.0) return 0.0;
+  vec3 u = L.axis_u.xyz * L.axis_u.w;
+  vec3 v = L.axis_v.xyz * L.axis_v.w;
+  vec3 poly[ASSM_MAX_POLY];
+  int count;
+  if (int(L.direction_shape.w) == ASSM_SHAPE_ELLIPSE) {
+    // Regular polygon of the ellipse's area: circumradius scaled by
+    // sqrt(2 pi / (N sin(2 pi / N))).
+    const float N = float(ASSM_ELLIPSE_VERTICES);
+    float k = sqrt(2.0 * PI / (N * sin(2.0 * PI / N)));
+    for (int i = 0; i < ASSM_ELLIPSE_VERTICES; ++i) {
+      float a = 2.0 * PI * float(i) / N;
+      poly[i] = centre + k * (cos(a) * u + sin(a) * v) - p;
+    }
+    count = ASSM_ELLIPSE_VERTICES;
+  } else {
+    poly[0] = centre - u - v - p;
+    poly[1] = centre + u - v - p;
+    poly[2] = centre + u + v - p;
+    poly[3] = centre - u + v - p;
+    count = 4;
+  }
+  return polygon_projected_solid_angle(poly, count, n);
+}
+
+// Blender 3.4 spot cone: zero outside spot_size/2, smoothstep over the blend.
+float spot_attenuation(LightParams L, vec3 to_receiver) {
+  float c = dot(to_receiver, L.direction_shape.xyz);
+  float t = c - L.spot.x;
+  if (t <= 0.0) return 0.0;
+  return L.spot.y > 0.0 ? smoothstep(0.0, 1.0, min(t / L.spot.y, 1.0)) : 1.0;
+}
+
+// RGB irradiance (W/m^2) from the light, ignoring occlusion.
+vec3 unshadowed_irradiance(LightParams L, vec3 p, vec3 n) {
+  int type = int(L.position_type.w);
+  vec3 e = L.emission.rgb;
+  if (type == ASSM_LIGHT_AREA) return e * area_light_projected_solid_angle(L, p, n);
+  if (type == ASSM_LIGHT_SUN) return e * max(dot(n, -L.direction_shape.xyz), 0.0);
+  // Point and spot: intensity / d^2 with the receiver's cosine; the sphere's
+  // radius (later issue) only bounds the distance here.
+  vec3 d = L.position_type.xyz - p;
+  float r = max(L.emission.w, 1e-4);
+  float dist2 = max(dot(d, d), r * r);
+  vec3 l = d * inversesqrt(max(dot(d, d), 1e-20));
+  float f = max(dot(n, l), 0.0) / dist2;
+  if (type == ASSM_LIGHT_SPOT) f *= spot_attenuation(L, -l);
+  return e * f;
+}

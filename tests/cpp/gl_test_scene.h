@@ -1,0 +1,41 @@
+#pragma once
+// Small scenes with answers known in closed form, for the *GLTest suites.
+#include "core/scene.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <vector>
+
+namespace assm::test {
+
+// A square of side `side` in the plane z = height, centred at (cx, cy).
+inline Mesh square(float side, float height, float cx = 0, float cy = 0) {
+  const float h = 0.5f * side;
+  const std::vector<float> p = {cx - h, cy - h, height, cx + h, cy - h, height,
+                                cx + h, cy + h, height, cx - h, cy + h, height};
+  const std::vector<uint32_t> t = {0, 1, 2, 0, 2, 3};
+  return make_mesh(p, t, {}, {});
+}
+
+inline Light area_light(float side, float height, float power) {
+  Light l;
+  l.name = "Area";
+  l.type = LightType::Area;
+  l.size = side;
+  l.power = power;
+  l.world = glm::translate(glm::mat4(1.0f), {0, 0, height});
+  return l;
+}
+
+// Orthographic camera 1 m above the origin looking straight down, covering a
+// square of `extent` metres.
+inline Camera top_camera(float extent, uint32_t pixels) {
+  Camera c;
+  c.view = glm::lookAt(glm::vec3(0, 0, 1), glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
+  const float e = 0.5f * extent;
+  c.projection = glm::ortho(-e, e, -e, e, 0.01f, 10.0f);
+  c.width = c.height = pixels;
+  return c;
+}
+
+}  // namespace assm::test

@@ -1,0 +1,85 @@
+// Lambert's polygon formula against numerical integration (no GL needed).
+#include "core/polygon_irradiance.h"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+namespace {
+
+// Midpoint-rule integral of cos_r * cos_l / d^2 over the light, with the
+// receiver's cosine clamped at zero: the projected solid angle by definition.
+double brute_force(const glm::dvec3& c, const glm::dvec3& u, const glm::dvec3& v,
+                   const glm::dvec3& p, const glm::dvec3& n, int steps = 600) {
+  const glm::dvec3 ln = glm::normalize(glm::cross(u, v));
+  const double dA = glm::length(glm::cross(u, v)) * 4.0 / (double(steps) * steps);
+  double sum = 0.0;
+  for (int i = 0; i < steps; ++i)
+    for (int j = 0; j < steps; ++j) {
+      const double s = -1.0 + (i + 0.5) * 2.0 / steps, t = -1.0 + (j + 0.5) * 2.0 / steps;
+      const glm::dvec3 x = c + s * u + t * v;
+      const glm::dvec3 d = x - p;
+      const double d2 = glm::dot(d, d);
+      const glm::dvec3 w = d / std::sqrt(d2);
+      sum += std::max(glm::dot(n, w), 0.0) * std::abs(glm::dot(ln, w)) / d2 * dA;
+    }
+  return sum;
+}
+
+double closed_form(const glm::dvec3& c, const glm::dvec3& u, const glm::dvec3& v,
+                   const glm::dvec3& p, const glm::dvec3& n) {
+  const std::vector<glm::dvec3> quad = {c - u - v, c + u - v, c + u + v, c - u + v};
+  return assm::polygon_projected_solid_angle(quad, p, n);
+}
+
+// Known closed form: a point under the corner of a parallel a x b rectangle at
+// height h has form factor (1/2pi)[A/sqrt(1+A^2) atan(B/sqrt(1+A^2)) + (A<->B)].
+TEST(PolygonIrradianceTest, ParallelRectangleMatchesTextbookFormFactor) {
+  const double a = 1.5, b = 0.5, h = 2.0, A = a / h, B = b / h;
+  const double F = (A / std::sqrt(1 + A * A) * std::atan(B / std::sqrt(1 + A * A)) +
+                    B / std::sqrt(1 + B * B) * std::atan(A / std::sqrt(1 + B * B))) /
+                   (2 * std::numbers::pi);
+  const std::vector<glm::dvec3> rect = {{0, 0, h}, {a, 0, h}, {a, b, h}, {0, b, h}};
+  EXPECT_NEAR(assm::polygon_projected_solid_angle(rect, {0, 0, 0}, {0, 0, 1}), std::numbers::pi * F, 1e-12);
+}
+
+TEST(PolygonIrradianceTest, RandomConfigurationsMatchNumericalIntegration) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (int k = 0; k < 20; ++k) {
+    const glm::dvec3 c(U(rng), U(rng), 1.5 + U(rng));
+    const glm::dvec3 u = glm::dvec3(0.2 + 0.5 * std::abs(U(rng)), 0.3 * U(rng), 0.2 * U(rng));
+    const glm::dvec3 v = glm::normalize(glm::cross(glm::dvec3(0.1 * U(rng), 0.1 * U(rng), 1), u)) *
+                         (0.2 + 0.5 * std::abs(U(rng)));
+    // Receiver normals from straight up to grazing, so the light straddles
+    // the horizon in some cases and the clipping is exercised.
+    const glm::dvec3 n = glm::normalize(glm::dvec3(2.0 * U(rng), 2.0 * U(rng), 0.3 + U(rng)));
+    const glm::dvec3 p(0.3 * U(rng), 0.3 * U(rng), 0.0);
+    const double expected = brute_force(c, u, v, p, n);
+    EXPECT_NEAR(closed_form(c, u, v, p, n), expected, 2e-4 + 2e-3 * expected) << "case " << k;
+  }
+}
+
+TEST(PolygonIrradianceTest, BelowTheHorizonGivesNothing) {
+  EXPECT_EQ(closed_form({0, 0, -1}, {0.5, 0, 0}, {0, 0.5, 0}, {0, 0, 0}, {0, 0, 1}), 0.0);
+}
+
+TEST(PolygonIrradianceTest, WholeSkyGivesPi) {
+  // A huge square just above the receiver covers almost the full hemisphere.
+  const double e = closed_form({0, 0, 1e-3}, {1e3, 0, 0}, {0, 1e3, 0}, {0, 0, 0}, {0, 0, 1});
+  EXPECT_NEAR(e, std::numbers::pi, 1e-5);
+}
+
+TEST(PolygonIrradianceTest, WindingDoesNotMatter) {
+  const std::vector<glm::dvec3> ccw = {{-1, -1, 2}, {1, -1, 2}, {1, 1, 2}, {-1, 1, 2}};
+  const std::vector<glm::dvec3> cw(ccw.rbegin(), ccw.rend());
+  const glm::dvec3 n = glm::normalize(glm::dvec3(0.3, 0.1, 1));
+  EXPECT_DOUBLE_EQ(assm::polygon_projected_solid_angle(ccw, {0, 0, 0}, n),
+                   assm::polygon_projected_solid_angle(cw, {0, 0, 0}, n));
+}
+
+}  // namespace

@@ -1,0 +1,126 @@
+// The render pipeline on llvmpipe against closed-form answers (needs EGL).
+#include "gl/render_thread.h"
+#include "gl_test_scene.h"
+#include "render/device.h"
+#include "render/light_params.h"
+#include "render/shadow_map_pass.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace {
+
+using namespace assm;
+
+// Form factor of a parallel a x b rectangle seen from below its corner at
+// height h (textbook closed form), times pi: the projected solid angle.
+double corner_rectangle(double a, double b, double h) {
+  const double A = a / h, B = b / h;
+  return 0.5 * (A / std::sqrt(1 + A * A) * std::atan(B / std::sqrt(1 + A * A)) +
+                B / std::sqrt(1 + B * B) * std::atan(A / std::sqrt(1 + B * B)));
+}
+
+class RenderGLTest : public ::testing::Test {
+ protected:
+  render::Device device{{.platform = gl::Platform::Auto, .debug = true}};
+  void TearDown() override {
+    const auto messages = device.take_debug_messages();
+    EXPECT_TRUE(messages.empty()) << messages.front();
+  }
+};
+
+TEST_F(RenderGLTest, UnshadowedShadingMatchesTheClosedForm) {
+  Scene s;
+  s.add_instance({.mesh = s.add_mesh(test::square(20.0f, 0.0f))});
+  s.set_materials({Material{glm::vec3(0.5f, 0.8f, 1.0f)}});
+  const float side = 1.0f, height = 2.0f, power = 100.0f;
+  s.add_light(test::area_light(side, height, power));
+  const auto r = device.render(s, test::top_camera(4.0f, 64), {.method = render::Method::None});
+  ASSERT_EQ(r.combined.size(), 64u * 64u * 4u);
+  // Pixel (32, 32) is at (+1/32, -1/32) m: split the square at that point.
+  const double x = 4.0 / 64 * 0.5, y = -4.0 / 64 * 0.5;
+  const double h = 0.5 * side;
+  const double psa = corner_rectangle(h - x, h - y, height) + corner_rectangle(h + x, h - y, height) +
+                     corner_rectangle(h - x, h + y, height) + corner_rectangle(h + x, h + y, height);
+  const double radiance = 0.25 * power / (side * side);
+  const size_t i = (32 * 64 + 32) * 4;
+  for (int c = 0; c < 3; ++c) {
+    const double albedo = c == 0 ? 0.5 : c == 1 ? 0.8 : 1.0;
+    EXPECT_NEAR(r.combined[i + size_t(c)], albedo / std::numbers::pi * radiance * psa, 1e-4 * radiance);
+  }
+  EXPECT_FLOAT_EQ(r.combined[i + 3], 1.0f);
+  EXPECT_FLOAT_EQ(r.visibility[32 * 64 + 32], 1.0f);
+  EXPECT_GT(r.gpu_ms.at("gbuffer"), 0.0);
+}
+
+TEST_F(RenderGLTest, HardShadowOfAnOccluderFallsUnderIt) {
+  Scene s;
+  s.add_instance({.mesh = s.add_mesh(test::square(20.0f, 0.0f))});
+  // A 1 m occluder at 0.5 m under a small light at 3 m: its umbra is about
+  // 1 m wide; the image spans 4 m.
+  s.add_instance({.mesh = s.add_mesh(test::square(1.0f, 0.5f)), .camera_visible = false});
+  s.add_light(test::area_light(0.1f, 3.0f, 100.0f));
+  const auto r = device.render(s, test::top_camera(4.0f, 64), {.method = render::Method::Hard,
+                                                               .shadow_map_size = 512});
+  EXPECT_EQ(r.visibility[32 * 64 + 32], 0.0f);
+  EXPECT_EQ(r.combined[(32 * 64 + 32) * 4], 0.0f);
+  EXPECT_EQ(r.visibility[2 * 64 + 2], 1.0f);  // a corner, far outside the shadow
+  EXPECT_GT(r.combined[(2 * 64 + 2) * 4], 0.0f);
+  // The shadow's extent matches similar triangles: half-width 0.5 * 3 / 2.5,
+  // counted at pixel centres; the shadow map's discretisation may move the
+  // border by up to one row of pixels.
+  int shadowed = 0, expected = 0;
+  for (size_t i = 0; i < r.visibility.size(); ++i) {
+    shadowed += r.visibility[i] < 0.5f;
+    const double x = (double(i % 64) + 0.5) * 4.0 / 64 - 2.0, y = (double(i / 64) + 0.5) * 4.0 / 64 - 2.0;
+    expected += std::abs(x) <= 0.6 && std::abs(y) <= 0.6;
+  }
+  EXPECT_NEAR(shadowed, expected, std::sqrt(double(expected)));
+}
+
+TEST_F(RenderGLTest, NoLightsRendersBlackWithAWarning) {
+  Scene s;
+  s.add_instance({.mesh = s.add_mesh(test::square(2.0f, 0.0f))});
+  const auto r = device.render(s, test::top_camera(4.0f, 16), {});
+  for (size_t i = 0; i < r.combined.size(); i += 4) EXPECT_EQ(r.combined[i], 0.0f);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("no lights"), std::string::npos);
+}
+
+TEST_F(RenderGLTest, AbsurdSizesAreRefusedWithAMessage) {
+  Scene s;
+  Camera c = test::top_camera(1.0f, 16);
+  c.width = 1u << 20;
+  EXPECT_THROW(device.render(s, c, {}), std::invalid_argument);
+  EXPECT_THROW(device.render(s, test::top_camera(1.0f, 16), {.shadow_map_size = 1 << 20}),
+               std::invalid_argument);
+}
+
+TEST(ShadowMapGLTest, StoresTheDistanceToTheLightPlane) {
+  gl::RenderThread thread({.debug = true});
+  Scene s;
+  s.add_instance({.mesh = s.add_mesh(test::square(2.0f, 0.75f))});
+  const Light light = test::area_light(0.5f, 3.0f, 10.0f);
+  const std::vector<float> depth = thread.run([&] {
+    render::GpuScene gpu;
+    gpu.sync(s);
+    const ShadowFrustum f = fit_shadow_frustum(light, s.bounds());
+    const auto lp = render::make_light_params(light, f, true, 64, 1.0f);
+    gl::Buffer ubo = gl::Buffer::create();
+    glNamedBufferStorage(ubo.id(), sizeof(lp), &lp, 0);
+    glBindBufferBase(GL_UNIFORM_BUFFER, ASSM_UBO_LIGHT, ubo.id());
+    render::ShadowMapPass pass;
+    pass.execute(s, gpu, 64);
+    std::vector<float> out(64 * 64);
+    glGetTextureImage(pass.shadow_map().id(), 0, GL_RED, GL_FLOAT, GLsizei(out.size() * 4), out.data());
+    return out;
+  });
+  // The frustum is fitted to the square, so it fills the whole map.
+  EXPECT_NEAR(depth[32 * 64 + 32], 2.25f, 1e-4f);
+  EXPECT_NEAR(depth[1 * 64 + 1], 2.25f, 1e-4f);
+  EXPECT_TRUE(thread.debug_log().take().empty());
+}
+
+}  // namespace
