@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build/assm_core_tests[1]_tests.cmake")
-  include("/work/main/build/assm_core_tests[1]_tests.cmake")
-else()
-  add_test(assm_core_tests_NOT_BUILT assm_core_tests_NOT_BUILT)
-endif()
