@@ -64,7 +64,6 @@ bool EglContext::try_display(EGLDisplay display, const std::string& name, bool d
   }
   if (!eglBindAPI(EGL_OPENGL_API)) {
     errors += "  " + name + ": no desktop OpenGL API\n";
-    eglTerminate(display);
     return false;
   }
   const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
@@ -79,21 +78,18 @@ bool EglContext::try_display(EGLDisplay display, const std::string& name, bool d
     EGLint count = 0;
     if (!eglChooseConfig(display, config_attribs, &config, 1, &count) || count == 0) {
       errors += "  " + name + ": no OpenGL config\n";
-      eglTerminate(display);
-      return false;
+        return false;
     }
   }
   EGLContext ctx = eglCreateContext(display, config, EGL_NO_CONTEXT, attribs);
   if (ctx == EGL_NO_CONTEXT) {
     errors += "  " + name + ": no OpenGL 4.5 core context (" + egl_error_name() + ")\n";
-    eglTerminate(display);
     return false;
   }
   if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx)) {
     errors += "  " + name + ": cannot make the context current without a surface (" +
               egl_error_name() + ")\n";
     eglDestroyContext(display, ctx);
-    eglTerminate(display);
     return false;
   }
   display_ = display;
@@ -165,7 +161,9 @@ EglContext::~EglContext() {
   if (display_ != EGL_NO_DISPLAY) {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
-    eglTerminate(display_);
+    // No eglTerminate: an EGL display is one per platform in the process and
+    // terminating it would destroy every other Context's GL context too.
+    eglReleaseThread();
   }
 }
 

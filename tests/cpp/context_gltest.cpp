@@ -39,3 +39,22 @@ TEST(ContextGLTest, ExceptionsComeBackToTheCaller) {
 }
 
 }  // namespace
+
+namespace {
+
+// EGL displays are shared in a process: closing one context must not take
+// the others down (a viewport and an F12 render live side by side).
+TEST(ContextGLTest, ClosingOneContextLeavesOthersWorking) {
+  assm::gl::RenderThread a({});
+  { assm::gl::RenderThread b({}); }
+  const GLenum error = a.run([] {
+    GLuint buffer = 0;
+    glCreateBuffers(1, &buffer);
+    glDeleteBuffers(1, &buffer);
+    return glGetError();
+  });
+  EXPECT_EQ(error, GLenum(GL_NO_ERROR));
+  EXPECT_NE(a.run([] { return eglGetCurrentContext(); }), EGL_NO_CONTEXT);
+}
+
+}  // namespace

@@ -1,0 +1,29 @@
+"""Adaptive Soft Shadows: a Blender render engine for the soft shadow mapping of
+Guennebaud, Barthe and Paulin, "High-Quality Adaptive Soft Shadow Mapping" (EG 2007).
+
+The native core (`_native`, built by tools/setup.sh) renders; this package only
+translates Blender data for it. Blender-only modules are imported in register()
+so that `adaptive_ssm._native` can be used from plain Python too.
+"""
+
+bl_info = {
+    "name": "Adaptive Soft Shadows",
+    "author": "Adaptive SSM team",
+    "version": (0, 1, 0),
+    "blender": (3, 4, 0),
+    "location": "Render Properties > Render Engine > Adaptive Soft Shadows",
+    "description": "Soft shadows from one shadow map per light (Guennebaud et al. 2007)",
+    "category": "Render",
+}
+
+
+def register():
+    from . import engine, properties
+    properties.register()
+    engine.register()
+
+
+def unregister():
+    from . import engine, properties
+    engine.unregister()
+    properties.unregister()

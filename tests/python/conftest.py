@@ -1,0 +1,53 @@
+"""Makes the addon folder importable so `adaptive_ssm._native` loads without Blender."""
+import os
+import sys
+
+ADDON_ROOT = os.path.join(os.path.dirname(__file__), "..", "..", "addon")
+sys.path.insert(0, os.path.abspath(ADDON_ROOT))
+
+import numpy as np
+import pytest
+
+
+@pytest.fixture(scope="session")
+def native():
+    from adaptive_ssm import _native
+    return _native
+
+
+@pytest.fixture(scope="session")
+def context(native):
+    """One debug context for the session; each test checks it logged nothing."""
+    return native.Context(debug=True)
+
+
+@pytest.fixture(autouse=True)
+def no_gl_messages(request):
+    yield
+    if "context" in request.fixturenames:
+        ctx = request.getfixturevalue("context")
+        assert ctx.debug_messages() == []
+
+
+def plane(size=20.0, z=0.0):
+    h = size / 2
+    p = np.array([[-h, -h, z], [h, -h, z], [h, h, z], [-h, h, z]], np.float32)
+    t = np.array([[0, 1, 2], [0, 2, 3]], np.uint32)
+    return p, t
+
+
+def look_down(extent=4.0, pixels=32, height=1.0):
+    """Orthographic camera above the origin looking down -Z (row-major)."""
+    view = np.eye(4, dtype=np.float32)
+    view[2, 3] = -height
+    e = extent / 2
+    n, f = 0.01, 10.0
+    proj = np.array([[1 / e, 0, 0, 0], [0, 1 / e, 0, 0],
+                     [0, 0, -2 / (f - n), -(f + n) / (f - n)], [0, 0, 0, 1]], np.float32)
+    return view, proj
+
+
+def translation(x, y, z):
+    m = np.eye(4, dtype=np.float32)
+    m[:3, 3] = (x, y, z)
+    return m

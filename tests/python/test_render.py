@@ -1,0 +1,167 @@
+"""Rendering through the module on the machine's EGL (llvmpipe without a GPU)."""
+import math
+import warnings
+
+import numpy as np
+import pytest
+
+from conftest import plane, look_down, translation
+
+
+def simple_scene(native, occluder=True):
+    s = native.Scene()
+    p, t = plane()
+    s.add_instance(s.add_mesh(p, t), np.eye(4))
+    if occluder:
+        p2, t2 = plane(size=1.0, z=0.5)
+        s.add_instance(s.add_mesh(p2, t2), np.eye(4), camera_visible=False)
+    s.set_materials(np.array([[0.8, 0.8, 0.8]], np.float32))
+    s.add_light("AREA", translation(0, 0, 3), power=100.0, size=0.1, name="Key")
+    return s
+
+
+def test_context_reports_its_platform(context):
+    assert "4.5" in context.gl_version
+    assert context.platform
+    assert context.debug
+
+
+def test_render_returns_arrays_and_stage_times(native, context):
+    view, proj = look_down(pixels=32)
+    out = context.render(simple_scene(native), native.Camera(view, proj, 32, 24),
+                         depth=True, normal=True)
+    assert out["combined"].shape == (24, 32, 4) and out["combined"].dtype == np.float32
+    assert out["visibility"].shape == (24, 32)
+    assert out["depth"].shape == (24, 32)
+    assert out["normal"].shape == (24, 32, 3)
+    np.testing.assert_allclose(out["depth"], 1.0, atol=1e-5)  # the plane is 1 m below
+    np.testing.assert_allclose(out["normal"][..., 2], 1.0, atol=1e-3)
+    stats = out["stats"]
+    for stage in ("gbuffer", "shadow_map", "visibility", "shade"):
+        assert stats["gpu_ms"][stage] >= 0.0
+    assert stats["counters"]["covered_pixels"] == 24 * 32
+    # The occluder's hard shadow is in the middle, the corners are lit.
+    assert out["visibility"][12, 16] == 0.0 and out["visibility"][0, 0] == 1.0
+
+
+def test_method_none_ignores_occluders(native, context):
+    view, proj = look_down()
+    out = context.render(simple_scene(native), native.Camera(view, proj, 32, 32), method="NONE")
+    assert out["visibility"].min() == 1.0
+    with pytest.raises(ValueError, match="unknown shadow method"):
+        context.render(simple_scene(native), native.Camera(view, proj, 32, 32), method="FANCY")
+
+
+def test_rows_start_at_the_top(native, context):
+    """A plane covering only y > 0 must show in the upper half of the arrays."""
+    s = native.Scene()
+    p = np.array([[-2, 0, 0], [2, 0, 0], [2, 2, 0], [-2, 2, 0]], np.float32)
+    s.add_instance(s.add_mesh(p, np.array([[0, 1, 2], [0, 2, 3]], np.uint32)), np.eye(4))
+    s.add_light("SUN", np.eye(4), power=1.0)
+    view, proj = look_down()
+    a = context.render(s, native.Camera(view, proj, 16, 16))["combined"][..., 3]
+    assert a[:8].min() == 1.0 and a[8:].max() == 0.0
+
+
+def test_sun_shading_is_exact(native, context):
+    s = native.Scene()
+    p, t = plane()
+    s.add_instance(s.add_mesh(p, t), np.eye(4))
+    s.set_materials(np.array([[0.5, 0.5, 0.5]], np.float32))
+    s.add_light("SUN", np.eye(4), power=3.0, color=(1.0, 0.5, 0.25))
+    view, proj = look_down()
+    c = context.render(s, native.Camera(view, proj, 8, 8))["combined"]
+    np.testing.assert_allclose(c[4, 4, :3], 0.5 / math.pi * 3.0 * np.array([1, 0.5, 0.25]), rtol=1e-5)
+
+
+def test_every_light_type_renders_something_finite(native, context):
+    view, proj = look_down(extent=8.0)
+    for kwargs in (dict(type="POINT", radius=0.1), dict(type="SPOT", spot_size=1.0),
+                   dict(type="SUN", angle=0.1), dict(type="AREA", shape="DISK", size=1.0),
+                   dict(type="AREA", shape="ELLIPSE", size=1.0, size_y=0.5),
+                   dict(type="AREA", shape="RECTANGLE", size=1.0, size_y=0.3)):
+        s = simple_scene(native)
+        s.clear_lights()
+        s.add_light(matrix=translation(0.2, 0.1, 3), power=50.0, **kwargs)
+        c = context.render(s, native.Camera(view, proj, 24, 24))["combined"]
+        assert np.isfinite(c).all(), kwargs
+        assert c[..., :3].max() > 0.0, kwargs
+
+
+def test_empty_scene_and_no_lights_render_black_with_a_warning(native, context):
+    view, proj = look_down()
+    with pytest.warns(UserWarning, match="empty"):
+        out = context.render(native.Scene(), native.Camera(view, proj, 8, 8))
+    assert out["combined"].max() == 0.0
+    s = simple_scene(native)
+    s.clear_lights()
+    with pytest.warns(UserWarning, match="no lights"):
+        out = context.render(s, native.Camera(view, proj, 8, 8))
+    assert out["combined"][..., :3].max() == 0.0
+
+
+def test_degenerate_triangles_are_skipped(native, context):
+    s = simple_scene(native)
+    p = np.array([[0, 0, 1], [1, 1, 1], [2, 2, 1], [0, 0, 1]], np.float32)  # collinear
+    s.add_instance(s.add_mesh(p, np.array([[0, 1, 2], [0, 3, 3]], np.uint32)), np.eye(4))
+    view, proj = look_down()
+    with pytest.warns(UserWarning, match="degenerate"):
+        out = context.render(s, native.Camera(view, proj, 16, 16))
+    assert out["stats"]["counters"]["degenerate_triangles_skipped"] == 2
+    assert np.isfinite(out["combined"]).all()
+
+
+def test_absurd_sizes_are_refused(native, context):
+    view, proj = look_down()
+    s = simple_scene(native)
+    with pytest.raises(ValueError, match="exceeds"):
+        context.render(s, native.Camera(view, proj, 1 << 20, 4))
+    with pytest.raises(ValueError, match="GiB"):
+        context.render(s, native.Camera(view, proj, 16000, 16000))
+    with pytest.raises(ValueError, match="shadow_map_size"):
+        context.render(s, native.Camera(view, proj, 8, 8), shadow_map_size=0)
+    with pytest.raises(ValueError, match="shadow_map_size"):
+        context.render(s, native.Camera(view, proj, 8, 8), shadow_map_size=1 << 20)
+    # The context still works afterwards.
+    assert context.render(s, native.Camera(view, proj, 8, 8))["combined"].shape == (8, 8, 4)
+
+
+def test_missing_material_is_an_error(native, context):
+    s = simple_scene(native)
+    p, t = plane(z=0.1)
+    s.add_instance(s.add_mesh(p, t, material_indices=np.array([0, 5], np.uint32)), np.eye(4))
+    view, proj = look_down()
+    with pytest.raises(ValueError, match="material 5"):
+        context.render(s, native.Camera(view, proj, 8, 8))
+
+
+def test_moving_an_instance_uploads_no_geometry(native, context):
+    s = simple_scene(native)
+    view, proj = look_down()
+    cam = native.Camera(view, proj, 16, 16)
+    context.render(s, cam)
+    s.set_instance_matrix(1, translation(0.5, 0, 0))
+    out = context.render(s, cam)
+    assert out["stats"]["counters"]["meshes_uploaded"] == 0
+    p, t = plane(size=2.0, z=0.5)
+    s.update_mesh(1, p, t)
+    assert context.render(s, cam)["stats"]["counters"]["meshes_uploaded"] == 1
+
+
+def test_unknown_platform_and_missing_device_say_what_was_tried(native):
+    with pytest.raises(ValueError, match="unknown EGL platform"):
+        native.Context(platform="x11")
+    try:
+        ctx = native.Context(platform="device")
+    except RuntimeError as e:  # no hardware EGL device on this machine
+        assert "tried" in str(e) and "EGL" in str(e)
+    else:
+        assert "4.5" in ctx.gl_version
+        ctx.close()
+
+
+def test_closed_context_refuses_work(native):
+    ctx = native.Context()
+    ctx.close()
+    with pytest.raises(RuntimeError, match="closed"):
+        ctx.platform
