@@ -1,5 +1,6 @@
 // Hard shadows: one shadow-map test from the light centre (paper section 3,
-// before any soft-shadow computation) with a slope-scaled bias.
+// before any soft-shadow computation) with a slope-scaled bias and a
+// normal offset.
 #include "common.glsl"
 
 layout(local_size_x = ASSM_COMPUTE_GROUP, local_size_y = ASSM_COMPUTE_GROUP) in;
@@ -15,20 +16,23 @@ void main() {
   float v = 1.0;
   if (pos.w > 0.0 && light.shadow.x > 0.0) {
     vec3 n = texelFetch(g_normal, px, 0).xyz;
-    vec4 clip = light.shadow_view_proj * vec4(pos.xyz, 1.0);
+    vec3 to_light = light.shadow.y > 0.0 ? -light.direction_shape.xyz
+                                        : normalize(light.position_type.xyz - pos.xyz);
+    float cos_t = clamp(abs(dot(n, to_light)), 0.05, 1.0);
+    float tan_t = sqrt(1.0 - cos_t * cos_t) / cos_t;
+    float z_p0 = -(light.shadow_view * vec4(pos.xyz, 1.0)).z;
+    float texel = light.shadow.y > 0.0 ? light.shadow.z : light.shadow.z * z_p0;
+    // Normal offset (the lookup moves off the surface by about a texel where
+    // the light grazes it) plus a slope-scaled depth bias: one texel's depth
+    // footprint grown with tan(theta), so lit surfaces do not shadow themselves.
+    vec3 q = pos.xyz + n * (light.shadow.w * texel * sqrt(1.0 - cos_t * cos_t));
+    vec4 clip = light.shadow_view_proj * vec4(q, 1.0);
     vec3 ndc = clip.xyz / clip.w;
-    float z_p = -(light.shadow_view * vec4(pos.xyz, 1.0)).z;
+    float z_p = -(light.shadow_view * vec4(q, 1.0)).z;
     if (clip.w > 0.0 && all(lessThanEqual(abs(ndc.xy), vec2(1.0)))) {
       vec2 uv = ndc.xy * 0.5 + 0.5;
       ivec2 size = textureSize(shadow_map, 0);
       float z_s = texelFetch(shadow_map, clamp(ivec2(uv * vec2(size)), ivec2(0), size - 1), 0).r;
-      // Slope-scaled bias: one texel's footprint at z_p, grown with the
-      // tangent of the angle between the receiver and the light direction.
-      vec3 to_light = light.shadow.y > 0.0 ? -light.direction_shape.xyz
-                                          : normalize(light.position_type.xyz - pos.xyz);
-      float cos_t = clamp(abs(dot(n, to_light)), 0.05, 1.0);
-      float tan_t = sqrt(1.0 - cos_t * cos_t) / cos_t;
-      float texel = light.shadow.y > 0.0 ? light.shadow.z : light.shadow.z * z_p;
       float bias = light.shadow.w * texel * (1.0 + min(tan_t, 10.0));
       v = z_s < z_p - bias ? 0.0 : 1.0;
     }

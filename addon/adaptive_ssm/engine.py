@@ -1,0 +1,181 @@
+"""The render engine ADAPTIVE_SSM: F12 and `blender -b` renders."""
+import json
+import os
+import time
+import warnings
+
+import bpy
+import numpy as np
+
+from . import export
+
+PASS_VISIBILITY = "Visibility"
+
+_context = None  # one native Context per Blender session, reused by every render
+
+
+def native_module():
+    try:
+        from . import _native
+    except ImportError as e:
+        raise RuntimeError(
+            "the native module adaptive_ssm._native is missing or does not match this "
+            f"Blender's Python ({e}); build it with tools/setup.sh") from e
+    return _native
+
+
+def shared_context():
+    """The session's native Context, created on first use. Reused across frames
+    so an animation keeps its GL context (see README, render farms)."""
+    global _context
+    if _context is None:
+        _context = native_module().Context()
+    return _context
+
+
+def release_context():
+    global _context
+    if _context is not None:
+        _context.close()
+        _context = None
+
+
+def stats_file(path, frame):
+    path = bpy.path.abspath(path)
+    if "#" in path:
+        run = len(path) - len(path.rstrip("#")) if path.endswith("#") else path.count("#")
+        path = path.replace("#" * run, str(frame).zfill(run), 1)
+    return path
+
+
+def write_pass(render_pass, image):
+    """Writes an (H, W[, C]) top-row-first array into a render pass."""
+    pixels = np.ascontiguousarray(np.flipud(image), dtype=np.float32)
+    render_pass.rect.foreach_set(pixels.reshape(-1, render_pass.channels))
+
+
+class AdaptiveSSMEngine(bpy.types.RenderEngine):
+    bl_idname = "ADAPTIVE_SSM"
+    bl_label = "Adaptive Soft Shadows"
+    bl_use_preview = False
+    bl_use_postprocess = True
+
+    def update_render_passes(self, scene=None, renderlayer=None):
+        self.register_pass(scene, renderlayer, "Combined", 4, "RGBA", "COLOR")
+        self.register_pass(scene, renderlayer, PASS_VISIBILITY, 1, "X", "VALUE")
+
+    def render(self, depsgraph):
+        scene = depsgraph.scene
+        settings = scene.adaptive_ssm
+        width, height = export.render_size(scene)
+        started = time.perf_counter()
+        try:
+            native = native_module()
+            self.update_stats("", "Exporting scene")
+            native_scene, light_names, notes = export.export_scene(native, depsgraph)
+            camera = export.export_camera(native, depsgraph, width, height)
+            exported = time.perf_counter()
+            if self.test_break():
+                return
+            self.update_progress(0.2)
+            self.update_stats("", f"Rendering {native_scene.triangle_count} triangles, "
+                                  f"{len(light_names)} lights")
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always")
+                out = shared_context().render(
+                    native_scene, camera, method=settings.method,
+                    shadow_map_size=settings.shadow_map_size, bias=settings.shadow_bias)
+            notes += [str(w.message) for w in caught]
+        except Exception as e:  # shown to the user, never a crash
+            self.report({"ERROR"}, f"Adaptive Soft Shadows: {e}")
+            return
+        for note in notes:
+            self.report({"WARNING"}, note)
+
+        self.add_pass(PASS_VISIBILITY, 1, "X")
+        result = self.begin_result(0, 0, width, height)
+        try:
+            layer = result.layers[0]
+            # Blender's rows start at the bottom, the native arrays' at the top.
+            write_pass(layer.passes["Combined"], out["combined"])
+            visibility = layer.passes.find_by_name(PASS_VISIBILITY, "")
+            if visibility is not None:
+                write_pass(visibility, out["visibility"])
+        finally:
+            self.end_result(result)
+        self.update_progress(1.0)
+        finished = time.perf_counter()
+
+        if settings.stats_path:
+            stats = out["stats"]
+            record = {
+                "engine": self.bl_idname,
+                "scene": scene.name,
+                "frame": scene.frame_current,
+                "method": settings.method,
+                "settings": {"shadow_map_size": settings.shadow_map_size,
+                             "shadow_bias": settings.shadow_bias,
+                             "width": width, "height": height},
+                "lights": light_names,
+                "gpu_ms": stats["gpu_ms"],
+                "counters": stats["counters"],
+                "warnings": notes,
+                "export_seconds": exported - started,
+                "render_seconds": finished - exported,
+                "wall_seconds": finished - started,
+            }
+            path = stats_file(settings.stats_path, scene.frame_current)
+            try:
+                os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
+                with open(path, "w") as f:
+                    json.dump(record, f, indent=2)
+            except OSError as e:
+                self.report({"WARNING"}, f"could not write stats to {path}: {e}")
+
+
+class RENDER_PT_adaptive_ssm(bpy.types.Panel):
+    bl_label = "Adaptive Soft Shadows"
+    bl_space_type = "PROPERTIES"
+    bl_region_type = "WINDOW"
+    bl_context = "render"
+    COMPAT_ENGINES = {AdaptiveSSMEngine.bl_idname}
+
+    @classmethod
+    def poll(cls, context):
+        return context.engine in cls.COMPAT_ENGINES
+
+    def draw(self, context):
+        s = context.scene.adaptive_ssm
+        layout = self.layout
+        layout.use_property_split = True
+        layout.prop(s, "method")
+        layout.prop(s, "shadow_map_size")
+        layout.prop(s, "shadow_bias")
+        layout.prop(s, "stats_path")
+
+
+def _blender_panels():
+    """Blender's own Light, Material, World and Camera panels that EEVEE uses,
+    so users edit lights as they are used to."""
+    from bl_ui import properties_data_camera, properties_data_light, properties_material, properties_world
+    for module in (properties_data_camera, properties_data_light, properties_material, properties_world):
+        for name in dir(module):
+            panel = getattr(module, name)
+            engines = getattr(panel, "COMPAT_ENGINES", None)
+            if isinstance(engines, set) and "BLENDER_EEVEE" in engines:
+                yield panel
+
+
+def register():
+    bpy.utils.register_class(AdaptiveSSMEngine)
+    bpy.utils.register_class(RENDER_PT_adaptive_ssm)
+    for panel in _blender_panels():
+        panel.COMPAT_ENGINES.add(AdaptiveSSMEngine.bl_idname)
+
+
+def unregister():
+    for panel in _blender_panels():
+        panel.COMPAT_ENGINES.discard(AdaptiveSSMEngine.bl_idname)
+    bpy.utils.unregister_class(RENDER_PT_adaptive_ssm)
+    bpy.utils.unregister_class(AdaptiveSSMEngine)
+    release_context()

@@ -1,0 +1,151 @@
+"""Evaluated depsgraph -> native Scene and Camera, with no per-vertex Python loops.
+
+Only translation happens here: meshes through loop_triangles and foreach_get,
+materials as diffuse albedo, lights and the camera with Blender's own values.
+"""
+import numpy as np
+
+DEFAULT_ALBEDO = (0.8, 0.8, 0.8)  # Cycles' default surface
+GEOMETRY_TYPES = {"MESH", "CURVE", "SURFACE", "META", "FONT"}
+
+
+def material_albedo(material):
+    """A Diffuse BSDF's Color or a Principled BSDF's Base Color when it feeds the
+    material output, else the viewport colour `diffuse_color`."""
+    if material is None:
+        return DEFAULT_ALBEDO
+    if material.use_nodes and material.node_tree:
+        out = next((n for n in material.node_tree.nodes
+                    if n.type == "OUTPUT_MATERIAL" and n.is_active_output), None)
+        if out and out.inputs["Surface"].is_linked:
+            node = out.inputs["Surface"].links[0].from_node
+            socket = {"BSDF_DIFFUSE": "Color", "BSDF_PRINCIPLED": "Base Color"}.get(node.type)
+            if socket:
+                return tuple(node.inputs[socket].default_value[:3])
+    return tuple(material.diffuse_color[:3])
+
+
+class Materials:
+    """Global material table: one entry per Blender material used."""
+
+    def __init__(self):
+        self.index = {}
+        self.albedo = [DEFAULT_ALBEDO]  # 0: objects without material
+
+    def lookup(self, material):
+        if material is None:
+            return 0
+        key = material.name_full
+        if key not in self.index:
+            self.index[key] = len(self.albedo)
+            self.albedo.append(material_albedo(material))
+        return self.index[key]
+
+    def array(self):
+        return np.asarray(self.albedo, dtype=np.float32).reshape(-1, 3)
+
+
+def mesh_arrays(obj, materials):
+    """positions (N,3), triangles (M,3), per-corner normals (M,3,3) and global
+    material indices (M,) of an evaluated object, or None if it has no faces."""
+    mesh = obj.to_mesh()
+    try:
+        mesh.calc_loop_triangles()
+        if hasattr(mesh, "calc_normals_split"):  # Blender < 4.1
+            mesh.calc_normals_split()
+        n_tri = len(mesh.loop_triangles)
+        if n_tri == 0:
+            return None
+        positions = np.empty(len(mesh.vertices) * 3, np.float32)
+        mesh.vertices.foreach_get("co", positions)
+        triangles = np.empty(n_tri * 3, np.int32)
+        mesh.loop_triangles.foreach_get("vertices", triangles)
+        normals = np.empty(n_tri * 9, np.float32)
+        mesh.loop_triangles.foreach_get("split_normals", normals)
+        slots = np.empty(n_tri, np.int32)
+        mesh.loop_triangles.foreach_get("material_index", slots)
+        slot_table = np.array([materials.lookup(s.material) for s in obj.material_slots] or [0],
+                              dtype=np.uint32)
+        material_indices = slot_table[np.clip(slots, 0, len(slot_table) - 1)]
+        return (positions.reshape(-1, 3), triangles.view(np.uint32).reshape(-1, 3),
+                normals.reshape(-1, 3, 3), material_indices)
+    finally:
+        obj.to_mesh_clear()
+
+
+def light_arguments(obj, matrix):
+    """Keyword arguments of Scene.add_light for a Blender light object."""
+    light = obj.data
+    cycles = getattr(light, "cycles", None)
+    kw = dict(type=light.type, matrix=matrix, color=tuple(light.color), power=float(light.energy),
+              cast_shadow=bool(getattr(cycles, "cast_shadow", light.use_shadow)), name=obj.name)
+    if light.type == "AREA":
+        kw.update(shape=light.shape, size=float(light.size), size_y=float(light.size_y))
+    elif light.type in {"POINT", "SPOT"}:
+        kw.update(radius=float(light.shadow_soft_size))
+        if light.type == "SPOT":
+            kw.update(spot_size=float(light.spot_size), spot_blend=float(light.spot_blend))
+    elif light.type == "SUN":
+        kw.update(angle=float(light.angle))
+    return kw
+
+
+def export_scene(native, depsgraph):
+    """Returns (native.Scene, light names, warnings)."""
+    scene = native.Scene()
+    materials = Materials()
+    meshes = {}  # (object name, data name) -> mesh id, shared by instances
+    lights, warnings = [], []
+    for inst in depsgraph.object_instances:
+        obj = inst.object
+        matrix = np.array(inst.matrix_world, dtype=np.float32)
+        if obj.type == "LIGHT":
+            kw = light_arguments(obj, matrix)
+            try:
+                scene.add_light(**kw)
+                lights.append(obj.name)
+            except ValueError as e:
+                warnings.append(f"light '{obj.name}' skipped: {e}")
+            continue
+        if obj.type not in GEOMETRY_TYPES:
+            continue
+        camera_visible = bool(getattr(obj, "visible_camera", True))
+        cast_shadow = bool(getattr(obj, "visible_shadow", True))
+        if not camera_visible and not cast_shadow:
+            continue
+        key = (obj.name, obj.data.name if obj.data else "")
+        if key not in meshes:
+            arrays = mesh_arrays(obj, materials)
+            if arrays is None:
+                meshes[key] = None
+                continue
+            try:
+                meshes[key] = scene.add_mesh(*arrays)
+            except ValueError as e:
+                warnings.append(f"object '{obj.name}' skipped: {e}")
+                meshes[key] = None
+        if meshes[key] is not None:
+            scene.add_instance(meshes[key], matrix, cast_shadow=cast_shadow,
+                               camera_visible=camera_visible)
+    scene.set_materials(materials.array())
+    return scene, lights, warnings
+
+
+def render_size(scene):
+    r = scene.render
+    return (max(1, int(r.resolution_x * r.resolution_percentage / 100)),
+            max(1, int(r.resolution_y * r.resolution_percentage / 100)))
+
+
+def export_camera(native, depsgraph, width, height):
+    """native.Camera of the scene camera, with Blender's own projection
+    (sensor fit, shift, clipping, orthographic scale)."""
+    scene = depsgraph.scene
+    if scene.camera is None:
+        raise RuntimeError("the scene has no camera")
+    cam = scene.camera.evaluated_get(depsgraph)
+    r = scene.render
+    projection = cam.calc_matrix_camera(depsgraph, x=width, y=height,
+                                        scale_x=r.pixel_aspect_x, scale_y=r.pixel_aspect_y)
+    view = cam.matrix_world.inverted()
+    return native.Camera(np.array(view, np.float32), np.array(projection, np.float32), width, height)
