@@ -118,7 +118,7 @@ def contact_scene():
     assign(bpy.context.object, mat, smooth=True)
     bpy.ops.mesh.primitive_torus_add(location=(-1.2, 1.6, 0.25), major_radius=0.5, minor_radius=0.25)
     assign(bpy.context.object, mat, smooth=True)
-    area_light((0.5, -0.5, 5.0), (0, 0, 0), size=0.4, power=500.0)
+    area_light((3.0, -2.0, 3.0), (0, 0.5, 0), size=0.4, power=300.0)
     camera((4.0, -5.0, 3.5), (0, 0.4, 0.3))
     save("contact")
 

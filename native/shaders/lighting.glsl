@@ -56,12 +56,13 @@ float area_light_projected_solid_angle(LightParams L, vec3 p, vec3 n) {
   return polygon_projected_solid_angle(poly, count, n);
 }
 
-// Blender 3.4 spot cone: zero outside spot_size/2, smoothstep over the blend.
+// Cycles' spot cone (kernel/light spot_light_attenuation): the cosine to the
+// spot axis, zero outside spot_size / 2, times a smoothstep over the blend.
 float spot_attenuation(LightParams L, vec3 to_receiver) {
   float c = dot(to_receiver, L.direction_shape.xyz);
   float t = c - L.spot.x;
   if (t <= 0.0) return 0.0;
-  return L.spot.y > 0.0 ? smoothstep(0.0, 1.0, min(t / L.spot.y, 1.0)) : 1.0;
+  return t < L.spot.y ? c * smoothstep(0.0, 1.0, t / L.spot.y) : c;
 }
 
 // RGB irradiance (W/m^2) from the light, ignoring occlusion.

@@ -1,0 +1,77 @@
+"""The addon inside Blender: registration, passes, stats, bad scenes."""
+import json
+
+import addon_utils
+import bpy
+import numpy as np
+import pytest
+
+from conftest import open_scene, render_engine, BUNDLED
+
+
+def test_addon_is_enabled_and_registers_the_engine():
+    loaded_default, loaded_state = addon_utils.check("adaptive_ssm")
+    assert loaded_state
+    assert "ADAPTIVE_SSM" in {e.bl_idname for e in bpy.types.RenderEngine.__subclasses__()}
+    s = bpy.context.scene.adaptive_ssm
+    assert s.method == "HARD" and s.shadow_map_size == 2048 and s.stats_path == ""
+    methods = {i.identifier for i in s.bl_rna.properties["method"].enum_items}
+    assert {"NONE", "HARD"} <= methods
+
+
+@pytest.mark.parametrize("name", BUNDLED)
+def test_each_bundled_scene_renders_combined_and_visibility(tmp_path, name):
+    open_scene(name)
+    layers = render_engine(tmp_path, "HARD")
+    assert layers["Combined"].shape == (120, 160, 4)
+    assert layers["Visibility"].shape == (120, 160, 1)
+    v = layers["Visibility"]
+    assert np.isfinite(layers["Combined"]).all()
+    assert 0.0 <= v.min() and v.max() <= 1.0
+    assert (v < 0.5).any() and (v > 0.5).any()  # every bundled scene has shadows and light
+
+
+def test_stats_file_holds_timings_counts_and_settings(tmp_path):
+    open_scene("default")
+    path = tmp_path / "stats_#.json"
+    render_engine(tmp_path, "HARD", stats=str(path))
+    record = json.loads((tmp_path / "stats_1.json").read_text())
+    assert record["method"] == "HARD"
+    assert record["settings"]["shadow_map_size"] == 2048
+    assert record["counters"]["pixels"] == 160 * 120
+    assert record["counters"]["triangles"] > 1000
+    for stage in ("gbuffer", "shadow_map", "visibility", "shade"):
+        assert record["gpu_ms"][stage] >= 0.0
+    assert record["lights"] == ["Area"]
+
+
+def test_visible_shadow_off_casts_no_shadow(tmp_path):
+    open_scene("default")
+    for obj in bpy.context.scene.objects:
+        if obj.type == "MESH" and obj.name != "Plane":
+            obj.visible_shadow = False
+    v = render_engine(tmp_path, "HARD")["Visibility"]
+    assert v.min() > 0.99
+
+
+def test_scene_without_lights_renders_black(tmp_path):
+    open_scene("default")
+    for obj in [o for o in bpy.context.scene.objects if o.type == "LIGHT"]:
+        bpy.data.objects.remove(obj)
+    c = render_engine(tmp_path, "HARD")["Combined"]
+    assert c[..., :3].max() == 0.0
+    assert c[..., 3].max() == 1.0  # the geometry is there, only unlit
+
+
+def test_scene_without_camera_fails_cleanly(tmp_path):
+    open_scene("default")
+    bpy.context.scene.camera = None
+    with pytest.raises(RuntimeError):
+        bpy.ops.render.render(write_still=True)
+
+
+def test_zero_size_area_light_is_skipped_not_fatal(tmp_path):
+    open_scene("default")
+    bpy.data.lights["Area"].size = 0.0
+    c = render_engine(tmp_path, "HARD")["Combined"]
+    assert c[..., :3].max() == 0.0
