@@ -118,6 +118,7 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
                              "width": width, "height": height},
                 "lights": light_names,
                 "gpu_ms": stats["gpu_ms"],
+                "stage_ms": stats["stage_ms"],
                 "counters": stats["counters"],
                 "warnings": notes,
                 "export_seconds": exported - started,

@@ -52,6 +52,7 @@ class Context {
     if (normal) out["normal"] = to_numpy(std::move(r.normal), {h, w, 3});
     py::dict stats;
     stats["gpu_ms"] = r.gpu_ms;
+    stats["stage_ms"] = r.stage_ms;
     stats["counters"] = r.counters;
     stats["warnings"] = r.warnings;
     stats["settings"] = py::dict(py::arg("method") = method, py::arg("shadow_map_size") = shadow_map_size,
@@ -78,7 +79,7 @@ void bind_context(py::module_& m) {
            py::arg("normal") = false,
            "Renders the scene. Returns a dict of numpy arrays (row 0 at the top): 'combined' "
            "(H, W, 4) float32, 'visibility' (H, W), on request 'depth' (H, W) and 'normal' "
-           "(H, W, 3); and 'stats' with per-stage GPU milliseconds.")
+           "(H, W, 3); and 'stats': per-stage milliseconds from GPU timer queries ('gpu_ms') and as wall time up to glFinish ('stage_ms'; the one to read on llvmpipe), counters, warnings and settings.")
       .def("close", &Context::close, "Stops the render thread and frees every GL object.")
       .def("debug_messages", [](Context& c) { return c.device().take_debug_messages(); },
            "KHR_debug messages (all but notifications) since the last call.")

@@ -167,6 +167,7 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
   }
   check_gl("read-back");
   r.gpu_ms = timers_.collect();
+  r.stage_ms = timers_.take_stage_ms();
 
   const size_t n = size_t(w) * size_t(h);
   r.visibility.resize(n);

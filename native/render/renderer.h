@@ -36,6 +36,7 @@ struct RenderResult {
   std::vector<float> depth;       // H x W camera-space depth (1e10 background), on request
   std::vector<float> normal;      // H x W x 3 world normals, on request
   std::map<std::string, double> gpu_ms;    // per stage, from timer queries
+  std::map<std::string, double> stage_ms;  // per stage, wall time up to glFinish
   std::map<std::string, double> counters;  // pixels, triangles, uploads, ...
   std::vector<std::string> warnings;
 };

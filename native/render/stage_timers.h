@@ -1,7 +1,14 @@
 #pragma once
-// Per-stage GPU times from GL_TIME_ELAPSED timer queries. Stages of the same
+// Per-stage times, two ways. gpu_ms: GL_TIME_ELAPSED timer queries, the GPU's
+// own measure on hardware drivers. stage_ms: wall time of each stage closed by
+// glFinish, which is what a stage costs on Mesa llvmpipe, whose timer queries
+// do not measure compute dispatches (seen: 1e-6 ms for a full-screen compute
+// pass, and a first query spanning the process lifetime). Stages of the same
 // name (one per light) add up. Queries do not nest: begin/end pairs only.
 #include "gl/handles.h"
+
+#include <chrono>
+#include <utility>
 
 #include <map>
 #include <string>
@@ -16,11 +23,17 @@ class StageTimers {
     if (used_ == pool_.size()) pool_.push_back(gl::TimerQuery::create());
     glBeginQuery(GL_TIME_ELAPSED, pool_[used_].id());
     names_.push_back(stage);
+    start_ = std::chrono::steady_clock::now();
   }
   void end() {
     glEndQuery(GL_TIME_ELAPSED);
+    glFinish();
+    stage_ms_[names_.back()] +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
     ++used_;
   }
+  // Wall milliseconds per stage since the last call, and resets.
+  std::map<std::string, double> take_stage_ms() { return std::exchange(stage_ms_, {}); }
   // Waits for the results, returns milliseconds per stage and resets.
   std::map<std::string, double> collect() {
     std::map<std::string, double> ms;
@@ -38,6 +51,8 @@ class StageTimers {
   std::vector<gl::TimerQuery> pool_;
   std::vector<std::string> names_;
   size_t used_ = 0;
+  std::map<std::string, double> stage_ms_;
+  std::chrono::steady_clock::time_point start_;
 };
 
 // RAII scope for one timed stage.

@@ -42,6 +42,7 @@ def test_stats_file_holds_timings_counts_and_settings(tmp_path):
     assert record["counters"]["triangles"] > 1000
     for stage in ("gbuffer", "shadow_map", "visibility", "shade"):
         assert record["gpu_ms"][stage] >= 0.0
+        assert record["stage_ms"][stage] > 0.0
     assert record["lights"] == ["Area"]
 
 

@@ -38,7 +38,8 @@ def test_render_returns_arrays_and_stage_times(native, context):
     np.testing.assert_allclose(out["normal"][..., 2], 1.0, atol=1e-3)
     stats = out["stats"]
     for stage in ("gbuffer", "shadow_map", "visibility", "shade"):
-        assert stats["gpu_ms"][stage] >= 0.0
+        assert stats["gpu_ms"][stage] >= 0.0  # timer queries: unreliable on llvmpipe
+        assert stats["stage_ms"][stage] > 0.0
     assert stats["counters"]["covered_pixels"] == 24 * 32
     # The occluder's hard shadow is in the middle, the corners are lit.
     assert out["visibility"][12, 16] == 0.0 and out["visibility"][0, 0] == 1.0

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# README command one: set-up, then render blend_scenes/default.blend with this
+# engine and with Cycles (cached by scene content), and write out/demo/ with
+# both images and a difference heat map; prints render times and the error.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+"$root/tools/setup.sh"
+
+scene="$root/blend_scenes/default.blend"
+out="$root/out/demo"
+cache="$root/out/cache"
+samples="${CYCLES_SAMPLES:-256}"
+mkdir -p "$out" "$cache"
+rm -f "$out"/ours_*.exr
+
+echo "== Adaptive Soft Shadows render of $(basename "$scene") =="
+"$root/tools/blender" -b "$scene" -E ADAPTIVE_SSM \
+  --python-expr "import bpy; bpy.context.scene.adaptive_ssm.stats_path = r'$out/stats.json'" \
+  -o "$out/ours_" -F OPEN_EXR_MULTILAYER -f 1 > "$out/ours.log" 2>&1 \
+  || { cat "$out/ours.log"; exit 1; }
+
+key="$(cat "$scene" "$root/tools/cycles_reference.py" | sha256sum | cut -c1-16)"
+for mode in shadows no_shadows; do
+  ref="$cache/default_${key}_${samples}_${mode}.exr"
+  if [ ! -f "$ref" ]; then
+    echo "== Cycles reference ($samples spp, $mode): rendering once, then cached =="
+    flag=""; [ "$mode" = no_shadows ] && flag="--no-shadows"
+    start=$(date +%s.%N)
+    blender -b "$scene" --python "$root/tools/cycles_reference.py" -- \
+      --out "$ref.tmp.exr" --samples "$samples" $flag > "$out/cycles_$mode.log" 2>&1 \
+      || { cat "$out/cycles_$mode.log"; exit 1; }
+    end=$(date +%s.%N)
+    echo "{\"seconds\": $(echo "$end - $start" | bc), \"samples\": $samples}" > "$ref.json"
+    mv "$ref.tmp.exr" "$ref"
+  fi
+done
+
+/usr/bin/python3 "$root/tools/demo_report.py" --ours "$out/ours_0001.exr" --stats "$out/stats.json" \
+  --cycles "$cache/default_${key}_${samples}_shadows.exr" \
+  --cycles-unshadowed "$cache/default_${key}_${samples}_no_shadows.exr" --out "$out"
