@@ -92,6 +92,8 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
         for note in notes:
             self.report({"WARNING"}, note)
 
+        if not scene.render.film_transparent:
+            out["combined"][..., 3] = 1.0  # the (black) world is opaque, as in Cycles
         self.add_pass(PASS_VISIBILITY, 1, "X")
         result = self.begin_result(0, 0, width, height)
         try:

@@ -94,7 +94,7 @@ def export_scene(native, depsgraph):
     """Returns (native.Scene, light names, warnings)."""
     scene = native.Scene()
     materials = Materials()
-    meshes = {}  # (object name, data name) -> mesh id, shared by instances
+    meshes = {}  # mesh key -> native mesh id, shared by instances
     lights, warnings = [], []
     for inst in depsgraph.object_instances:
         obj = inst.object
@@ -113,7 +113,11 @@ def export_scene(native, depsgraph):
         cast_shadow = bool(getattr(obj, "visible_shadow", True))
         if not camera_visible and not cast_shadow:
             continue
-        key = (obj.name, obj.data.name if obj.data else "")
+        # Objects without modifiers share their evaluated mesh (linked
+        # duplicates, collection instances); materials linked to the object
+        # make otherwise equal meshes differ.
+        key = (obj.data.name if obj.data else "", obj.name if obj.modifiers else "",
+               tuple(s.material.name_full if s.material else "" for s in obj.material_slots))
         if key not in meshes:
             arrays = mesh_arrays(obj, materials)
             if arrays is None:

@@ -61,7 +61,7 @@ def test_scene_without_lights_renders_black(tmp_path):
         bpy.data.objects.remove(obj)
     c = render_engine(tmp_path, "HARD")["Combined"]
     assert c[..., :3].max() == 0.0
-    assert c[..., 3].max() == 1.0  # the geometry is there, only unlit
+    assert c[..., 3].min() == 1.0  # an opaque black world, as in Cycles
 
 
 def test_scene_without_camera_fails_cleanly(tmp_path):
