@@ -59,7 +59,10 @@ add_library(assm_core STATIC
   native/core/polygon_irradiance.cpp
   native/core/light_units.cpp
   native/core/light_frustum.cpp
-  native/core/scene.cpp)
+  native/core/scene.cpp
+  native/core/contour.cpp
+  native/core/radial_integration.cpp
+  native/core/soft_visibility.cpp)
 target_include_directories(assm_core PUBLIC ${CMAKE_SOURCE_DIR}/native)
 target_link_libraries(assm_core PUBLIC glm::glm)
 target_compile_options(assm_core PRIVATE ${ASSM_WARNINGS})
@@ -101,7 +104,10 @@ if(ASSM_BUILD_TESTS)
     tests/cpp/polygon_irradiance_test.cpp
     tests/cpp/light_units_test.cpp
     tests/cpp/light_frustum_test.cpp
-    tests/cpp/scene_test.cpp)
+    tests/cpp/scene_test.cpp
+    tests/cpp/contour_test.cpp
+    tests/cpp/radial_integration_test.cpp
+    tests/cpp/soft_visibility_test.cpp)
   target_link_libraries(assm_core_tests PRIVATE assm_core GTest::gtest_main)
   target_compile_options(assm_core_tests PRIVATE ${ASSM_WARNINGS})
   gtest_discover_tests(assm_core_tests)

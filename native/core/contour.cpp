@@ -1,0 +1,42 @@
+#include "core/contour.h"
+
+#include "shaders/contour_table.h"
+
+namespace assm {
+namespace {
+
+#define ASSM_RULE(n, ax, axt, ay, ayt, ha, bx, bxt, by, byt, hb) \
+  {n, ax, axt, ay, ayt, ha, bx, bxt, by, byt, hb},
+constexpr int kRules[16][ASSM_RULE_SIZE] = {ASSM_CONTOUR_RULES};
+#undef ASSM_RULE
+
+float cross2(const glm::vec2& u, const glm::vec2& v) { return u.x * v.y - u.y * v.x; }
+
+}  // namespace
+
+glm::vec2 block_sample_centre(int k) {
+  return {(k == 1 || k == 2) ? 1.0f : -1.0f, k >= 2 ? 1.0f : -1.0f};
+}
+
+int contour_edges(unsigned mask, float t, std::array<ContourEdge, 2>& out) {
+  const int* r = kRules[mask & 15u];
+  const int n = r[0];
+  if (n == 0) return 0;
+  out[0] = {{float(r[1]) + float(r[2]) * t, float(r[3]) + float(r[4]) * t},
+            {float(r[6]) + float(r[7]) * t, float(r[8]) + float(r[9]) * t},
+            r[5],
+            r[10]};
+  if (n == 2) out[1] = {-out[0].a, -out[0].b, (r[5] + 2) % 4, (r[10] + 2) % 4};
+  return n;
+}
+
+bool inside_contour(unsigned mask, float t, const glm::vec2& q) {
+  if ((mask & 15u) == 15u) return true;
+  std::array<ContourEdge, 2> e;
+  const int n = contour_edges(mask, t, e);
+  for (int i = 0; i < n; ++i)
+    if (cross2(e[size_t(i)].b - e[size_t(i)].a, q - e[size_t(i)].a) < 0.0f) return true;
+  return false;
+}
+
+}  // namespace assm

@@ -1,0 +1,26 @@
+#pragma once
+// Contour edges of a 2x2 sample block (paper section 4.1) from the shared
+// rule table in shaders/contour_table.h.
+#include <glm/vec2.hpp>
+
+#include <array>
+
+namespace assm {
+
+struct ContourEdge {
+  glm::vec2 a, b;    // block-local end points, occluder on the right of a -> b
+  int holder_a = 0;  // sample (0..3) whose depth lifts a to 3D
+  int holder_b = 0;
+};
+
+// Local centre of sample k (0 (-1,-1), 1 (1,-1), 2 (1,1), 3 (-1,1)).
+glm::vec2 block_sample_centre(int k);
+
+// The edges (0, 1 or 2) of mask m (bit k: sample k occludes) for t in [-1, 1].
+int contour_edges(unsigned mask, float t, std::array<ContourEdge, 2>& out);
+
+// Figure 5b: whether the block-local point q lies inside the occluder
+// contour of mask m (on the right of an edge; mask 0xF: always).
+bool inside_contour(unsigned mask, float t, const glm::vec2& q);
+
+}  // namespace assm

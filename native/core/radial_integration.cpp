@@ -1,0 +1,116 @@
+#include "core/radial_integration.h"
+
+#include "core/polygon_irradiance.h"
+
+#include <glm/geometric.hpp>
+
+#include <array>
+#include <cmath>
+
+namespace assm {
+namespace {
+
+double cross2(const glm::dvec2& u, const glm::dvec2& v) { return u.x * v.y - u.y * v.x; }
+
+// Distance along unit direction d from the origin to the light's border, and
+// the index of the border edge hit.
+double border_distance(const glm::dvec2& d, std::span<const glm::dvec2> light, size_t& edge) {
+  double best = 1e300;
+  for (size_t i = 0; i < light.size(); ++i) {
+    const glm::dvec2 p = light[i], q = light[(i + 1) % light.size()];
+    const glm::dvec2 e = q - p;
+    const double denom = cross2(d, e);
+    if (std::abs(denom) < 1e-300) continue;
+    // origin + s d = p + u e  ->  s = cross(p, e) / cross(d, e)
+    const double s = cross2(p, e) / denom;
+    const double u = cross2(p, d) / denom;
+    if (s > 0.0 && u >= -1e-12 && u <= 1.0 + 1e-12 && s < best) {
+      best = s;
+      edge = i;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+double signed_area(std::span<const glm::dvec2> polygon) {
+  double sum = 0.0;
+  for (size_t i = 0; i < polygon.size(); ++i) sum += cross2(polygon[i], polygon[(i + 1) % polygon.size()]);
+  return 0.5 * sum;
+}
+
+double LightPlaneMeasure::operator()(std::span<const glm::dvec2> polygon) const {
+  if (polygon.size() < 3) return 0.0;
+  if (integral == Integral::Area) return signed_area(polygon);
+  // Signed Lambert sum: positive for a counter-clockwise polygon above a
+  // receiver that faces it; clipped to the receiver's horizon first.
+  std::array<glm::dvec3, 2 * kMaxPolygonVertices> rel{}, clipped{};
+  const size_t n = std::min(polygon.size(), rel.size() - 1);
+  for (size_t i = 0; i < n; ++i) rel[i] = glm::dvec3(polygon[i], 0.0) - receiver;
+  const int m = clip_polygon_to_horizon(std::span(rel.data(), n), normal, clipped);
+  double sum = 0.0;
+  for (int i = 0; i < m; ++i) {
+    const glm::dvec3 a = glm::normalize(clipped[size_t(i)]);
+    const glm::dvec3 b = glm::normalize(clipped[size_t((i + 1) % m)]);
+    const glm::dvec3 c = glm::cross(a, b);
+    const double len = glm::length(c);
+    if (len < 1e-300) continue;
+    sum += std::atan2(len, glm::dot(a, b)) * glm::dot(normal, c / len);
+  }
+  return 0.5 * sum;
+}
+
+std::vector<glm::dvec2> clip_to_convex(std::span<const glm::dvec2> polygon,
+                                       std::span<const glm::dvec2> clip) {
+  std::vector<glm::dvec2> out(polygon.begin(), polygon.end()), in;
+  for (size_t i = 0; i < clip.size() && !out.empty(); ++i) {
+    const glm::dvec2 p = clip[i], e = clip[(i + 1) % clip.size()] - p;
+    in.swap(out);
+    out.clear();
+    for (size_t k = 0; k < in.size(); ++k) {
+      const glm::dvec2 a = in[k], b = in[(k + 1) % in.size()];
+      const double da = cross2(e, a - p), db = cross2(e, b - p);  // >= 0: inside
+      if (da >= 0.0) out.push_back(a);
+      if ((da >= 0.0) != (db >= 0.0)) out.push_back(a + (da / (da - db)) * (b - a));
+    }
+  }
+  return out;
+}
+
+std::vector<glm::dvec2> light_wedge(const glm::dvec2& a, const glm::dvec2& b,
+                                    std::span<const glm::dvec2> light) {
+  const double la = glm::length(a), lb = glm::length(b);
+  if (la < 1e-300 || lb < 1e-300) return {};
+  const glm::dvec2 da = a / la, db = b / lb;
+  const double sweep = cross2(da, db);
+  size_t ea = 0, eb = 0;
+  const double ra = border_distance(da, light, ea);
+  const double rb = border_distance(db, light, eb);
+  std::vector<glm::dvec2> w = {{0.0, 0.0}, ra * da};
+  const size_t n = light.size();
+  if (sweep > 0.0) {
+    for (size_t k = (ea + 1) % n; ea != eb; k = (k + 1) % n) {  // corners ea+1 .. eb
+      w.push_back(light[k]);
+      if (k == eb) break;
+    }
+  } else if (sweep < 0.0) {
+    for (size_t k = ea; ea != eb; k = (k + n - 1) % n) {  // corners ea .. eb+1
+      w.push_back(light[k]);
+      if (k == (eb + 1) % n) break;
+    }
+  }
+  w.push_back(rb * db);
+  return w;
+}
+
+double edge_contribution(const glm::dvec2& a, const glm::dvec2& b,
+                         std::span<const glm::dvec2> light, const LightPlaneMeasure& measure) {
+  if (std::abs(cross2(a, b)) < 1e-300) return 0.0;  // the edge points at the centre
+  const std::array<glm::dvec2, 3> tri = {glm::dvec2(0.0), a, b};
+  const std::vector<glm::dvec2> t = clip_to_convex(tri, light);
+  const std::vector<glm::dvec2> w = light_wedge(a, b, light);
+  return measure(t) - measure(w);
+}
+
+}  // namespace assm

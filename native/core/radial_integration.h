@@ -1,0 +1,56 @@
+#pragma once
+// Radial area integration of section 4.2 on the light plane (light space,
+// light centre at the origin, the light a convex counter-clockwise polygon
+// containing it).
+//
+// An occluder contour edge A -> B (occluder on its right), back-projected
+// onto the light plane, changes the visible measure by
+//     measure(T) - measure(W)
+// where T is the triangle (centre, A, B) clipped to the light and W the
+// light's wedge between the rays through A and B: along every ray from the
+// centre, entering an occluder removes the rest of the ray inside the light
+// and leaving one gives it back. Starting from the full light when the
+// centre is visible (else from nothing), the sum over a contour is the
+// visible measure; edges outside the light add nothing, so contours cut at
+// the kernel's border are handled.
+//
+// The measure is either the plain area (the paper: visibility is the
+// unoccluded fraction of the light's area) or the irradiance-weighted one:
+// the signed projected solid angle seen from the receiver (Lambert's polygon
+// formula, additive over polygons), so visibility times the unshadowed
+// irradiance is exact for the visible part of the light.
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <span>
+#include <vector>
+
+namespace assm {
+
+enum class Integral { Area = 0, Weighted = 1 };
+
+struct LightPlaneMeasure {
+  Integral integral = Integral::Weighted;
+  glm::dvec3 receiver{0.0};  // light space (the light plane is z = 0)
+  glm::dvec3 normal{0.0, 0.0, 1.0};
+  // Signed measure of a light-plane polygon (positive counter-clockwise).
+  double operator()(std::span<const glm::dvec2> polygon) const;
+};
+
+// Signed shoelace area.
+double signed_area(std::span<const glm::dvec2> polygon);
+
+// Clips `polygon` to the convex counter-clockwise `clip` (Sutherland-Hodgman).
+std::vector<glm::dvec2> clip_to_convex(std::span<const glm::dvec2> polygon,
+                                       std::span<const glm::dvec2> clip);
+
+// The light's wedge between the rays from the origin through a and b (the
+// shorter way round), as a polygon: origin, border points, corners between.
+std::vector<glm::dvec2> light_wedge(const glm::dvec2& a, const glm::dvec2& b,
+                                    std::span<const glm::dvec2> light);
+
+// measure(T) - measure(W) for the back-projected edge a -> b.
+double edge_contribution(const glm::dvec2& a, const glm::dvec2& b,
+                         std::span<const glm::dvec2> light, const LightPlaneMeasure& measure);
+
+}  // namespace assm

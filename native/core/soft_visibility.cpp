@@ -1,0 +1,263 @@
+#include "core/soft_visibility.h"
+
+#include "core/contour.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace assm {
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+LightPlaneMeasure make_measure(const Receiver& r, Integral integral) {
+  return {integral, r.p, r.n};
+}
+
+double light_measure(const LightShape& light, const LightPlaneMeasure& m) { return m(light.polygon); }
+
+// Back-projects the light-space point x (closer to the light than p) from p
+// onto the light plane z = 0.
+glm::dvec2 back_project(const glm::dvec3& p, const glm::dvec3& x) {
+  const double k = -p.z / (x.z - p.z);
+  return glm::dvec2(p) + (glm::dvec2(x) - glm::dvec2(p)) * k;
+}
+
+struct KernelBox {
+  glm::dvec2 centre, half;  // texel units
+};
+
+KernelBox kernel_box(const ShadowMapData& sm, const LightShape& light, const Receiver& r, double z_min) {
+  const double zp = -r.p.z;
+  return {sm.image_coordinates(r.p),
+          {0.5 * kernel_width(2.0 * light.half_extent.x, z_min, zp, sm.resolution, sm.tan_half),
+           0.5 * kernel_width(2.0 * light.half_extent.y, z_min, zp, sm.resolution, sm.tan_half)}};
+}
+
+// Min and max depth over the texels of HSM level l covering the box.
+glm::vec2 level_bounds(const Hsm& hsm, int l, const KernelBox& k) {
+  const double s = std::ldexp(1.0, l);
+  const int i0 = int(std::floor((k.centre.x - k.half.x) / s)), i1 = int(std::floor((k.centre.x + k.half.x) / s));
+  const int j0 = int(std::floor((k.centre.y - k.half.y) / s)), j1 = int(std::floor((k.centre.y + k.half.y) / s));
+  glm::vec2 b(kInf, -kInf);
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      const glm::vec2 v = hsm.at(l, i, j);
+      b = {std::min(b.x, v.x), std::max(b.y, v.y)};
+    }
+  return b;
+}
+
+unsigned block_mask(const ShadowMapData& sm, const Receiver& r, int i, int j) {
+  return unsigned(r.occluded_by(sm, i, j)) | unsigned(r.occluded_by(sm, i + 1, j)) << 1 |
+         unsigned(r.occluded_by(sm, i + 1, j + 1)) << 2 | unsigned(r.occluded_by(sm, i, j + 1)) << 3;
+}
+
+// Texel of sample k of the block whose lower-left sample is (i, j).
+glm::ivec2 block_texel(int i, int j, int k) { return {i + ((k == 1 || k == 2) ? 1 : 0), j + (k >= 2 ? 1 : 0)}; }
+
+}  // namespace
+
+float ShadowMapData::at(int i, int j) const {
+  if (i < 0 || j < 0 || i >= resolution || j >= resolution) return kInf;
+  return depth[size_t(j) * size_t(resolution) + size_t(i)];
+}
+
+glm::dvec3 ShadowMapData::sample_position(int i, int j, double z) const {
+  const double x = (i + 0.5) / resolution * 2.0 - 1.0, y = (j + 0.5) / resolution * 2.0 - 1.0;
+  return {x * tan_half * z, y * tan_half * z, -z};
+}
+
+glm::dvec2 ShadowMapData::image_coordinates(const glm::dvec3& p) const {
+  const double z = -p.z;
+  return {(p.x / (tan_half * z) + 1.0) * 0.5 * resolution, (p.y / (tan_half * z) + 1.0) * 0.5 * resolution};
+}
+
+glm::vec2 Hsm::at(int l, int i, int j) const {
+  const int n = size[size_t(l)];
+  if (i < 0 || j < 0 || i >= n || j >= n) return {kInf, kInf};
+  return level[size_t(l)][size_t(j) * size_t(n) + size_t(i)];
+}
+
+Hsm build_hsm(const ShadowMapData& sm) {
+  Hsm h;
+  h.size.push_back(sm.resolution);
+  h.level.emplace_back(sm.depth.size());
+  for (size_t k = 0; k < sm.depth.size(); ++k) h.level[0][k] = {sm.depth[k], sm.depth[k]};
+  while (h.size.back() > 1) {
+    const int l = int(h.size.size()) - 1, n = (h.size.back() + 1) / 2;
+    std::vector<glm::vec2> next(size_t(n) * size_t(n));
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        glm::vec2 b(kInf, -kInf);
+        for (int dj = 0; dj < 2; ++dj)
+          for (int di = 0; di < 2; ++di) {
+            if (2 * i + di >= h.size.back() || 2 * j + dj >= h.size.back()) continue;
+            const glm::vec2 v = h.at(l, 2 * i + di, 2 * j + dj);
+            b = {std::min(b.x, v.x), std::max(b.y, v.y)};
+          }
+        next[size_t(j) * size_t(n) + size_t(i)] = b;
+      }
+    h.size.push_back(n);
+    h.level.push_back(std::move(next));
+  }
+  return h;
+}
+
+double kernel_width(double light_width, double z_min, double z_p, int resolution, double tan_half) {
+  // w_k = w_l z_n r / w_n (1/z_min - 1/z_p), with w_n = 2 z_n tan.
+  return light_width * resolution / (2.0 * tan_half) * (1.0 / z_min - 1.0 / z_p);
+}
+
+bool Receiver::occluded_by(const ShadowMapData& sm, int i, int j) const {
+  const float z = sm.at(i, j);
+  if (!(z < -p.z - bias)) return false;
+  return glm::dot(n, sm.sample_position(i, j, z) - p) > bias;
+}
+
+SsmResult classify(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light, const Receiver& r) {
+  SsmResult res;
+  const double zp = -r.p.z;
+  double z_min = hsm.at(hsm.top(), 0, 0).x;
+  if (!(z_min < zp - r.bias)) return res;  // nothing closer to the light: lit
+  glm::vec2 bounds(float(z_min), kInf);
+  for (int it = 0; it < 16; ++it) {
+    const KernelBox k = kernel_box(sm, light, r, z_min);
+    res.kernel_half = k.half;
+    const double w = 2.0 * std::max(k.half.x, k.half.y);
+    res.level = std::clamp(int(std::floor(std::log2(std::max(w, 1.0)))), 0, hsm.top());
+    bounds = level_bounds(hsm, res.level, k);
+    if (!(bounds.x < zp - r.bias)) return res;  // lit
+    if (!(bounds.x > z_min)) break;             // converged
+    z_min = bounds.x;
+  }
+  res.kernel_half = kernel_box(sm, light, r, z_min).half;
+  if (bounds.y < zp - r.bias) {
+    res.cls = PixelClass::Umbra;
+    res.visibility = 0.0;
+  } else {
+    res.cls = PixelClass::Penumbra;
+  }
+  return res;
+}
+
+SsmResult ssm_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light,
+                         const Receiver& r, float t, Integral integral) {
+  SsmResult res = classify(sm, hsm, light, r);
+  if (res.cls != PixelClass::Penumbra) return res;
+  const LightPlaneMeasure measure = make_measure(r, integral);
+  const double full = light_measure(light, measure);
+  if (!(std::abs(full) > 1e-12)) {
+    res.visibility = 1.0;  // the light is below the horizon: nothing to shadow
+    return res;
+  }
+  const glm::dvec2 c = sm.image_coordinates(r.p);
+  // Figure 5b: is the light centre visible? The contour of the block around
+  // p's projection p' tells, not a plain depth test.
+  const int i0 = int(std::floor(c.x - 0.5)), j0 = int(std::floor(c.y - 0.5));
+  const glm::dvec2 q = 2.0 * (c - glm::dvec2(i0 + 1, j0 + 1));
+  const bool centre_occluded = inside_contour(block_mask(sm, r, i0, j0), t, glm::vec2(q));
+  double visible = centre_occluded ? 0.0 : full;
+
+  const glm::dvec2 h = res.kernel_half;
+  const int bi0 = int(std::ceil(c.x - h.x - 1.5)), bi1 = int(std::floor(c.x + h.x - 0.5));
+  const int bj0 = int(std::ceil(c.y - h.y - 1.5)), bj1 = int(std::floor(c.y + h.y - 0.5));
+  std::array<ContourEdge, 2> edges;
+  for (int j = bj0; j <= bj1; ++j)
+    for (int i = bi0; i <= bi1; ++i) {
+      const unsigned mask = block_mask(sm, r, i, j);
+      if (mask == 0u || mask == 15u) continue;
+      const int n = contour_edges(mask, t, edges);
+      for (int e = 0; e < n; ++e) {
+        const ContourEdge& ce = edges[size_t(e)];
+        const auto lift = [&](const glm::vec2& local, int holder) {
+          const glm::ivec2 tx = block_texel(i, j, holder);
+          const double z = sm.at(tx.x, tx.y);
+          // The end point's image position in texels, at its holder's depth.
+          const double u = i + 1 + 0.5 * local.x, v = j + 1 + 0.5 * local.y;
+          const double x = u / sm.resolution * 2.0 - 1.0, y = v / sm.resolution * 2.0 - 1.0;
+          return back_project(r.p, {x * sm.tan_half * z, y * sm.tan_half * z, -z});
+        };
+        visible += edge_contribution(lift(ce.a, ce.holder_a), lift(ce.b, ce.holder_b), light.polygon, measure);
+        ++res.edges;
+      }
+    }
+  res.visibility = std::clamp(visible / full, 0.0, 1.0);
+  return res;
+}
+
+double gbp06_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light,
+                        const Receiver& r, Integral integral) {
+  const SsmResult k = classify(sm, hsm, light, r);
+  if (k.cls != PixelClass::Penumbra) return k.visibility;
+  const LightPlaneMeasure measure = make_measure(r, integral);
+  const double full = light_measure(light, measure);
+  if (!(std::abs(full) > 1e-12)) return 1.0;
+  const glm::dvec2 c = sm.image_coordinates(r.p);
+  const glm::dvec2 h = k.kernel_half;
+  const int i0 = int(std::floor(c.x - h.x)), i1 = int(std::floor(c.x + h.x));
+  const int j0 = int(std::floor(c.y - h.y)), j1 = int(std::floor(c.y + h.y));
+  // Back-projected border of texel column/row u at depth z (x or y).
+  const auto border = [&](double u, double z, int axis) {
+    const double ndc = u / sm.resolution * 2.0 - 1.0;
+    const double w = ndc * sm.tan_half * z;
+    const double k2 = -r.p.z / (-z - r.p.z);
+    return r.p[axis] + (w - r.p[axis]) * k2;
+  };
+  double occluded = 0.0;
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      if (!r.occluded_by(sm, i, j)) continue;
+      const double z = sm.at(i, j);
+      double x0 = border(i, z, 0), x1 = border(i + 1, z, 0);
+      double y0 = border(j, z, 1), y1 = border(j + 1, z, 1);
+      // Gap filling: stretch each side to the neighbour's back-projection.
+      if (r.occluded_by(sm, i - 1, j)) x0 = std::min(x0, border(i, sm.at(i - 1, j), 0));
+      if (r.occluded_by(sm, i + 1, j)) x1 = std::max(x1, border(i + 1, sm.at(i + 1, j), 0));
+      if (r.occluded_by(sm, i, j - 1)) y0 = std::min(y0, border(j, sm.at(i, j - 1), 1));
+      if (r.occluded_by(sm, i, j + 1)) y1 = std::max(y1, border(j + 1, sm.at(i, j + 1), 1));
+      const std::array<glm::dvec2, 4> quad = {glm::dvec2(x0, y0), {x1, y0}, {x1, y1}, {x0, y1}};
+      occluded += measure(clip_to_convex(quad, light.polygon));
+    }
+  return std::clamp(1.0 - occluded / full, 0.0, 1.0);
+}
+
+double pcss_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light, const Receiver& r) {
+  const double zp = -r.p.z;
+  const double z_min = hsm.at(hsm.top(), 0, 0).x;
+  if (!(z_min < zp - r.bias)) return 1.0;
+  const glm::dvec2 c = sm.image_coordinates(r.p);
+  const auto grid = [&](const glm::dvec2& half, int cap, auto&& visit) {
+    const int nx = std::clamp(int(std::ceil(2.0 * half.x)) + 1, 1, cap);
+    const int ny = std::clamp(int(std::ceil(2.0 * half.y)) + 1, 1, cap);
+    for (int b = 0; b < ny; ++b)
+      for (int a = 0; a < nx; ++a) {
+        const double u = c.x + (nx > 1 ? (2.0 * a / (nx - 1) - 1.0) * half.x : 0.0);
+        const double v = c.y + (ny > 1 ? (2.0 * b / (ny - 1) - 1.0) * half.y : 0.0);
+        visit(int(std::floor(u)), int(std::floor(v)));
+      }
+  };
+  const KernelBox search = kernel_box(sm, light, r, z_min);
+  double sum = 0.0;
+  int blockers = 0;
+  grid(search.half, kPcssSearchSamples, [&](int i, int j) {
+    if (r.occluded_by(sm, i, j)) {
+      sum += sm.at(i, j);
+      ++blockers;
+    }
+  });
+  if (blockers == 0) return 1.0;
+  const KernelBox filter = kernel_box(sm, light, r, sum / blockers);  // the penumbra estimate
+  int lit = 0, total = 0;
+  grid(glm::max(filter.half, glm::dvec2(0.5)), kPcssFilterSamples, [&](int i, int j) {
+    lit += !r.occluded_by(sm, i, j);
+    ++total;
+  });
+  return double(lit) / total;
+}
+
+}  // namespace assm

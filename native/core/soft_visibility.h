@@ -1,0 +1,93 @@
+#pragma once
+// CPU reference of the soft-shadow visibility (paper sections 3 and 4) and of
+// the two baselines, for one receiver at a time, from a shadow map read back
+// from the GPU. The GLSL passes implement the same steps
+// (native/shaders/soft_visibility.glsl) and are tested against this.
+//
+// Conventions: light space has the light centre at the origin, the light in
+// the plane z = 0 and the shadow map looking down -Z; a depth z is the
+// distance to the light plane. Texel (i, j) has its centre at image
+// coordinates (i + 1/2, j + 1/2), row 0 at the bottom, and sees the point
+// (x tan z, y tan z, -z) with x, y its NDC coordinates.
+#include "core/radial_integration.h"
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <vector>
+
+namespace assm {
+
+struct ShadowMapData {
+  int resolution = 0;
+  float tan_half = 1.0f;     // perspective frustum: tan of its half angle
+  std::vector<float> depth;  // resolution^2, +inf where nothing was seen
+  float at(int i, int j) const;  // +inf outside the map
+  glm::dvec3 sample_position(int i, int j, double z) const;  // light space
+  glm::dvec2 image_coordinates(const glm::dvec3& p) const;   // texel units
+};
+
+// The min/max hierarchical shadow map (section 3): level 0 is the map, each
+// level holds the min and max of the (up to) 2x2 texels below it.
+struct Hsm {
+  std::vector<int> size;  // texels per side of each level
+  std::vector<std::vector<glm::vec2>> level;  // (min, max)
+  glm::vec2 at(int l, int i, int j) const;    // (+inf, +inf) outside
+  int top() const { return int(size.size()) - 1; }
+};
+Hsm build_hsm(const ShadowMapData& sm);
+
+// Equation (1): kernel width in texels for a light of width w_l.
+double kernel_width(double light_width, double z_min, double z_p, int resolution, double tan_half);
+
+struct LightShape {
+  std::vector<glm::dvec2> polygon;  // light space, counter-clockwise, contains the origin
+  glm::dvec2 half_extent{0.5};      // half widths along x and y (for eq. (1))
+};
+
+struct Receiver {
+  glm::dvec3 p;       // light space
+  glm::dvec3 n;       // unit normal, light space
+  double bias = 0.0;  // metres
+  // A sample occludes p when it is closer to the light than p and above p's
+  // tangent plane: points below it cannot block any part of the light that p
+  // sees, which removes self-shadowing of planar and convex receivers.
+  bool occluded_by(const ShadowMapData& sm, int i, int j) const;
+};
+
+enum class PixelClass { Lit = 0, Umbra = 1, Penumbra = 2 };
+
+struct SsmResult {
+  double visibility = 1.0;
+  PixelClass cls = PixelClass::Lit;
+  glm::dvec2 kernel_half{0.0};  // texels
+  int level = 0;                // HSM level of the last refinement
+  int edges = 0;                // contour edges integrated
+};
+
+// The kernel of eq. (1) refined iteratively with the local minimum depth of
+// HSM level floor(log2(w_k)) (section 3), and the classification from the
+// kernel's depth bounds.
+SsmResult classify(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light, const Receiver& r);
+
+// Section 4: contour edges of the blocks in the kernel, back-projected and
+// radially integrated, started from the centre's inside/outside test.
+SsmResult ssm_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light,
+                         const Receiver& r, float t, Integral integral);
+
+// [GBP06]: every occluding sample of the kernel back-projected as a
+// quadrilateral parallel to the light, extended to its occluding neighbours
+// to fill gaps, areas summed (overlaps count twice: overestimation).
+double gbp06_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light,
+                        const Receiver& r, Integral integral);
+
+// PCSS (Fernando 2005): blocker search over the eq. (1) kernel of the
+// scene's minimum depth, penumbra estimate from the average blocker depth,
+// percentage-closer filtering over it.
+double pcss_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light, const Receiver& r);
+
+// Caps that keep the baselines' cost bounded (same in GLSL).
+inline constexpr int kPcssSearchSamples = 16;  // per axis
+inline constexpr int kPcssFilterSamples = 24;  // per axis
+
+}  // namespace assm

@@ -1,0 +1,164 @@
+// CPU reference of sections 3 and 4 on a synthetic shadow map whose answer is
+// known in closed form (no GL needed).
+#include "core/soft_visibility.h"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace {
+
+using namespace assm;
+
+TEST(SoftVisibilityTest, KernelSizeOfEquationOne) {
+  // w_l = 1, r = 1024, tan = 1 (w_n = 2 z_n): 1 * 1024 / 2 * (1/1 - 1/2) = 256.
+  EXPECT_DOUBLE_EQ(kernel_width(1.0, 1.0, 2.0, 1024, 1.0), 256.0);
+  EXPECT_DOUBLE_EQ(kernel_width(0.5, 2.0, 4.0, 512, 0.5), 0.5 * 512 / 1.0 * (0.5 - 0.25));
+  EXPECT_DOUBLE_EQ(kernel_width(1.0, 3.0, 3.0, 512, 1.0), 0.0);  // occluder at the receiver
+}
+
+TEST(SoftVisibilityTest, HsmMatchesBruteForceMinMax) {
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<float> U(0.5f, 9.0f);
+  ShadowMapData sm;
+  sm.resolution = 37;  // not a power of two: the last texel of a level covers fewer
+  for (int k = 0; k < 37 * 37; ++k)
+    sm.depth.push_back(k % 11 == 0 ? std::numeric_limits<float>::infinity() : U(rng));
+  const Hsm h = build_hsm(sm);
+  ASSERT_EQ(h.size.back(), 1);
+  for (int l = 0; l <= h.top(); ++l)
+    for (int j = 0; j < h.size[size_t(l)]; ++j)
+      for (int i = 0; i < h.size[size_t(l)]; ++i) {
+        float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+        const int s = 1 << l;
+        for (int y = j * s; y < std::min((j + 1) * s, 37); ++y)
+          for (int x = i * s; x < std::min((i + 1) * s, 37); ++x) {
+            lo = std::min(lo, sm.at(x, y));
+            hi = std::max(hi, sm.at(x, y));
+          }
+        EXPECT_EQ(h.at(l, i, j).x, lo);
+        EXPECT_EQ(h.at(l, i, j).y, hi);
+      }
+}
+
+// A square occluder (lateral half-size s around oc) whose depth is
+// z_o + g (x - oc.x), over a floor at depth z_f, seen through a frustum of
+// tan 1 at resolution r.
+struct Synthetic {
+  ShadowMapData sm;
+  Hsm hsm;
+  LightShape light;
+  double s = 0.4, z_o = 1.0, z_f = 3.0, g = 0.0;
+  glm::dvec2 oc{0.1, -0.05};
+  double depth_at(double x) const { return z_o + g * (x - oc.x); }
+  Synthetic(int r, double light_half, double gradient = 0.0) : g(gradient) {
+    sm.resolution = r;
+    sm.tan_half = 1.0f;
+    for (int j = 0; j < r; ++j)
+      for (int i = 0; i < r; ++i) {
+        const glm::dvec3 d = sm.sample_position(i, j, 1.0);  // the ray is d z
+        const double z = (z_o - g * oc.x) / (1.0 - g * d.x);
+        const glm::dvec2 at_o = glm::dvec2(d) * z;
+        const bool hit = std::abs(at_o.x - oc.x) <= s && std::abs(at_o.y - oc.y) <= s;
+        sm.depth.push_back(float(hit ? z : z_f));
+      }
+    hsm = build_hsm(sm);
+    light.half_extent = {light_half, light_half};
+    light.polygon = {{-light_half, -light_half}, {light_half, -light_half}, {light_half, light_half}, {-light_half, light_half}};
+  }
+  Receiver receiver(glm::dvec2 xy) const {
+    const double texel = 2.0 * sm.tan_half * z_f / sm.resolution;
+    return {{xy.x, xy.y, -z_f}, {0.0, 0.0, 1.0}, texel};
+  }
+  // Exact visibility: the occluder back-projected from p, clipped to the light.
+  double exact(const Receiver& r, Integral integral) const {
+    const LightPlaneMeasure m{integral, r.p, r.n};
+    std::vector<glm::dvec2> q;
+    for (glm::dvec2 c : {glm::dvec2(-1, -1), glm::dvec2(1, -1), glm::dvec2(1, 1), glm::dvec2(-1, 1)}) {
+      const glm::dvec2 x = oc + s * c;
+      const double k = z_f / (z_f - depth_at(x.x));
+      q.push_back(glm::dvec2(r.p) + (x - glm::dvec2(r.p)) * k);
+    }
+    return 1.0 - m(clip_to_convex(q, light.polygon)) / m(light.polygon);
+  }
+};
+
+TEST(SoftVisibilityTest, SsmMatchesTheExactPenumbraOfAPlanarOccluder) {
+  const Synthetic syn(512, 0.5, 0.25);
+  int penumbra = 0;
+  double bias_sum = 0.0;
+  for (int k = 0; k < 41; ++k) {  // a line across the shadow, lit to umbra to lit
+    // Off the grid of texel borders, so no receiver sits exactly on a contour.
+    const Receiver r = syn.receiver({-1.5123 + 3.0 * k / 40.0, 0.1});
+    for (Integral integral : {Integral::Area, Integral::Weighted}) {
+      const SsmResult res = ssm_visibility(syn.sm, syn.hsm, syn.light, r, 0.0f, integral);
+      const double e = syn.exact(r, integral);
+      EXPECT_NEAR(res.visibility, e, 0.01) << "x " << r.p.x;
+      if (res.cls == PixelClass::Penumbra) {
+        ++penumbra;
+        bias_sum += res.visibility - e;
+      }
+      if (e == 1.0) { EXPECT_NE(res.cls, PixelClass::Umbra); }
+      if (e == 0.0) { EXPECT_NE(res.cls, PixelClass::Lit); }
+    }
+  }
+  EXPECT_GT(penumbra, 10);
+  EXPECT_NEAR(bias_sum / penumbra, 0.0, 0.003);  // no systematic over- or underestimation
+}
+
+TEST(SoftVisibilityTest, LightCentreTestFollowsTheContourNotTheNearestSample) {
+  // Receivers just inside and outside the hard shadow border from the centre.
+  const Synthetic syn(64, 0.05);
+  const double border = (syn.oc.x + syn.s) * syn.z_f / syn.z_o;  // x of the hard-shadow edge
+  const auto v = [&](double x) {
+    return ssm_visibility(syn.sm, syn.hsm, syn.light, syn.receiver({x, 0.0}), 0.0f, Integral::Area).visibility;
+  };
+  EXPECT_LT(v(border - 0.08), 0.5);
+  EXPECT_GT(v(border + 0.08), 0.5);
+}
+
+TEST(SoftVisibilityTest, Gbp06OverestimatesAndPcssIsPlausible) {
+  const Synthetic syn(256, 0.5, 0.4);
+  double ssm_err = 0.0, gbp_err = 0.0, gbp_bias = 0.0, pcss_err = 0.0;
+  int n = 0;
+  for (int k = 0; k < 41; ++k) {
+    const Receiver r = syn.receiver({-1.5123 + 3.0 * k / 40.0, 0.3});
+    const double e = syn.exact(r, Integral::Area);
+    if (e <= 0.0 || e >= 1.0) continue;
+    ssm_err += std::abs(ssm_visibility(syn.sm, syn.hsm, syn.light, r, 0.0f, Integral::Area).visibility - e);
+    const double g = gbp06_visibility(syn.sm, syn.hsm, syn.light, r, Integral::Area);
+    gbp_err += std::abs(g - e);
+    gbp_bias += g - e;
+    pcss_err += std::abs(pcss_visibility(syn.sm, syn.hsm, syn.light, r) - e);
+    ++n;
+  }
+  ASSERT_GT(n, 10);
+  EXPECT_LT(gbp_bias / n, -0.005);  // GBP06's overlaps darken the penumbra
+  EXPECT_LT(ssm_err, gbp_err);
+  EXPECT_LT(ssm_err, pcss_err);
+  EXPECT_LT(pcss_err / n, 0.15);
+}
+
+TEST(SoftVisibilityTest, TiltedReceiverDoesNotShadowItself) {
+  // A floor tilted 60 degrees from the light direction, nothing above it.
+  ShadowMapData sm;
+  sm.resolution = 128;
+  const glm::dvec3 n = glm::normalize(glm::dvec3(std::sin(1.0472), 0.0, std::cos(1.0472)));
+  const glm::dvec3 o(0.0, 0.0, -3.0);  // a point of the plane
+  for (int j = 0; j < 128; ++j)
+    for (int i = 0; i < 128; ++i) {
+      const glm::dvec3 d = sm.sample_position(i, j, 1.0);
+      sm.depth.push_back(float(glm::dot(n, o) / glm::dot(n, d)));  // ray (d z) on the plane
+    }
+  const Hsm h = build_hsm(sm);
+  LightShape light{{{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}}, {0.5, 0.5}};
+  const Receiver r{o, n, 2.0 * 3.0 / 128};
+  EXPECT_EQ(ssm_visibility(sm, h, light, r, 0.0f, Integral::Weighted).visibility, 1.0);
+  EXPECT_EQ(gbp06_visibility(sm, h, light, r, Integral::Weighted), 1.0);
+  EXPECT_EQ(pcss_visibility(sm, h, light, r), 1.0);
+}
+
+}  // namespace
