@@ -78,6 +78,9 @@ add_library(assm_gl STATIC
   native/render/hard_visibility_pass.cpp
   native/render/shade_pass.cpp
   native/render/light_params.cpp
+  native/render/hsm_pass.cpp
+  native/render/soft_visibility_pass.cpp
+  native/render/reference_pass.cpp
   native/render/renderer.cpp
   native/render/device.cpp
   ${ASSM_EMBEDDED})
@@ -114,7 +117,8 @@ if(ASSM_BUILD_TESTS)
 
   add_executable(assm_gl_tests
     tests/cpp/context_gltest.cpp
-    tests/cpp/render_gltest.cpp)
+    tests/cpp/render_gltest.cpp
+    tests/cpp/soft_visibility_gltest.cpp)
   target_link_libraries(assm_gl_tests PRIVATE assm_gl OpenImageIO::OpenImageIO GTest::gtest_main)
   target_compile_options(assm_gl_tests PRIVATE ${ASSM_WARNINGS})
   gtest_discover_tests(assm_gl_tests DISCOVERY_TIMEOUT 60)

@@ -84,7 +84,9 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
                 warnings.simplefilter("always")
                 out = shared_context().render(
                     native_scene, camera, method=settings.method,
-                    shadow_map_size=settings.shadow_map_size, bias=settings.shadow_bias)
+                    shadow_map_size=settings.shadow_map_size, bias=settings.shadow_bias,
+                    contour_t=settings.contour_t, integral=settings.integral,
+                    light_samples=settings.light_samples)
             notes += [str(w.message) for w in caught]
         except Exception as e:  # shown to the user, never a crash
             self.report({"ERROR"}, f"Adaptive Soft Shadows: {e}")
@@ -117,6 +119,8 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
                 "method": settings.method,
                 "settings": {"shadow_map_size": settings.shadow_map_size,
                              "shadow_bias": settings.shadow_bias,
+                             "integral": settings.integral, "contour_t": settings.contour_t,
+                             "light_samples": settings.light_samples,
                              "width": width, "height": height},
                 "lights": light_names,
                 "gpu_ms": stats["gpu_ms"],
@@ -154,6 +158,9 @@ class RENDER_PT_adaptive_ssm(bpy.types.Panel):
         layout.prop(s, "method")
         layout.prop(s, "shadow_map_size")
         layout.prop(s, "shadow_bias")
+        layout.prop(s, "integral")
+        layout.prop(s, "contour_t")
+        layout.prop(s, "light_samples")
         layout.prop(s, "stats_path")
 
 

@@ -4,6 +4,19 @@ import bpy
 METHODS = [
     ("NONE", "No Shadows", "Unshadowed direct light: the exact irradiance of every light"),
     ("HARD", "Hard Shadows", "One shadow map per light, tested from the light centre (paper section 3)"),
+    ("SSM", "Soft Shadow Mapping", "The paper's visibility (sections 3-4): contour edges of the "
+            "occluders back-projected and radially integrated, at the finest shadow-map level"),
+    ("GBP06", "Back-Projection (GBP06)", "Guennebaud et al. 2006: every occluding sample back-projected "
+              "with gap filling; the baseline that overestimates shadows"),
+    ("PCSS", "PCSS", "Percentage-closer soft shadows (Fernando 2005): blocker search, penumbra estimate, PCF"),
+    ("REFERENCE", "Reference", "Ground truth: one hard shadow map per stratified point on the light "
+                  "(Light Samples), as in the paper's figure 1; slow"),
+]
+
+INTEGRALS = [
+    ("WEIGHTED", "Irradiance", "Each back-projected edge adds its term of Lambert's form factor: "
+                 "visibility times unshadowed light is exact, as Cycles computes it (section 4.2)"),
+    ("AREA", "Light Area", "The paper's plain area: visibility is the unoccluded fraction of the light's area"),
 ]
 
 
@@ -17,6 +30,16 @@ class AdaptiveSSMSettings(bpy.types.PropertyGroup):
     shadow_bias: bpy.props.FloatProperty(
         name="Shadow Bias", default=1.0, min=0.0, soft_max=10.0, max=100.0,
         description="Slope-scaled depth bias in shadow-map texels; raise it if surfaces shadow themselves")
+    integral: bpy.props.EnumProperty(
+        name="Integral", items=INTEGRALS, default="WEIGHTED",
+        description="What the radial integration of section 4.2 measures on the light")
+    contour_t: bpy.props.FloatProperty(
+        name="Contour t", default=0.0, min=-1.0, max=1.0,
+        description="Grows (-1) or shrinks (+1) the occluder contour; 0 joins sample borders "
+                    "(section 4.1)")
+    light_samples: bpy.props.IntProperty(
+        name="Light Samples", default=1024, min=1, max=65536,
+        description="Hard shadow maps per light for the Reference method (the paper's figure 1 uses 1024)")
     stats_path: bpy.props.StringProperty(
         name="Stats File", subtype="FILE_PATH", default="",
         description="When set, every render writes a JSON file here with the stage timings, "

@@ -136,7 +136,12 @@ SsmResult classify(const ShadowMapData& sm, const Hsm& hsm, const LightShape& li
     z_min = bounds.x;
   }
   res.kernel_half = kernel_box(sm, light, r, z_min).half;
-  if (bounds.y < zp - r.bias) {
+  // Umbra needs every sample to occlude. The HSM bounds only see depths, so
+  // the four samples around p' must also pass the tangent-plane test: on a
+  // receiver sloped away from the light its own samples are closer than p.
+  const glm::dvec2 c = sm.image_coordinates(r.p);
+  const int i0 = int(std::floor(c.x - 0.5)), j0 = int(std::floor(c.y - 0.5));
+  if (bounds.y < zp - r.bias && block_mask(sm, r, i0, j0) == 15u) {
     res.cls = PixelClass::Umbra;
     res.visibility = 0.0;
   } else {

@@ -10,6 +10,7 @@
 // coordinates (i + 1/2, j + 1/2), row 0 at the bottom, and sees the point
 // (x tan z, y tan z, -z) with x, y its NDC coordinates.
 #include "core/radial_integration.h"
+#include "shaders/gpu_types.h"
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -55,6 +56,13 @@ struct Receiver {
   bool occluded_by(const ShadowMapData& sm, int i, int j) const;
 };
 
+// Depth bias of the soft methods, in metres: `scale` shadow-map texels at the
+// receiver's depth (the tangent-plane test of Receiver::occluded_by does the
+// rest). The GLSL passes compute the same.
+inline double soft_shadow_bias(double scale, double tan_half, int resolution, double z_p) {
+  return scale * 2.0 * tan_half * z_p / resolution;
+}
+
 enum class PixelClass { Lit = 0, Umbra = 1, Penumbra = 2 };
 
 struct SsmResult {
@@ -86,8 +94,8 @@ double gbp06_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShap
 // percentage-closer filtering over it.
 double pcss_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light, const Receiver& r);
 
-// Caps that keep the baselines' cost bounded (same in GLSL).
-inline constexpr int kPcssSearchSamples = 16;  // per axis
-inline constexpr int kPcssFilterSamples = 24;  // per axis
+// Caps that keep the baselines' cost bounded, shared with GLSL.
+inline constexpr int kPcssSearchSamples = ASSM_PCSS_SEARCH_SAMPLES;  // per axis
+inline constexpr int kPcssFilterSamples = ASSM_PCSS_FILTER_SAMPLES;  // per axis
 
 }  // namespace assm

@@ -30,9 +30,13 @@ class Context {
   }
 
   py::dict render(const Scene& scene, const Camera& camera, const std::string& method,
-                  int shadow_map_size, float bias, bool depth, bool normal) {
+                  int shadow_map_size, float bias, bool depth, bool normal, float contour_t,
+                  const std::string& integral, int light_samples) {
     render::RenderSettings s;
     s.method = render::method_from_string(method);
+    s.contour_t = contour_t;
+    s.integral = render::integral_from_string(integral);
+    s.light_samples = light_samples;
     s.shadow_map_size = shadow_map_size;
     s.bias_scale = bias;
     s.want_depth = depth;
@@ -56,8 +60,9 @@ class Context {
     stats["counters"] = r.counters;
     stats["warnings"] = r.warnings;
     stats["settings"] = py::dict(py::arg("method") = method, py::arg("shadow_map_size") = shadow_map_size,
-                                 py::arg("bias") = bias, py::arg("width") = r.width,
-                                 py::arg("height") = r.height);
+                                 py::arg("bias") = bias, py::arg("contour_t") = contour_t,
+                                 py::arg("integral") = integral, py::arg("light_samples") = light_samples,
+                                 py::arg("width") = r.width, py::arg("height") = r.height);
     out["stats"] = stats;
     return out;
   }
@@ -76,8 +81,11 @@ void bind_context(py::module_& m) {
       .def(py::init<const std::string&, bool>(), py::arg("platform") = "auto", py::arg("debug") = false)
       .def("render", &Context::render, py::arg("scene"), py::arg("camera"), py::arg("method") = "HARD",
            py::arg("shadow_map_size") = 2048, py::arg("bias") = 1.0f, py::arg("depth") = false,
-           py::arg("normal") = false,
-           "Renders the scene. Returns a dict of numpy arrays (row 0 at the top): 'combined' "
+           py::arg("normal") = false, py::arg("contour_t") = 0.0f, py::arg("integral") = "WEIGHTED",
+           py::arg("light_samples") = 1024,
+           "Renders the scene. method: NONE, HARD, SSM (the paper's sections 3-4), GBP06, PCSS or "
+           "REFERENCE (light_samples hard shadow maps); integral: WEIGHTED (irradiance) or AREA; "
+           "contour_t in [-1, 1] (section 4.1). Returns a dict of numpy arrays (row 0 at the top): 'combined' "
            "(H, W, 4) float32, 'visibility' (H, W), on request 'depth' (H, W) and 'normal' "
            "(H, W, 3); and 'stats': per-stage milliseconds from GPU timer queries ('gpu_ms') and as wall time up to glFinish ('stage_ms'; the one to read on llvmpipe), counters, warnings and settings.")
       .def("close", &Context::close, "Stops the render thread and frees every GL object.")

@@ -4,11 +4,17 @@
 // (core/light_units.h) and the shadow frustum (core/light_frustum.h).
 #include "core/light_frustum.h"
 #include "core/scene.h"
+#include "core/soft_visibility.h"
 #include "shaders/gpu_types.h"
 
 namespace assm::render {
 
+// `contour_t` and `integral` (ASSM_INTEGRAL_*) configure the soft methods.
 gpu::LightParams make_light_params(const Light& light, const ShadowFrustum& frustum,
-                                   bool shadowed, int shadow_map_size, float bias_scale);
+                                   bool shadowed, int shadow_map_size, float bias_scale,
+                                   float contour_t = 0.0f, int integral = ASSM_INTEGRAL_WEIGHTED);
+
+// The light polygon of `p` for the CPU reference (core/soft_visibility.h).
+LightShape light_shape(const gpu::LightParams& p);
 
 }  // namespace assm::render

@@ -7,6 +7,7 @@
 #include <glm/matrix.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cstring>
 #include <stdexcept>
@@ -43,13 +44,29 @@ void check_gl(const char* stage) {
 
 }  // namespace
 
-Method method_from_string(const std::string& s) {
-  if (s == "NONE") return Method::None;
-  if (s == "HARD") return Method::Hard;
-  throw std::invalid_argument("unknown shadow method '" + s + "' (NONE or HARD)");
+namespace {
+const std::pair<const char*, Method> kMethods[] = {
+    {"NONE", Method::None}, {"HARD", Method::Hard},   {"SSM", Method::Ssm},
+    {"GBP06", Method::Gbp06}, {"PCSS", Method::Pcss}, {"REFERENCE", Method::Reference}};
 }
 
-std::string to_string(Method m) { return m == Method::None ? "NONE" : "HARD"; }
+Method method_from_string(const std::string& s) {
+  for (const auto& [name, m] : kMethods)
+    if (s == name) return m;
+  throw std::invalid_argument("unknown shadow method '" + s + "' (NONE, HARD, SSM, GBP06, PCSS or REFERENCE)");
+}
+
+std::string to_string(Method m) {
+  for (const auto& [name, v] : kMethods)
+    if (v == m) return name;
+  return "?";
+}
+
+Integral integral_from_string(const std::string& s) {
+  if (s == "AREA") return Integral::Area;
+  if (s == "WEIGHTED") return Integral::Weighted;
+  throw std::invalid_argument("unknown integral '" + s + "' (AREA or WEIGHTED)");
+}
 
 Renderer::Renderer() {
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture_size_);
@@ -82,6 +99,10 @@ void Renderer::check_limits(const Camera& camera, const RenderSettings& s) const
                                 std::to_string(s.shadow_map_size));
   if (!(s.bias_scale >= 0.0f && s.bias_scale < 1e3f))
     throw std::invalid_argument("bias must be in [0, 1000)");
+  if (!(s.contour_t >= -1.0f && s.contour_t <= 1.0f))
+    throw std::invalid_argument("contour t must be in [-1, 1]");
+  if (s.light_samples < 1 || s.light_samples > 65536)
+    throw std::invalid_argument("light_samples must be in [1, 65536], got " + std::to_string(s.light_samples));
 }
 
 RenderResult Renderer::render(const Scene& scene, const Camera& camera, const RenderSettings& s) {
@@ -130,26 +151,66 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
 
   const Bounds bounds = scene.bounds();
   uint32_t shadow_maps = 0;
-  for (const Light& light : scene.lights()) {
+  const bool soft = s.method == Method::Ssm || s.method == Method::Gbp06 || s.method == Method::Pcss;
+  // Soft methods need a power-of-two map for the HSM's mip chain.
+  const int map_size = soft ? int(std::bit_ceil(unsigned(s.shadow_map_size))) : s.shadow_map_size;
+  if (map_size != s.shadow_map_size)
+    r.warnings.push_back("shadow map size rounded up to " + std::to_string(map_size) + " for the HSM");
+  if (map_size > max_texture_size_) throw std::invalid_argument("shadow map too large for this GL");
+  for (size_t li = 0; li < scene.lights().size(); ++li) {
+    const Light& light = scene.lights()[li];
     const bool shadowed = s.method != Method::None && light.cast_shadow;
     const ShadowFrustum frustum = shadowed ? fit_shadow_frustum(light, bounds) : ShadowFrustum{};
-    const gpu::LightParams lp = make_light_params(light, frustum, shadowed, s.shadow_map_size, s.bias_scale);
+    // The soft methods handle area lights; other types keep hard shadows
+    // until their soft shadows land (issue 5).
+    const bool area = light.type == LightType::Area && !frustum.orthographic;
+    const bool soft_here = (soft || s.method == Method::Reference) && area;
+    if ((soft || s.method == Method::Reference) && !area && shadowed)
+      r.warnings.push_back("light '" + light.name + "': soft shadows for this light type come later; hard shadows used");
+    const gpu::LightParams lp = make_light_params(light, frustum, shadowed, soft_here ? map_size : s.shadow_map_size,
+                                                  s.bias_scale, s.contour_t, int(s.integral));
     glNamedBufferSubData(light_ubo_.id(), 0, sizeof(lp), &lp);
-    const gl::Texture2D* map = &no_shadow_map_;
-    if (lp.shadow.x > 0.0f) {
-      TimedStage t(timers_, "shadow_map");
-      shadow_map_.execute(scene, gpu_scene_, s.shadow_map_size);
-      map = &shadow_map_.shadow_map();
-      ++shadow_maps;
-    }
-    {
+    const gl::Texture2D* v_buffer = nullptr;
+    if (lp.shadow.x > 0.0f && s.method == Method::Reference && area) {
+      if (!reference_) reference_ = std::make_unique<ReferencePass>();
       TimedStage t(timers_, "visibility");
-      hard_visibility_.execute(gbuffer_.position(), gbuffer_.normal(), *map);
+      reference_->execute(scene, gpu_scene_, light, bounds, gbuffer_.position(), gbuffer_.normal(),
+                          light_ubo_.id(),
+                          {s.light_samples, s.shadow_map_size, s.bias_scale, int(s.integral)});
+      glNamedBufferSubData(light_ubo_.id(), 0, sizeof(lp), &lp);  // the centre's again, for shading
+      v_buffer = &reference_->v_buffer();
+      shadow_maps += uint32_t(s.light_samples);
+    } else {
+      const gl::Texture2D* map = &no_shadow_map_;
+      if (lp.shadow.x > 0.0f) {
+        TimedStage t(timers_, "shadow_map");
+        shadow_map_.execute(scene, gpu_scene_, soft_here ? map_size : s.shadow_map_size);
+        map = &shadow_map_.shadow_map();
+        ++shadow_maps;
+      }
+      if (lp.shadow.x > 0.0f && soft_here) {
+        {
+          TimedStage t(timers_, "hsm");
+          hsm_.execute(*map);
+        }
+        TimedStage t(timers_, "visibility");
+        soft_visibility_.execute(int(s.method), gbuffer_.position(), gbuffer_.normal(), *map, hsm_.hsm());
+        r.counters["visibility_dispatches"] += soft_visibility_.passes();
+        v_buffer = &soft_visibility_.v_buffer();
+      } else {
+        TimedStage t(timers_, "visibility");
+        hard_visibility_.execute(gbuffer_.position(), gbuffer_.normal(), *map);
+        v_buffer = &hard_visibility_.v_buffer();
+      }
+      if (int(li) == s.capture_light && lp.shadow.x > 0.0f) {
+        r.captured.params = lp;
+        r.captured.resolution = map->width();
+        read_texture(*map, GL_RED, 1, r.captured.shadow_map);
+      }
     }
     {
       TimedStage t(timers_, "shade");
-      shade_.accumulate(gbuffer_.position(), gbuffer_.normal(), gbuffer_.albedo(),
-                        hard_visibility_.v_buffer());
+      shade_.accumulate(gbuffer_.position(), gbuffer_.normal(), gbuffer_.albedo(), *v_buffer);
     }
     check_gl("the light passes");
   }
@@ -172,6 +233,7 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
   const size_t n = size_t(w) * size_t(h);
   r.visibility.resize(n);
   if (s.want_depth) r.depth.resize(n);
+  if (s.want_position) r.position.resize(3 * n);
   size_t covered = 0;
   for (size_t i = 0; i < n; ++i) {
     const float coverage = position[4 * i + 3];
@@ -179,6 +241,8 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
     const float num = weights[2 * i], den = weights[2 * i + 1];
     r.visibility[i] = den > 0.0f ? std::min(num / den, 1.0f) : 1.0f;
     covered += coverage > 0.0f;
+    if (s.want_position)
+      for (int c = 0; c < 3; ++c) r.position[3 * i + size_t(c)] = position[4 * i + size_t(c)];
     if (s.want_depth) {
       const glm::vec4 p(position[4 * i], position[4 * i + 1], position[4 * i + 2], 1.0f);
       r.depth[i] = coverage > 0.0f ? -(camera.view * p).z : 1e10f;
@@ -188,6 +252,7 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
   flip_rows(r.visibility, size_t(w), size_t(h), 1);
   if (s.want_depth) flip_rows(r.depth, size_t(w), size_t(h), 1);
   if (s.want_normal) flip_rows(r.normal, size_t(w), size_t(h), 3);
+  if (s.want_position) flip_rows(r.position, size_t(w), size_t(h), 3);
   r.counters["pixels"] = double(n);
   r.counters["covered_pixels"] = double(covered);
   r.counters["readback_ms"] =

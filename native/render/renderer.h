@@ -2,30 +2,57 @@
 // The frame: G-buffer, then per light shadow map -> visibility -> shading,
 // then read-back. Lives on the render thread (see render/device.h).
 #include "core/scene.h"
+#include "core/soft_visibility.h"
+#include "shaders/gpu_types.h"
 #include "render/gbuffer_pass.h"
 #include "render/gpu_scene.h"
 #include "render/hard_visibility_pass.h"
+#include "render/hsm_pass.h"
+#include "render/reference_pass.h"
+#include "render/soft_visibility_pass.h"
 #include "render/shade_pass.h"
 #include "render/shadow_map_pass.h"
 #include "render/stage_timers.h"
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace assm::render {
 
-enum class Method : uint32_t { None = 0, Hard = 1 };
+enum class Method : uint32_t {
+  None = ASSM_METHOD_NONE,
+  Hard = ASSM_METHOD_HARD,
+  Ssm = ASSM_METHOD_SSM,            // the paper's visibility at the finest level
+  Gbp06 = ASSM_METHOD_GBP06,        // Guennebaud et al. 2006 back-projection
+  Pcss = ASSM_METHOD_PCSS,          // Fernando 2005
+  Reference = ASSM_METHOD_REFERENCE // many hard shadow maps over the light
+};
 
-Method method_from_string(const std::string& s);  // "NONE", "HARD"
+// "NONE", "HARD", "SSM", "GBP06", "PCSS", "REFERENCE"
+Method method_from_string(const std::string& s);
 std::string to_string(Method m);
+Integral integral_from_string(const std::string& s);  // "AREA", "WEIGHTED"
 
 struct RenderSettings {
   Method method = Method::Hard;
-  int shadow_map_size = 2048;  // texels per side
-  float bias_scale = 1.0f;     // slope-scaled bias, in shadow-map texels
+  int shadow_map_size = 2048;  // texels per side (soft methods round up to a power of two)
+  float bias_scale = 1.0f;     // depth bias, in shadow-map texels
+  float contour_t = 0.0f;      // section 4.1's t in [-1, 1]
+  Integral integral = Integral::Weighted;
+  int light_samples = 1024;    // REFERENCE
   bool want_depth = false;
   bool want_normal = false;
+  bool want_position = false;  // world positions (tests)
+  int capture_light = -1;      // keep this light's shadow map and parameters (tests)
+};
+
+// A light's shadow map and parameters, read back for the CPU reference.
+struct CapturedLight {
+  gpu::LightParams params{};
+  std::vector<float> shadow_map;  // resolution^2, row 0 at the bottom
+  int resolution = 0;
 };
 
 // Arrays are row-major with row 0 at the top of the image.
@@ -35,6 +62,8 @@ struct RenderResult {
   std::vector<float> visibility;  // H x W (irradiance-weighted, 1 where unlit)
   std::vector<float> depth;       // H x W camera-space depth (1e10 background), on request
   std::vector<float> normal;      // H x W x 3 world normals, on request
+  std::vector<float> position;    // H x W x 3 world positions, on request
+  CapturedLight captured;
   std::map<std::string, double> gpu_ms;    // per stage, from timer queries
   std::map<std::string, double> stage_ms;  // per stage, wall time up to glFinish
   std::map<std::string, double> counters;  // pixels, triangles, uploads, ...
@@ -52,6 +81,9 @@ class Renderer {
   GBufferPass gbuffer_;
   ShadowMapPass shadow_map_;
   HardVisibilityPass hard_visibility_;
+  HsmPass hsm_;
+  SoftVisibilityPass soft_visibility_;
+  std::unique_ptr<ReferencePass> reference_;  // built on first use
   ShadePass shade_;
   StageTimers timers_;
   gl::Buffer frame_ubo_, light_ubo_;

@@ -23,6 +23,23 @@ using mat4 = glm::mat4;
 // Disk and ellipse lights are shaded as this regular polygon with the same
 // area until the exact round-light integral lands (issue 5).
 #define ASSM_ELLIPSE_VERTICES 16
+#define ASSM_MAX_LIGHT_VERTICES 16
+
+// Shadow methods (RenderSettings / scene.adaptive_ssm.method).
+#define ASSM_METHOD_NONE 0
+#define ASSM_METHOD_HARD 1
+#define ASSM_METHOD_SSM 2
+#define ASSM_METHOD_GBP06 3
+#define ASSM_METHOD_PCSS 4
+#define ASSM_METHOD_REFERENCE 5
+
+// Per-edge integrals of section 4.2.
+#define ASSM_INTEGRAL_AREA 0
+#define ASSM_INTEGRAL_WEIGHTED 1
+
+// Baseline cost caps, samples per axis (core/soft_visibility.h has the same).
+#define ASSM_PCSS_SEARCH_SAMPLES 16
+#define ASSM_PCSS_FILTER_SAMPLES 24
 #define ASSM_COMPUTE_GROUP 8
 
 // Binding points.
@@ -50,10 +67,15 @@ struct LightParams {
   mat4 shadow_view_proj; // world -> shadow clip space
   vec4 shadow;           // x 1 if shadowed, y 1 if orthographic, z texel size per unit depth
                          // (perspective) or texel size (orthographic), w slope bias scale
+  vec4 polygon[ASSM_MAX_LIGHT_VERTICES / 2];  // the light in light space (z = 0), two
+                         // vertices per vec4 (xy, zw), counter-clockwise around the centre
+  vec4 soft;             // x polygon vertex count, y half extent along x, z along y,
+                         // w tan of the shadow frustum's half angle
+  vec4 soft_params;      // x contour t, y ASSM_INTEGRAL_*, z shadow-map resolution, w bias scale
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(FrameParams) == 2 * 64 + 3 * 16);
-static_assert(sizeof(LightParams) == 6 * 16 + 2 * 64 + 16);
+static_assert(sizeof(LightParams) == 6 * 16 + 2 * 64 + 16 + 8 * 16 + 2 * 16);
 }  // namespace assm::gpu
 #endif

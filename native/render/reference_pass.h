@@ -1,0 +1,40 @@
+#pragma once
+// REFERENCE pass: ground truth from `samples` hard shadow maps rendered from
+// stratified points on the light (the paper's figure 1: 1024), each weighted
+// by its irradiance term (weighted integral) or equally (plain area).
+//   inputs:  scene casters, G-buffer position and normal, the light
+//   outputs: v-buffer (R32F)
+#include "core/light_frustum.h"
+#include "core/scene.h"
+#include "gl/handles.h"
+#include "render/gpu_scene.h"
+#include "render/shadow_map_pass.h"
+
+namespace assm::render {
+
+struct ReferenceSettings {
+  int samples = 1024;
+  int shadow_map_size = 2048;
+  float bias_scale = 1.0f;
+  int integral = 1;  // ASSM_INTEGRAL_*
+};
+
+// Stratified (jittered grid) points on the light in its local frame, inside
+// its shape; deterministic.
+std::vector<glm::vec2> light_sample_points(const Light& light, int count);
+
+class ReferencePass {
+ public:
+  ReferencePass();
+  void execute(const Scene& scene, const GpuScene& gpu, const Light& light, const Bounds& bounds,
+               const gl::Texture2D& position, const gl::Texture2D& normal, GLuint light_ubo,
+               const ReferenceSettings& settings);
+  const gl::Texture2D& v_buffer() const { return v_buffer_; }
+
+ private:
+  gl::Program accumulate_, resolve_;
+  ShadowMapPass shadow_map_;
+  gl::Texture2D accum_, v_buffer_;
+};
+
+}  // namespace assm::render

@@ -1,0 +1,49 @@
+#include "render/soft_visibility_pass.h"
+
+#include "gl/program.h"
+#include "render/hard_visibility_pass.h"
+
+#include <string>
+
+namespace assm::render {
+
+void SoftVisibilityPass::execute(int method, const gl::Texture2D& position, const gl::Texture2D& normal,
+                                 const gl::Texture2D& shadow_map, const gl::Texture2D& hsm) {
+  auto it = programs_.find(method);
+  if (it == programs_.end())
+    it = programs_.emplace(method, gl::make_compute_program("soft_visibility.comp",
+                                                            {{"ASSM_METHOD", std::to_string(method)}}))
+             .first;
+  const int w = position.width(), h = position.height();
+  if (!v_buffer_ || v_buffer_.width() != w || v_buffer_.height() != h) {
+    v_buffer_ = gl::Texture2D(GL_R32F, w, h);
+    state_ = gl::Texture2D(GL_RGBA32F, w, h);
+  }
+  if (!unfinished_) {
+    unfinished_ = gl::Buffer::create();
+    glNamedBufferStorage(unfinished_.id(), sizeof(GLuint), nullptr, GL_DYNAMIC_STORAGE_BIT);
+  }
+  const GLuint program = it->second.id();
+  glUseProgram(program);
+  glProgramUniform1i(program, glGetUniformLocation(program, "u_budget"), kBudget);
+  const GLint u_pass = glGetUniformLocation(program, "u_pass");
+  glBindTextureUnit(0, position.id());
+  glBindTextureUnit(1, normal.id());
+  glBindTextureUnit(2, shadow_map.id());
+  glBindTextureUnit(4, hsm.id());
+  glBindImageTexture(0, v_buffer_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  glBindImageTexture(1, state_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, unfinished_.id());
+  GLuint unfinished = 1;
+  for (passes_ = 0; unfinished > 0 && passes_ < kMaxPasses; ++passes_) {
+    const GLuint zero = 0;
+    glNamedBufferSubData(unfinished_.id(), 0, sizeof(zero), &zero);
+    glProgramUniform1i(program, u_pass, passes_);
+    dispatch_pixels(w, h);
+    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT |
+                    GL_TEXTURE_FETCH_BARRIER_BIT);
+    glGetNamedBufferSubData(unfinished_.id(), 0, sizeof(unfinished), &unfinished);
+  }
+}
+
+}  // namespace assm::render

@@ -1,0 +1,34 @@
+#pragma once
+// Soft-shadow visibility pass: SSM (paper sections 3-4), GBP06 or PCSS.
+//   inputs:  G-buffer position and normal, shadow map, HSM, LightParams (UBO)
+//   outputs: v-buffer (R32F visibility factor per pixel)
+#include "gl/handles.h"
+
+#include <map>
+
+namespace assm::render {
+
+class SoftVisibilityPass {
+ public:
+  // `method` is ASSM_METHOD_SSM, _GBP06 or _PCSS.
+  void execute(int method, const gl::Texture2D& position, const gl::Texture2D& normal,
+               const gl::Texture2D& shadow_map, const gl::Texture2D& hsm);
+  const gl::Texture2D& v_buffer() const { return v_buffer_; }
+  // Dispatches the last execute() needed (see soft_visibility.comp).
+  int passes() const { return passes_; }
+
+  // Loop iterations one invocation may spend per dispatch: Mesa llvmpipe
+  // stops an invocation's loops after 65535 iterations in all, and its 8
+  // SIMD lanes run each loop as long as the slowest, so a lane's share is
+  // kept well below 65535 / 8.
+  static constexpr int kBudget = 1500;
+  static constexpr int kMaxPasses = 100000;
+
+ private:
+  std::map<int, gl::Program> programs_;  // compiled on first use
+  gl::Texture2D v_buffer_, state_;
+  gl::Buffer unfinished_;
+  int passes_ = 0;
+};
+
+}  // namespace assm::render

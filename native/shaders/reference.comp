@@ -1,0 +1,46 @@
+// REFERENCE: ground truth from many hard shadow maps, one per stratified
+// point on the light (the paper's figure 1 uses 1024). Each dispatch adds one
+// light sample: (weight x visible, weight) per pixel; the weight is the
+// sample's irradiance term cos_r cos_l / d^2 for the weighted integral and 1
+// for the plain one. With ASSM_RESOLVE it writes num / den to the v-buffer.
+#include "common.glsl"
+#include "soft_visibility.glsl"
+
+layout(local_size_x = ASSM_COMPUTE_GROUP, local_size_y = ASSM_COMPUTE_GROUP) in;
+layout(binding = 0) uniform sampler2D g_position;
+layout(binding = 1) uniform sampler2D g_normal;
+layout(rg32f, binding = 1) uniform image2D accum;
+layout(r32f, binding = 0) uniform writeonly image2D v_buffer;
+
+void main() {
+  ivec2 px = ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(px, ivec2(frame.size.xy)))) return;
+#ifdef ASSM_RESOLVE
+  vec2 a = imageLoad(accum, px).xy;
+  imageStore(v_buffer, px, vec4(a.y > 0.0 ? clamp(a.x / a.y, 0.0, 1.0) : 1.0));
+#else
+  vec4 pos = texelFetch(g_position, px, 0);
+  if (pos.w <= 0.0) return;
+  vec3 n = texelFetch(g_normal, px, 0).xyz;
+  // The sample point is this light's centre (its shadow map's origin).
+  vec3 to_light = light.position_type.xyz - pos.xyz;
+  float d2 = dot(to_light, to_light);
+  vec3 l = to_light * inversesqrt(max(d2, 1e-20));
+  float w = 1.0;
+  if (int(light.soft_params.y) == ASSM_INTEGRAL_WEIGHTED)
+    w = max(dot(n, l), 0.0) * max(dot(-l, light.direction_shape.xyz), 0.0) / max(d2, 1e-20);
+  R_p = (light.shadow_view * vec4(pos.xyz, 1.0)).xyz;
+  R_n = normalize(mat3(light.shadow_view) * n);
+  R_res = light.soft_params.z;
+  R_tan = light.soft.w;
+  R_bias = light.soft_params.w * 2.0 * R_tan * max(-R_p.z, 0.0) / R_res;
+  float visible = 1.0;
+  if (-R_p.z > 0.0) {
+    vec2 uv = image_coords(R_p);
+    if (all(greaterThanEqual(uv, vec2(0.0))) && all(lessThan(uv, vec2(R_res))))
+      visible = occluded(ivec2(floor(uv))) ? 0.0 : 1.0;
+  }
+  vec2 a = imageLoad(accum, px).xy;
+  imageStore(accum, px, vec4(a + vec2(w * visible, w), 0.0, 0.0));
+#endif
+}

@@ -1,0 +1,83 @@
+// Soft-shadow visibility pass: ASSM_METHOD is SSM, GBP06 or PCSS.
+//
+// SSM and GBP06 walk the whole kernel, which can take more loop iterations
+// than Mesa llvmpipe allows one invocation (65535 over all loops). They keep
+// a per-pixel state (accumulated measure, cursor, done flag), stop after
+// u_budget iterations and are dispatched again until no pixel is left
+// (counted in `unfinished`). Pass 0 classifies and initialises.
+#include "common.glsl"
+#include "soft_visibility.glsl"
+
+layout(local_size_x = ASSM_COMPUTE_GROUP, local_size_y = ASSM_COMPUTE_GROUP) in;
+layout(binding = 0) uniform sampler2D g_position;
+layout(binding = 1) uniform sampler2D g_normal;
+layout(r32f, binding = 0) uniform writeonly image2D v_buffer;
+layout(rgba32f, binding = 1) uniform image2D state;  // x measure, y cursor, z done
+layout(std430, binding = 5) buffer Unfinished { uint unfinished; };
+uniform int u_pass;
+uniform int u_budget;
+
+// Sets the R_* receiver globals from a world-space point and normal for the
+// light's shadow map; false when the point is not in front of the light.
+bool set_receiver(vec3 world, vec3 normal) {
+  R_p = (light.shadow_view * vec4(world, 1.0)).xyz;
+  R_n = normalize(mat3(light.shadow_view) * normal);
+  R_res = light.soft_params.z;
+  R_tan = light.soft.w;
+  R_bias = light.soft_params.w * 2.0 * R_tan * (-R_p.z) / R_res;
+  return -R_p.z > 0.0;
+}
+
+void finish(ivec2 px, float v) {
+  imageStore(v_buffer, px, vec4(v));
+  imageStore(state, px, vec4(0.0, 0.0, 1.0, 0.0));
+}
+
+void main() {
+  ivec2 px = ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(px, ivec2(frame.size.xy)))) return;
+  vec4 st = vec4(0.0);
+  if (u_pass > 0) {
+    st = imageLoad(state, px);
+    if (st.z > 0.0) return;
+  }
+  vec4 pos = texelFetch(g_position, px, 0);
+  if (!(pos.w > 0.0 && light.shadow.x > 0.0 && set_receiver(pos.xyz, texelFetch(g_normal, px, 0).xyz))) {
+    finish(px, 1.0);
+    return;
+  }
+  int integral = int(light.soft_params.y);
+#if ASSM_METHOD == ASSM_METHOD_PCSS
+  finish(px, pcss_visibility());
+#else
+  vec2 h;
+  int level;
+  int cls = classify(h, level);
+  if (cls != 2) {
+    finish(px, cls == 1 ? 0.0 : 1.0);
+    return;
+  }
+  float full = light_measure(integral);
+  if (!(abs(full) > 1e-12)) {  // the light is below the horizon: nothing to shadow
+    finish(px, 1.0);
+    return;
+  }
+  float measure = st.x;
+  int cursor = int(st.y);
+#if ASSM_METHOD == ASSM_METHOD_SSM
+  float t = light.soft_params.x;
+  if (u_pass == 0) measure = light_centre_occluded(t) ? 0.0 : full;
+  bool done = ssm_resume(h, t, integral, measure, cursor, u_budget);
+  float v = measure / full;
+#else
+  bool done = gbp06_resume(h, integral, measure, cursor, u_budget);
+  float v = 1.0 - measure / full;
+#endif
+  if (done) {
+    finish(px, clamp(v, 0.0, 1.0));
+  } else {
+    imageStore(state, px, vec4(measure, float(cursor), 0.0, 0.0));
+    atomicAdd(unfinished, 1u);
+  }
+#endif
+}

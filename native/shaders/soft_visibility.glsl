@@ -1,0 +1,402 @@
+// Soft-shadow visibility of one receiver from one shadow map and its HSM:
+// the paper's sections 3 and 4 (SSM) and the baselines GBP06 and PCSS. The
+// CPU reference of every function here is native/core/soft_visibility.cpp
+// and native/core/radial_integration.cpp; keep them in step.
+#include "contour_table.h"
+
+#define ASSM_RULE(n, ax, axt, ay, ayt, ha, bx, bxt, by, byt, hb) n, ax, axt, ay, ayt, ha, bx, bxt, by, byt, hb,
+const int CONTOUR[16 * ASSM_RULE_SIZE + 1] = int[](ASSM_CONTOUR_RULES 0);
+#undef ASSM_RULE
+
+#define MAXC 26       // clipped polygon vertices: 3 + 16 light corners, + horizon
+const float INF = 1.0 / 0.0;
+
+// Loop iterations spent by this invocation. Mesa llvmpipe stops every loop
+// of an invocation after 65535 iterations in all (LP_MAX_TGSI_LOOP_ITERATIONS,
+// shared by all loops), so the passes count their work and resume in a next
+// dispatch instead of running past it (see soft_visibility.comp).
+int g_iter = 0;
+
+layout(binding = 2) uniform sampler2D shadow_map;  // R32F linear depth z_s
+layout(binding = 4) uniform sampler2D hsm;         // RG32F (min, max) mip chain
+
+// --- the receiver being shaded (light space) --------------------------------
+// (Initialised so the compiler sees no use before assignment.)
+vec3 R_p = vec3(0.0, 0.0, -1.0);  // position; its depth is z_p = -R_p.z
+vec3 R_n = vec3(0.0, 0.0, 1.0);   // unit normal
+float R_bias = 0.0;               // metres
+float R_res = 1.0;                // shadow-map resolution
+float R_tan = 1.0;                // tan of the frustum's half angle
+
+float depth_at(ivec2 t) {
+  if (any(lessThan(t, ivec2(0))) || any(greaterThanEqual(t, ivec2(int(R_res))))) return INF;
+  return texelFetch(shadow_map, t, 0).r;
+}
+
+vec3 sample_position(vec2 texel_coords, float z) {
+  vec2 ndc = texel_coords / R_res * 2.0 - 1.0;
+  return vec3(ndc * R_tan * z, -z);
+}
+
+// Closer to the light than p and above p's tangent plane (see
+// core/soft_visibility.h Receiver::occluded_by).
+bool occluded(ivec2 t) {
+  float z = depth_at(t);
+  if (!(z < -R_p.z - R_bias)) return false;
+  return dot(R_n, sample_position(vec2(t) + 0.5, z) - R_p) > R_bias;
+}
+
+vec2 image_coords(vec3 p) { return (p.xy / (R_tan * -p.z) + 1.0) * 0.5 * R_res; }
+
+vec2 back_project(vec3 x) {
+  float k = -R_p.z / (x.z - R_p.z);
+  return R_p.xy + (x.xy - R_p.xy) * k;
+}
+
+vec2 hsm_at(int l, ivec2 t) {
+  ivec2 n = textureSize(hsm, l);
+  if (any(lessThan(t, ivec2(0))) || any(greaterThanEqual(t, n))) return vec2(INF);
+  return texelFetch(hsm, t, l).rg;
+}
+
+int hsm_top() { return textureQueryLevels(hsm) - 1; }
+
+// --- light polygon and measures (section 4.2) -------------------------------
+int light_count() { return int(light.soft.x); }
+vec2 light_vertex(int k) {
+  vec4 v = light.polygon[k >> 1];
+  return (k & 1) == 0 ? v.xy : v.zw;
+}
+float cross2(vec2 u, vec2 v) { return u.x * v.y - u.y * v.x; }
+
+vec2 P[MAXC];
+int PN = 0;
+vec2 Q[MAXC];
+int QN = 0;
+
+// Sutherland-Hodgman of P against the (convex, counter-clockwise) light.
+void clip_P_to_light() {
+  int n = light_count();
+  for (int i = 0; i < n && PN > 0; ++i) {
+    vec2 p = light_vertex(i), e = light_vertex((i + 1) % n) - p;
+    QN = 0;
+    for (int k = 0; k < PN; ++k) {
+      ++g_iter;
+      vec2 a = P[k], b = P[(k + 1) % PN];
+      float da = cross2(e, a - p), db = cross2(e, b - p);
+      if (da >= 0.0 && QN < MAXC) Q[QN++] = a;
+      if ((da >= 0.0) != (db >= 0.0) && QN < MAXC) Q[QN++] = a + (da / (da - db)) * (b - a);
+    }
+    PN = QN;
+    g_iter += QN;
+    for (int k = 0; k < QN; ++k) P[k] = Q[k];
+  }
+}
+
+// Signed measure of P: shoelace area, or the signed projected solid angle
+// from the receiver (Lambert's formula, clipped to the horizon).
+float measure_P(int integral) {
+  if (PN < 3) return 0.0;
+  g_iter += 3 * PN;
+  if (integral == ASSM_INTEGRAL_AREA) {
+    float s = 0.0;
+    for (int i = 0; i < PN; ++i) s += cross2(P[i], P[(i + 1) % PN]);
+    return 0.5 * s;
+  }
+  vec3 c[MAXC + 1];
+  int m = 0;
+  for (int i = 0; i < PN; ++i) {
+    vec3 a = vec3(P[i], 0.0) - R_p, b = vec3(P[(i + 1) % PN], 0.0) - R_p;
+    float da = dot(R_n, a), db = dot(R_n, b);
+    if (da >= 0.0) c[m++] = a;
+    if ((da >= 0.0) != (db >= 0.0)) c[m++] = a + (da / (da - db)) * (b - a);
+  }
+  if (m < 3) return 0.0;
+  float sum = 0.0;
+  for (int i = 0; i < m; ++i) {
+    vec3 a = normalize(c[i]), b = normalize(c[(i + 1) % m]);
+    vec3 g = cross(a, b);
+    float len = length(g);
+    if (len > 1e-12) sum += atan(len, dot(a, b)) * dot(R_n, g / len);
+  }
+  return 0.5 * sum;
+}
+
+float light_measure(int integral) {
+  PN = light_count();
+  for (int i = 0; i < PN; ++i) P[i] = light_vertex(i);
+  return measure_P(integral);
+}
+
+float border_distance(vec2 d, out int edge) {
+  float best = INF;
+  edge = 0;
+  int n = light_count();
+  g_iter += n;
+  for (int i = 0; i < n; ++i) {
+    vec2 p = light_vertex(i), e = light_vertex((i + 1) % n) - p;
+    float denom = cross2(d, e);
+    if (abs(denom) < 1e-30) continue;
+    float s = cross2(p, e) / denom, u = cross2(p, d) / denom;
+    if (s > 0.0 && u >= -1e-6 && u <= 1.0 + 1e-6 && s < best) {
+      best = s;
+      edge = i;
+    }
+  }
+  return best;
+}
+
+// measure(T) - measure(W) for the back-projected edge a -> b (occluder on
+// its right): see core/radial_integration.h.
+float edge_contribution(vec2 a, vec2 b, int integral) {
+  float la = length(a), lb = length(b);
+  if (la < 1e-20 || lb < 1e-20 || abs(cross2(a, b)) < 1e-12 * la * lb) return 0.0;
+  PN = 3;
+  P[0] = vec2(0.0);
+  P[1] = a;
+  P[2] = b;
+  clip_P_to_light();
+  float t = measure_P(integral);
+  vec2 da = a / la, db = b / lb;
+  float sweep = cross2(da, db);
+  int ea, eb;
+  float ra = border_distance(da, ea), rb = border_distance(db, eb);
+  int n = light_count();
+  PN = 0;
+  P[PN++] = vec2(0.0);
+  P[PN++] = ra * da;
+  g_iter += n;
+  if (ea != eb) {
+    if (sweep > 0.0) {
+      for (int k = (ea + 1) % n, s = 0; s < n; k = (k + 1) % n, ++s) {
+        P[PN++] = light_vertex(k);
+        if (k == eb) break;
+      }
+    } else {
+      for (int k = ea, s = 0; s < n; k = (k + n - 1) % n, ++s) {
+        P[PN++] = light_vertex(k);
+        if (k == (eb + 1) % n) break;
+      }
+    }
+  }
+  P[PN++] = rb * db;
+  return t - measure_P(integral);
+}
+
+uint block_mask(ivec2 t) {
+  return uint(occluded(t)) | uint(occluded(t + ivec2(1, 0))) << 1 |
+         uint(occluded(t + ivec2(1, 1))) << 2 | uint(occluded(t + ivec2(0, 1))) << 3;
+}
+
+// --- section 3: kernel (eq. 1), refinement, classification -------------------
+vec2 kernel_half(float z_min) {
+  float zp = -R_p.z;
+  return light.soft.yz * (1.0 / z_min - 1.0 / zp) * R_res / (2.0 * R_tan);
+}
+
+vec2 level_bounds(int l, vec2 c, vec2 h) {
+  float s = exp2(float(l));
+  ivec2 lo = ivec2(floor((c - h) / s)), hi = ivec2(floor((c + h) / s));
+  vec2 b = vec2(INF, -INF);
+  for (int j = lo.y; j <= hi.y; ++j)
+    for (int i = lo.x; i <= hi.x; ++i) {
+      ++g_iter;
+      vec2 v = hsm_at(l, ivec2(i, j));
+      b = vec2(min(b.x, v.x), max(b.y, v.y));
+    }
+  return b;
+}
+
+// Returns ASSM class 0 lit, 1 umbra, 2 penumbra; `h` the final kernel half
+// size in texels, `level` the HSM level of the last refinement.
+int classify(out vec2 h, out int level) {
+  float zp = -R_p.z;
+  float z_min = hsm_at(hsm_top(), ivec2(0)).x;
+  h = vec2(0.0);
+  level = 0;
+  if (!(z_min < zp - R_bias)) return 0;
+  vec2 c = image_coords(R_p);
+  vec2 b = vec2(z_min, INF);
+  for (int it = 0; it < 16; ++it) {
+    h = kernel_half(z_min);
+    float w = 2.0 * max(h.x, h.y);
+    level = clamp(int(floor(log2(max(w, 1.0)))), 0, hsm_top());
+    b = level_bounds(level, c, h);
+    if (!(b.x < zp - R_bias)) return 0;
+    if (!(b.x > z_min)) break;
+    z_min = b.x;
+  }
+  h = kernel_half(z_min);
+  // Umbra needs every sample to occlude: the HSM sees depths only, so the
+  // samples around p' must pass the tangent-plane test too (a receiver
+  // sloped away from the light has its own samples closer than p).
+  return b.y < zp - R_bias && block_mask(ivec2(floor(c - 0.5))) == 15u ? 1 : 2;
+}
+
+ivec2 holder_texel(ivec2 t, int k) { return t + ivec2((k == 1 || k == 2) ? 1 : 0, k >= 2 ? 1 : 0); }
+
+// True when the tile of 8x8 blocks at `t0` has no occluder (HSM level 3).
+bool tile_is_empty(ivec2 t0) {
+  int l = min(3, hsm_top());
+  ivec2 lo = t0 >> l, hi = (t0 + 8) >> l;
+  float m = INF;
+  g_iter += 4;
+  for (int j = lo.y; j <= hi.y; ++j)
+    for (int i = lo.x; i <= hi.x; ++i) m = min(m, hsm_at(l, ivec2(i, j)).x);
+  return !(m < -R_p.z - R_bias);
+}
+
+// --- section 4: contours + radial integration --------------------------------
+vec2 lift(ivec2 block, vec2 local, int holder) {
+  float z = depth_at(holder_texel(block, holder));
+  vec2 uv = vec2(block) + 1.0 + 0.5 * local;
+  return back_project(sample_position(uv, z));
+}
+
+// The light centre's visibility (figure 5b): the contour of the block of
+// four samples around p', not a plain depth test.
+bool light_centre_occluded(float t) {
+  vec2 c = image_coords(R_p);
+  ivec2 b0 = ivec2(floor(c - 0.5));
+  vec2 q = 2.0 * (c - (vec2(b0) + 1.0));
+  uint m0 = block_mask(b0);
+  bool inside = m0 == 15u;
+  int base = int(m0) * ASSM_RULE_SIZE;
+  for (int e = 0; e < CONTOUR[base] && !inside; ++e) {
+    float s = e == 0 ? 1.0 : -1.0;
+    vec2 a = s * vec2(float(CONTOUR[base + 1]) + float(CONTOUR[base + 2]) * t,
+                      float(CONTOUR[base + 3]) + float(CONTOUR[base + 4]) * t);
+    vec2 bb = s * vec2(float(CONTOUR[base + 6]) + float(CONTOUR[base + 7]) * t,
+                       float(CONTOUR[base + 8]) + float(CONTOUR[base + 9]) * t);
+    inside = cross2(bb - a, q - a) < 0.0;
+  }
+  return inside;
+}
+
+// The kernel's blocks in tiles of 8x8 (tiles without occluders skipped by
+// HSM level 3), enumerated by a cursor = tile * 64 + block so that work can
+// stop after `budget` iterations and resume in the next dispatch.
+struct KernelWalk {
+  ivec2 lo, hi, t0, tiles;
+};
+
+KernelWalk kernel_walk(ivec2 lo, ivec2 hi) {
+  KernelWalk k;
+  k.lo = lo;
+  k.hi = hi;
+  k.t0 = lo & ~7;
+  k.tiles = max((hi - k.t0) / 8 + 1, ivec2(0));
+  return k;
+}
+
+// Section 4: adds the contour edges' radial integrals to `visible`, from the
+// block `cursor` on; true when the whole kernel is done.
+bool ssm_resume(vec2 h, float t, int integral, inout float visible, inout int cursor, int budget) {
+  vec2 c = image_coords(R_p);
+  KernelWalk k = kernel_walk(ivec2(ceil(c - h - 1.5)), ivec2(floor(c + h - 0.5)));
+  int total = k.tiles.x * k.tiles.y * 64;
+  while (cursor < total) {
+    if (g_iter > budget) return false;
+    int tile = cursor / 64;
+    ivec2 origin = k.t0 + 8 * ivec2(tile % k.tiles.x, tile / k.tiles.x);
+    if ((cursor & 63) == 0 && tile_is_empty(origin)) {
+      cursor += 64;
+      continue;
+    }
+    ivec2 blk = origin + ivec2(cursor & 7, (cursor >> 3) & 7);
+    ++cursor;
+    ++g_iter;
+    if (any(lessThan(blk, k.lo)) || any(greaterThan(blk, k.hi))) continue;
+    uint m = block_mask(blk);
+    if (m == 0u || m == 15u) continue;
+    int r = int(m) * ASSM_RULE_SIZE;
+    for (int e = 0; e < CONTOUR[r]; ++e) {
+      float s = e == 0 ? 1.0 : -1.0;  // the second edge by central symmetry
+      vec2 la = s * vec2(float(CONTOUR[r + 1]) + float(CONTOUR[r + 2]) * t,
+                         float(CONTOUR[r + 3]) + float(CONTOUR[r + 4]) * t);
+      vec2 lb = s * vec2(float(CONTOUR[r + 6]) + float(CONTOUR[r + 7]) * t,
+                         float(CONTOUR[r + 8]) + float(CONTOUR[r + 9]) * t);
+      int ha = (CONTOUR[r + 5] + 2 * e) % 4, hb = (CONTOUR[r + 10] + 2 * e) % 4;
+      visible += edge_contribution(lift(blk, la, ha), lift(blk, lb, hb), integral);
+    }
+  }
+  return true;
+}
+
+// --- GBP06 -------------------------------------------------------------------
+float gbp_border(float u, float z, int axis) {
+  float w = (u / R_res * 2.0 - 1.0) * R_tan * z;
+  float k = -R_p.z / (-z - R_p.z);
+  return R_p[axis] + (w - R_p[axis]) * k;
+}
+
+// [GBP06]: adds each occluding sample's back-projected quad (with gap
+// filling) to `occluded`, from sample `cursor` on; true when done.
+bool gbp06_resume(vec2 h, int integral, inout float occluded_measure, inout int cursor, int budget) {
+  vec2 c = image_coords(R_p);
+  KernelWalk k = kernel_walk(ivec2(floor(c - h)), ivec2(floor(c + h)));
+  int total = k.tiles.x * k.tiles.y * 64;
+  while (cursor < total) {
+    if (g_iter > budget) return false;
+    int tile = cursor / 64;
+    ivec2 origin = k.t0 + 8 * ivec2(tile % k.tiles.x, tile / k.tiles.x);
+    if ((cursor & 63) == 0 && tile_is_empty(origin)) {
+      cursor += 64;
+      continue;
+    }
+    ivec2 s = origin + ivec2(cursor & 7, (cursor >> 3) & 7);
+    ++cursor;
+    ++g_iter;
+    if (any(lessThan(s, k.lo)) || any(greaterThan(s, k.hi)) || !occluded(s)) continue;
+    int i = s.x, j = s.y;
+    float z = depth_at(s);
+    float x0 = gbp_border(float(i), z, 0), x1 = gbp_border(float(i + 1), z, 0);
+    float y0 = gbp_border(float(j), z, 1), y1 = gbp_border(float(j + 1), z, 1);
+    // Gap filling: stretch each side to the occluding neighbour's border.
+    if (occluded(s + ivec2(-1, 0))) x0 = min(x0, gbp_border(float(i), depth_at(s + ivec2(-1, 0)), 0));
+    if (occluded(s + ivec2(1, 0))) x1 = max(x1, gbp_border(float(i + 1), depth_at(s + ivec2(1, 0)), 0));
+    if (occluded(s + ivec2(0, -1))) y0 = min(y0, gbp_border(float(j), depth_at(s + ivec2(0, -1)), 1));
+    if (occluded(s + ivec2(0, 1))) y1 = max(y1, gbp_border(float(j + 1), depth_at(s + ivec2(0, 1)), 1));
+    PN = 4;
+    P[0] = vec2(x0, y0);
+    P[1] = vec2(x1, y0);
+    P[2] = vec2(x1, y1);
+    P[3] = vec2(x0, y1);
+    clip_P_to_light();
+    occluded_measure += measure_P(integral);
+  }
+  return true;
+}
+
+// --- PCSS --------------------------------------------------------------------
+float pcss_visibility() {
+  float zp = -R_p.z;
+  float z_min = hsm_at(hsm_top(), ivec2(0)).x;
+  if (!(z_min < zp - R_bias)) return 1.0;
+  vec2 c = image_coords(R_p);
+  vec2 hs = kernel_half(z_min);
+  ivec2 ns = clamp(ivec2(ceil(2.0 * hs)) + 1, ivec2(1), ivec2(ASSM_PCSS_SEARCH_SAMPLES));
+  float sum = 0.0;
+  int blockers = 0;
+  for (int b = 0; b < ns.y; ++b)
+    for (int a = 0; a < ns.x; ++a) {
+      vec2 f = vec2(ns.x > 1 ? 2.0 * float(a) / float(ns.x - 1) - 1.0 : 0.0,
+                    ns.y > 1 ? 2.0 * float(b) / float(ns.y - 1) - 1.0 : 0.0);
+      ivec2 s = ivec2(floor(c + f * hs));
+      if (occluded(s)) {
+        sum += depth_at(s);
+        ++blockers;
+      }
+    }
+  if (blockers == 0) return 1.0;
+  vec2 hf = max(kernel_half(sum / float(blockers)), vec2(0.5));
+  ivec2 nf = clamp(ivec2(ceil(2.0 * hf)) + 1, ivec2(1), ivec2(ASSM_PCSS_FILTER_SAMPLES));
+  int lit = 0;
+  for (int b = 0; b < nf.y; ++b)
+    for (int a = 0; a < nf.x; ++a) {
+      vec2 f = vec2(nf.x > 1 ? 2.0 * float(a) / float(nf.x - 1) - 1.0 : 0.0,
+                    nf.y > 1 ? 2.0 * float(b) / float(nf.y - 1) - 1.0 : 0.0);
+      lit += occluded(ivec2(floor(c + f * hf))) ? 0 : 1;
+    }
+  return float(lit) / float(nf.x * nf.y);
+}

@@ -1,0 +1,112 @@
+// GPU v-buffer of the soft methods against the CPU reference of the same
+// algorithm, pixel by pixel (needs EGL).
+#include "core/soft_visibility.h"
+#include "gl_test_scene.h"
+#include "render/device.h"
+#include "render/light_params.h"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace {
+
+using namespace assm;
+
+Mesh uv_sphere(glm::vec3 c, float radius, int seg = 24, int rings = 12) {
+  std::vector<float> p;
+  std::vector<uint32_t> t;
+  for (int r = 0; r <= rings; ++r)
+    for (int s = 0; s <= seg; ++s) {
+      const double th = std::numbers::pi * r / rings, ph = 2.0 * std::numbers::pi * s / seg;
+      p.insert(p.end(), {c.x + radius * float(std::sin(th) * std::cos(ph)), c.y + radius * float(std::sin(th) * std::sin(ph)),
+                         c.z + radius * float(std::cos(th))});
+    }
+  for (int r = 0; r < rings; ++r)
+    for (int s = 0; s < seg; ++s) {
+      const uint32_t a = uint32_t(r * (seg + 1) + s), b = a + uint32_t(seg + 1);
+      t.insert(t.end(), {a, b, a + 1, a + 1, b, b + 1});
+    }
+  return make_mesh(p, t, {}, {});
+}
+
+struct Case {
+  render::Method method;
+  Integral integral;
+  float light_size;
+  int shadow_map_size = 256;
+};
+
+class SoftVisibilityGLTest : public ::testing::TestWithParam<Case> {};
+
+TEST_P(SoftVisibilityGLTest, GpuMatchesCpuReference) {
+  const Case param = GetParam();
+  render::Device device({.debug = true});
+  Scene s;
+  s.add_instance({.mesh = s.add_mesh(test::square(8.0f, 0.0f))});
+  s.add_instance({.mesh = s.add_mesh(uv_sphere({0.3f, -0.2f, 0.9f}, 0.45f))});
+  s.add_instance({.mesh = s.add_mesh(test::square(0.6f, 1.4f, -0.6f, 0.4f))});
+  s.add_light(test::area_light(param.light_size, 2.6f, 200.0f));
+  render::RenderSettings settings;
+  settings.method = param.method;
+  settings.integral = param.integral;
+  settings.shadow_map_size = param.shadow_map_size;
+  settings.want_position = settings.want_normal = true;
+  settings.capture_light = 0;
+  const Camera cam = test::top_camera(4.0f, 48);
+  const render::RenderResult r = device.render(s, cam, settings);
+  ASSERT_EQ(r.captured.resolution, param.shadow_map_size);
+
+  ShadowMapData sm;
+  sm.resolution = r.captured.resolution;
+  sm.tan_half = r.captured.params.soft.w;
+  sm.depth = r.captured.shadow_map;
+  const Hsm hsm = build_hsm(sm);
+  const LightShape light = render::light_shape(r.captured.params);
+  const glm::mat4 view = r.captured.params.shadow_view;
+  int compared = 0, off = 0, penumbra = 0;
+  double worst = 0.0;
+  for (size_t i = 0; i < size_t(48 * 48); ++i) {
+    const glm::vec3 pw(r.position[3 * i], r.position[3 * i + 1], r.position[3 * i + 2]);
+    const glm::vec3 nw(r.normal[3 * i], r.normal[3 * i + 1], r.normal[3 * i + 2]);
+    Receiver rc;
+    rc.p = glm::dvec3(view * glm::vec4(pw, 1.0f));
+    rc.n = glm::normalize(glm::dvec3(glm::mat3(view) * nw));
+    rc.bias = soft_shadow_bias(r.captured.params.soft_params.w, sm.tan_half, sm.resolution, -rc.p.z);
+    double cpu = 1.0;
+    if (param.method == render::Method::Ssm) {
+      const SsmResult res = ssm_visibility(sm, hsm, light, rc, 0.0f, param.integral);
+      cpu = res.visibility;
+      penumbra += res.cls == PixelClass::Penumbra;
+    } else if (param.method == render::Method::Gbp06) {
+      cpu = gbp06_visibility(sm, hsm, light, rc, param.integral);
+    } else {
+      cpu = pcss_visibility(sm, hsm, light, rc);
+    }
+    const double d = std::abs(cpu - r.visibility[i]);
+    worst = std::max(worst, d);
+    off += d > 0.02;  // float on the GPU, double on the CPU
+    ++compared;
+  }
+  EXPECT_EQ(compared, 48 * 48);
+  if (param.method == render::Method::Ssm) {
+    EXPECT_GT(penumbra, 100);
+  }
+  // Stated tolerance: 0.02 per pixel on all but 1% of the pixels (receivers
+  // exactly on a contour can flip the light centre's inside/outside test).
+  EXPECT_LE(off, compared / 100) << "worst " << worst;
+  const auto messages = device.take_debug_messages();
+  EXPECT_TRUE(messages.empty()) << messages.front();
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, SoftVisibilityGLTest,
+                         ::testing::Values(Case{render::Method::Ssm, Integral::Weighted, 1.0f},
+                                           Case{render::Method::Ssm, Integral::Area, 2.5f},
+                                           Case{render::Method::Ssm, Integral::Weighted, 2.5f},
+                                           Case{render::Method::Ssm, Integral::Weighted, 2.5f, 1024},
+                                           Case{render::Method::Gbp06, Integral::Weighted, 2.5f},
+                                           Case{render::Method::Pcss, Integral::Weighted, 2.5f}));
+
+}  // namespace
