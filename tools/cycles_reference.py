@@ -43,6 +43,15 @@ def main(argv):
     if args.resolution:
         sc.render.resolution_x, sc.render.resolution_y = args.resolution
         sc.render.resolution_percentage = 100
+    # Cycles lifts shadow rays off smooth low-poly surfaces ("shadow terminator
+    # geometry offset", 0.1 by default), which lights points that the geometry
+    # itself shadows. A shadow-map method sees the geometry as it is, so the
+    # references do too.
+    for obj in sc.objects:
+        if hasattr(obj, "cycles") and hasattr(obj.cycles, "shadow_terminator_geometry_offset"):
+            obj.cycles.shadow_terminator_geometry_offset = 0.0
+        if hasattr(obj.cycles if hasattr(obj, "cycles") else None, "shadow_terminator_offset"):
+            obj.cycles.shadow_terminator_offset = 0.0
     if args.no_shadows:
         for obj in sc.objects:
             if obj.type != "LIGHT":

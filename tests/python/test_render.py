@@ -166,3 +166,71 @@ def test_closed_context_refuses_work(native):
     ctx.close()
     with pytest.raises(RuntimeError, match="closed"):
         ctx.platform
+
+
+def soft_scene(native, light_size=2.5, second_occluder=True):
+    s = native.Scene()
+    p, t = plane(size=12.0)
+    s.add_instance(s.add_mesh(p, t), np.eye(4))
+    p2, t2 = plane(size=0.8, z=1.4)
+    s.add_instance(s.add_mesh(p2, t2), np.eye(4))
+    # A second occluder lower down, overlapping the first as seen from the
+    # light: where their back-projections overlap GBP06 counts twice.
+    if second_occluder:
+        s.add_instance(s.add_mesh(p2, t2), translation(0.5, 0.2, -0.6))
+    s.add_light("AREA", translation(0, 0, 2.8), power=100.0, size=light_size)
+    return s
+
+
+def test_soft_methods_agree_with_the_reference(native, context):
+    """Two overlapping occluders under a large light: SSM stays within a few hundredths
+    of the 256-sample reference, closer than GBP06 and PCSS, without bias."""
+    view, proj = look_down(extent=6.0, height=3.0)
+    cam = native.Camera(view, proj, 32, 32)
+    v = {m: context.render(soft_scene(native), cam, method=m, shadow_map_size=256,
+                           light_samples=256)["visibility"]
+         for m in ("REFERENCE", "SSM", "GBP06", "PCSS", "HARD")}
+    pen = (v["REFERENCE"] > 0.02) & (v["REFERENCE"] < 0.98)
+    assert pen.sum() > 100
+    rmse = {m: float(np.sqrt(np.mean((v[m][pen] - v["REFERENCE"][pen]) ** 2))) for m in v}
+    assert rmse["SSM"] < 0.03
+    assert rmse["SSM"] < rmse["GBP06"] and rmse["SSM"] < rmse["PCSS"] < rmse["HARD"]
+    assert abs(float(np.mean(v["SSM"][pen] - v["REFERENCE"][pen]))) < 0.01
+
+
+def test_area_and_weighted_integrals_differ_where_the_light_is_large(native, context):
+    view, proj = look_down(extent=6.0, height=3.0)
+    cam = native.Camera(view, proj, 24, 24)
+    scene = soft_scene(native, 4.0, second_occluder=False)
+    area = context.render(scene, cam, method="SSM", shadow_map_size=256, integral="AREA")
+    weighted = context.render(scene, cam, method="SSM", shadow_map_size=256)
+    ref_area = context.render(scene, cam, method="REFERENCE", shadow_map_size=256,
+                              light_samples=256, integral="AREA")
+    d = np.abs(area["visibility"] - weighted["visibility"])
+    assert d.max() > 0.03  # the two integrals measure different things here
+    pen = (ref_area["visibility"] > 0.02) & (ref_area["visibility"] < 0.98)
+    assert np.sqrt(np.mean((area["visibility"][pen] - ref_area["visibility"][pen]) ** 2)) < 0.03
+
+
+def test_soft_settings_are_validated(native, context):
+    view, proj = look_down()
+    cam = native.Camera(view, proj, 8, 8)
+    s = soft_scene(native)
+    with pytest.raises(ValueError, match="integral"):
+        context.render(s, cam, method="SSM", integral="VOLUME")
+    with pytest.raises(ValueError, match="contour t"):
+        context.render(s, cam, method="SSM", contour_t=1.5)
+    with pytest.raises(ValueError, match="light_samples"):
+        context.render(s, cam, method="REFERENCE", light_samples=0)
+    with pytest.warns(UserWarning, match="rounded up"):
+        context.render(s, cam, method="SSM", shadow_map_size=300)
+
+
+def test_soft_methods_keep_hard_shadows_for_other_light_types(native, context):
+    view, proj = look_down()
+    s = simple_scene(native)
+    s.clear_lights()
+    s.add_light("POINT", translation(0, 0, 3), power=100.0, name="Bulb")
+    with pytest.warns(UserWarning, match="Bulb"):
+        out = context.render(s, native.Camera(view, proj, 16, 16), method="SSM")
+    assert out["visibility"].min() == 0.0
