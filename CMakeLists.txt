@@ -123,3 +123,8 @@ if(ASSM_BUILD_TESTS)
   target_compile_options(assm_gl_tests PRIVATE ${ASSM_WARNINGS})
   gtest_discover_tests(assm_gl_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# Benchmarks (not tests): print ratios measured side by side in one run.
+add_executable(assm_bench_visibility native/bench/bench_visibility.cpp)
+target_link_libraries(assm_bench_visibility PRIVATE assm_gl)
+target_compile_options(assm_bench_visibility PRIVATE ${ASSM_WARNINGS})

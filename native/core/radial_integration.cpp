@@ -104,9 +104,26 @@ std::vector<glm::dvec2> light_wedge(const glm::dvec2& a, const glm::dvec2& b,
   return w;
 }
 
+bool segment_misses_light(const glm::dvec2& a, const glm::dvec2& b, std::span<const glm::dvec2> light) {
+  const size_t n = light.size();
+  for (size_t i = 0; i < n; ++i) {
+    const glm::dvec2 p = light[i], e = light[(i + 1) % n] - p;
+    if (cross2(e, a - p) < 0.0 && cross2(e, b - p) < 0.0) return true;
+  }
+  bool left = false, right = false;
+  for (const glm::dvec2& v : light) {
+    const double c = cross2(b - a, v - a);
+    left = left || c > 0.0;
+    right = right || c < 0.0;
+  }
+  return !(left && right);
+}
+
 double edge_contribution(const glm::dvec2& a, const glm::dvec2& b,
                          std::span<const glm::dvec2> light, const LightPlaneMeasure& measure) {
   if (std::abs(cross2(a, b)) < 1e-300) return 0.0;  // the edge points at the centre
+  // A segment outside the light leaves T = W: it adds exactly nothing.
+  if (segment_misses_light(a, b, light)) return 0.0;
   const std::array<glm::dvec2, 3> tri = {glm::dvec2(0.0), a, b};
   const std::vector<glm::dvec2> t = clip_to_convex(tri, light);
   const std::vector<glm::dvec2> w = light_wedge(a, b, light);

@@ -49,6 +49,9 @@ std::vector<glm::dvec2> clip_to_convex(std::span<const glm::dvec2> polygon,
 std::vector<glm::dvec2> light_wedge(const glm::dvec2& a, const glm::dvec2& b,
                                     std::span<const glm::dvec2> light);
 
+// Whether the segment a-b misses the convex light (separating axes).
+bool segment_misses_light(const glm::dvec2& a, const glm::dvec2& b, std::span<const glm::dvec2> light);
+
 // measure(T) - measure(W) for the back-projected edge a -> b.
 double edge_contribution(const glm::dvec2& a, const glm::dvec2& b,
                          std::span<const glm::dvec2> light, const LightPlaneMeasure& measure);

@@ -146,11 +146,31 @@ float border_distance(vec2 d, out int edge) {
   return best;
 }
 
+// True when the segment a-b misses the convex light (separating axes: the
+// light's edges and the segment's own line). Such an edge adds exactly 0.
+bool segment_misses_light(vec2 a, vec2 b) {
+  int n = light_count();
+  g_iter += 2 * n;
+  for (int i = 0; i < n; ++i) {
+    vec2 p = light_vertex(i), e = light_vertex((i + 1) % n) - p;
+    if (cross2(e, a - p) < 0.0 && cross2(e, b - p) < 0.0) return true;
+  }
+  vec2 d = b - a;
+  bool left = false, right = false;
+  for (int i = 0; i < n; ++i) {
+    float c = cross2(d, light_vertex(i) - a);
+    left = left || c > 0.0;
+    right = right || c < 0.0;
+  }
+  return !(left && right);
+}
+
 // measure(T) - measure(W) for the back-projected edge a -> b (occluder on
 // its right): see core/radial_integration.h.
 float edge_contribution(vec2 a, vec2 b, int integral) {
   float la = length(a), lb = length(b);
   if (la < 1e-20 || lb < 1e-20 || abs(cross2(a, b)) < 1e-12 * la * lb) return 0.0;
+  if (segment_misses_light(a, b)) return 0.0;
   PN = 3;
   P[0] = vec2(0.0);
   P[1] = a;
@@ -246,6 +266,29 @@ bool tile_is_empty(ivec2 t0) {
   return !(m < -R_p.z - R_bias);
 }
 
+// True when every sample of the tile occludes (so its blocks have mask 0xF
+// and no contour edge): all depths closer than p (HSM level 3 max) and the
+// tangent-plane test passed at the 8 corners of the tile's (x, y, depth)
+// box, which bound n.(s - p) since it is multilinear in x, y and z.
+bool tile_is_full(ivec2 t0) {
+  int l = min(3, hsm_top());
+  ivec2 lo = t0 >> l, hi = (t0 + 8) >> l;
+  vec2 b = vec2(INF, -INF);
+  g_iter += 12;
+  for (int j = lo.y; j <= hi.y; ++j)
+    for (int i = lo.x; i <= hi.x; ++i) {
+      vec2 v = hsm_at(l, ivec2(i, j));
+      b = vec2(min(b.x, v.x), max(b.y, v.y));
+    }
+  if (!(b.y < -R_p.z - R_bias)) return false;
+  for (int k = 0; k < 8; ++k) {
+    vec2 uv = vec2(t0 + ivec2((k & 1) * 8, ((k >> 1) & 1) * 8)) + 0.5;
+    float z = (k & 4) != 0 ? b.y : b.x;
+    if (!(dot(R_n, sample_position(uv, z) - R_p) > R_bias)) return false;
+  }
+  return true;
+}
+
 // --- section 4: contours + radial integration --------------------------------
 vec2 lift(ivec2 block, vec2 local, int holder) {
   float z = depth_at(holder_texel(block, holder));
@@ -295,11 +338,13 @@ bool ssm_resume(vec2 h, float t, int integral, inout float visible, inout int cu
   vec2 c = image_coords(R_p);
   KernelWalk k = kernel_walk(ivec2(ceil(c - h - 1.5)), ivec2(floor(c + h - 0.5)));
   int total = k.tiles.x * k.tiles.y * 64;
+  ivec2 prev = ivec2(-1 << 30);
+  uint prev_right = 0u;
   while (cursor < total) {
     if (g_iter > budget) return false;
     int tile = cursor / 64;
     ivec2 origin = k.t0 + 8 * ivec2(tile % k.tiles.x, tile / k.tiles.x);
-    if ((cursor & 63) == 0 && tile_is_empty(origin)) {
+    if ((cursor & 63) == 0 && (tile_is_empty(origin) || tile_is_full(origin))) {
       cursor += 64;
       continue;
     }
@@ -307,7 +352,13 @@ bool ssm_resume(vec2 h, float t, int integral, inout float visible, inout int cu
     ++cursor;
     ++g_iter;
     if (any(lessThan(blk, k.lo)) || any(greaterThan(blk, k.hi))) continue;
-    uint m = block_mask(blk);
+    // Blocks along a row share a column of samples: reuse its two bits.
+    uint left = blk == prev + ivec2(1, 0)
+                    ? prev_right
+                    : uint(occluded(blk)) | uint(occluded(blk + ivec2(0, 1))) << 3;
+    uint m = left | uint(occluded(blk + ivec2(1, 0))) << 1 | uint(occluded(blk + ivec2(1, 1))) << 2;
+    prev = blk;
+    prev_right = (m >> 1 & 1u) | (m >> 2 & 1u) << 3;
     if (m == 0u || m == 15u) continue;
     int r = int(m) * ASSM_RULE_SIZE;
     for (int e = 0; e < CONTOUR[r]; ++e) {

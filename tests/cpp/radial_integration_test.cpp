@@ -84,3 +84,32 @@ TEST(RadialIntegrationTest, WeightedMatchesNumericalProjectedSolidAngle) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(RadialIntegrationTest, SegmentsMissingTheLightAreFoundAndAddNothing) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> U(-3.0, 3.0);
+  int misses = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const glm::dvec2 a(U(rng), U(rng)), b(U(rng), U(rng));
+    // Brute force: sample the segment densely and test each point.
+    bool hits = false;
+    for (int s = 0; s <= 2000 && !hits; ++s) {
+      const glm::dvec2 q = a + (b - a) * (s / 2000.0);
+      hits = std::abs(q.x) < 1.0 && std::abs(q.y) < 0.6;
+    }
+    const bool miss = assm::segment_misses_light(a, b, kLight);
+    if (miss) {
+      EXPECT_FALSE(hits) << k;
+      ++misses;
+      // And such an edge adds nothing, computed the long way round.
+      const std::array<glm::dvec2, 3> tri = {glm::dvec2(0.0), a, b};
+      const LightPlaneMeasure area{Integral::Area};
+      EXPECT_NEAR(area(assm::clip_to_convex(tri, kLight)) - area(assm::light_wedge(a, b, kLight)), 0.0, 1e-9);
+    }
+  }
+  EXPECT_GT(misses, 500);
+}
+
+}  // namespace
