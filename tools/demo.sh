@@ -14,11 +14,18 @@ samples="${CYCLES_SAMPLES:-256}"
 mkdir -p "$out" "$cache"
 rm -f "$out"/ours_*.exr
 
-echo "== Adaptive Soft Shadows render of $(basename "$scene") =="
-"$root/tools/blender" -b "$scene" -E ADAPTIVE_SSM \
-  --python-expr "import bpy; bpy.context.scene.adaptive_ssm.stats_path = r'$out/stats.json'" \
-  -o "$out/ours_" -F OPEN_EXR_MULTILAYER -f 1 > "$out/ours.log" 2>&1 \
-  || { cat "$out/ours.log"; exit 1; }
+# The engine's default method (HARD until 'ADAPTIVE' lands) and the paper's
+# visibility 'SSM' at the finest level, with a 512^2 map so that llvmpipe
+# renders it in well under a minute.
+render() {  # method shadow_map_size
+  echo "== Adaptive Soft Shadows render of $(basename "$scene"), method $1 =="
+  "$root/tools/blender" -b "$scene" -E ADAPTIVE_SSM \
+    --python-expr "import bpy; s = bpy.context.scene.adaptive_ssm; s.method = '$1'; s.shadow_map_size = $2; s.stats_path = r'$out/stats_$1.json'" \
+    -o "$out/ours_$1_" -F OPEN_EXR_MULTILAYER -f 1 > "$out/ours_$1.log" 2>&1 \
+    || { cat "$out/ours_$1.log"; exit 1; }
+}
+render HARD 2048
+render SSM 512
 
 key="$(cat "$scene" "$root/tools/cycles_reference.py" | sha256sum | cut -c1-16)"
 for mode in shadows no_shadows; do
@@ -36,6 +43,8 @@ for mode in shadows no_shadows; do
   fi
 done
 
-/usr/bin/python3 "$root/tools/demo_report.py" --ours "$out/ours_0001.exr" --stats "$out/stats.json" \
-  --cycles "$cache/default_${key}_${samples}_shadows.exr" \
-  --cycles-unshadowed "$cache/default_${key}_${samples}_no_shadows.exr" --out "$out"
+for method in HARD SSM; do
+  /usr/bin/python3 "$root/tools/demo_report.py" --ours "$out/ours_${method}_0001.exr" \
+    --stats "$out/stats_$method.json" --cycles "$cache/default_${key}_${samples}_shadows.exr" \
+    --cycles-unshadowed "$cache/default_${key}_${samples}_no_shadows.exr" --out "$out" --name "$method"
+done

@@ -18,6 +18,7 @@ def main():
     ap.add_argument("--cycles", required=True)
     ap.add_argument("--cycles-unshadowed", required=True)
     ap.add_argument("--out", required=True)
+    ap.add_argument("--name", default="ours", help="prefix of the written images")
     a = ap.parse_args()
 
     layers = imaging.read_layers(a.ours)
@@ -33,23 +34,23 @@ def main():
     vis_rmse = float(np.sqrt(np.mean((vis[mask] - cycles_vis[mask]) ** 2)))
     vis_bias = float(np.mean(vis[mask] - cycles_vis[mask]))
 
-    imaging.write_png(os.path.join(a.out, "ours.png"), ours)
+    imaging.write_png(os.path.join(a.out, f"{a.name}.png"), ours)
     imaging.write_png(os.path.join(a.out, "cycles.png"), cycles)
     diff = np.abs(imaging.luminance(ours) - imaging.luminance(cycles))
     scale = float(np.percentile(imaging.luminance(cycles)[mask], 99))
-    imaging.write_heatmap(os.path.join(a.out, "difference.png"), diff / scale, 0.5,
-                          "|ours - Cycles| luminance / 99th percentile of Cycles")
+    imaging.write_heatmap(os.path.join(a.out, f"{a.name}_difference.png"), diff / scale, 0.5,
+                          f"|{a.name} - Cycles| luminance / 99th percentile of Cycles")
 
     gpu = ", ".join(f"{k} {v:.1f} ms" for k, v in sorted(stats["stage_ms"].items()))
     print(f"scene: {stats['scene']} at {stats['settings']['width']}x{stats['settings']['height']}, "
-          f"method {stats['method']}")
+          f"method {stats['method']}, shadow map {stats['settings']['shadow_map_size']}^2")
     print(f"Adaptive Soft Shadows: {stats['wall_seconds']:.2f} s in Blender "
           f"(export {stats['export_seconds']:.2f} s); GPU stages: {gpu}")
     print(f"Cycles ({cycles_info['samples']} spp, direct light): {cycles_info['seconds']:.1f} s "
           f"(cached after the first run)")
     print(f"error against Cycles over lit pixels away from edges ({mask.mean():.0%} of the image): "
           f"relative RMSE {rel:.4f}; visibility RMSE {vis_rmse:.4f}, mean signed {vis_bias:+.4f}")
-    print(f"images: {a.out}/ours.png, cycles.png, difference.png")
+    print(f"images: {a.out}/{a.name}.png, cycles.png, {a.name}_difference.png")
 
 
 if __name__ == "__main__":

@@ -191,7 +191,16 @@ SsmResult ssm_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightSha
         ++res.edges;
       }
     }
-  res.visibility = std::clamp(visible / full, 0.0, 1.0);
+  // The centre test works in the image, the integration on the light plane;
+  // where an edge near p' joins samples of different depths they can
+  // disagree, and the sum then lands a whole light outside [0, 1]. The
+  // edges add -occluded when the centre is visible and +visible when it is
+  // not, so there the other start is the consistent one (as in GLSL).
+  double v = visible / full;
+  constexpr double kSlack = 0.05;
+  if (!centre_occluded && v > 1.0 + kSlack) v -= 1.0;
+  if (centre_occluded && v < -kSlack) v += 1.0;
+  res.visibility = std::clamp(v, 0.0, 1.0);
   return res;
 }
 

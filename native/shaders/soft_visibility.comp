@@ -69,6 +69,7 @@ void main() {
   if (u_pass == 0) measure = light_centre_occluded(t) ? 0.0 : full;
   bool done = ssm_resume(h, t, integral, measure, cursor, u_budget);
   float v = measure / full;
+  if (done) v = reconcile_centre(v, light_centre_occluded(t));
 #else
   bool done = gbp06_resume(h, integral, measure, cursor, u_budget);
   float v = 1.0 - measure / full;

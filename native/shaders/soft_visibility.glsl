@@ -316,6 +316,19 @@ bool light_centre_occluded(float t) {
   return inside;
 }
 
+// The centre test (figure 5b) works in the image, the integration on the
+// light plane; where a contour edge near p' joins samples of different
+// depths the two can disagree, and the sum then lands a whole light outside
+// [0, 1] (seen as bright seams along hard-shadow borders). The edges' sum is
+// -occluded when the centre is visible and +visible when it is not, so the
+// other start is the consistent one there. `v` is (start + sum) / full.
+float reconcile_centre(float v, bool centre_occluded) {
+  const float slack = 0.05;
+  if (!centre_occluded && v > 1.0 + slack) return v - 1.0;
+  if (centre_occluded && v < -slack) return v + 1.0;
+  return v;
+}
+
 // The kernel's blocks in tiles of 8x8 (tiles without occluders skipped by
 // HSM level 3), enumerated by a cursor = tile * 64 + block so that work can
 // stop after `budget` iterations and resume in the next dispatch.
