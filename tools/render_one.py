@@ -1,0 +1,58 @@
+"""One render of the open scene for tools/compare.py, timed inside Blender:
+
+    blender -b SCENE.blend --python tools/render_one.py -- --engine CYCLES|EEVEE|ADAPTIVE_SSM \\
+        --out OUT.exr [--samples N] [--method M] [--no-shadows] [--scale PERCENT] \\
+        [--shadow-map-size N] [--light-samples N]
+
+Writes OUT.exr (multilayer for ADAPTIVE_SSM: Combined and Visibility) and
+OUT.json with the render's wall seconds (Blender's start-up excluded) and,
+for this engine, its stats.
+"""
+import argparse
+import json
+import os
+import sys
+import time
+
+import bpy
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import render_setup  # noqa: E402
+
+ap = argparse.ArgumentParser()
+ap.add_argument("--engine", required=True, choices=["CYCLES", "EEVEE", "ADAPTIVE_SSM"])
+ap.add_argument("--out", required=True)
+ap.add_argument("--samples", type=int, default=64)
+ap.add_argument("--method", default="SSM")
+ap.add_argument("--no-shadows", action="store_true")
+ap.add_argument("--scale", type=int)
+ap.add_argument("--shadow-map-size", type=int)
+ap.add_argument("--light-samples", type=int)
+a = ap.parse_args(sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else [])
+
+sc = bpy.context.scene
+render_setup.common(sc, scale=a.scale)
+stats_path = a.out + ".stats.json"
+if a.engine == "CYCLES":
+    render_setup.cycles(sc, a.samples, no_shadows=a.no_shadows)
+elif a.engine == "EEVEE":
+    render_setup.eevee(sc, a.samples)
+else:
+    sc.render.engine = "ADAPTIVE_SSM"
+    s = sc.adaptive_ssm
+    s.method = a.method
+    if a.shadow_map_size:
+        s.shadow_map_size = a.shadow_map_size
+    if a.light_samples:
+        s.light_samples = a.light_samples
+    s.stats_path = stats_path
+render_setup.exr_output(sc, a.out, multilayer=a.engine == "ADAPTIVE_SSM")
+start = time.perf_counter()
+bpy.ops.render.render(write_still=True)
+seconds = time.perf_counter() - start
+if not os.path.exists(a.out):
+    sys.exit(f"{a.engine} wrote no image")
+record = {"engine": a.engine, "seconds": seconds, "samples": a.samples}
+if a.engine == "ADAPTIVE_SSM" and os.path.exists(stats_path):
+    record["stats"] = json.load(open(stats_path))
+json.dump(record, open(a.out + ".json", "w"), indent=2)
