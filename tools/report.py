@@ -30,6 +30,28 @@ def write(out, rows, ref, ref_record, ref_samples, scene):
                      f'<figcaption>{html.escape(r["method"])}: {r["seconds"]:.2f} s, '
                      f'RMSE {r["rmse"]:.4f}</figcaption></figure>')
 
+    # One picture of the whole grid, for documents: image and error per method.
+    n = len(rows)
+    cols = 4
+    grid_rows = (n + 1 + cols - 1) // cols
+    fig, axes = plt.subplots(2 * grid_rows, cols, figsize=(3.2 * cols, 2.6 * 2 * grid_rows), squeeze=False)
+    for ax in axes.ravel():
+        ax.set_axis_off()
+    tiles = [("reference", ref, None)] + [
+        (r["method"], imaging.read_layers(os.path.join(out, r["image"]))["Combined"], r) for r in rows]
+    for k, (label, image, r) in enumerate(tiles):
+        i, j = divmod(k, cols)
+        srgb = np.clip(image[..., :3] / max(peak, 1e-9), 0, 1) ** (1 / 2.2)
+        axes[2 * i, j].imshow(srgb)
+        axes[2 * i, j].set_title(label if r is None else f"{label} ({r['seconds']:.1f} s)", fontsize=8)
+        if r is not None:
+            err = np.abs(imaging.luminance(image) - imaging.luminance(ref)) / max(peak, 1e-9)
+            im = axes[2 * i + 1, j].imshow(err, cmap="inferno", vmin=0, vmax=0.25)
+            axes[2 * i + 1, j].set_title(f"error, vis RMSE {r['vis_rmse']:.3f}", fontsize=7)
+            fig.colorbar(im, ax=axes[2 * i + 1, j], fraction=0.04)
+    fig.savefig(os.path.join(png, "grid.png"), bbox_inches="tight", dpi=80)
+    plt.close(fig)
+
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for engine, marker in (("ADAPTIVE_SSM", "o"), ("CYCLES", "s"), ("EEVEE", "^")):
         sel = [r for r in rows if r["engine"] == engine]
@@ -63,7 +85,7 @@ figure img{{display:block;max-width:320px}} table{{border-collapse:collapse}} td
 the visibility error is against Cycles with shadows over Cycles without, over lit pixels away from edges.</p>
 <h2>Error against time</h2><img src="png/error_vs_time.png">
 <h2>Table</h2><table>{head}{body}</table>
-<h2>Images and error maps</h2><figure><img src="png/reference.png"><figcaption>reference</figcaption></figure>{''.join(cells)}
+<h2>Images and error maps</h2><p><img src="png/grid.png" style="max-width:100%"></p><figure><img src="png/reference.png"><figcaption>reference</figcaption></figure>{''.join(cells)}
 </body></html>"""
     with open(os.path.join(out, "report.html"), "w") as f:
         f.write(page)

@@ -1,0 +1,45 @@
+"""Smoke tests of the comparison and benchmark tools at tiny sizes: they run,
+and what they write holds sane values (the real measurements are not tests)."""
+import json
+import os
+import re
+import subprocess
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+
+
+def test_compare_writes_metrics_and_a_report(tmp_path):
+    out = tmp_path / "cmp"
+    p = subprocess.run(
+        ["/usr/bin/python3", os.path.join(ROOT, "tools", "compare.py"),
+         os.path.join(ROOT, "blend_scenes", "contact.blend"), str(out), "--scale", "8",
+         "--methods", "HARD,SSM", "--shadow-map-size", "128", "--cycles-samples", "4",
+         "--reference-samples", "16", "--eevee-samples", "1"],
+        capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert re.search(r"\[\d+/\d+\] SSM: [\d.]+ s", p.stdout)  # a progress line per render
+    rows = json.loads((out / "metrics.json").read_text())
+    by = {r["method"]: r for r in rows}
+    assert {"HARD", "SSM", "Cycles 4"} <= set(by)
+    for r in rows:
+        for key in ("method", "samples", "seconds", "rmse", "psnr", "ssim", "vis_rmse", "vis_bias"):
+            assert key in r
+        assert r["seconds"] > 0 and r["rmse"] >= 0 and 0 < r["ssim"] <= 1 and 0 <= r["vis_rmse"] < 0.5
+    assert by["SSM"]["vis_rmse"] < by["HARD"]["vis_rmse"]  # soft shadows are closer to Cycles
+    page = (out / "report.html").read_text()
+    for img in re.findall(r'src="([^"]+)"', page):
+        assert (out / img).stat().st_size > 0, img
+    assert "error_vs_time.png" in page and "<table>" in page
+
+
+def test_bench_prints_ratio_tables_and_a_plot(tmp_path):
+    plot = tmp_path / "bench.png"
+    p = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "tools", "bench.py"), "--quick",
+                        "--repeats", "1", "--methods", "HARD,SSM", "--plot", str(plot)],
+                       capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stdout + p.stderr
+    for sweep in ("light size", "triangles", "resolution", "shadow map"):
+        assert sweep in p.stdout
+    ratios = [float(x) for x in re.findall(r"([\d.]+)x", p.stdout)]
+    assert len(ratios) == 4 * 2 * 2 and all(r > 0 for r in ratios)
+    assert plot.stat().st_size > 0
