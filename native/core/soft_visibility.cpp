@@ -154,12 +154,15 @@ SsmResult ssm_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightSha
                          const Receiver& r, float t, Integral integral) {
   SsmResult res = classify(sm, hsm, light, r);
   if (res.cls != PixelClass::Penumbra) return res;
+  res.visibility = contour_visibility(sm, light, r, res.kernel_half, t, integral, &res.edges);
+  return res;
+}
+
+double contour_visibility(const ShadowMapData& sm, const LightShape& light, const Receiver& r,
+                          const glm::dvec2& kernel_half, float t, Integral integral, int* edge_count) {
   const LightPlaneMeasure measure = make_measure(r, integral);
   const double full = light_measure(light, measure);
-  if (!(std::abs(full) > 1e-12)) {
-    res.visibility = 1.0;  // the light is below the horizon: nothing to shadow
-    return res;
-  }
+  if (!(std::abs(full) > 1e-12)) return 1.0;  // the light is below the horizon: nothing to shadow
   const glm::dvec2 c = sm.image_coordinates(r.p);
   // Figure 5b: is the light centre visible? The contour of the block around
   // p's projection p' tells, not a plain depth test.
@@ -168,10 +171,11 @@ SsmResult ssm_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightSha
   const bool centre_occluded = inside_contour(block_mask(sm, r, i0, j0), t, glm::vec2(q));
   double visible = centre_occluded ? 0.0 : full;
 
-  const glm::dvec2 h = res.kernel_half;
+  const glm::dvec2 h = kernel_half;
   const int bi0 = int(std::ceil(c.x - h.x - 1.5)), bi1 = int(std::floor(c.x + h.x - 0.5));
   const int bj0 = int(std::ceil(c.y - h.y - 1.5)), bj1 = int(std::floor(c.y + h.y - 0.5));
   std::array<ContourEdge, 2> edges;
+  int count = 0;
   for (int j = bj0; j <= bj1; ++j)
     for (int i = bi0; i <= bi1; ++i) {
       const unsigned mask = block_mask(sm, r, i, j);
@@ -188,9 +192,10 @@ SsmResult ssm_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightSha
           return back_project(r.p, {x * sm.tan_half * z, y * sm.tan_half * z, -z});
         };
         visible += edge_contribution(lift(ce.a, ce.holder_a), lift(ce.b, ce.holder_b), light.polygon, measure);
-        ++res.edges;
+        ++count;
       }
     }
+  if (edge_count) *edge_count = count;
   // The centre test works in the image, the integration on the light plane;
   // where an edge near p' joins samples of different depths they can
   // disagree, and the sum then lands a whole light outside [0, 1]. The
@@ -200,8 +205,83 @@ SsmResult ssm_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightSha
   constexpr double kSlack = 0.05;
   if (!centre_occluded && v > 1.0 + kSlack) v -= 1.0;
   if (centre_occluded && v < -kSlack) v += 1.0;
-  res.visibility = std::clamp(v, 0.0, 1.0);
-  return res;
+  return std::clamp(v, 0.0, 1.0);
+}
+
+std::vector<ShadowMapData> hsm_level_maps(const ShadowMapData& sm, const Hsm& hsm) {
+  std::vector<ShadowMapData> maps;
+  for (int l = 0; l <= hsm.top(); ++l) {
+    ShadowMapData m;
+    m.resolution = hsm.size[size_t(l)];
+    m.tan_half = sm.tan_half;
+    m.depth.reserve(hsm.level[size_t(l)].size());
+    for (const glm::vec2& b : hsm.level[size_t(l)]) m.depth.push_back(b.x);
+    maps.push_back(std::move(m));
+  }
+  return maps;
+}
+
+Receiver receiver_at_level(const Receiver& r, int level) {
+  Receiver rl = r;
+  if (level > 0) rl.bias = r.bias * std::ldexp(1.5, level);
+  return rl;
+}
+
+AdaptiveResult adaptive_visibility(const std::vector<ShadowMapData>& levels, const Hsm& hsm,
+                                   const LightShape& light, const Receiver& r, const AdaptiveParams& a) {
+  AdaptiveResult out;
+  const ShadowMapData& sm = levels[0];
+  const SsmResult k = classify(sm, hsm, light, r);
+  out.cls = k.cls;
+  out.kernel = 2.0 * std::max(k.kernel_half.x, k.kernel_half.y);
+  if (k.cls != PixelClass::Penumbra) {
+    out.visibility = k.visibility;
+    return out;
+  }
+  const int top = hsm.top();
+  const double zp = -r.p.z;
+  // z_occ: bilinear filtering of the occluder depths of the level the
+  // conservative kernel selects (eq. 2 with the min-depth kernel).
+  const int l0 = std::clamp(int(std::floor(std::log2(std::max(out.kernel / a.tk, 1.0)))), 0, top);
+  const glm::dvec2 c = sm.image_coordinates(r.p) / std::ldexp(1.0, l0) - 0.5;
+  const glm::dvec2 f = c - glm::floor(c);
+  double sum = 0.0, weight = 0.0;
+  for (int dj = 0; dj < 2; ++dj)
+    for (int di = 0; di < 2; ++di) {
+      const float z = hsm.at(l0, int(std::floor(c.x)) + di, int(std::floor(c.y)) + dj).x;
+      const double w = (di ? f.x : 1.0 - f.x) * (dj ? f.y : 1.0 - f.y);
+      if (z < zp - r.bias && w > 0.0) {
+        sum += w * z;
+        weight += w;
+      }
+    }
+  const double z_occ = weight > 0.0 ? sum / weight : 0.0;
+  // w~k of eq. (1) with z_occ; lambda of eq. (3).
+  const double w_smooth = z_occ > 0.0
+                              ? kernel_width(2.0 * std::max(light.half_extent.x, light.half_extent.y), z_occ, zp,
+                                             sm.resolution, sm.tan_half)
+                              : out.kernel;  // no occluder texel near p': the conservative width
+  out.lambda = std::clamp(std::log2(std::max(w_smooth, 1e-9) / a.tk), 0.0, double(top));
+  const auto vis = [&](int level) {
+    const Receiver rl = receiver_at_level(r, level);
+    return contour_visibility(levels[size_t(level)], light, rl, k.kernel_half / std::ldexp(1.0, level),
+                              level > 0 ? 1.0f : a.t, a.integral);
+  };
+  // The paper's pseudo-code; its second weight reads (d / beta) / 2, which
+  // exceeds 1 for d near 1: (1 - (1 - d) / beta) / 2 is the one that meets
+  // the next level's (1 - d' / beta) / 2 at 1/2, so the result is continuous.
+  const int lod = std::min(int(std::floor(out.lambda)), top);
+  const double d = out.lambda - lod;
+  double v = vis(lod);
+  if (d < a.beta && lod > 0) {
+    const double w = (1.0 - d / a.beta) / 2.0;
+    v = (1.0 - w) * v + w * vis(lod - 1);
+  } else if (1.0 - d < a.beta && lod < top) {
+    const double w = (1.0 - (1.0 - d) / a.beta) / 2.0;
+    v = (1.0 - w) * v + w * vis(lod + 1);
+  }
+  out.visibility = v;
+  return out;
 }
 
 double gbp06_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light,

@@ -83,6 +83,42 @@ SsmResult classify(const ShadowMapData& sm, const Hsm& hsm, const LightShape& li
 SsmResult ssm_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light,
                          const Receiver& r, float t, Integral integral);
 
+// The contour and radial integration of section 4 on any map (a level of
+// the HSM included), for the kernel half size `kernel_half` in that map's
+// texels; the classification is the caller's.
+double contour_visibility(const ShadowMapData& map, const LightShape& light, const Receiver& r,
+                          const glm::dvec2& kernel_half, float t, Integral integral, int* edges = nullptr);
+
+// The HSM's levels as maps of their minimum depth (section 5.1: coarse
+// levels use the min depth), level 0 being the shadow map itself.
+std::vector<ShadowMapData> hsm_level_maps(const ShadowMapData& sm, const Hsm& hsm);
+
+struct AdaptiveParams {
+  double tk = 16.0;     // kernel threshold in texels (eq. 2)
+  double beta = 0.05;   // width of the level blending region (section 5.1)
+  float t = 0.0f;       // contour t at the finest level; coarse levels use t = 1
+  Integral integral = Integral::Weighted;
+};
+
+struct AdaptiveResult {
+  double visibility = 1.0;
+  PixelClass cls = PixelClass::Lit;
+  double lambda = 0.0;    // eq. (3), the continuous level
+  double kernel = 0.0;    // conservative kernel width, level-0 texels
+};
+
+// Section 5.1: the receiver's continuous level lambda = log2(w~k / tk) from
+// the smooth occluder depth z_occ (bilinear filtering of the occluder depths
+// of the HSM level that the conservative kernel selects), the visibility at
+// level floor(lambda) and, within beta of a level change, blended with the
+// next level as in the paper's pseudo-code.
+AdaptiveResult adaptive_visibility(const std::vector<ShadowMapData>& levels, const Hsm& hsm,
+                                   const LightShape& light, const Receiver& r, const AdaptiveParams& params);
+
+// The receiver as seen by HSM level `level`: the depth bias grows with the
+// level's texel size (its samples are the min over 2^level texels).
+Receiver receiver_at_level(const Receiver& r, int level);
+
 // [GBP06]: every occluding sample of the kernel back-projected as a
 // quadrilateral parallel to the light, extended to its occluding neighbours
 // to fill gaps, areas summed (overlaps count twice: overestimation).

@@ -31,12 +31,13 @@ class Context {
 
   py::dict render(const Scene& scene, const Camera& camera, const std::string& method,
                   int shadow_map_size, float bias, bool depth, bool normal, float contour_t,
-                  const std::string& integral, int light_samples) {
+                  const std::string& integral, int light_samples, bool debug) {
     render::RenderSettings s;
     s.method = render::method_from_string(method);
     s.contour_t = contour_t;
     s.integral = render::integral_from_string(integral);
     s.light_samples = light_samples;
+    s.want_debug = debug;
     s.shadow_map_size = shadow_map_size;
     s.bias_scale = bias;
     s.want_depth = depth;
@@ -54,6 +55,7 @@ class Context {
     out["visibility"] = to_numpy(std::move(r.visibility), {h, w});
     if (depth) out["depth"] = to_numpy(std::move(r.depth), {h, w});
     if (normal) out["normal"] = to_numpy(std::move(r.normal), {h, w, 3});
+    if (debug) out["debug"] = to_numpy(std::move(r.debug), {h, w, 4});
     py::dict stats;
     stats["gpu_ms"] = r.gpu_ms;
     stats["stage_ms"] = r.stage_ms;
@@ -82,7 +84,7 @@ void bind_context(py::module_& m) {
       .def("render", &Context::render, py::arg("scene"), py::arg("camera"), py::arg("method") = "HARD",
            py::arg("shadow_map_size") = 2048, py::arg("bias") = 1.0f, py::arg("depth") = false,
            py::arg("normal") = false, py::arg("contour_t") = 0.0f, py::arg("integral") = "WEIGHTED",
-           py::arg("light_samples") = 1024,
+           py::arg("light_samples") = 1024, py::arg("debug") = false,
            "Renders the scene. method: NONE, HARD, SSM (the paper's sections 3-4), GBP06, PCSS or "
            "REFERENCE (light_samples hard shadow maps); integral: WEIGHTED (irradiance) or AREA; "
            "contour_t in [-1, 1] (section 4.1). Returns a dict of numpy arrays (row 0 at the top): 'combined' "

@@ -196,6 +196,10 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
         TimedStage t(timers_, "visibility");
         soft_visibility_.execute(int(s.method), gbuffer_.position(), gbuffer_.normal(), *map, hsm_.hsm());
         r.counters["visibility_dispatches"] += soft_visibility_.passes();
+        if (s.want_debug && r.debug.empty()) {
+          read_texture(soft_visibility_.debug(), GL_RGBA, 4, r.debug);
+          flip_rows(r.debug, size_t(w), size_t(h), 4);
+        }
         v_buffer = &soft_visibility_.v_buffer();
       } else {
         TimedStage t(timers_, "visibility");
@@ -253,6 +257,7 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
   if (s.want_depth) flip_rows(r.depth, size_t(w), size_t(h), 1);
   if (s.want_normal) flip_rows(r.normal, size_t(w), size_t(h), 3);
   if (s.want_position) flip_rows(r.position, size_t(w), size_t(h), 3);
+  if (s.want_debug && r.debug.empty()) r.debug.assign(n * 4, 0.0f);
   r.counters["pixels"] = double(n);
   r.counters["covered_pixels"] = double(covered);
   r.counters["readback_ms"] =

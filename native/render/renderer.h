@@ -42,6 +42,7 @@ struct RenderSettings {
   float contour_t = 0.0f;      // section 4.1's t in [-1, 1]
   Integral integral = Integral::Weighted;
   int light_samples = 1024;    // REFERENCE
+  bool want_debug = false;     // per-pixel class, (lambda), kernel width, computed
   bool want_depth = false;
   bool want_normal = false;
   bool want_position = false;  // world positions (tests)
@@ -63,6 +64,7 @@ struct RenderResult {
   std::vector<float> depth;       // H x W camera-space depth (1e10 background), on request
   std::vector<float> normal;      // H x W x 3 world normals, on request
   std::vector<float> position;    // H x W x 3 world positions, on request
+  std::vector<float> debug;       // H x W x 4 of the first soft-shadowed light, on request
   CapturedLight captured;
   std::map<std::string, double> gpu_ms;    // per stage, from timer queries
   std::map<std::string, double> stage_ms;  // per stage, wall time up to glFinish

@@ -18,6 +18,7 @@ void SoftVisibilityPass::execute(int method, const gl::Texture2D& position, cons
   if (!v_buffer_ || v_buffer_.width() != w || v_buffer_.height() != h) {
     v_buffer_ = gl::Texture2D(GL_R32F, w, h);
     state_ = gl::Texture2D(GL_RGBA32F, w, h);
+    debug_ = gl::Texture2D(GL_RGBA32F, w, h);
   }
   if (!unfinished_) {
     unfinished_ = gl::Buffer::create();
@@ -33,6 +34,7 @@ void SoftVisibilityPass::execute(int method, const gl::Texture2D& position, cons
   glBindTextureUnit(4, hsm.id());
   glBindImageTexture(0, v_buffer_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
   glBindImageTexture(1, state_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+  glBindImageTexture(2, debug_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, unfinished_.id());
   GLuint unfinished = 1;
   for (passes_ = 0; unfinished > 0 && passes_ < kMaxPasses; ++passes_) {

@@ -14,6 +14,8 @@ class SoftVisibilityPass {
   void execute(int method, const gl::Texture2D& position, const gl::Texture2D& normal,
                const gl::Texture2D& shadow_map, const gl::Texture2D& hsm);
   const gl::Texture2D& v_buffer() const { return v_buffer_; }
+  // Per pixel: class (0 lit, 1 umbra, 2 penumbra), 0, kernel width, computed.
+  const gl::Texture2D& debug() const { return debug_; }
   // Dispatches the last execute() needed (see soft_visibility.comp).
   int passes() const { return passes_; }
 
@@ -26,7 +28,7 @@ class SoftVisibilityPass {
 
  private:
   std::map<int, gl::Program> programs_;  // compiled on first use
-  gl::Texture2D v_buffer_, state_;
+  gl::Texture2D v_buffer_, state_, debug_;
   gl::Buffer unfinished_;
   int passes_ = 0;
 };

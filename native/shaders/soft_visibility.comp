@@ -13,6 +13,7 @@ layout(binding = 0) uniform sampler2D g_position;
 layout(binding = 1) uniform sampler2D g_normal;
 layout(r32f, binding = 0) uniform writeonly image2D v_buffer;
 layout(rgba32f, binding = 1) uniform image2D state;  // x measure, y cursor, z done
+layout(rgba32f, binding = 2) uniform writeonly image2D debug_out;  // class, 0, kernel width, computed
 layout(std430, binding = 5) buffer Unfinished { uint unfinished; };
 uniform int u_pass;
 uniform int u_budget;
@@ -43,16 +44,21 @@ void main() {
   }
   vec4 pos = texelFetch(g_position, px, 0);
   if (!(pos.w > 0.0 && light.shadow.x > 0.0 && set_receiver(pos.xyz, texelFetch(g_normal, px, 0).xyz))) {
+    if (u_pass == 0) imageStore(debug_out, px, vec4(0.0));
     finish(px, 1.0);
     return;
   }
   int integral = int(light.soft_params.y);
 #if ASSM_METHOD == ASSM_METHOD_PCSS
+  if (u_pass == 0) imageStore(debug_out, px, vec4(2.0, 0.0, 0.0, 1.0));
   finish(px, pcss_visibility());
 #else
   vec2 h;
   int level;
   int cls = classify(h, level);
+  // Debug pass: the classification, the kernel width of eq. (1) after the
+  // refinement (level-0 texels), and whether the visibility is computed.
+  if (u_pass == 0) imageStore(debug_out, px, vec4(float(cls), 0.0, 2.0 * max(h.x, h.y), cls == 2 ? 1.0 : 0.0));
   if (cls != 2) {
     finish(px, cls == 1 ? 0.0 : 1.0);
     return;

@@ -3,13 +3,16 @@
 #include "core/soft_visibility.h"
 #include "gl_test_scene.h"
 #include "render/device.h"
+#include "render/hsm_pass.h"
 #include "render/light_params.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <random>
 
 namespace {
 
@@ -48,13 +51,16 @@ TEST_P(SoftVisibilityGLTest, GpuMatchesCpuReference) {
   s.add_instance({.mesh = s.add_mesh(test::square(8.0f, 0.0f))});
   s.add_instance({.mesh = s.add_mesh(uv_sphere({0.3f, -0.2f, 0.9f}, 0.45f))});
   s.add_instance({.mesh = s.add_mesh(test::square(0.6f, 1.4f, -0.6f, 0.4f))});
-  s.add_light(test::area_light(param.light_size, 2.6f, 200.0f));
+  // Heights chosen off round numbers: kernel borders that fall exactly on an
+  // HSM texel border round differently in float (GPU) and double (CPU).
+  s.add_light(test::area_light(param.light_size, 2.613f, 200.0f));
   render::RenderSettings settings;
   settings.method = param.method;
   settings.integral = param.integral;
   settings.shadow_map_size = param.shadow_map_size;
   settings.want_position = settings.want_normal = true;
   settings.capture_light = 0;
+  settings.want_debug = true;
   const Camera cam = test::top_camera(4.0f, 48);
   const render::RenderResult r = device.render(s, cam, settings);
   ASSERT_EQ(r.captured.resolution, param.shadow_map_size);
@@ -66,7 +72,8 @@ TEST_P(SoftVisibilityGLTest, GpuMatchesCpuReference) {
   const Hsm hsm = build_hsm(sm);
   const LightShape light = render::light_shape(r.captured.params);
   const glm::mat4 view = r.captured.params.shadow_view;
-  int compared = 0, off = 0, penumbra = 0;
+  const std::vector<ShadowMapData> levels = hsm_level_maps(sm, hsm);
+  int compared = 0, off = 0, penumbra = 0, kernel_off = 0;
   double worst = 0.0;
   for (size_t i = 0; i < size_t(48 * 48); ++i) {
     const glm::vec3 pw(r.position[3 * i], r.position[3 * i + 1], r.position[3 * i + 2]);
@@ -80,6 +87,10 @@ TEST_P(SoftVisibilityGLTest, GpuMatchesCpuReference) {
       const SsmResult res = ssm_visibility(sm, hsm, light, rc, 0.0f, param.integral);
       cpu = res.visibility;
       penumbra += res.cls == PixelClass::Penumbra;
+      // The debug pass shows the same classification and kernel of eq. (1).
+      const double k = 2.0 * std::max(res.kernel_half.x, res.kernel_half.y);
+      kernel_off += int(res.cls) != int(r.debug[4 * i]) ||
+                    (res.cls == PixelClass::Penumbra && std::abs(k - r.debug[4 * i + 2]) > 1e-3 * k + 1e-3);
     } else if (param.method == render::Method::Gbp06) {
       cpu = gbp06_visibility(sm, hsm, light, rc, param.integral);
     } else {
@@ -93,6 +104,9 @@ TEST_P(SoftVisibilityGLTest, GpuMatchesCpuReference) {
   EXPECT_EQ(compared, 48 * 48);
   if (param.method == render::Method::Ssm) {
     EXPECT_GT(penumbra, 100);
+    // Kernel borders that fall on an HSM texel border can round the other
+    // way in float (GPU) than in double (CPU): a few percent of the pixels.
+    EXPECT_LE(kernel_off, compared / 40);
   }
   // Stated tolerance: 0.02 per pixel on all but 1% of the pixels (receivers
   // exactly on a contour can flip the light centre's inside/outside test).
@@ -108,5 +122,42 @@ INSTANTIATE_TEST_SUITE_P(Methods, SoftVisibilityGLTest,
                                            Case{render::Method::Ssm, Integral::Weighted, 2.5f, 1024},
                                            Case{render::Method::Gbp06, Integral::Weighted, 2.5f},
                                            Case{render::Method::Pcss, Integral::Weighted, 2.5f}));
+
+}  // namespace
+
+namespace {
+
+// The GPU HSM (hsm.comp) against the CPU's, level by level.
+TEST(HsmGLTest, MatchesTheCpuHsm) {
+  gl::RenderThread thread({.debug = true});
+  ShadowMapData sm;
+  sm.resolution = 64;
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<float> U(0.5f, 9.0f);
+  for (int k = 0; k < 64 * 64; ++k) sm.depth.push_back(k % 13 == 0 ? std::numeric_limits<float>::infinity() : U(rng));
+  const Hsm cpu = build_hsm(sm);
+  const std::vector<std::vector<float>> gpu = thread.run([&] {
+    gl::Texture2D map(GL_R32F, 64, 64);
+    glTextureSubImage2D(map.id(), 0, 0, 0, 64, 64, GL_RED, GL_FLOAT, sm.depth.data());
+    render::HsmPass pass;
+    pass.execute(map);
+    std::vector<std::vector<float>> levels;
+    for (int l = 0; l <= cpu.top(); ++l) {
+      const int n = 64 >> l;
+      std::vector<float> v(size_t(n) * size_t(n) * 2);
+      glGetTextureImage(pass.hsm().id(), l, GL_RG, GL_FLOAT, GLsizei(v.size() * 4), v.data());
+      levels.push_back(std::move(v));
+    }
+    return levels;
+  });
+  for (int l = 0; l <= cpu.top(); ++l)
+    for (int j = 0; j < cpu.size[size_t(l)]; ++j)
+      for (int i = 0; i < cpu.size[size_t(l)]; ++i) {
+        const size_t k = 2 * (size_t(j) * size_t(cpu.size[size_t(l)]) + size_t(i));
+        ASSERT_EQ(gpu[size_t(l)][k], cpu.at(l, i, j).x) << "level " << l << " texel " << i << "," << j;
+        ASSERT_EQ(gpu[size_t(l)][k + 1], cpu.at(l, i, j).y) << "level " << l;
+      }
+  EXPECT_TRUE(thread.debug_log().take().empty());
+}
 
 }  // namespace

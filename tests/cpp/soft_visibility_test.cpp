@@ -162,3 +162,70 @@ TEST(SoftVisibilityTest, TiltedReceiverDoesNotShadowItself) {
 }
 
 }  // namespace
+
+namespace {
+
+// Section 5.1 on the CPU (the GPU port is to come, issue 4).
+TEST(AdaptiveVisibilityTest, FinestLevelIsSsm) {
+  const Synthetic syn(256, 0.5, 0.25);
+  const auto levels = hsm_level_maps(syn.sm, syn.hsm);
+  for (int k = 0; k < 21; ++k) {
+    const Receiver r = syn.receiver({-1.5123 + 3.0 * k / 20.0, 0.1});
+    const double ssm = ssm_visibility(syn.sm, syn.hsm, syn.light, r, 0.0f, Integral::Weighted).visibility;
+    // A threshold above any kernel keeps every receiver at level 0.
+    const AdaptiveResult a = adaptive_visibility(levels, syn.hsm, syn.light, r, {1e6, 0.05, 0.0f, Integral::Weighted});
+    EXPECT_EQ(a.lambda, 0.0);
+    EXPECT_DOUBLE_EQ(a.visibility, ssm);
+  }
+}
+
+TEST(AdaptiveVisibilityTest, CoarseLevelsStayCloseToTheExactPenumbra) {
+  const Synthetic syn(512, 0.5, 0.25);
+  const auto levels = hsm_level_maps(syn.sm, syn.hsm);
+  double err = 0.0, max_lambda = 0.0;
+  int n = 0;
+  for (int k = 0; k < 41; ++k) {
+    const Receiver r = syn.receiver({-1.5123 + 3.0 * k / 40.0, 0.1});
+    const AdaptiveResult a = adaptive_visibility(levels, syn.hsm, syn.light, r, {8.0, 0.05, 0.0f, Integral::Weighted});
+    if (a.cls != PixelClass::Penumbra) continue;
+    err += std::abs(a.visibility - syn.exact(r, Integral::Weighted));
+    max_lambda = std::max(max_lambda, a.lambda);
+    ++n;
+  }
+  ASSERT_GT(n, 10);
+  EXPECT_GT(max_lambda, 2.0);  // coarse levels were used
+  EXPECT_LT(err / n, 0.03);
+}
+
+TEST(AdaptiveVisibilityTest, BlendingRemovesTheStepAtALevelChange) {
+  // Receivers closely spaced along a line on which lambda crosses an integer
+  // for one of these thresholds (the tilted occluder makes z_occ vary).
+  const Synthetic syn(512, 0.5, 0.6);
+  const auto levels = hsm_level_maps(syn.sm, syn.hsm);
+  int transitions = 0;
+  for (double tk : {3.0, 4.2, 6.0, 8.5, 12.0, 17.0}) {
+    std::vector<double> lam, blended, stepped;
+    // beta wide against lambda's change between neighbouring receivers, so
+    // the blending region is sampled.
+    for (int k = 0; k <= 800; ++k) {
+      const Receiver r = syn.receiver({-1.3 + 2.6 * k / 800.0, 0.1});
+      const AdaptiveResult b = adaptive_visibility(levels, syn.hsm, syn.light, r, {tk, 0.25, 0.0f, Integral::Weighted});
+      const AdaptiveResult s = adaptive_visibility(levels, syn.hsm, syn.light, r, {tk, 0.0, 0.0f, Integral::Weighted});
+      lam.push_back(b.cls == PixelClass::Penumbra ? b.lambda : -1.0);
+      blended.push_back(b.visibility);
+      stepped.push_back(s.visibility);
+    }
+    for (size_t k = 1; k < lam.size(); ++k) {
+      if (lam[k] < 0.0 || lam[k - 1] < 0.0 || std::floor(lam[k]) == std::floor(lam[k - 1])) continue;
+      const double step = std::abs(stepped[k] - stepped[k - 1]);
+      if (step < 0.01) continue;  // the two levels happen to agree here
+      ++transitions;
+      // Without blending the level change shows; with it both sides meet
+      // halfway, so at most half the step is left.
+      EXPECT_LE(std::abs(blended[k] - blended[k - 1]), 0.5 * step + 2e-3) << "tk " << tk << " at " << k;
+    }
+  }
+  EXPECT_GT(transitions, 0);
+}
+
+}  // namespace

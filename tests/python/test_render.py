@@ -234,3 +234,17 @@ def test_soft_methods_keep_hard_shadows_for_other_light_types(native, context):
     with pytest.warns(UserWarning, match="Bulb"):
         out = context.render(s, native.Camera(view, proj, 16, 16), method="SSM")
     assert out["visibility"].min() == 0.0
+
+
+def test_debug_output_shows_the_classification_and_kernel(native, context):
+    view, proj = look_down(extent=6.0, height=3.0)
+    out = context.render(soft_scene(native), native.Camera(view, proj, 32, 32), method="SSM",
+                         shadow_map_size=256, debug=True)
+    d = out["debug"]
+    assert d.shape == (32, 32, 4)
+    cls, kernel, computed = d[..., 0], d[..., 2], d[..., 3]
+    assert set(np.unique(cls)) <= {0.0, 1.0, 2.0} and (cls == 2).any() and (cls == 0).any()
+    assert np.all(computed == (cls == 2))
+    assert kernel[cls == 2].min() > 0.0
+    v = out["visibility"]
+    assert np.all(v[cls == 0] == 1.0) and np.all(v[cls == 1] == 0.0)
