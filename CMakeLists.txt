@@ -62,7 +62,8 @@ add_library(assm_core STATIC
   native/core/scene.cpp
   native/core/contour.cpp
   native/core/radial_integration.cpp
-  native/core/soft_visibility.cpp)
+  native/core/soft_visibility.cpp
+  native/core/primitives.cpp)
 target_include_directories(assm_core PUBLIC ${CMAKE_SOURCE_DIR}/native)
 target_link_libraries(assm_core PUBLIC glm::glm)
 target_compile_options(assm_core PRIVATE ${ASSM_WARNINGS})

@@ -3,6 +3,7 @@
 // (the paper reports 4 to 10 times faster on the CPU), and the GL visibility
 // pass of SSM, GBP06 and HARD, all measured in one run on synthetic scenes.
 //   build/assm_bench_visibility
+#include "core/primitives.h"
 #include "core/soft_visibility.h"
 #include "render/device.h"
 #include "render/light_params.h"
@@ -19,31 +20,6 @@ using namespace assm;
 
 namespace {
 
-Mesh square(float side, float height, float cx, float cy) {
-  const float h = 0.5f * side;
-  const std::vector<float> p = {cx - h, cy - h, height, cx + h, cy - h, height, cx + h, cy + h, height, cx - h, cy + h, height};
-  const std::vector<uint32_t> t = {0, 1, 2, 0, 2, 3};
-  return make_mesh(p, t, {}, {});
-}
-
-Mesh sphere(glm::vec3 c, float r, int seg, int rings) {
-  std::vector<float> p;
-  std::vector<uint32_t> t;
-  for (int i = 0; i <= rings; ++i)
-    for (int j = 0; j <= seg; ++j) {
-      const double th = std::numbers::pi * i / rings, ph = 2.0 * std::numbers::pi * j / seg;
-      p.insert(p.end(), {c.x + r * float(std::sin(th) * std::cos(ph)), c.y + r * float(std::sin(th) * std::sin(ph)),
-                         c.z + r * float(std::cos(th))});
-    }
-  for (int i = 0; i < rings; ++i)
-    for (int j = 0; j < seg; ++j) {
-      const uint32_t a = uint32_t(i * (seg + 1) + j), b = a + uint32_t(seg + 1);
-      if (i > 0) t.insert(t.end(), {a, b, a + 1});
-      if (i + 1 < rings) t.insert(t.end(), {a + 1, b, b + 1});
-    }
-  return make_mesh(p, t, {}, {});
-}
-
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -57,9 +33,9 @@ int main() {
               "ratio", "HARD ms", "GBP06 ms", "SSM ms", "GBP/SSM", "SSM/HARD");
   for (float light_size : {0.5f, 1.5f, 3.0f}) {
     Scene s;
-    s.add_instance({.mesh = s.add_mesh(square(10.0f, 0.0f, 0.0f, 0.0f))});
-    s.add_instance({.mesh = s.add_mesh(sphere({-0.6f, 0.0f, 1.2f}, 0.45f, 32, 16))});
-    s.add_instance({.mesh = s.add_mesh(square(0.7f, 0.8f, 0.7f, 0.4f))});
+    s.add_instance({.mesh = s.add_mesh(square_mesh(10.0f, 0.0f))});
+    s.add_instance({.mesh = s.add_mesh(uv_sphere_mesh({-0.6f, 0.0f, 1.2f}, 0.45f, 32, 16))});
+    s.add_instance({.mesh = s.add_mesh(square_mesh(0.7f, 0.8f, 0.7f, 0.4f))});
     Light l;
     l.type = LightType::Area;
     l.size = light_size;

@@ -1,5 +1,6 @@
 #pragma once
 // Small scenes with answers known in closed form, for the *GLTest suites.
+#include "core/primitives.h"
 #include "core/scene.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -10,11 +11,7 @@ namespace assm::test {
 
 // A square of side `side` in the plane z = height, centred at (cx, cy).
 inline Mesh square(float side, float height, float cx = 0, float cy = 0) {
-  const float h = 0.5f * side;
-  const std::vector<float> p = {cx - h, cy - h, height, cx + h, cy - h, height,
-                                cx + h, cy + h, height, cx - h, cy + h, height};
-  const std::vector<uint32_t> t = {0, 1, 2, 0, 2, 3};
-  return make_mesh(p, t, {}, {});
+  return square_mesh(side, height, cx, cy);
 }
 
 inline Light area_light(float side, float height, float power) {

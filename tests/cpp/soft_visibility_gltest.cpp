@@ -18,23 +18,6 @@ namespace {
 
 using namespace assm;
 
-Mesh uv_sphere(glm::vec3 c, float radius, int seg = 24, int rings = 12) {
-  std::vector<float> p;
-  std::vector<uint32_t> t;
-  for (int r = 0; r <= rings; ++r)
-    for (int s = 0; s <= seg; ++s) {
-      const double th = std::numbers::pi * r / rings, ph = 2.0 * std::numbers::pi * s / seg;
-      p.insert(p.end(), {c.x + radius * float(std::sin(th) * std::cos(ph)), c.y + radius * float(std::sin(th) * std::sin(ph)),
-                         c.z + radius * float(std::cos(th))});
-    }
-  for (int r = 0; r < rings; ++r)
-    for (int s = 0; s < seg; ++s) {
-      const uint32_t a = uint32_t(r * (seg + 1) + s), b = a + uint32_t(seg + 1);
-      t.insert(t.end(), {a, b, a + 1, a + 1, b, b + 1});
-    }
-  return make_mesh(p, t, {}, {});
-}
-
 struct Case {
   render::Method method;
   Integral integral;
@@ -49,7 +32,7 @@ TEST_P(SoftVisibilityGLTest, GpuMatchesCpuReference) {
   render::Device device({.debug = true});
   Scene s;
   s.add_instance({.mesh = s.add_mesh(test::square(8.0f, 0.0f))});
-  s.add_instance({.mesh = s.add_mesh(uv_sphere({0.3f, -0.2f, 0.9f}, 0.45f))});
+  s.add_instance({.mesh = s.add_mesh(uv_sphere_mesh({0.3f, -0.2f, 0.9f}, 0.45f))});
   s.add_instance({.mesh = s.add_mesh(test::square(0.6f, 1.4f, -0.6f, 0.4f))});
   // Heights chosen off round numbers: kernel borders that fall exactly on an
   // HSM texel border round differently in float (GPU) and double (CPU).
