@@ -86,7 +86,8 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
                     native_scene, camera, method=settings.method,
                     shadow_map_size=settings.shadow_map_size, bias=settings.shadow_bias,
                     contour_t=settings.contour_t, integral=settings.integral,
-                    light_samples=settings.light_samples)
+                    light_samples=settings.light_samples,
+                    kernel_threshold=settings.kernel_threshold, blend_width=settings.blend_width)
             notes += [str(w.message) for w in caught]
         except Exception as e:  # shown to the user, never a crash
             self.report({"ERROR"}, f"Adaptive Soft Shadows: {e}")
@@ -121,6 +122,8 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
                              "shadow_bias": settings.shadow_bias,
                              "integral": settings.integral, "contour_t": settings.contour_t,
                              "light_samples": settings.light_samples,
+                             "kernel_threshold": settings.kernel_threshold,
+                             "blend_width": settings.blend_width,
                              "width": width, "height": height},
                 "lights": light_names,
                 "gpu_ms": stats["gpu_ms"],
@@ -161,6 +164,8 @@ class RENDER_PT_adaptive_ssm(bpy.types.Panel):
         layout.prop(s, "integral")
         layout.prop(s, "contour_t")
         layout.prop(s, "light_samples")
+        layout.prop(s, "kernel_threshold")
+        layout.prop(s, "blend_width")
         layout.prop(s, "stats_path")
 
 

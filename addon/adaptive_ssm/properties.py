@@ -9,6 +9,9 @@ METHODS = [
     ("GBP06", "Back-Projection (GBP06)", "Guennebaud et al. 2006: every occluding sample back-projected "
               "with gap filling; the baseline that overestimates shadows"),
     ("PCSS", "PCSS", "Percentage-closer soft shadows (Fernando 2005): blocker search, penumbra estimate, PCF"),
+    ("ADAPTIVE", "Adaptive", "SSM with the light-space multi-resolution of section 5.1: the kernel is "
+                 "kept near Kernel Threshold texels by reading coarser HSM levels, blended across level "
+                 "changes (the screen-space part of section 5.2 comes later)"),
     ("REFERENCE", "Reference", "Ground truth: one hard shadow map per stratified point on the light "
                   "(Light Samples), as in the paper's figure 1; slow"),
 ]
@@ -40,6 +43,14 @@ class AdaptiveSSMSettings(bpy.types.PropertyGroup):
     light_samples: bpy.props.IntProperty(
         name="Light Samples", default=1024, min=1, max=65536,
         description="Hard shadow maps per light for the Reference method (the paper's figure 1 uses 1024)")
+    kernel_threshold: bpy.props.FloatProperty(
+        name="Kernel Threshold", default=16.0, min=1.0, soft_max=64.0, max=4096.0,
+        description="Adaptive: the largest kernel in texels before a coarser HSM level is used "
+                    "(t_k of equation 2, section 5.1)")
+    blend_width: bpy.props.FloatProperty(
+        name="Level Blending", default=0.05, min=0.0, max=0.5,
+        description="Adaptive: width beta of the blending between two HSM levels, so no step shows "
+                    "where the level changes (section 5.1)")
     stats_path: bpy.props.StringProperty(
         name="Stats File", subtype="FILE_PATH", default="",
         description="When set, every render writes a JSON file here with the stage timings, "

@@ -31,12 +31,15 @@ class Context {
 
   py::dict render(const Scene& scene, const Camera& camera, const std::string& method,
                   int shadow_map_size, float bias, bool depth, bool normal, float contour_t,
-                  const std::string& integral, int light_samples, bool debug) {
+                  const std::string& integral, int light_samples, float kernel_threshold,
+                  float blend_width, bool debug) {
     render::RenderSettings s;
     s.method = render::method_from_string(method);
     s.contour_t = contour_t;
     s.integral = render::integral_from_string(integral);
     s.light_samples = light_samples;
+    s.kernel_threshold = kernel_threshold;
+    s.blend_width = blend_width;
     s.want_debug = debug;
     s.shadow_map_size = shadow_map_size;
     s.bias_scale = bias;
@@ -64,6 +67,8 @@ class Context {
     stats["settings"] = py::dict(py::arg("method") = method, py::arg("shadow_map_size") = shadow_map_size,
                                  py::arg("bias") = bias, py::arg("contour_t") = contour_t,
                                  py::arg("integral") = integral, py::arg("light_samples") = light_samples,
+                                 py::arg("kernel_threshold") = kernel_threshold,
+                                 py::arg("blend_width") = blend_width,
                                  py::arg("width") = r.width, py::arg("height") = r.height);
     out["stats"] = stats;
     return out;
@@ -84,9 +89,11 @@ void bind_context(py::module_& m) {
       .def("render", &Context::render, py::arg("scene"), py::arg("camera"), py::arg("method") = "HARD",
            py::arg("shadow_map_size") = 2048, py::arg("bias") = 1.0f, py::arg("depth") = false,
            py::arg("normal") = false, py::arg("contour_t") = 0.0f, py::arg("integral") = "WEIGHTED",
-           py::arg("light_samples") = 1024, py::arg("debug") = false,
+           py::arg("light_samples") = 1024, py::arg("kernel_threshold") = 16.0f,
+           py::arg("blend_width") = 0.05f, py::arg("debug") = false,
            "Renders the scene. method: NONE, HARD, SSM (the paper's sections 3-4), GBP06, PCSS or "
-           "REFERENCE (light_samples hard shadow maps); integral: WEIGHTED (irradiance) or AREA; "
+           "REFERENCE (light_samples hard shadow maps) or ADAPTIVE (SSM with section 5.1's light-space "
+           "multi-resolution: kernel_threshold tk, blend_width beta); integral: WEIGHTED (irradiance) or AREA; "
            "contour_t in [-1, 1] (section 4.1). Returns a dict of numpy arrays (row 0 at the top): 'combined' "
            "(H, W, 4) float32, 'visibility' (H, W), on request 'depth' (H, W) and 'normal' "
            "(H, W, 3); and 'stats': per-stage milliseconds from GPU timer queries ('gpu_ms') and as wall time up to glFinish ('stage_ms'; the one to read on llvmpipe), counters, warnings and settings.")

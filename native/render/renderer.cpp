@@ -47,13 +47,15 @@ void check_gl(const char* stage) {
 namespace {
 const std::pair<const char*, Method> kMethods[] = {
     {"NONE", Method::None}, {"HARD", Method::Hard},   {"SSM", Method::Ssm},
-    {"GBP06", Method::Gbp06}, {"PCSS", Method::Pcss}, {"REFERENCE", Method::Reference}};
+    {"GBP06", Method::Gbp06}, {"PCSS", Method::Pcss}, {"REFERENCE", Method::Reference},
+    {"ADAPTIVE", Method::Adaptive}};
 }
 
 Method method_from_string(const std::string& s) {
   for (const auto& [name, m] : kMethods)
     if (s == name) return m;
-  throw std::invalid_argument("unknown shadow method '" + s + "' (NONE, HARD, SSM, GBP06, PCSS or REFERENCE)");
+  throw std::invalid_argument("unknown shadow method '" + s +
+                              "' (NONE, HARD, SSM, GBP06, PCSS, REFERENCE or ADAPTIVE)");
 }
 
 std::string to_string(Method m) {
@@ -101,6 +103,10 @@ void Renderer::check_limits(const Camera& camera, const RenderSettings& s) const
     throw std::invalid_argument("bias must be in [0, 1000)");
   if (!(s.contour_t >= -1.0f && s.contour_t <= 1.0f))
     throw std::invalid_argument("contour t must be in [-1, 1]");
+  if (!(s.kernel_threshold >= 1.0f && s.kernel_threshold <= 4096.0f))
+    throw std::invalid_argument("kernel threshold tk must be in [1, 4096] texels");
+  if (!(s.blend_width >= 0.0f && s.blend_width <= 0.5f))
+    throw std::invalid_argument("blend width beta must be in [0, 0.5]");
   if (s.light_samples < 1 || s.light_samples > 65536)
     throw std::invalid_argument("light_samples must be in [1, 65536], got " + std::to_string(s.light_samples));
 }
@@ -151,7 +157,8 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
 
   const Bounds bounds = scene.bounds();
   uint32_t shadow_maps = 0;
-  const bool soft = s.method == Method::Ssm || s.method == Method::Gbp06 || s.method == Method::Pcss;
+  const bool soft = s.method == Method::Ssm || s.method == Method::Gbp06 || s.method == Method::Pcss ||
+                    s.method == Method::Adaptive;
   // Soft methods need a power-of-two map for the HSM's mip chain.
   const int map_size = soft ? int(std::bit_ceil(unsigned(s.shadow_map_size))) : s.shadow_map_size;
   if (map_size != s.shadow_map_size)
@@ -167,8 +174,9 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
     const bool soft_here = (soft || s.method == Method::Reference) && area;
     if ((soft || s.method == Method::Reference) && !area && shadowed)
       r.warnings.push_back("light '" + light.name + "': soft shadows for this light type come later; hard shadows used");
-    const gpu::LightParams lp = make_light_params(light, frustum, shadowed, soft_here ? map_size : s.shadow_map_size,
-                                                  s.bias_scale, s.contour_t, int(s.integral));
+    gpu::LightParams lp = make_light_params(light, frustum, shadowed, soft_here ? map_size : s.shadow_map_size,
+                                            s.bias_scale, s.contour_t, int(s.integral));
+    lp.adaptive = glm::vec4(s.kernel_threshold, s.blend_width, 0.0f, 0.0f);
     glNamedBufferSubData(light_ubo_.id(), 0, sizeof(lp), &lp);
     const gl::Texture2D* v_buffer = nullptr;
     if (lp.shadow.x > 0.0f && s.method == Method::Reference && area) {

@@ -27,10 +27,11 @@ enum class Method : uint32_t {
   Ssm = ASSM_METHOD_SSM,            // the paper's visibility at the finest level
   Gbp06 = ASSM_METHOD_GBP06,        // Guennebaud et al. 2006 back-projection
   Pcss = ASSM_METHOD_PCSS,          // Fernando 2005
-  Reference = ASSM_METHOD_REFERENCE // many hard shadow maps over the light
+  Reference = ASSM_METHOD_REFERENCE, // many hard shadow maps over the light
+  Adaptive = ASSM_METHOD_ADAPTIVE    // SSM with section 5.1's light-space multi-resolution
 };
 
-// "NONE", "HARD", "SSM", "GBP06", "PCSS", "REFERENCE"
+// "NONE", "HARD", "SSM", "GBP06", "PCSS", "REFERENCE", "ADAPTIVE"
 Method method_from_string(const std::string& s);
 std::string to_string(Method m);
 Integral integral_from_string(const std::string& s);  // "AREA", "WEIGHTED"
@@ -42,7 +43,9 @@ struct RenderSettings {
   float contour_t = 0.0f;      // section 4.1's t in [-1, 1]
   Integral integral = Integral::Weighted;
   int light_samples = 1024;    // REFERENCE
-  bool want_debug = false;     // per-pixel class, (lambda), kernel width, computed
+  float kernel_threshold = 16.0f;  // ADAPTIVE: tk of eq. (2), texels
+  float blend_width = 0.05f;       // ADAPTIVE: beta of section 5.1
+  bool want_debug = false;     // per-pixel class, lambda, kernel width, computed
   bool want_depth = false;
   bool want_normal = false;
   bool want_position = false;  // world positions (tests)

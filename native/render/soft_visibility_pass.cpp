@@ -1,6 +1,7 @@
 #include "render/soft_visibility_pass.h"
 
 #include "gl/program.h"
+#include "shaders/gpu_types.h"
 #include "render/hard_visibility_pass.h"
 
 #include <string>
@@ -32,19 +33,26 @@ void SoftVisibilityPass::execute(int method, const gl::Texture2D& position, cons
   glBindTextureUnit(1, normal.id());
   glBindTextureUnit(2, shadow_map.id());
   glBindTextureUnit(4, hsm.id());
-  glBindImageTexture(0, v_buffer_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  glBindImageTexture(0, v_buffer_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32F);
   glBindImageTexture(1, state_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
   glBindImageTexture(2, debug_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, unfinished_.id());
-  GLuint unfinished = 1;
-  for (passes_ = 0; unfinished > 0 && passes_ < kMaxPasses; ++passes_) {
-    const GLuint zero = 0;
-    glNamedBufferSubData(unfinished_.id(), 0, sizeof(zero), &zero);
-    glProgramUniform1i(program, u_pass, passes_);
-    dispatch_pixels(w, h);
-    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT |
-                    GL_TEXTURE_FETCH_BARRIER_BIT);
-    glGetNamedBufferSubData(unfinished_.id(), 0, sizeof(unfinished), &unfinished);
+  const GLint u_stage = glGetUniformLocation(program, "u_stage");
+  passes_ = 0;
+  // ADAPTIVE: stage 0 at level floor(lambda), stage 1 at the blended level.
+  const int stages = method == ASSM_METHOD_ADAPTIVE ? 2 : 1;
+  for (int stage = 0; stage < stages; ++stage) {
+    glProgramUniform1i(program, u_stage, stage);
+    GLuint unfinished = 1;
+    for (int pass = 0; unfinished > 0 && pass < kMaxPasses; ++pass, ++passes_) {
+      const GLuint zero = 0;
+      glNamedBufferSubData(unfinished_.id(), 0, sizeof(zero), &zero);
+      glProgramUniform1i(program, u_pass, pass);
+      dispatch_pixels(w, h);
+      glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT |
+                      GL_TEXTURE_FETCH_BARRIER_BIT);
+      glGetNamedBufferSubData(unfinished_.id(), 0, sizeof(unfinished), &unfinished);
+    }
   }
 }
 

@@ -10,11 +10,11 @@ namespace assm::render {
 
 class SoftVisibilityPass {
  public:
-  // `method` is ASSM_METHOD_SSM, _GBP06 or _PCSS.
+  // `method` is ASSM_METHOD_SSM, _GBP06, _PCSS or _ADAPTIVE.
   void execute(int method, const gl::Texture2D& position, const gl::Texture2D& normal,
                const gl::Texture2D& shadow_map, const gl::Texture2D& hsm);
   const gl::Texture2D& v_buffer() const { return v_buffer_; }
-  // Per pixel: class (0 lit, 1 umbra, 2 penumbra), 0, kernel width, computed.
+  // Per pixel: class (0 lit, 1 umbra, 2 penumbra), lambda, kernel width, computed.
   const gl::Texture2D& debug() const { return debug_; }
   // Dispatches the last execute() needed (see soft_visibility.comp).
   int passes() const { return passes_; }

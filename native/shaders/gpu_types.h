@@ -32,6 +32,7 @@ using mat4 = glm::mat4;
 #define ASSM_METHOD_GBP06 3
 #define ASSM_METHOD_PCSS 4
 #define ASSM_METHOD_REFERENCE 5
+#define ASSM_METHOD_ADAPTIVE 6
 
 // Per-edge integrals of section 4.2.
 #define ASSM_INTEGRAL_AREA 0
@@ -72,10 +73,11 @@ struct LightParams {
   vec4 soft;             // x polygon vertex count, y half extent along x, z along y,
                          // w tan of the shadow frustum's half angle
   vec4 soft_params;      // x contour t, y ASSM_INTEGRAL_*, z shadow-map resolution, w bias scale
+  vec4 adaptive;         // x kernel threshold tk in texels (eq. 2), y blending width beta (5.1)
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(FrameParams) == 2 * 64 + 3 * 16);
-static_assert(sizeof(LightParams) == 6 * 16 + 2 * 64 + 16 + 8 * 16 + 2 * 16);
+static_assert(sizeof(LightParams) == 6 * 16 + 2 * 64 + 16 + 8 * 16 + 3 * 16);
 }  // namespace assm::gpu
 #endif

@@ -27,10 +27,46 @@ vec3 R_n = vec3(0.0, 0.0, 1.0);   // unit normal
 float R_bias = 0.0;               // metres
 float R_res = 1.0;                // shadow-map resolution
 float R_tan = 1.0;                // tan of the frustum's half angle
+// Section 5.1: the HSM level the contour walk reads (its min depths), and
+// the level-0 values that set_level() scales.
+int R_level = 0;
+float R_res0 = 1.0;
+float R_bias0 = 0.0;
+
+// Reads HSM level L as the shadow map: texels of 2^L, the min depth, and a
+// depth bias grown with the texel (core/soft_visibility.h receiver_at_level).
+void set_level(int level) {
+  R_level = level;
+  R_res = R_res0 / exp2(float(level));
+  R_bias = level > 0 ? R_bias0 * 1.5 * exp2(float(level)) : R_bias0;
+}
+
+// texelFetch with a level that differs between neighbouring pixels (ADAPTIVE
+// picks one per pixel) reads wrong texels on Mesa llvmpipe: its SIMD lanes
+// seem to share one level. Each fetch below has a constant level instead.
+vec2 hsm_fetch(ivec2 t, int l) {
+  switch (l) {
+    case 0: return texelFetch(hsm, t, 0).rg;
+    case 1: return texelFetch(hsm, t, 1).rg;
+    case 2: return texelFetch(hsm, t, 2).rg;
+    case 3: return texelFetch(hsm, t, 3).rg;
+    case 4: return texelFetch(hsm, t, 4).rg;
+    case 5: return texelFetch(hsm, t, 5).rg;
+    case 6: return texelFetch(hsm, t, 6).rg;
+    case 7: return texelFetch(hsm, t, 7).rg;
+    case 8: return texelFetch(hsm, t, 8).rg;
+    case 9: return texelFetch(hsm, t, 9).rg;
+    case 10: return texelFetch(hsm, t, 10).rg;
+    case 11: return texelFetch(hsm, t, 11).rg;
+    case 12: return texelFetch(hsm, t, 12).rg;
+    case 13: return texelFetch(hsm, t, 13).rg;
+    default: return texelFetch(hsm, t, 14).rg;
+  }
+}
 
 float depth_at(ivec2 t) {
   if (any(lessThan(t, ivec2(0))) || any(greaterThanEqual(t, ivec2(int(R_res))))) return INF;
-  return texelFetch(shadow_map, t, 0).r;
+  return R_level == 0 ? texelFetch(shadow_map, t, 0).r : hsm_fetch(t, R_level).r;
 }
 
 vec3 sample_position(vec2 texel_coords, float z) {
@@ -54,9 +90,9 @@ vec2 back_project(vec3 x) {
 }
 
 vec2 hsm_at(int l, ivec2 t) {
-  ivec2 n = textureSize(hsm, l);
+  ivec2 n = max(ivec2(int(R_res0)) >> l, ivec2(1));
   if (any(lessThan(t, ivec2(0))) || any(greaterThanEqual(t, n))) return vec2(INF);
-  return texelFetch(hsm, t, l).rg;
+  return hsm_fetch(t, l);
 }
 
 int hsm_top() { return textureQueryLevels(hsm) - 1; }
@@ -257,8 +293,8 @@ ivec2 holder_texel(ivec2 t, int k) { return t + ivec2((k == 1 || k == 2) ? 1 : 0
 
 // True when the tile of 8x8 blocks at `t0` has no occluder (HSM level 3).
 bool tile_is_empty(ivec2 t0) {
-  int l = min(3, hsm_top());
-  ivec2 lo = t0 >> l, hi = (t0 + 8) >> l;
+  int l = min(R_level + 3, hsm_top());
+  ivec2 lo = t0 >> (l - R_level), hi = (t0 + 8) >> (l - R_level);
   float m = INF;
   g_iter += 4;
   for (int j = lo.y; j <= hi.y; ++j)
@@ -271,8 +307,8 @@ bool tile_is_empty(ivec2 t0) {
 // tangent-plane test passed at the 8 corners of the tile's (x, y, depth)
 // box, which bound n.(s - p) since it is multilinear in x, y and z.
 bool tile_is_full(ivec2 t0) {
-  int l = min(3, hsm_top());
-  ivec2 lo = t0 >> l, hi = (t0 + 8) >> l;
+  int l = min(R_level + 3, hsm_top());
+  ivec2 lo = t0 >> (l - R_level), hi = (t0 + 8) >> (l - R_level);
   vec2 b = vec2(INF, -INF);
   g_iter += 12;
   for (int j = lo.y; j <= hi.y; ++j)
@@ -343,6 +379,51 @@ KernelWalk kernel_walk(ivec2 lo, ivec2 hi) {
   k.t0 = lo & ~7;
   k.tiles = max((hi - k.t0) / 8 + 1, ivec2(0));
   return k;
+}
+
+// Section 5.1: the continuous level lambda of eq. (3) from z_occ, a bilinear
+// filtering of the occluder depths in the HSM level that the conservative
+// kernel width w (level-0 texels) selects by eq. (2). Call at level 0.
+float continuous_level(float w, float tk) {
+  int top = hsm_top();
+  int l0 = clamp(int(floor(log2(max(w / tk, 1.0)))), 0, top);
+  vec2 c = image_coords(R_p) / exp2(float(l0)) - 0.5;
+  vec2 f = c - floor(c);
+  ivec2 i0 = ivec2(floor(c));
+  float sum = 0.0, weight = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    ivec2 d = ivec2(k & 1, k >> 1);
+    float z = hsm_at(l0, i0 + d).x;
+    float wk = (d.x == 1 ? f.x : 1.0 - f.x) * (d.y == 1 ? f.y : 1.0 - f.y);
+    if (z < -R_p.z - R_bias && wk > 0.0) {
+      sum += wk * z;
+      weight += wk;
+    }
+  }
+  float w_smooth = w;  // no occluder texel near p': the conservative width
+  if (weight > 0.0)
+    w_smooth = 2.0 * max(light.soft.y, light.soft.z) * (1.0 / (sum / weight) + 1.0 / R_p.z) * R_res / (2.0 * R_tan);
+  return clamp(log2(max(w_smooth, 1e-9) / tk), 0.0, float(top));
+}
+
+// Section 5.1's pseudo-code: level la = floor(lambda), and within beta of a
+// level change the neighbouring level lb with weight wb (lb = -1: none). The
+// paper's second weight reads (d / beta) / 2, which exceeds 1 near d = 1;
+// (1 - (1 - d) / beta) / 2 meets the next level's (1 - d' / beta) / 2 at 1/2,
+// so the result is continuous.
+void blend_levels(float lambda, float beta, out int la, out int lb, out float wb) {
+  int top = hsm_top();
+  la = min(int(floor(lambda)), top);
+  float d = lambda - float(la);
+  lb = -1;
+  wb = 0.0;
+  if (d < beta && la > 0) {
+    lb = la - 1;
+    wb = (1.0 - d / beta) / 2.0;
+  } else if (1.0 - d < beta && la < top) {
+    lb = la + 1;
+    wb = (1.0 - (1.0 - d) / beta) / 2.0;
+  }
 }
 
 // Section 4: adds the contour edges' radial integrals to `visible`, from the

@@ -74,6 +74,12 @@ TEST_P(SoftVisibilityGLTest, GpuMatchesCpuReference) {
       const double k = 2.0 * std::max(res.kernel_half.x, res.kernel_half.y);
       kernel_off += int(res.cls) != int(r.debug[4 * i]) ||
                     (res.cls == PixelClass::Penumbra && std::abs(k - r.debug[4 * i + 2]) > 1e-3 * k + 1e-3);
+    } else if (param.method == render::Method::Adaptive) {
+      const AdaptiveResult res = adaptive_visibility(levels, hsm, light, rc, {16.0, 0.05, 0.0f, param.integral});
+      cpu = res.visibility;
+      penumbra += res.cls == PixelClass::Penumbra;
+      // The debug pass shows the same continuous level lambda (eq. 3).
+      if (res.cls == PixelClass::Penumbra) kernel_off += std::abs(res.lambda - r.debug[4 * i + 1]) > 0.01;
     } else if (param.method == render::Method::Gbp06) {
       cpu = gbp06_visibility(sm, hsm, light, rc, param.integral);
     } else {
@@ -85,7 +91,7 @@ TEST_P(SoftVisibilityGLTest, GpuMatchesCpuReference) {
     ++compared;
   }
   EXPECT_EQ(compared, 48 * 48);
-  if (param.method == render::Method::Ssm) {
+  if (param.method == render::Method::Ssm || param.method == render::Method::Adaptive) {
     EXPECT_GT(penumbra, 100);
     // Kernel borders that fall on an HSM texel border can round the other
     // way in float (GPU) than in double (CPU): a few percent of the pixels.
@@ -103,6 +109,8 @@ INSTANTIATE_TEST_SUITE_P(Methods, SoftVisibilityGLTest,
                                            Case{render::Method::Ssm, Integral::Area, 2.5f},
                                            Case{render::Method::Ssm, Integral::Weighted, 2.5f},
                                            Case{render::Method::Ssm, Integral::Weighted, 2.5f, 1024},
+                                           Case{render::Method::Adaptive, Integral::Weighted, 2.5f, 1024},
+                                           Case{render::Method::Adaptive, Integral::Area, 1.0f, 512},
                                            Case{render::Method::Gbp06, Integral::Weighted, 2.5f},
                                            Case{render::Method::Pcss, Integral::Weighted, 2.5f}));
 
