@@ -44,7 +44,7 @@ class AdaptiveSSMSettings(bpy.types.PropertyGroup):
         name="Light Samples", default=1024, min=1, max=65536,
         description="Hard shadow maps per light for the Reference method (the paper's figure 1 uses 1024)")
     kernel_threshold: bpy.props.FloatProperty(
-        name="Kernel Threshold", default=16.0, min=1.0, soft_max=64.0, max=4096.0,
+        name="Kernel Threshold", default=32.0, min=1.0, soft_max=64.0, max=4096.0,
         description="Adaptive: the largest kernel in texels before a coarser HSM level is used "
                     "(t_k of equation 2, section 5.1)")
     blend_width: bpy.props.FloatProperty(

@@ -94,7 +94,7 @@ double contour_visibility(const ShadowMapData& map, const LightShape& light, con
 std::vector<ShadowMapData> hsm_level_maps(const ShadowMapData& sm, const Hsm& hsm);
 
 struct AdaptiveParams {
-  double tk = 16.0;     // kernel threshold in texels (eq. 2)
+  double tk = 32.0;     // kernel threshold in texels (eq. 2)
   double beta = 0.05;   // width of the level blending region (section 5.1)
   float t = 0.0f;       // contour t at the finest level; coarse levels use t = 1
   Integral integral = Integral::Weighted;

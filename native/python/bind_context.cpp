@@ -89,7 +89,7 @@ void bind_context(py::module_& m) {
       .def("render", &Context::render, py::arg("scene"), py::arg("camera"), py::arg("method") = "HARD",
            py::arg("shadow_map_size") = 2048, py::arg("bias") = 1.0f, py::arg("depth") = false,
            py::arg("normal") = false, py::arg("contour_t") = 0.0f, py::arg("integral") = "WEIGHTED",
-           py::arg("light_samples") = 1024, py::arg("kernel_threshold") = 16.0f,
+           py::arg("light_samples") = 1024, py::arg("kernel_threshold") = 32.0f,
            py::arg("blend_width") = 0.05f, py::arg("debug") = false,
            "Renders the scene. method: NONE, HARD, SSM (the paper's sections 3-4), GBP06, PCSS or "
            "REFERENCE (light_samples hard shadow maps) or ADAPTIVE (SSM with section 5.1's light-space "

@@ -43,7 +43,7 @@ struct RenderSettings {
   float contour_t = 0.0f;      // section 4.1's t in [-1, 1]
   Integral integral = Integral::Weighted;
   int light_samples = 1024;    // REFERENCE
-  float kernel_threshold = 16.0f;  // ADAPTIVE: tk of eq. (2), texels
+  float kernel_threshold = 32.0f;  // ADAPTIVE: tk of eq. (2), texels
   float blend_width = 0.05f;       // ADAPTIVE: beta of section 5.1
   bool want_debug = false;     // per-pixel class, lambda, kernel width, computed
   bool want_depth = false;

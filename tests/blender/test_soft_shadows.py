@@ -11,7 +11,7 @@ import pytest
 import bpy
 from conftest import BUNDLED, imaging, open_scene, reference, render_engine
 
-METHODS = ("REFERENCE", "HARD", "PCSS", "GBP06", "SSM")
+METHODS = ("REFERENCE", "HARD", "PCSS", "GBP06", "SSM", "ADAPTIVE")
 
 
 def render_methods(tmp_path, name):
@@ -52,3 +52,7 @@ def test_soft_shadow_quality(tmp_path, name):
     # make it slightly light where large occluders are close to the light).
     assert vs_ref["GBP06"][1] <= vs_ref["SSM"][1]
     assert -0.01 < vs_ref["SSM"][1] < 0.025
+    # Section 5.1 (issue 4): the light-space multi-resolution stays within
+    # +0.01 visibility RMSE of SSM against the same references.
+    for against in (vs_cycles, vs_ref):
+        assert against["ADAPTIVE"][0] < against["SSM"][0] + 0.01

@@ -44,6 +44,7 @@ TEST_P(SoftVisibilityGLTest, GpuMatchesCpuReference) {
   settings.want_position = settings.want_normal = true;
   settings.capture_light = 0;
   settings.want_debug = true;
+  settings.kernel_threshold = 16.0f;  // small, so that coarse HSM levels are exercised
   const Camera cam = test::top_camera(4.0f, 48);
   const render::RenderResult r = device.render(s, cam, settings);
   ASSERT_EQ(r.captured.resolution, param.shadow_map_size);

@@ -248,3 +248,18 @@ def test_debug_output_shows_the_classification_and_kernel(native, context):
     assert kernel[cls == 2].min() > 0.0
     v = out["visibility"]
     assert np.all(v[cls == 0] == 1.0) and np.all(v[cls == 1] == 0.0)
+
+
+def test_adaptive_matches_ssm_closely_and_validates_its_settings(native, context):
+    view, proj = look_down(extent=6.0, height=3.0)
+    cam = native.Camera(view, proj, 32, 32)
+    ssm = context.render(soft_scene(native), cam, method="SSM", shadow_map_size=512)["visibility"]
+    out = context.render(soft_scene(native), cam, method="ADAPTIVE", shadow_map_size=512,
+                         kernel_threshold=8.0, debug=True)
+    assert out["debug"][..., 1].max() >= 1.0  # coarser HSM levels were used
+    pen = (ssm > 0.02) & (ssm < 0.98)
+    assert np.sqrt(np.mean((out["visibility"][pen] - ssm[pen]) ** 2)) < 0.05
+    with pytest.raises(ValueError, match="kernel threshold"):
+        context.render(soft_scene(native), cam, method="ADAPTIVE", kernel_threshold=0.0)
+    with pytest.raises(ValueError, match="beta"):
+        context.render(soft_scene(native), cam, method="ADAPTIVE", blend_width=0.9)
