@@ -10,6 +10,9 @@ import numpy as np
 from . import export
 
 PASS_VISIBILITY = "Visibility"
+# Debug passes (scene.adaptive_ssm.debug_passes): channel of the native
+# debug image each one shows, for the first soft-shadowed light.
+DEBUG_PASSES = (("Shadow Class", 0), ("Shadow Level", 1), ("Shadow Kernel", 2), ("Shadow Computed", 3))
 
 _context = None  # one native Context per Blender session, reused by every render
 
@@ -63,6 +66,9 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
     def update_render_passes(self, scene=None, renderlayer=None):
         self.register_pass(scene, renderlayer, "Combined", 4, "RGBA", "COLOR")
         self.register_pass(scene, renderlayer, PASS_VISIBILITY, 1, "X", "VALUE")
+        if scene is not None and scene.adaptive_ssm.debug_passes:
+            for name, _ in DEBUG_PASSES:
+                self.register_pass(scene, renderlayer, name, 1, "X", "VALUE")
 
     def render(self, depsgraph):
         scene = depsgraph.scene
@@ -87,7 +93,8 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
                     shadow_map_size=settings.shadow_map_size, bias=settings.shadow_bias,
                     contour_t=settings.contour_t, integral=settings.integral,
                     light_samples=settings.light_samples,
-                    kernel_threshold=settings.kernel_threshold, blend_width=settings.blend_width)
+                    kernel_threshold=settings.kernel_threshold, blend_width=settings.blend_width,
+                    debug=settings.debug_passes)
             notes += [str(w.message) for w in caught]
         except Exception as e:  # shown to the user, never a crash
             self.report({"ERROR"}, f"Adaptive Soft Shadows: {e}")
@@ -98,6 +105,10 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
         if not scene.render.film_transparent:
             out["combined"][..., 3] = 1.0  # the (black) world is opaque, as in Cycles
         self.add_pass(PASS_VISIBILITY, 1, "X")
+        debug = out.get("debug")
+        if debug is not None:
+            for name, _ in DEBUG_PASSES:
+                self.add_pass(name, 1, "X")
         result = self.begin_result(0, 0, width, height)
         try:
             layer = result.layers[0]
@@ -106,6 +117,11 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
             visibility = layer.passes.find_by_name(PASS_VISIBILITY, "")
             if visibility is not None:
                 write_pass(visibility, out["visibility"])
+            if debug is not None:
+                for name, channel in DEBUG_PASSES:
+                    p = layer.passes.find_by_name(name, "")
+                    if p is not None:
+                        write_pass(p, debug[..., channel])
         finally:
             self.end_result(result)
         self.update_progress(1.0)
@@ -166,6 +182,7 @@ class RENDER_PT_adaptive_ssm(bpy.types.Panel):
         layout.prop(s, "light_samples")
         layout.prop(s, "kernel_threshold")
         layout.prop(s, "blend_width")
+        layout.prop(s, "debug_passes")
         layout.prop(s, "stats_path")
 
 

@@ -51,6 +51,12 @@ class AdaptiveSSMSettings(bpy.types.PropertyGroup):
         name="Level Blending", default=0.05, min=0.0, max=0.5,
         description="Adaptive: width beta of the blending between two HSM levels, so no step shows "
                     "where the level changes (section 5.1)")
+    debug_passes: bpy.props.BoolProperty(
+        name="Debug Passes", default=False,
+        description="Adds render passes for the first soft-shadowed light: Shadow Class (0 lit, "
+                    "1 umbra, 2 penumbra, section 3), Shadow Level (the continuous HSM level of "
+                    "section 5.1), Shadow Kernel (the kernel width of equation 1, in texels) and "
+                    "Shadow Computed (1 where the visibility was computed)")
     stats_path: bpy.props.StringProperty(
         name="Stats File", subtype="FILE_PATH", default="",
         description="When set, every render writes a JSON file here with the stage timings, "

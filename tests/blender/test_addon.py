@@ -76,3 +76,18 @@ def test_zero_size_area_light_is_skipped_not_fatal(tmp_path):
     bpy.data.lights["Area"].size = 0.0
     c = render_engine(tmp_path, "HARD")["Combined"]
     assert c[..., :3].max() == 0.0
+
+
+def test_debug_passes_show_classification_level_and_kernel(tmp_path):
+    open_scene("large_penumbra")
+    s = bpy.context.scene.adaptive_ssm
+    s.debug_passes = True
+    s.shadow_map_size = 256
+    layers = render_engine(tmp_path, "ADAPTIVE", resolution=(64, 48))
+    cls, level = layers["Shadow Class"][..., 0], layers["Shadow Level"][..., 0]
+    kernel, computed = layers["Shadow Kernel"][..., 0], layers["Shadow Computed"][..., 0]
+    assert set(np.unique(cls)) <= {0.0, 1.0, 2.0} and (cls == 2).any()
+    assert np.all((computed == 1.0) == (cls == 2.0))
+    assert kernel[cls == 2].min() > 0.0 and level.min() >= 0.0
+    v = layers["Visibility"][..., 0]
+    assert np.all(v[cls == 0] == 1.0)
