@@ -62,21 +62,16 @@ int main() {
       if (methods[m] == render::Method::Ssm) captured = std::move(r);
     }
 
-    ShadowMapData sm;
-    sm.resolution = captured.captured.resolution;
-    sm.tan_half = captured.captured.params.soft.w;
-    sm.depth = captured.captured.shadow_map;
+    const ShadowMapData sm = captured.captured.shadow_map_data();
     const Hsm hsm = build_hsm(sm);
     const LightShape light = render::light_shape(captured.captured.params);
-    const glm::mat4 view = captured.captured.params.shadow_view;
     std::vector<Receiver> penumbra;
     for (size_t i = 0; i < captured.visibility.size(); ++i) {
       const glm::vec3 p(captured.position[3 * i], captured.position[3 * i + 1], captured.position[3 * i + 2]);
       const glm::vec3 n(captured.normal[3 * i], captured.normal[3 * i + 1], captured.normal[3 * i + 2]);
       if (glm::length(n) < 0.5f) continue;
-      Receiver rc{glm::dvec3(view * glm::vec4(p, 1.0f)), glm::normalize(glm::dvec3(glm::mat3(view) * n)), 0.0};
+      const Receiver rc = captured.captured.receiver(p, n);
       if (!(-rc.p.z > 0.0)) continue;
-      rc.bias = soft_shadow_bias(1.0, sm.tan_half, sm.resolution, -rc.p.z);
       if (classify(sm, hsm, light, rc).cls == PixelClass::Penumbra) penumbra.push_back(rc);
     }
     double sink = 0.0;

@@ -70,6 +70,22 @@ Integral integral_from_string(const std::string& s) {
   throw std::invalid_argument("unknown integral '" + s + "' (AREA or WEIGHTED)");
 }
 
+ShadowMapData CapturedLight::shadow_map_data() const {
+  ShadowMapData sm;
+  sm.resolution = resolution;
+  sm.tan_half = params.soft.w;
+  sm.depth = shadow_map;
+  return sm;
+}
+
+Receiver CapturedLight::receiver(const glm::vec3& p, const glm::vec3& n) const {
+  Receiver r;
+  r.p = glm::dvec3(params.shadow_view * glm::vec4(p, 1.0f));
+  r.n = glm::normalize(glm::dvec3(glm::mat3(params.shadow_view) * n));
+  r.bias = soft_shadow_bias(params.soft_params.w, params.soft.w, resolution, std::max(-r.p.z, 0.0));
+  return r;
+}
+
 Renderer::Renderer() {
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture_size_);
   glGetIntegerv(GL_MAX_FRAMEBUFFER_WIDTH, &max_fb_width_);

@@ -57,6 +57,12 @@ struct CapturedLight {
   gpu::LightParams params{};
   std::vector<float> shadow_map;  // resolution^2, row 0 at the bottom
   int resolution = 0;
+
+  // The CPU reference's view of it (core/soft_visibility.h).
+  ShadowMapData shadow_map_data() const;
+  // A receiver at world point p with world normal n, in light space, with
+  // the depth bias the GPU passes use.
+  Receiver receiver(const glm::vec3& p, const glm::vec3& n) const;
 };
 
 // Arrays are row-major with row 0 at the top of the image.

@@ -49,23 +49,16 @@ TEST_P(SoftVisibilityGLTest, GpuMatchesCpuReference) {
   const render::RenderResult r = device.render(s, cam, settings);
   ASSERT_EQ(r.captured.resolution, param.shadow_map_size);
 
-  ShadowMapData sm;
-  sm.resolution = r.captured.resolution;
-  sm.tan_half = r.captured.params.soft.w;
-  sm.depth = r.captured.shadow_map;
+  const ShadowMapData sm = r.captured.shadow_map_data();
   const Hsm hsm = build_hsm(sm);
   const LightShape light = render::light_shape(r.captured.params);
-  const glm::mat4 view = r.captured.params.shadow_view;
   const std::vector<ShadowMapData> levels = hsm_level_maps(sm, hsm);
   int compared = 0, off = 0, penumbra = 0, kernel_off = 0;
   double worst = 0.0;
   for (size_t i = 0; i < size_t(48 * 48); ++i) {
     const glm::vec3 pw(r.position[3 * i], r.position[3 * i + 1], r.position[3 * i + 2]);
     const glm::vec3 nw(r.normal[3 * i], r.normal[3 * i + 1], r.normal[3 * i + 2]);
-    Receiver rc;
-    rc.p = glm::dvec3(view * glm::vec4(pw, 1.0f));
-    rc.n = glm::normalize(glm::dvec3(glm::mat3(view) * nw));
-    rc.bias = soft_shadow_bias(r.captured.params.soft_params.w, sm.tan_half, sm.resolution, -rc.p.z);
+    const Receiver rc = r.captured.receiver(pw, nw);
     double cpu = 1.0;
     if (param.method == render::Method::Ssm) {
       const SsmResult res = ssm_visibility(sm, hsm, light, rc, 0.0f, param.integral);
