@@ -250,10 +250,7 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
   read_texture(shade_.radiance(), GL_RGBA, 4, r.combined);
   read_texture(shade_.weights(), GL_RG, 2, weights);
   read_texture(gbuffer_.position(), GL_RGBA, 4, position);
-  if (s.want_normal) {
-    std::vector<float> n4;
-    read_texture(gbuffer_.normal(), GL_RGB, 3, r.normal);
-  }
+  if (s.want_normal) read_texture(gbuffer_.normal(), GL_RGB, 3, r.normal);
   check_gl("read-back");
   r.gpu_ms = timers_.collect();
   r.stage_ms = timers_.take_stage_ms();
