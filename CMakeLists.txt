@@ -63,7 +63,9 @@ add_library(assm_core STATIC
   native/core/contour.cpp
   native/core/radial_integration.cpp
   native/core/soft_visibility.cpp
-  native/core/primitives.cpp)
+  native/core/primitives.cpp
+  native/core/screen_selection.cpp
+  native/core/pull_push.cpp)
 target_include_directories(assm_core PUBLIC ${CMAKE_SOURCE_DIR}/native)
 target_link_libraries(assm_core PUBLIC glm::glm)
 target_compile_options(assm_core PRIVATE ${ASSM_WARNINGS})
@@ -81,6 +83,9 @@ add_library(assm_gl STATIC
   native/render/light_params.cpp
   native/render/hsm_pass.cpp
   native/render/soft_visibility_pass.cpp
+  native/render/discontinuity_pass.cpp
+  native/render/penumbra_selection_pass.cpp
+  native/render/pull_push_pass.cpp
   native/render/reference_pass.cpp
   native/render/renderer.cpp
   native/render/device.cpp

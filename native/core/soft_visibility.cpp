@@ -227,6 +227,26 @@ Receiver receiver_at_level(const Receiver& r, int level) {
   return rl;
 }
 
+double occluder_depth(const ShadowMapData& sm, const Hsm& hsm, const Receiver& r, double kernel, double tk) {
+  const int top = hsm.top();
+  const double zp = -r.p.z;
+  // The level the conservative kernel selects (eq. 2 with the min-depth kernel).
+  const int l0 = std::clamp(int(std::floor(std::log2(std::max(kernel / tk, 1.0)))), 0, top);
+  const glm::dvec2 c = sm.image_coordinates(r.p) / std::ldexp(1.0, l0) - 0.5;
+  const glm::dvec2 f = c - glm::floor(c);
+  double sum = 0.0, weight = 0.0;
+  for (int dj = 0; dj < 2; ++dj)
+    for (int di = 0; di < 2; ++di) {
+      const float z = hsm.at(l0, int(std::floor(c.x)) + di, int(std::floor(c.y)) + dj).x;
+      const double w = (di ? f.x : 1.0 - f.x) * (dj ? f.y : 1.0 - f.y);
+      if (z < zp - r.bias && w > 0.0) {
+        sum += w * z;
+        weight += w;
+      }
+    }
+  return weight > 0.0 ? sum / weight : 0.0;
+}
+
 AdaptiveResult adaptive_visibility(const std::vector<ShadowMapData>& levels, const Hsm& hsm,
                                    const LightShape& light, const Receiver& r, const AdaptiveParams& a) {
   AdaptiveResult out;
@@ -240,22 +260,8 @@ AdaptiveResult adaptive_visibility(const std::vector<ShadowMapData>& levels, con
   }
   const int top = hsm.top();
   const double zp = -r.p.z;
-  // z_occ: bilinear filtering of the occluder depths of the level the
-  // conservative kernel selects (eq. 2 with the min-depth kernel).
-  const int l0 = std::clamp(int(std::floor(std::log2(std::max(out.kernel / a.tk, 1.0)))), 0, top);
-  const glm::dvec2 c = sm.image_coordinates(r.p) / std::ldexp(1.0, l0) - 0.5;
-  const glm::dvec2 f = c - glm::floor(c);
-  double sum = 0.0, weight = 0.0;
-  for (int dj = 0; dj < 2; ++dj)
-    for (int di = 0; di < 2; ++di) {
-      const float z = hsm.at(l0, int(std::floor(c.x)) + di, int(std::floor(c.y)) + dj).x;
-      const double w = (di ? f.x : 1.0 - f.x) * (dj ? f.y : 1.0 - f.y);
-      if (z < zp - r.bias && w > 0.0) {
-        sum += w * z;
-        weight += w;
-      }
-    }
-  const double z_occ = weight > 0.0 ? sum / weight : 0.0;
+  const double z_occ = occluder_depth(sm, hsm, r, out.kernel, a.tk);
+  out.z_occ = z_occ;
   // w~k of eq. (1) with z_occ; lambda of eq. (3).
   const double w_smooth = z_occ > 0.0
                               ? kernel_width(2.0 * std::max(light.half_extent.x, light.half_extent.y), z_occ, zp,

@@ -105,7 +105,13 @@ struct AdaptiveResult {
   PixelClass cls = PixelClass::Lit;
   double lambda = 0.0;    // eq. (3), the continuous level
   double kernel = 0.0;    // conservative kernel width, level-0 texels
+  double z_occ = 0.0;     // the smooth occluder depth (0: no occluder texel near p')
 };
+
+// Section 5.1's z_occ: bilinear filtering of the occluder depths of the HSM
+// level that the conservative kernel width `kernel` (level-0 texels)
+// selects by eq. (2) with threshold tk; 0 when no occluder texel is near p'.
+double occluder_depth(const ShadowMapData& sm, const Hsm& hsm, const Receiver& r, double kernel, double tk);
 
 // Section 5.1: the receiver's continuous level lambda = log2(w~k / tk) from
 // the smooth occluder depth z_occ (bilinear filtering of the occluder depths

@@ -97,6 +97,9 @@ Renderer::Renderer() {
   no_shadow_map_ = gl::Texture2D(GL_R32F, 1, 1);
   const float far = 1e30f;
   glClearTexImage(no_shadow_map_.id(), 0, GL_RED, GL_FLOAT, &far);
+  no_discontinuity_ = gl::Texture2D(GL_R8, 1, 1);
+  const float zero = 0.0f;
+  glClearTexImage(no_discontinuity_.id(), 0, GL_RED, GL_FLOAT, &zero);
   check_gl("renderer set-up");
 }
 
@@ -123,6 +126,9 @@ void Renderer::check_limits(const Camera& camera, const RenderSettings& s) const
     throw std::invalid_argument("kernel threshold tk must be in [1, 4096] texels");
   if (!(s.blend_width >= 0.0f && s.blend_width <= 0.5f))
     throw std::invalid_argument("blend width beta must be in [0, 0.5]");
+  if (!(s.s_min > 0.0f && s.s_min <= 1e4f)) throw std::invalid_argument("s_min must be in (0, 10000] pixels");
+  if (s.pattern_size != 2 && s.pattern_size != 4 && s.pattern_size != 8 && s.pattern_size != 16)
+    throw std::invalid_argument("pattern_size must be 2, 4, 8 or 16, got " + std::to_string(s.pattern_size));
   if (s.light_samples < 1 || s.light_samples > 65536)
     throw std::invalid_argument("light_samples must be in [1, 65536], got " + std::to_string(s.light_samples));
 }
@@ -160,6 +166,9 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
   frame.camera_pos = glm::vec4(glm::vec3(inv_view[3]), ortho ? 0.0f : 1.0f);
   frame.camera_dir = glm::vec4(-glm::normalize(glm::vec3(inv_view[2])), 0.0f);
   frame.size = glm::uvec4(camera.width, camera.height, scene.lights().size(), uint32_t(s.method));
+  // eta of eq. (5): pixels per unit length at unit depth (per unit length
+  // for orthographic cameras).
+  frame.screen = glm::vec4(0.5f * float(camera.height) * camera.projection[1][1], 0.0f, 0.0f, 0.0f);
   glNamedBufferSubData(frame_ubo_.id(), 0, sizeof(frame), &frame);
   glBindBufferBase(GL_UNIFORM_BUFFER, ASSM_UBO_FRAME, frame_ubo_.id());
   glBindBufferBase(GL_UNIFORM_BUFFER, ASSM_UBO_LIGHT, light_ubo_.id());
@@ -170,6 +179,12 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
   }
   check_gl("the G-buffer pass");
   shade_.clear(w, h);
+  const bool screen_adaptive = s.method == Method::Adaptive && s.screen_adaptive;
+  if (screen_adaptive) {
+    TimedStage t(timers_, "discontinuity");
+    discontinuity_.execute(gbuffer_.position(), gbuffer_.normal(), s.pattern_size);
+  }
+  const gl::Texture2D& discontinuity = screen_adaptive ? discontinuity_.discontinuity() : no_discontinuity_;
 
   const Bounds bounds = scene.bounds();
   uint32_t shadow_maps = 0;
@@ -192,7 +207,8 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
       r.warnings.push_back("light '" + light.name + "': soft shadows for this light type come later; hard shadows used");
     gpu::LightParams lp = make_light_params(light, frustum, shadowed, soft_here ? map_size : s.shadow_map_size,
                                             s.bias_scale, s.contour_t, int(s.integral));
-    lp.adaptive = glm::vec4(s.kernel_threshold, s.blend_width, 0.0f, 0.0f);
+    lp.adaptive = glm::vec4(s.light_adaptive ? s.kernel_threshold : 0.0f, s.blend_width,
+                            screen_adaptive ? s.s_min : 0.0f, float(s.pattern_size));
     glNamedBufferSubData(light_ubo_.id(), 0, sizeof(lp), &lp);
     const gl::Texture2D* v_buffer = nullptr;
     if (lp.shadow.x > 0.0f && s.method == Method::Reference && area) {
@@ -217,14 +233,33 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
           TimedStage t(timers_, "hsm");
           hsm_.execute(*map);
         }
-        TimedStage t(timers_, "visibility");
-        soft_visibility_.execute(int(s.method), gbuffer_.position(), gbuffer_.normal(), *map, hsm_.hsm());
+        {
+          TimedStage t(timers_, "selection");
+          selection_.execute(int(s.method), gbuffer_.position(), gbuffer_.normal(), *map, hsm_.hsm(), discontinuity,
+                             soft_buffers_, penumbra_list_);
+        }
+        const PenumbraCounts counts = penumbra_list_.counts();
+        r.counters["packed_pixels"] += counts.packed_pixels;
+        r.counters["dense_blocks"] += counts.dense_blocks;
+        {
+          TimedStage t(timers_, "visibility");
+          soft_visibility_.execute(int(s.method), gbuffer_.position(), gbuffer_.normal(), *map, hsm_.hsm(),
+                                   penumbra_list_, soft_buffers_);
+        }
         r.counters["visibility_dispatches"] += soft_visibility_.passes();
+        if (screen_adaptive) {
+          TimedStage t(timers_, "pull_push");
+          pull_push_.execute(soft_buffers_.v_buffer, soft_buffers_.weight);
+        }
         if (s.want_debug && r.debug.empty()) {
-          read_texture(soft_visibility_.debug(), GL_RGBA, 4, r.debug);
+          read_texture(soft_buffers_.debug, GL_RGBA, 4, r.debug);
           flip_rows(r.debug, size_t(w), size_t(h), 4);
         }
-        v_buffer = &soft_visibility_.v_buffer();
+        if (s.want_penumbra_list && r.packed_pixels.empty() && r.dense_blocks.empty()) {
+          r.packed_pixels = penumbra_list_.packed_pixels();
+          r.dense_blocks = penumbra_list_.dense_blocks();
+        }
+        v_buffer = &soft_buffers_.v_buffer;
       } else {
         TimedStage t(timers_, "visibility");
         hard_visibility_.execute(gbuffer_.position(), gbuffer_.normal(), *map);

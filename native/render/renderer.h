@@ -7,7 +7,10 @@
 #include "render/gbuffer_pass.h"
 #include "render/gpu_scene.h"
 #include "render/hard_visibility_pass.h"
+#include "render/discontinuity_pass.h"
 #include "render/hsm_pass.h"
+#include "render/penumbra_selection_pass.h"
+#include "render/pull_push_pass.h"
 #include "render/reference_pass.h"
 #include "render/soft_visibility_pass.h"
 #include "render/shade_pass.h"
@@ -28,7 +31,7 @@ enum class Method : uint32_t {
   Gbp06 = ASSM_METHOD_GBP06,        // Guennebaud et al. 2006 back-projection
   Pcss = ASSM_METHOD_PCSS,          // Fernando 2005
   Reference = ASSM_METHOD_REFERENCE, // many hard shadow maps over the light
-  Adaptive = ASSM_METHOD_ADAPTIVE    // SSM with section 5.1's light-space multi-resolution
+  Adaptive = ASSM_METHOD_ADAPTIVE    // SSM with section 5's light- and screen-space multi-resolution
 };
 
 // "NONE", "HARD", "SSM", "GBP06", "PCSS", "REFERENCE", "ADAPTIVE"
@@ -37,7 +40,7 @@ std::string to_string(Method m);
 Integral integral_from_string(const std::string& s);  // "AREA", "WEIGHTED"
 
 struct RenderSettings {
-  Method method = Method::Hard;
+  Method method = Method::Adaptive;
   int shadow_map_size = 2048;  // texels per side (soft methods round up to a power of two)
   float bias_scale = 1.0f;     // depth bias, in shadow-map texels
   float contour_t = 0.0f;      // section 4.1's t in [-1, 1]
@@ -45,11 +48,16 @@ struct RenderSettings {
   int light_samples = 1024;    // REFERENCE
   float kernel_threshold = 32.0f;  // ADAPTIVE: tk of eq. (2), texels
   float blend_width = 0.05f;       // ADAPTIVE: beta of section 5.1
+  bool light_adaptive = true;      // ADAPTIVE: section 5.1 on (off: the finest level only)
+  bool screen_adaptive = true;     // ADAPTIVE: section 5.2 on (off: every penumbra pixel)
+  float s_min = 16.0f;             // ADAPTIVE: s_min of eq. (6), pixels
+  int pattern_size = 4;            // ADAPTIVE: dithering pattern width h (2, 4, 8 or 16)
   bool want_debug = false;     // per-pixel class, lambda, kernel width, computed
   bool want_depth = false;
   bool want_normal = false;
   bool want_position = false;  // world positions (tests)
   int capture_light = -1;      // keep this light's shadow map and parameters (tests)
+  bool want_penumbra_list = false;  // the pixels the visibility pass ran on (tests)
 };
 
 // A light's shadow map and parameters, read back for the CPU reference.
@@ -74,6 +82,8 @@ struct RenderResult {
   std::vector<float> normal;      // H x W x 3 world normals, on request
   std::vector<float> position;    // H x W x 3 world positions, on request
   std::vector<float> debug;       // H x W x 4 of the first soft-shadowed light, on request
+  // Its packed pixels and dense blocks (x | y << 16, GL rows), on request.
+  std::vector<uint32_t> packed_pixels, dense_blocks;
   CapturedLight captured;
   std::map<std::string, double> gpu_ms;    // per stage, from timer queries
   std::map<std::string, double> stage_ms;  // per stage, wall time up to glFinish
@@ -93,12 +103,18 @@ class Renderer {
   ShadowMapPass shadow_map_;
   HardVisibilityPass hard_visibility_;
   HsmPass hsm_;
+  DiscontinuityPass discontinuity_;
+  PenumbraSelectionPass selection_;
+  PenumbraList penumbra_list_;
+  VisibilityBuffers soft_buffers_;
   SoftVisibilityPass soft_visibility_;
+  PullPushPass pull_push_;
   std::unique_ptr<ReferencePass> reference_;  // built on first use
   ShadePass shade_;
   StageTimers timers_;
   gl::Buffer frame_ubo_, light_ubo_;
   gl::Texture2D no_shadow_map_;  // bound when a light has no shadow map
+  gl::Texture2D no_discontinuity_;  // bound when section 5.2 is off
   GLint max_texture_size_ = 0, max_fb_width_ = 0, max_fb_height_ = 0;
 };
 

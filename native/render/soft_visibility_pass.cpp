@@ -2,25 +2,19 @@
 
 #include "gl/program.h"
 #include "shaders/gpu_types.h"
-#include "render/hard_visibility_pass.h"
 
 #include <string>
 
 namespace assm::render {
 
 void SoftVisibilityPass::execute(int method, const gl::Texture2D& position, const gl::Texture2D& normal,
-                                 const gl::Texture2D& shadow_map, const gl::Texture2D& hsm) {
+                                 const gl::Texture2D& shadow_map, const gl::Texture2D& hsm,
+                                 const PenumbraList& list, VisibilityBuffers& b) {
   auto it = programs_.find(method);
   if (it == programs_.end())
     it = programs_.emplace(method, gl::make_compute_program("soft_visibility.comp",
                                                             {{"ASSM_METHOD", std::to_string(method)}}))
              .first;
-  const int w = position.width(), h = position.height();
-  if (!v_buffer_ || v_buffer_.width() != w || v_buffer_.height() != h) {
-    v_buffer_ = gl::Texture2D(GL_R32F, w, h);
-    state_ = gl::Texture2D(GL_RGBA32F, w, h);
-    debug_ = gl::Texture2D(GL_RGBA32F, w, h);
-  }
   if (!unfinished_) {
     unfinished_ = gl::Buffer::create();
     glNamedBufferStorage(unfinished_.id(), sizeof(GLuint), nullptr, GL_DYNAMIC_STORAGE_BIT);
@@ -29,15 +23,16 @@ void SoftVisibilityPass::execute(int method, const gl::Texture2D& position, cons
   glUseProgram(program);
   glProgramUniform1i(program, glGetUniformLocation(program, "u_budget"), kBudget);
   const GLint u_pass = glGetUniformLocation(program, "u_pass");
+  const GLint u_mode = glGetUniformLocation(program, "u_mode");
+  const GLint u_stage = glGetUniformLocation(program, "u_stage");
   glBindTextureUnit(0, position.id());
   glBindTextureUnit(1, normal.id());
   glBindTextureUnit(2, shadow_map.id());
   glBindTextureUnit(4, hsm.id());
-  glBindImageTexture(0, v_buffer_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32F);
-  glBindImageTexture(1, state_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
-  glBindImageTexture(2, debug_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+  glBindImageTexture(0, b.v_buffer.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32F);
+  glBindImageTexture(1, b.state.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, unfinished_.id());
-  const GLint u_stage = glGetUniformLocation(program, "u_stage");
+  list.bind();
   passes_ = 0;
   // ADAPTIVE: stage 0 at level floor(lambda), stage 1 at the blended level.
   const int stages = method == ASSM_METHOD_ADAPTIVE ? 2 : 1;
@@ -48,7 +43,11 @@ void SoftVisibilityPass::execute(int method, const gl::Texture2D& position, cons
       const GLuint zero = 0;
       glNamedBufferSubData(unfinished_.id(), 0, sizeof(zero), &zero);
       glProgramUniform1i(program, u_pass, pass);
-      dispatch_pixels(w, h);
+      // The dense blocks whole, then the packed pixels (section 6).
+      glProgramUniform1i(program, u_mode, 1);
+      glDispatchComputeIndirect(PenumbraList::kBlockDispatch);
+      glProgramUniform1i(program, u_mode, 0);
+      glDispatchComputeIndirect(PenumbraList::kPixelDispatch);
       glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT |
                       GL_TEXTURE_FETCH_BARRIER_BIT);
       glGetNamedBufferSubData(unfinished_.id(), 0, sizeof(unfinished), &unfinished);

@@ -1,8 +1,12 @@
 #pragma once
-// Soft-shadow visibility pass: SSM (paper sections 3-4), GBP06 or PCSS.
-//   inputs:  G-buffer position and normal, shadow map, HSM, LightParams (UBO)
-//   outputs: v-buffer (R32F visibility factor per pixel)
+// Soft-shadow visibility pass over the packed penumbra pixels: SSM (paper
+// sections 3-4), ADAPTIVE (section 5.1), GBP06 or PCSS; section 6's third
+// pass with indirect dispatches, scattering each result to its pixel.
+//   inputs:  G-buffer position and normal, shadow map, HSM, LightParams
+//            (UBO), the PenumbraList from PenumbraSelectionPass
+//   outputs: the v-buffer of VisibilityBuffers at the selected pixels
 #include "gl/handles.h"
+#include "render/penumbra_selection_pass.h"
 
 #include <map>
 
@@ -12,10 +16,8 @@ class SoftVisibilityPass {
  public:
   // `method` is ASSM_METHOD_SSM, _GBP06, _PCSS or _ADAPTIVE.
   void execute(int method, const gl::Texture2D& position, const gl::Texture2D& normal,
-               const gl::Texture2D& shadow_map, const gl::Texture2D& hsm);
-  const gl::Texture2D& v_buffer() const { return v_buffer_; }
-  // Per pixel: class (0 lit, 1 umbra, 2 penumbra), lambda, kernel width, computed.
-  const gl::Texture2D& debug() const { return debug_; }
+               const gl::Texture2D& shadow_map, const gl::Texture2D& hsm, const PenumbraList& list,
+               VisibilityBuffers& buffers);
   // Dispatches the last execute() needed (see soft_visibility.comp).
   int passes() const { return passes_; }
 
@@ -28,7 +30,6 @@ class SoftVisibilityPass {
 
  private:
   std::map<int, gl::Program> programs_;  // compiled on first use
-  gl::Texture2D v_buffer_, state_, debug_;
   gl::Buffer unfinished_;
   int passes_ = 0;
 };

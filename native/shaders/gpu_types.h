@@ -43,6 +43,17 @@ using mat4 = glm::mat4;
 #define ASSM_PCSS_FILTER_SAMPLES 24
 #define ASSM_COMPUTE_GROUP 8
 
+// Section 5.2's discontinuity buffer: Sobel thresholds per pixel of the
+// camera depth (relative change) and of the normal (change of the unit vector).
+#define ASSM_SOBEL_DEPTH 0.02
+#define ASSM_SOBEL_NORMAL 0.3
+// Section 6: screen blocks of ASSM_BLOCK^2 pixels (one work group); a block
+// with at least this many selected pixels runs whole, the selected pixels of
+// the others are packed into a list, and blocks without any are skipped.
+#define ASSM_BLOCK 8
+#define ASSM_DENSE_BLOCK_PIXELS 52  // 80% of 64, the paper's example ratio
+#define ASSM_LIST_GROUP 64          // invocations per group over the packed list
+
 // Binding points.
 #define ASSM_UBO_FRAME 0
 #define ASSM_UBO_LIGHT 1
@@ -55,6 +66,7 @@ struct FrameParams {
   vec4 camera_pos;  // xyz world position of the eye, w 1 for perspective, 0 orthographic
   vec4 camera_dir;  // xyz world view direction (orthographic cameras)
   uvec4 size;       // x width, y height
+  vec4 screen;      // x eta of eq. (5): pixels per unit length at unit depth
 };
 
 struct LightParams {
@@ -73,11 +85,13 @@ struct LightParams {
   vec4 soft;             // x polygon vertex count, y half extent along x, z along y,
                          // w tan of the shadow frustum's half angle
   vec4 soft_params;      // x contour t, y ASSM_INTEGRAL_*, z shadow-map resolution, w bias scale
-  vec4 adaptive;         // x kernel threshold tk in texels (eq. 2), y blending width beta (5.1)
+  vec4 adaptive;         // section 5: x kernel threshold tk in texels (eq. 2; 0 = light-space
+                         // multi-resolution off), y blending width beta (5.1), z s_min of eq. (6)
+                         // (0 = screen-space selection off), w dithering pattern width h
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(FrameParams) == 2 * 64 + 3 * 16);
+static_assert(sizeof(FrameParams) == 2 * 64 + 4 * 16);
 static_assert(sizeof(LightParams) == 6 * 16 + 2 * 64 + 16 + 8 * 16 + 3 * 16);
 }  // namespace assm::gpu
 #endif

@@ -1,94 +1,76 @@
-// Soft-shadow visibility pass: ASSM_METHOD is SSM, GBP06 or PCSS.
+// Soft-shadow visibility over the pixels that penumbra_selection.comp
+// selected (section 6's third pass, with an indirect dispatch): u_mode 0
+// runs over the packed pixel list, u_mode 1 over the dense blocks whole;
+// each result is scattered to its own pixel of the v-buffer.
+// ASSM_METHOD is SSM, GBP06, PCSS or ADAPTIVE.
 //
 // SSM and GBP06 walk the whole kernel, which can take more loop iterations
 // than Mesa llvmpipe allows one invocation (65535 over all loops). They keep
 // a per-pixel state (accumulated measure, cursor, done flag), stop after
 // u_budget iterations and are dispatched again until no pixel is left
-// (counted in `unfinished`). Pass 0 classifies and initialises.
+// (counted in `unfinished`). Pass 0 initialises.
 #include "common.glsl"
 #include "soft_visibility.glsl"
+#include "penumbra_list.glsl"
 
-layout(local_size_x = ASSM_COMPUTE_GROUP, local_size_y = ASSM_COMPUTE_GROUP) in;
+layout(local_size_x = ASSM_LIST_GROUP) in;
 layout(binding = 0) uniform sampler2D g_position;
 layout(binding = 1) uniform sampler2D g_normal;
 layout(r32f, binding = 0) uniform image2D v_buffer;
-layout(rgba32f, binding = 1) uniform image2D state;  // x measure, y cursor, z done
-layout(rgba32f, binding = 2) uniform writeonly image2D debug_out;  // class, 0, kernel width, computed
+layout(rgba32f, binding = 1) uniform image2D state;  // x measure, y cursor, z done, w selected
 layout(std430, binding = 5) buffer Unfinished { uint unfinished; };
+uniform int u_mode;
 uniform int u_pass;
 uniform int u_budget;
 // ADAPTIVE runs two resumable stages: 0 at level floor(lambda), 1 at the
 // neighbouring level where section 5.1 blends, mixing into the v-buffer.
 uniform int u_stage;
 
-// Sets the R_* receiver globals from a world-space point and normal for the
-// light's shadow map; false when the point is not in front of the light.
-bool set_receiver(vec3 world, vec3 normal) {
-  R_p = (light.shadow_view * vec4(world, 1.0)).xyz;
-  R_n = normalize(mat3(light.shadow_view) * normal);
-  R_res0 = R_res = light.soft_params.z;
-  R_tan = light.soft.w;
-  R_bias0 = R_bias = light.soft_params.w * 2.0 * R_tan * (-R_p.z) / R_res;
-  return -R_p.z > 0.0;
-}
-
 void finish(ivec2 px, float v) {
   imageStore(v_buffer, px, vec4(v));
-  imageStore(state, px, vec4(0.0, 0.0, 1.0, 0.0));
+  imageStore(state, px, vec4(0.0, 0.0, 1.0, 1.0));
 }
 
-void finish_keep(ivec2 px) { imageStore(state, px, vec4(0.0, 0.0, 1.0, 0.0)); }
+void finish_keep(ivec2 px) { imageStore(state, px, vec4(0.0, 0.0, 1.0, 1.0)); }
+
+bool list_pixel(out ivec2 px) {
+  if (u_mode == 0) {
+    if (gl_GlobalInvocationID.x >= pixel_dispatch.w) return false;
+    px = unpack_xy(pixels[gl_GlobalInvocationID.x]);
+    return true;
+  }
+  uint i = gl_LocalInvocationIndex;
+  px = unpack_xy(blocks[gl_WorkGroupID.x]) * ASSM_BLOCK + ivec2(int(i) % ASSM_BLOCK, int(i) / ASSM_BLOCK);
+  return all(lessThan(px, ivec2(frame.size.xy)));
+}
 
 void main() {
-  ivec2 px = ivec2(gl_GlobalInvocationID.xy);
-  if (any(greaterThanEqual(px, ivec2(frame.size.xy)))) return;
-  vec4 st = vec4(0.0);
-  if (u_pass > 0) {
-    st = imageLoad(state, px);
-    if (st.z > 0.0) return;
-  }
+  ivec2 px;
+  if (!list_pixel(px)) return;
+  vec4 st = imageLoad(state, px);
+  if (st.w == 0.0 || (u_pass > 0 && st.z > 0.0)) return;  // not selected, or done
   vec4 pos = texelFetch(g_position, px, 0);
-  if (!(pos.w > 0.0 && light.shadow.x > 0.0 && set_receiver(pos.xyz, texelFetch(g_normal, px, 0).xyz))) {
-    if (u_stage == 1) {
-      finish_keep(px);
-      return;
-    }
-    if (u_pass == 0) imageStore(debug_out, px, vec4(0.0));
-    finish(px, 1.0);
-    return;
-  }
+  set_receiver(pos.xyz, texelFetch(g_normal, px, 0).xyz);
   int integral = int(light.soft_params.y);
 #if ASSM_METHOD == ASSM_METHOD_PCSS
-  if (u_pass == 0) imageStore(debug_out, px, vec4(2.0, 0.0, 0.0, 1.0));
   finish(px, pcss_visibility());
 #else
+  // The selection's classification, again: it is deterministic and cheap.
   vec2 h;
   int level;
-  int cls = classify(h, level);
-  float lambda = 0.0;
+  classify(h, level);
 #if ASSM_METHOD == ASSM_METHOD_ADAPTIVE
-  if (cls == 2) lambda = continuous_level(2.0 * max(h.x, h.y), light.adaptive.x);
+  float w = 2.0 * max(h.x, h.y);
+  float lambda = continuous_level(w, kernel_threshold(), occluder_depth(w, kernel_threshold()));
   int la, lb;
   float wb;
   blend_levels(lambda, light.adaptive.y, la, lb, wb);
-  if (u_stage == 1 && (cls != 2 || lb < 0)) {
+  if (u_stage == 1 && lb < 0) {
     finish_keep(px);
     return;
   }
 #endif
-  // Debug pass: the classification, the continuous level, the kernel width
-  // of eq. (1) after the refinement (level-0 texels), whether it is computed.
-  if (u_pass == 0 && u_stage == 0)
-    imageStore(debug_out, px, vec4(float(cls), lambda, 2.0 * max(h.x, h.y), cls == 2 ? 1.0 : 0.0));
-  if (cls != 2) {
-    finish(px, cls == 1 ? 0.0 : 1.0);
-    return;
-  }
   float full = light_measure(integral);
-  if (!(abs(full) > 1e-12)) {  // the light is below the horizon: nothing to shadow
-    finish(px, 1.0);
-    return;
-  }
   float measure = st.x;
   int cursor = int(st.y);
 #if ASSM_METHOD == ASSM_METHOD_SSM || ASSM_METHOD == ASSM_METHOD_ADAPTIVE
@@ -114,7 +96,7 @@ void main() {
   if (done) {
     finish(px, clamp(v, 0.0, 1.0));
   } else {
-    imageStore(state, px, vec4(measure, float(cursor), 0.0, 0.0));
+    imageStore(state, px, vec4(measure, float(cursor), 0.0, 1.0));
     atomicAdd(unfinished, 1u);
   }
 #endif

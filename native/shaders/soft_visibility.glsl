@@ -381,10 +381,10 @@ KernelWalk kernel_walk(ivec2 lo, ivec2 hi) {
   return k;
 }
 
-// Section 5.1: the continuous level lambda of eq. (3) from z_occ, a bilinear
-// filtering of the occluder depths in the HSM level that the conservative
-// kernel width w (level-0 texels) selects by eq. (2). Call at level 0.
-float continuous_level(float w, float tk) {
+// Section 5.1's z_occ: a bilinear filtering of the occluder depths in the
+// HSM level that the conservative kernel width w (level-0 texels) selects by
+// eq. (2); 0 when no occluder texel is near p'. Call at level 0.
+float occluder_depth(float w, float tk) {
   int top = hsm_top();
   int l0 = clamp(int(floor(log2(max(w / tk, 1.0)))), 0, top);
   vec2 c = image_coords(R_p) / exp2(float(l0)) - 0.5;
@@ -400,11 +400,30 @@ float continuous_level(float w, float tk) {
       weight += wk;
     }
   }
-  float w_smooth = w;  // no occluder texel near p': the conservative width
-  if (weight > 0.0)
-    w_smooth = 2.0 * max(light.soft.y, light.soft.z) * (1.0 / (sum / weight) + 1.0 / R_p.z) * R_res / (2.0 * R_tan);
-  return clamp(log2(max(w_smooth, 1e-9) / tk), 0.0, float(top));
+  return weight > 0.0 ? sum / weight : 0.0;
 }
+
+// Section 5.1: the continuous level lambda of eq. (3) from z_occ.
+float continuous_level(float w, float tk, float z_occ) {
+  float w_smooth = w;  // no occluder texel near p': the conservative width
+  if (z_occ > 0.0)
+    w_smooth = 2.0 * max(light.soft.y, light.soft.z) * (1.0 / z_occ + 1.0 / R_p.z) * R_res / (2.0 * R_tan);
+  return clamp(log2(max(w_smooth, 1e-9) / tk), 0.0, float(hsm_top()));
+}
+
+// Sets the R_* receiver globals from a world-space point and normal for the
+// light's shadow map; false when the point is not in front of the light.
+bool set_receiver(vec3 world, vec3 normal) {
+  R_p = (light.shadow_view * vec4(world, 1.0)).xyz;
+  R_n = normalize(mat3(light.shadow_view) * normal);
+  R_res0 = R_res = light.soft_params.z;
+  R_tan = light.soft.w;
+  R_bias0 = R_bias = light.soft_params.w * 2.0 * R_tan * (-R_p.z) / R_res;
+  return -R_p.z > 0.0;
+}
+
+// tk of eq. (2); 0 in the settings turns the light-space multi-resolution off.
+float kernel_threshold() { return light.adaptive.x > 0.0 ? light.adaptive.x : 1e30; }
 
 // Section 5.1's pseudo-code: level la = floor(lambda), and within beta of a
 // level change the neighbouring level lb with weight wb (lb = -1: none). The

@@ -1,0 +1,83 @@
+#include "core/screen_selection.h"
+
+#include "shaders/gpu_types.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace assm {
+
+double dither_pattern(int i, int j, int h) {
+  i %= h;
+  j %= h;
+  if (i == 0 && j == 0) return std::numeric_limits<double>::infinity();
+  double v = 1.0;
+  for (int a = 1; a < h; a *= 2) {
+    if (i % a != 0 || j % a != 0) break;
+    v = double(a) * a;  // on the lattice of spacing a
+    if ((i / a + j / a) % 2 != 0) break;
+    v = 2.0 * a * a;  // on its checkerboard
+  }
+  return v;
+}
+
+double penumbra_object_size(double light_width, double z_p, double z_occ) {
+  return light_width * (z_p - z_occ) / z_occ;
+}
+
+double penumbra_screen_size(double s_obj, double eta, double z_pe, double n_dot_v) {
+  return eta * s_obj * n_dot_v / z_pe;
+}
+
+bool selected_by_pattern(double s_scr, double s_min, int i, int j, int h) {
+  return s_scr < s_min * std::sqrt(dither_pattern(i, j, h));
+}
+
+std::vector<uint8_t> discontinuity_mask(const std::vector<float>& depth, const std::vector<float>& normal,
+                                        int w, int h, int radius) {
+  const auto at = [&](int x, int y) { return size_t(std::clamp(y, 0, h - 1)) * size_t(w) + size_t(std::clamp(x, 0, w - 1)); };
+  // Sobel weights of the 3x3 neighbours for d/dx; d/dy is its transpose.
+  const int kx[3][3] = {{-1, 0, 1}, {-2, 0, 2}, {-1, 0, 1}};
+  std::vector<uint8_t> edge(size_t(w) * size_t(h), 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t c = at(x, y);
+      const bool covered = depth[c] > 0.0f;
+      bool mixed = false;
+      double gz[2] = {0, 0}, gn[2][3] = {{0, 0, 0}, {0, 0, 0}};
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const size_t k = at(x + dx, y + dy);
+          mixed |= (depth[k] > 0.0f) != covered;
+          const double wx = kx[dy + 1][dx + 1], wy = kx[dx + 1][dy + 1];
+          gz[0] += wx * depth[k];
+          gz[1] += wy * depth[k];
+          for (int ch = 0; ch < 3; ++ch) {
+            gn[0][ch] += wx * normal[3 * k + size_t(ch)];
+            gn[1][ch] += wy * normal[3 * k + size_t(ch)];
+          }
+        }
+      bool e = mixed;
+      if (covered && !mixed) {
+        const double dz = std::sqrt(gz[0] * gz[0] + gz[1] * gz[1]) / 8.0;
+        double dn2 = 0.0;
+        for (int ch = 0; ch < 3; ++ch) dn2 += gn[0][ch] * gn[0][ch] + gn[1][ch] * gn[1][ch];
+        e = dz > ASSM_SOBEL_DEPTH * depth[c] || std::sqrt(dn2) / 8.0 > ASSM_SOBEL_NORMAL;
+      }
+      edge[c] = e;
+    }
+  // Widen: separable max over a square of half width `radius`.
+  std::vector<uint8_t> tmp(edge.size(), 0), out(edge.size(), 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int d = -radius; d <= radius && !tmp[at(x, y)]; ++d)
+        if (x + d >= 0 && x + d < w) tmp[at(x, y)] = edge[at(x + d, y)];
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int d = -radius; d <= radius && !out[at(x, y)]; ++d)
+        if (y + d >= 0 && y + d < h) out[at(x, y)] = tmp[at(x, y + d)];
+  return out;
+}
+
+}  // namespace assm

@@ -1,0 +1,98 @@
+#include "render/penumbra_selection_pass.h"
+
+#include "gl/program.h"
+#include "shaders/gpu_types.h"
+
+#include <algorithm>
+#include <string>
+
+namespace assm::render {
+
+void VisibilityBuffers::ensure(int w, int h) {
+  if (v_buffer && v_buffer.width() == w && v_buffer.height() == h) return;
+  v_buffer = gl::Texture2D(GL_R32F, w, h);
+  weight = gl::Texture2D(GL_R32F, w, h);
+  state = gl::Texture2D(GL_RGBA32F, w, h);
+  debug = gl::Texture2D(GL_RGBA32F, w, h);
+}
+
+namespace {
+size_t blocks_for(int n) { return size_t((n + ASSM_BLOCK - 1) / ASSM_BLOCK); }
+}  // namespace
+
+void PenumbraList::ensure(int w, int h) {
+  const size_t pixels = size_t(w) * size_t(h), blocks = blocks_for(w) * blocks_for(h);
+  if (list_ && capacity_pixels_ >= pixels && capacity_blocks_ >= blocks) return;
+  list_ = gl::Buffer::create();
+  glNamedBufferStorage(list_.id(), GLsizeiptr(kHeader + 4 * pixels), nullptr, GL_DYNAMIC_STORAGE_BIT);
+  blocks_ = gl::Buffer::create();
+  glNamedBufferStorage(blocks_.id(), GLsizeiptr(4 * blocks), nullptr, GL_DYNAMIC_STORAGE_BIT);
+  capacity_pixels_ = pixels;
+  capacity_blocks_ = blocks;
+}
+
+void PenumbraList::reset() {
+  // Counts start at zero; penumbra_dispatch.comp writes the group counts.
+  const GLuint header[8] = {0, 1, 1, 0, 0, 1, 1, 0};
+  glNamedBufferSubData(list_.id(), 0, sizeof(header), header);
+}
+
+void PenumbraList::bind() const {
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, list_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, blocks_.id());
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, list_.id());
+}
+
+PenumbraCounts PenumbraList::counts() const {
+  GLuint header[8] = {};
+  glGetNamedBufferSubData(list_.id(), 0, sizeof(header), header);
+  return {header[3], header[7]};
+}
+
+std::vector<uint32_t> PenumbraList::packed_pixels() const {
+  std::vector<uint32_t> out(counts().packed_pixels);
+  if (!out.empty()) glGetNamedBufferSubData(list_.id(), kHeader, GLsizeiptr(4 * out.size()), out.data());
+  return out;
+}
+
+std::vector<uint32_t> PenumbraList::dense_blocks() const {
+  std::vector<uint32_t> out(counts().dense_blocks);
+  if (!out.empty()) glGetNamedBufferSubData(blocks_.id(), 0, GLsizeiptr(4 * out.size()), out.data());
+  return out;
+}
+
+PenumbraSelectionPass::PenumbraSelectionPass() : dispatch_(gl::make_compute_program("penumbra_dispatch.comp")) {}
+
+void PenumbraSelectionPass::execute(int method, const gl::Texture2D& position, const gl::Texture2D& normal,
+                                    const gl::Texture2D& shadow_map, const gl::Texture2D& hsm,
+                                    const gl::Texture2D& discontinuity, VisibilityBuffers& b, PenumbraList& list) {
+  auto it = programs_.find(method);
+  if (it == programs_.end())
+    it = programs_.emplace(method, gl::make_compute_program("penumbra_selection.comp",
+                                                            {{"ASSM_METHOD", std::to_string(method)}}))
+             .first;
+  const int w = position.width(), h = position.height();
+  b.ensure(w, h);
+  list.ensure(w, h);
+  list.bind();
+  list.reset();
+  glUseProgram(it->second.id());
+  glBindTextureUnit(0, position.id());
+  glBindTextureUnit(1, normal.id());
+  glBindTextureUnit(2, shadow_map.id());
+  glBindTextureUnit(4, hsm.id());
+  glBindTextureUnit(5, discontinuity.id());
+  glBindImageTexture(0, b.v_buffer.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  glBindImageTexture(1, b.state.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+  glBindImageTexture(2, b.debug.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+  glBindImageTexture(3, b.weight.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  glDispatchCompute(GLuint(blocks_for(w)), GLuint(blocks_for(h)), 1);
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+  glUseProgram(dispatch_.id());
+  glDispatchCompute(1, 1, 1);
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
+                  GL_TEXTURE_FETCH_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+  glBindTextureUnit(5, 0);
+}
+
+}  // namespace assm::render

@@ -1,0 +1,62 @@
+#pragma once
+// Classification, view-dependent selection and packing (paper sections 3,
+// 5.2 and 6): the first two of section 6's passes, done with compute-shader
+// atomics per screen block instead of transform feedback.
+//   inputs:  G-buffer position and normal, shadow map, HSM, discontinuity
+//            buffer, LightParams and FrameParams (UBOs)
+//   outputs: VisibilityBuffers (v-buffer with the exact lit and umbra values,
+//            weights for the pull-push, per-pixel state, debug) and the
+//            PenumbraList of selected pixels with its indirect dispatches
+#include "gl/handles.h"
+
+#include <map>
+#include <vector>
+
+namespace assm::render {
+
+// The per-pixel buffers that selection, visibility and pull-push share.
+struct VisibilityBuffers {
+  gl::Texture2D v_buffer;  // R32F visibility factor
+  gl::Texture2D weight;    // R32F: 1 known, 0 a gap left to the pull-push
+  gl::Texture2D state;     // RGBA32F: measure, cursor, done, selected
+  gl::Texture2D debug;     // RGBA32F: class, lambda, kernel width, computed
+  void ensure(int width, int height);
+};
+
+struct PenumbraCounts {
+  uint32_t packed_pixels = 0;  // selected pixels of sparse blocks
+  uint32_t dense_blocks = 0;   // blocks that run whole
+};
+
+// The packed list: indirect dispatch arguments, then pixels; dense blocks
+// in a second buffer (layout in native/shaders/penumbra_list.glsl).
+class PenumbraList {
+ public:
+  void ensure(int width, int height);
+  void reset();       // empty, before a selection
+  void bind() const;  // SSBO bindings 6 and 7 and the indirect buffer
+  PenumbraCounts counts() const;
+  // Read back for tests: the packed pixels and the dense blocks (x | y << 16).
+  std::vector<uint32_t> packed_pixels() const;
+  std::vector<uint32_t> dense_blocks() const;
+  static constexpr GLintptr kPixelDispatch = 0, kBlockDispatch = 16, kHeader = 32;
+
+ private:
+  gl::Buffer list_, blocks_;
+  size_t capacity_pixels_ = 0, capacity_blocks_ = 0;
+};
+
+class PenumbraSelectionPass {
+ public:
+  PenumbraSelectionPass();
+  // `method` is ASSM_METHOD_SSM, _GBP06, _PCSS or _ADAPTIVE.
+  void execute(int method, const gl::Texture2D& position, const gl::Texture2D& normal,
+               const gl::Texture2D& shadow_map, const gl::Texture2D& hsm, const gl::Texture2D& discontinuity,
+               VisibilityBuffers& buffers, PenumbraList& list);
+
+ private:
+  std::map<int, gl::Program> programs_;  // compiled on first use
+  gl::Program dispatch_;
+};
+
+}  // namespace assm::render

@@ -1,0 +1,110 @@
+// Section 6's first two passes, one work group per screen block of
+// ASSM_BLOCK^2 pixels: classify every pixel (section 3), apply the
+// view-dependent selection (section 5.2, eq. 4-6, full sampling on the
+// discontinuity buffer), write the exact v-buffer value of lit and umbra
+// pixels, then pack the selected penumbra pixels: a block with at least
+// ASSM_DENSE_BLOCK_PIXELS of them is listed whole, the others append their
+// pixels to one list (one atomic per block, so each run stays contiguous),
+// and blocks without any add nothing.
+//
+// Outputs per pixel: v-buffer (exact values), weight (1 known, 0 a gap for
+// the pull-push), state (w 1 when selected for soft_visibility.comp) and
+// debug (class, lambda, kernel width, computed).
+#include "common.glsl"
+#include "soft_visibility.glsl"
+#include "screen_selection.glsl"
+#include "penumbra_list.glsl"
+
+layout(local_size_x = ASSM_BLOCK, local_size_y = ASSM_BLOCK) in;
+layout(binding = 0) uniform sampler2D g_position;
+layout(binding = 1) uniform sampler2D g_normal;
+layout(binding = 5) uniform sampler2D discontinuity;  // R8, 1 near a discontinuity
+layout(r32f, binding = 0) uniform writeonly image2D v_buffer;
+layout(rgba32f, binding = 1) uniform writeonly image2D state;
+layout(rgba32f, binding = 2) uniform writeonly image2D debug_out;
+layout(r32f, binding = 3) uniform writeonly image2D weight;
+
+shared uint s_count;
+shared uint s_base;
+shared uint s_slot;
+const uint DENSE = 0xFFFFFFFFu;
+
+// Eq. (5)'s camera terms at world point x with normal n: |n . v| / z_pe.
+float view_factor(vec3 x, vec3 n) {
+  bool perspective = frame.camera_pos.w > 0.0;
+  vec3 v = perspective ? normalize(frame.camera_pos.xyz - x) : -frame.camera_dir.xyz;
+  float z_pe = perspective ? -(frame.view * vec4(x, 1.0)).z : 1.0;
+  return abs(dot(n, v)) / z_pe;
+}
+
+// Returns 0 for an exact pixel (v set), 1 for a selected one, 2 for a gap.
+int select_pixel(ivec2 px, out float v, out vec4 dbg) {
+  v = 1.0;
+  dbg = vec4(0.0);
+  vec4 pos = texelFetch(g_position, px, 0);
+  vec3 nw = texelFetch(g_normal, px, 0).xyz;
+  if (!(pos.w > 0.0 && light.shadow.x > 0.0 && set_receiver(pos.xyz, nw))) return 0;
+#if ASSM_METHOD == ASSM_METHOD_PCSS
+  dbg = vec4(2.0, 0.0, 0.0, 1.0);
+  return 1;  // PCSS has no classification: every receiver runs
+#else
+  vec2 h;
+  int level;
+  int cls = classify(h, level);
+  float w = 2.0 * max(h.x, h.y);
+  dbg = vec4(float(cls), 0.0, w, 0.0);
+  if (cls != 2) {
+    v = cls == 1 ? 0.0 : 1.0;
+    return 0;
+  }
+  if (!(abs(light_measure(int(light.soft_params.y))) > 1e-12)) return 0;  // light below the horizon
+  dbg.w = 1.0;
+#if ASSM_METHOD == ASSM_METHOD_ADAPTIVE
+  float z_occ = occluder_depth(w, kernel_threshold());
+  dbg.y = continuous_level(w, kernel_threshold(), z_occ);
+  float s_min = light.adaptive.z;
+  if (s_min > 0.0 && z_occ > 0.0 && texelFetch(discontinuity, px, 0).r == 0.0) {
+    // Eq. (4) with the light's smaller width: an underestimate only adds samples.
+    float s_obj = penumbra_object_size(2.0 * min(light.soft.y, light.soft.z), -R_p.z, z_occ);
+    float s_scr = frame.screen.x * s_obj * view_factor(pos.xyz, normalize(nw));
+    if (!selected_by_pattern(s_scr, s_min, px, int(light.adaptive.w))) {
+      dbg.w = 0.0;
+      return 2;
+    }
+  }
+#endif
+  return 1;
+#endif
+}
+
+void main() {
+  ivec2 px = ivec2(gl_GlobalInvocationID.xy);
+  bool inside = all(lessThan(px, ivec2(frame.size.xy)));
+  if (gl_LocalInvocationIndex == 0u) {
+    s_count = 0u;
+    s_slot = 0u;
+  }
+  barrier();
+  int kind = 0;
+  if (inside) {
+    float v;
+    vec4 dbg;
+    kind = select_pixel(px, v, dbg);
+    if (kind == 0) imageStore(v_buffer, px, vec4(v));
+    imageStore(weight, px, vec4(kind == 2 ? 0.0 : 1.0));
+    imageStore(state, px, vec4(0.0, 0.0, kind == 1 ? 0.0 : 1.0, kind == 1 ? 1.0 : 0.0));
+    imageStore(debug_out, px, dbg);
+    if (kind == 1) atomicAdd(s_count, 1u);
+  }
+  barrier();
+  if (gl_LocalInvocationIndex == 0u) {
+    s_base = DENSE;
+    if (s_count >= uint(ASSM_DENSE_BLOCK_PIXELS)) {
+      blocks[atomicAdd(block_dispatch.w, 1u)] = pack_xy(ivec2(gl_WorkGroupID.xy));
+    } else if (s_count > 0u) {
+      s_base = atomicAdd(pixel_dispatch.w, s_count);
+    }
+  }
+  barrier();
+  if (kind == 1 && s_base != DENSE) pixels[s_base + atomicAdd(s_slot, 1u)] = pack_xy(px);
+}

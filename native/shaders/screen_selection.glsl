@@ -1,0 +1,34 @@
+// Section 5.2's view-dependent selection; CPU reference in
+// native/core/screen_selection.cpp (keep the two in step).
+
+// Figure 9's dithering pattern generalised to widths h = 2^k: nested
+// lattices of density 2^-m hold the value 2^m; each tile's origin is +inf.
+float dither_pattern(int i, int j, int h) {
+  i %= h;
+  j %= h;
+  if (i == 0 && j == 0) return 1.0 / 0.0;
+  float v = 1.0;
+  for (int a = 1; a < h; a *= 2) {
+    if (i % a != 0 || j % a != 0) break;
+    v = float(a * a);
+    if ((i / a + j / a) % 2 != 0) break;
+    v = float(2 * a * a);
+  }
+  return v;
+}
+
+// Eq. (4): object-space penumbra width from the smooth occluder depth.
+float penumbra_object_size(float light_width, float z_p, float z_occ) {
+  return light_width * (z_p - z_occ) / z_occ;
+}
+
+// Eq. (5): screen-space size in pixels of a disk of that radius at p, of
+// normal n, seen along v (eta from the camera frustum, z_pe camera depth).
+float penumbra_screen_size(float s_obj, float eta, float z_pe, float n_dot_v) {
+  return eta * s_obj * n_dot_v / z_pe;
+}
+
+// Eq. (6).
+bool selected_by_pattern(float s_scr, float s_min, ivec2 px, int h) {
+  return s_scr < s_min * sqrt(dither_pattern(px.x, px.y, h));
+}
