@@ -116,7 +116,8 @@ if(ASSM_BUILD_TESTS)
     tests/cpp/scene_test.cpp
     tests/cpp/contour_test.cpp
     tests/cpp/radial_integration_test.cpp
-    tests/cpp/soft_visibility_test.cpp)
+    tests/cpp/soft_visibility_test.cpp
+    tests/cpp/screen_selection_test.cpp)
   target_link_libraries(assm_core_tests PRIVATE assm_core GTest::gtest_main)
   target_compile_options(assm_core_tests PRIVATE ${ASSM_WARNINGS})
   gtest_discover_tests(assm_core_tests)
@@ -124,7 +125,8 @@ if(ASSM_BUILD_TESTS)
   add_executable(assm_gl_tests
     tests/cpp/context_gltest.cpp
     tests/cpp/render_gltest.cpp
-    tests/cpp/soft_visibility_gltest.cpp)
+    tests/cpp/soft_visibility_gltest.cpp
+    tests/cpp/screen_adaptive_gltest.cpp)
   target_link_libraries(assm_gl_tests PRIVATE assm_gl OpenImageIO::OpenImageIO GTest::gtest_main)
   target_compile_options(assm_gl_tests PRIVATE ${ASSM_WARNINGS})
   gtest_discover_tests(assm_gl_tests DISCOVERY_TIMEOUT 60)

@@ -8,6 +8,7 @@ import bpy
 import numpy as np
 
 from . import export
+from .properties import render_kwargs
 
 PASS_VISIBILITY = "Visibility"
 # Debug passes (scene.adaptive_ssm.debug_passes): channel of the native
@@ -88,13 +89,7 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
                                   f"{len(light_names)} lights")
             with warnings.catch_warnings(record=True) as caught:
                 warnings.simplefilter("always")
-                out = shared_context().render(
-                    native_scene, camera, method=settings.method,
-                    shadow_map_size=settings.shadow_map_size, bias=settings.shadow_bias,
-                    contour_t=settings.contour_t, integral=settings.integral,
-                    light_samples=settings.light_samples,
-                    kernel_threshold=settings.kernel_threshold, blend_width=settings.blend_width,
-                    debug=settings.debug_passes)
+                out = shared_context().render(native_scene, camera, **render_kwargs(settings))
             notes += [str(w.message) for w in caught]
         except Exception as e:  # shown to the user, never a crash
             self.report({"ERROR"}, f"Adaptive Soft Shadows: {e}")
@@ -134,13 +129,7 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
                 "scene": scene.name,
                 "frame": scene.frame_current,
                 "method": settings.method,
-                "settings": {"shadow_map_size": settings.shadow_map_size,
-                             "shadow_bias": settings.shadow_bias,
-                             "integral": settings.integral, "contour_t": settings.contour_t,
-                             "light_samples": settings.light_samples,
-                             "kernel_threshold": settings.kernel_threshold,
-                             "blend_width": settings.blend_width,
-                             "width": width, "height": height},
+                "settings": dict(render_kwargs(settings), width=width, height=height),
                 "lights": light_names,
                 "gpu_ms": stats["gpu_ms"],
                 "stage_ms": stats["stage_ms"],
@@ -159,8 +148,7 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
                 self.report({"WARNING"}, f"could not write stats to {path}: {e}")
 
 
-class RENDER_PT_adaptive_ssm(bpy.types.Panel):
-    bl_label = "Adaptive Soft Shadows"
+class AdaptiveSSMPanel:
     bl_space_type = "PROPERTIES"
     bl_region_type = "WINDOW"
     bl_context = "render"
@@ -170,20 +158,81 @@ class RENDER_PT_adaptive_ssm(bpy.types.Panel):
     def poll(cls, context):
         return context.engine in cls.COMPAT_ENGINES
 
+
+class RENDER_PT_adaptive_ssm(AdaptiveSSMPanel, bpy.types.Panel):
+    bl_label = "Adaptive Soft Shadows"
+
     def draw(self, context):
         s = context.scene.adaptive_ssm
         layout = self.layout
         layout.use_property_split = True
         layout.prop(s, "method")
-        layout.prop(s, "shadow_map_size")
-        layout.prop(s, "shadow_bias")
         layout.prop(s, "integral")
         layout.prop(s, "contour_t")
-        layout.prop(s, "light_samples")
+        col = layout.column()
+        col.active = s.method == "REFERENCE"
+        col.prop(s, "light_samples")
+
+
+class RENDER_PT_adaptive_ssm_shadow_map(AdaptiveSSMPanel, bpy.types.Panel):
+    bl_label = "Shadow Map"
+    bl_parent_id = "RENDER_PT_adaptive_ssm"
+
+    def draw(self, context):
+        s = context.scene.adaptive_ssm
+        layout = self.layout
+        layout.use_property_split = True
+        layout.prop(s, "shadow_map_size")
+        layout.prop(s, "shadow_bias")
+
+
+class RENDER_PT_adaptive_ssm_light_space(AdaptiveSSMPanel, bpy.types.Panel):
+    bl_label = "Light-Space Adaptivity"
+    bl_parent_id = "RENDER_PT_adaptive_ssm"
+
+    def draw_header(self, context):
+        self.layout.prop(context.scene.adaptive_ssm, "light_adaptive", text="")
+
+    def draw(self, context):
+        s = context.scene.adaptive_ssm
+        layout = self.layout
+        layout.use_property_split = True
+        layout.active = s.method == "ADAPTIVE" and s.light_adaptive
         layout.prop(s, "kernel_threshold")
         layout.prop(s, "blend_width")
+
+
+class RENDER_PT_adaptive_ssm_screen_space(AdaptiveSSMPanel, bpy.types.Panel):
+    bl_label = "Screen-Space Adaptivity"
+    bl_parent_id = "RENDER_PT_adaptive_ssm"
+
+    def draw_header(self, context):
+        self.layout.prop(context.scene.adaptive_ssm, "screen_adaptive", text="")
+
+    def draw(self, context):
+        s = context.scene.adaptive_ssm
+        layout = self.layout
+        layout.use_property_split = True
+        layout.active = s.method == "ADAPTIVE" and s.screen_adaptive
+        layout.prop(s, "s_min")
+        layout.prop(s, "pattern_size")
+
+
+class RENDER_PT_adaptive_ssm_debug(AdaptiveSSMPanel, bpy.types.Panel):
+    bl_label = "Debug"
+    bl_parent_id = "RENDER_PT_adaptive_ssm"
+    bl_options = {"DEFAULT_CLOSED"}
+
+    def draw(self, context):
+        s = context.scene.adaptive_ssm
+        layout = self.layout
+        layout.use_property_split = True
         layout.prop(s, "debug_passes")
         layout.prop(s, "stats_path")
+
+
+PANELS = (RENDER_PT_adaptive_ssm, RENDER_PT_adaptive_ssm_shadow_map, RENDER_PT_adaptive_ssm_light_space,
+          RENDER_PT_adaptive_ssm_screen_space, RENDER_PT_adaptive_ssm_debug)
 
 
 def _blender_panels():
@@ -200,7 +249,8 @@ def _blender_panels():
 
 def register():
     bpy.utils.register_class(AdaptiveSSMEngine)
-    bpy.utils.register_class(RENDER_PT_adaptive_ssm)
+    for panel in PANELS:
+        bpy.utils.register_class(panel)
     for panel in _blender_panels():
         panel.COMPAT_ENGINES.add(AdaptiveSSMEngine.bl_idname)
 
@@ -208,6 +258,7 @@ def register():
 def unregister():
     for panel in _blender_panels():
         panel.COMPAT_ENGINES.discard(AdaptiveSSMEngine.bl_idname)
-    bpy.utils.unregister_class(RENDER_PT_adaptive_ssm)
+    for panel in reversed(PANELS):
+        bpy.utils.unregister_class(panel)
     bpy.utils.unregister_class(AdaptiveSSMEngine)
     release_context()

@@ -9,9 +9,10 @@ METHODS = [
     ("GBP06", "Back-Projection (GBP06)", "Guennebaud et al. 2006: every occluding sample back-projected "
               "with gap filling; the baseline that overestimates shadows"),
     ("PCSS", "PCSS", "Percentage-closer soft shadows (Fernando 2005): blocker search, penumbra estimate, PCF"),
-    ("ADAPTIVE", "Adaptive", "SSM with the light-space multi-resolution of section 5.1: the kernel is "
-                 "kept near Kernel Threshold texels by reading coarser HSM levels, blended across level "
-                 "changes (the screen-space part of section 5.2 comes later)"),
+    ("ADAPTIVE", "Adaptive", "The paper's full method: SSM with the light-space multi-resolution of "
+                 "section 5.1 (coarser HSM levels keep the kernel near Kernel Threshold texels, blended "
+                 "across level changes) and the screen-space selection of section 5.2 (fewer pixels "
+                 "computed in wide penumbrae, the rest reconstructed by pull-push)"),
     ("REFERENCE", "Reference", "Ground truth: one hard shadow map per stratified point on the light "
                   "(Light Samples), as in the paper's figure 1; slow"),
 ]
@@ -25,7 +26,7 @@ INTEGRALS = [
 
 class AdaptiveSSMSettings(bpy.types.PropertyGroup):
     method: bpy.props.EnumProperty(
-        name="Method", items=METHODS, default="HARD",
+        name="Method", items=METHODS, default="ADAPTIVE",
         description="How shadows are computed")
     shadow_map_size: bpy.props.IntProperty(
         name="Shadow Map Size", default=2048, min=16, soft_max=8192, max=16384,
@@ -51,6 +52,25 @@ class AdaptiveSSMSettings(bpy.types.PropertyGroup):
         name="Level Blending", default=0.05, min=0.0, max=0.5,
         description="Adaptive: width beta of the blending between two HSM levels, so no step shows "
                     "where the level changes (section 5.1)")
+    light_adaptive: bpy.props.BoolProperty(
+        name="Light-Space Multi-Resolution", default=True,
+        description="Adaptive: read coarser HSM levels where the kernel exceeds Kernel Threshold, so the "
+                    "cost stays nearly independent of the light size (section 5.1)")
+    screen_adaptive: bpy.props.BoolProperty(
+        name="Screen-Space Multi-Resolution", default=True,
+        description="Adaptive: compute fewer pixels where the penumbra is wide on screen (equations 4-6) "
+                    "and fill the others by pull-push; full sampling near depth and normal edges "
+                    "(section 5.2)")
+    s_min: bpy.props.FloatProperty(
+        name="Minimum Penumbra", default=16.0, min=0.5, soft_max=64.0, max=10000.0, subtype="PIXEL",
+        description="Adaptive: s_min of equation 6, the screen-space penumbra width in pixels below which "
+                    "every pixel is computed (the paper suggests 16; section 5.2)")
+    pattern_size: bpy.props.EnumProperty(
+        name="Pattern", default="4",
+        items=[("2", "2x2", "At most 1 pixel in 4 skipped"), ("4", "4x4", "Down to 1 pixel in 16 (the paper's)"),
+               ("8", "8x8", "Down to 1 pixel in 64"), ("16", "16x16", "Down to 1 pixel in 256")],
+        description="Adaptive: width of the dithering pattern that thins out pixels in wide penumbrae; "
+                    "larger ones skip more (figure 9, section 5.2)")
     debug_passes: bpy.props.BoolProperty(
         name="Debug Passes", default=False,
         description="Adds render passes for the first soft-shadowed light: Shadow Class (0 lit, "
@@ -61,6 +81,15 @@ class AdaptiveSSMSettings(bpy.types.PropertyGroup):
         name="Stats File", subtype="FILE_PATH", default="",
         description="When set, every render writes a JSON file here with the stage timings, "
                     "pixel counts and settings ('#' is replaced by the frame number)")
+
+
+def render_kwargs(s):
+    """The native Context.render() keywords for these settings."""
+    return dict(method=s.method, shadow_map_size=s.shadow_map_size, bias=s.shadow_bias,
+                contour_t=s.contour_t, integral=s.integral, light_samples=s.light_samples,
+                kernel_threshold=s.kernel_threshold, blend_width=s.blend_width,
+                light_adaptive=s.light_adaptive, screen_adaptive=s.screen_adaptive,
+                s_min=s.s_min, pattern_size=int(s.pattern_size), debug=s.debug_passes)
 
 
 def register():

@@ -26,6 +26,10 @@ double penumbra_object_size(double light_width, double z_p, double z_occ) {
   return light_width * (z_p - z_occ) / z_occ;
 }
 
+double kernel_penumbra_size(double kernel_width, double z_p, double tan_half, int resolution) {
+  return kernel_width * z_p * 2.0 * tan_half / resolution;
+}
+
 double penumbra_screen_size(double s_obj, double eta, double z_pe, double n_dot_v) {
   return eta * s_obj * n_dot_v / z_pe;
 }

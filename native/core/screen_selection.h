@@ -20,6 +20,11 @@ double dither_pattern(int i, int j, int h);
 // occluder depth z_occ (light-space depths of the occluder and receiver).
 double penumbra_object_size(double light_width, double z_p, double z_occ);
 
+// Eq. (4) with the kernel's z_min (for receivers with no occluder texel
+// near p'), from the smaller kernel width of eq. (1) in texels:
+// w_l (z_p - z_min) / z_min = kernel_width z_p 2 tan_half / resolution.
+double kernel_penumbra_size(double kernel_width, double z_p, double tan_half, int resolution);
+
 // Eq. (5): its screen-space size in pixels, the smallest diameter of the
 // projected disk: eta pixels per unit length at unit depth, z_pe the
 // camera-space depth (1 for orthographic cameras), n_dot_v = |n . v|.

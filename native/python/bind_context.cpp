@@ -29,22 +29,44 @@ class Context {
     device_.reset();
   }
 
-  py::dict render(const Scene& scene, const Camera& camera, const std::string& method,
-                  int shadow_map_size, float bias, bool depth, bool normal, float contour_t,
-                  const std::string& integral, int light_samples, float kernel_threshold,
-                  float blend_width, bool debug) {
+  // Keyword settings of render(): each one a RenderSettings field.
+  static render::RenderSettings parse_settings(const py::kwargs& kw, std::string& method, std::string& integral) {
     render::RenderSettings s;
+    method = "ADAPTIVE";
+    integral = "WEIGHTED";
+    for (const auto& [key_obj, value] : kw) {
+      const std::string key = py::cast<std::string>(key_obj);
+      try {
+        if (key == "method") method = py::cast<std::string>(value);
+        else if (key == "integral") integral = py::cast<std::string>(value);
+        else if (key == "shadow_map_size") s.shadow_map_size = py::cast<int>(value);
+        else if (key == "bias") s.bias_scale = py::cast<float>(value);
+        else if (key == "depth") s.want_depth = py::cast<bool>(value);
+        else if (key == "normal") s.want_normal = py::cast<bool>(value);
+        else if (key == "debug") s.want_debug = py::cast<bool>(value);
+        else if (key == "contour_t") s.contour_t = py::cast<float>(value);
+        else if (key == "light_samples") s.light_samples = py::cast<int>(value);
+        else if (key == "kernel_threshold") s.kernel_threshold = py::cast<float>(value);
+        else if (key == "blend_width") s.blend_width = py::cast<float>(value);
+        else if (key == "light_adaptive") s.light_adaptive = py::cast<bool>(value);
+        else if (key == "screen_adaptive") s.screen_adaptive = py::cast<bool>(value);
+        else if (key == "s_min") s.s_min = py::cast<float>(value);
+        else if (key == "pattern_size") s.pattern_size = py::cast<int>(value);
+        else throw py::type_error("render() got an unknown setting '" + key + "'");
+      } catch (const py::cast_error&) {
+        throw py::type_error("render(): setting '" + key + "' has the wrong type (" +
+                             py::cast<std::string>(py::str(value.get_type().attr("__name__"))) + ")");
+      }
+    }
     s.method = render::method_from_string(method);
-    s.contour_t = contour_t;
     s.integral = render::integral_from_string(integral);
-    s.light_samples = light_samples;
-    s.kernel_threshold = kernel_threshold;
-    s.blend_width = blend_width;
-    s.want_debug = debug;
-    s.shadow_map_size = shadow_map_size;
-    s.bias_scale = bias;
-    s.want_depth = depth;
-    s.want_normal = normal;
+    return s;
+  }
+
+  py::dict render(const Scene& scene, const Camera& camera, const py::kwargs& kw) {
+    std::string method, integral;
+    const render::RenderSettings s = parse_settings(kw, method, integral);
+    const bool depth = s.want_depth, normal = s.want_normal, debug = s.want_debug;
     render::RenderResult r;
     {
       py::gil_scoped_release release;  // the render thread works; we wait
@@ -64,12 +86,13 @@ class Context {
     stats["stage_ms"] = r.stage_ms;
     stats["counters"] = r.counters;
     stats["warnings"] = r.warnings;
-    stats["settings"] = py::dict(py::arg("method") = method, py::arg("shadow_map_size") = shadow_map_size,
-                                 py::arg("bias") = bias, py::arg("contour_t") = contour_t,
-                                 py::arg("integral") = integral, py::arg("light_samples") = light_samples,
-                                 py::arg("kernel_threshold") = kernel_threshold,
-                                 py::arg("blend_width") = blend_width,
-                                 py::arg("width") = r.width, py::arg("height") = r.height);
+    stats["settings"] = py::dict(
+        py::arg("method") = method, py::arg("shadow_map_size") = s.shadow_map_size, py::arg("bias") = s.bias_scale,
+        py::arg("contour_t") = s.contour_t, py::arg("integral") = integral,
+        py::arg("light_samples") = s.light_samples, py::arg("kernel_threshold") = s.kernel_threshold,
+        py::arg("blend_width") = s.blend_width, py::arg("light_adaptive") = s.light_adaptive,
+        py::arg("screen_adaptive") = s.screen_adaptive, py::arg("s_min") = s.s_min,
+        py::arg("pattern_size") = s.pattern_size, py::arg("width") = r.width, py::arg("height") = r.height);
     out["stats"] = stats;
     return out;
   }
@@ -86,17 +109,18 @@ void bind_context(py::module_& m) {
                       "(a hardware EGL device, else Mesa surfaceless; ASSM_EGL_PLATFORM overrides), "
                       "'device' or 'surfaceless'. debug: KHR_debug output, see debug_messages().")
       .def(py::init<const std::string&, bool>(), py::arg("platform") = "auto", py::arg("debug") = false)
-      .def("render", &Context::render, py::arg("scene"), py::arg("camera"), py::arg("method") = "HARD",
-           py::arg("shadow_map_size") = 2048, py::arg("bias") = 1.0f, py::arg("depth") = false,
-           py::arg("normal") = false, py::arg("contour_t") = 0.0f, py::arg("integral") = "WEIGHTED",
-           py::arg("light_samples") = 1024, py::arg("kernel_threshold") = 32.0f,
-           py::arg("blend_width") = 0.05f, py::arg("debug") = false,
-           "Renders the scene. method: NONE, HARD, SSM (the paper's sections 3-4), GBP06, PCSS or "
-           "REFERENCE (light_samples hard shadow maps) or ADAPTIVE (SSM with section 5.1's light-space "
-           "multi-resolution: kernel_threshold tk, blend_width beta); integral: WEIGHTED (irradiance) or AREA; "
-           "contour_t in [-1, 1] (section 4.1). Returns a dict of numpy arrays (row 0 at the top): 'combined' "
-           "(H, W, 4) float32, 'visibility' (H, W), on request 'depth' (H, W) and 'normal' "
-           "(H, W, 3); and 'stats': per-stage milliseconds from GPU timer queries ('gpu_ms') and as wall time up to glFinish ('stage_ms'; the one to read on llvmpipe), counters, warnings and settings.")
+      .def("render", &Context::render, py::arg("scene"), py::arg("camera"),
+           "render(scene, camera, **settings). Settings (keywords): method NONE, HARD, SSM (the paper's "
+           "sections 3-4), GBP06, PCSS, REFERENCE (light_samples hard shadow maps) or ADAPTIVE (the default: "
+           "SSM with section 5's multi-resolution); shadow_map_size (2048), bias (1.0 texel), integral WEIGHTED "
+           "(irradiance) or AREA, contour_t in [-1, 1] (section 4.1), light_samples (1024); ADAPTIVE: "
+           "light_adaptive (True, section 5.1) with kernel_threshold tk (32 texels) and blend_width beta (0.05), "
+           "screen_adaptive (True, section 5.2) with s_min (16 pixels) and pattern_size (4: 2, 4, 8 or 16); "
+           "depth, normal, debug (False): extra outputs. Returns a dict of numpy arrays (row 0 at the top): "
+           "'combined' (H, W, 4) float32, 'visibility' (H, W), on request 'depth' (H, W), 'normal' (H, W, 3) "
+           "and 'debug' (H, W, 4: class, lambda, kernel width, computed); and 'stats': per-stage milliseconds "
+           "from GPU timer queries ('gpu_ms') and as wall time up to glFinish ('stage_ms'; the one to read on "
+           "llvmpipe), counters, warnings and settings.")
       .def("close", &Context::close, "Stops the render thread and frees every GL object.")
       .def("debug_messages", [](Context& c) { return c.device().take_debug_messages(); },
            "KHR_debug messages (all but notifications) since the last call.")

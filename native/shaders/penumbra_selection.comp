@@ -63,9 +63,12 @@ int select_pixel(ivec2 px, out float v, out vec4 dbg) {
   float z_occ = occluder_depth(w, kernel_threshold());
   dbg.y = continuous_level(w, kernel_threshold(), z_occ);
   float s_min = light.adaptive.z;
-  if (s_min > 0.0 && z_occ > 0.0 && texelFetch(discontinuity, px, 0).r == 0.0) {
-    // Eq. (4) with the light's smaller width: an underestimate only adds samples.
-    float s_obj = penumbra_object_size(2.0 * min(light.soft.y, light.soft.z), -R_p.z, z_occ);
+  if (s_min > 0.0 && texelFetch(discontinuity, px, 0).r == 0.0) {
+    // Eq. (4) with the light's smaller width (an underestimate only adds
+    // samples); where no occluder texel is near p' the kernel's z_min of
+    // eq. (1) stands for z_occ, the closest occluder as in the paper.
+    float s_obj = z_occ > 0.0 ? penumbra_object_size(2.0 * min(light.soft.y, light.soft.z), -R_p.z, z_occ)
+                              : kernel_penumbra_size(2.0 * min(h.x, h.y), -R_p.z, R_tan, R_res);
     float s_scr = frame.screen.x * s_obj * view_factor(pos.xyz, normalize(nw));
     if (!selected_by_pattern(s_scr, s_min, px, int(light.adaptive.w))) {
       dbg.w = 0.0;

@@ -14,9 +14,35 @@ def test_addon_is_enabled_and_registers_the_engine():
     assert loaded_state
     assert "ADAPTIVE_SSM" in {e.bl_idname for e in bpy.types.RenderEngine.__subclasses__()}
     s = bpy.context.scene.adaptive_ssm
-    assert s.method == "HARD" and s.shadow_map_size == 2048 and s.stats_path == ""
+    assert s.method == "ADAPTIVE" and s.shadow_map_size == 2048 and s.stats_path == ""
+    assert s.light_adaptive and s.screen_adaptive and s.s_min == 16.0 and s.pattern_size == "4"
     methods = {i.identifier for i in s.bl_rna.properties["method"].enum_items}
     assert {"NONE", "HARD"} <= methods
+
+
+def test_settings_panels_are_registered_in_groups():
+    for child in ("shadow_map", "light_space", "screen_space", "debug"):
+        panel = getattr(bpy.types, f"RENDER_PT_adaptive_ssm_{child}")
+        assert panel.bl_parent_id == "RENDER_PT_adaptive_ssm"
+        assert "ADAPTIVE_SSM" in panel.COMPAT_ENGINES
+
+
+def test_screen_space_selection_skips_pixels_in_wide_penumbrae(tmp_path):
+    """Section 5.2 through Blender: with the selection on, the Shadow Computed
+    pass covers only part of the penumbra; off, all of it."""
+    counts = {}
+    for screen in (True, False):
+        open_scene("large_penumbra")
+        s = bpy.context.scene.adaptive_ssm
+        s.shadow_map_size, s.debug_passes, s.screen_adaptive = 512, True, screen
+        layers = render_engine(tmp_path, "ADAPTIVE")
+        penumbra = layers["Shadow Class"][..., 0] == 2.0
+        computed = layers["Shadow Computed"][..., 0] > 0.5
+        assert not (computed & ~penumbra).any()
+        counts[screen] = (int(computed.sum()), int(penumbra.sum()))
+    # (penumbra pixels facing away from part of the light skip its computation)
+    assert counts[False][0] > 0.99 * counts[False][1] > 1000
+    assert counts[True][0] < 0.8 * counts[True][1]
 
 
 @pytest.mark.parametrize("name", BUNDLED)
@@ -87,7 +113,8 @@ def test_debug_passes_show_classification_level_and_kernel(tmp_path):
     cls, level = layers["Shadow Class"][..., 0], layers["Shadow Level"][..., 0]
     kernel, computed = layers["Shadow Kernel"][..., 0], layers["Shadow Computed"][..., 0]
     assert set(np.unique(cls)) <= {0.0, 1.0, 2.0} and (cls == 2).any()
-    assert np.all((computed == 1.0) == (cls == 2.0))
+    # Computed pixels are penumbra pixels (section 5.2 leaves some of them to the pull-push).
+    assert np.all(computed[cls != 2.0] == 0.0) and (computed == 1.0).any()
     assert kernel[cls == 2].min() > 0.0 and level.min() >= 0.0
     v = layers["Visibility"][..., 0]
     assert np.all(v[cls == 0] == 1.0)

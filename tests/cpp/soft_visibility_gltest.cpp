@@ -45,6 +45,7 @@ TEST_P(SoftVisibilityGLTest, GpuMatchesCpuReference) {
   settings.capture_light = 0;
   settings.want_debug = true;
   settings.kernel_threshold = 16.0f;  // small, so that coarse HSM levels are exercised
+  settings.screen_adaptive = false;   // every penumbra pixel computed (section 5.2 has its own tests)
   const Camera cam = test::top_camera(4.0f, 48);
   const render::RenderResult r = device.render(s, cam, settings);
   ASSERT_EQ(r.captured.resolution, param.shadow_map_size);

@@ -1,0 +1,203 @@
+// Section 5.2 and 6 on the GPU (needs EGL): pull-push against its CPU
+// definition, the view-dependent selection against a CPU evaluation of
+// eq. (4)-(6) and the discontinuity buffer, and the packed list against the
+// selection.
+#include "core/pull_push.h"
+#include "core/screen_selection.h"
+#include "core/soft_visibility.h"
+#include "gl/render_thread.h"
+#include "gl_test_scene.h"
+#include "render/device.h"
+#include "render/light_params.h"
+#include "render/pull_push_pass.h"
+#include "shaders/gpu_types.h"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <set>
+
+namespace {
+
+using namespace assm;
+
+TEST(PullPushGLTest, MatchesTheCpuDefinition) {
+  gl::RenderThread thread({.debug = true});
+  for (const auto& [w, h] : {std::pair{37, 23}, std::pair{64, 64}, std::pair{1, 9}}) {
+    std::mt19937 rng(uint32_t(w * h));
+    std::uniform_real_distribution<float> U(0.0f, 1.0f);
+    std::vector<float> v(size_t(w * h)), wt(v.size());
+    for (size_t i = 0; i < v.size(); ++i) {
+      wt[i] = U(rng) < 0.15f ? 1.0f : 0.0f;
+      v[i] = wt[i] > 0.0f ? U(rng) : 9.0f;
+    }
+    const std::vector<float> cpu = pull_push(v, wt, w, h);
+    const std::vector<float> gpu = thread.run([&] {
+      gl::Texture2D vb(GL_R32F, w, h), wb(GL_R32F, w, h);
+      glTextureSubImage2D(vb.id(), 0, 0, 0, w, h, GL_RED, GL_FLOAT, v.data());
+      glTextureSubImage2D(wb.id(), 0, 0, 0, w, h, GL_RED, GL_FLOAT, wt.data());
+      render::PullPushPass pass;
+      pass.execute(vb, wb);
+      std::vector<float> out(v.size());
+      glGetTextureImage(vb.id(), 0, GL_RED, GL_FLOAT, GLsizei(out.size() * 4), out.data());
+      return out;
+    });
+    for (size_t i = 0; i < v.size(); ++i) ASSERT_NEAR(gpu[i], cpu[i], 1e-5f) << w << "x" << h << " at " << i;
+    EXPECT_TRUE(thread.debug_log().take().empty());
+  }
+}
+
+// A large light over a sphere and a raised square, seen from above: wide
+// penumbrae (about 100 pixels) that the selection thins out.
+struct ScreenAdaptiveScene {
+  Scene scene;
+  Camera cam = test::top_camera(4.0f, 160);
+  ScreenAdaptiveScene() {
+    scene.add_instance({.mesh = scene.add_mesh(test::square(8.0f, 0.0f))});
+    scene.add_instance({.mesh = scene.add_mesh(uv_sphere_mesh({0.3f, -0.2f, 0.9f}, 0.45f))});
+    scene.add_instance({.mesh = scene.add_mesh(test::square(0.6f, 1.4f, -0.6f, 0.4f))});
+    scene.add_light(test::area_light(2.5f, 2.613f, 200.0f));
+  }
+  render::RenderSettings settings() const {
+    render::RenderSettings s;
+    s.method = render::Method::Adaptive;
+    s.shadow_map_size = 512;
+    s.want_debug = s.want_depth = s.want_normal = s.want_position = s.want_penumbra_list = true;
+    s.capture_light = 0;
+    return s;
+  }
+};
+
+TEST(ScreenAdaptiveGLTest, SelectionMatchesEquation6AndThePackedListHoldsExactlyIt) {
+  render::Device device({.debug = true});
+  const ScreenAdaptiveScene sc;
+  const render::RenderSettings s = sc.settings();
+  const render::RenderResult r = device.render(sc.scene, sc.cam, s);
+  const int W = 160, H = 160;
+
+  // CPU evaluation of the selection, in GL window coordinates (row 0 at the bottom).
+  const auto gl_index = [&](int x, int y) { return size_t(H - 1 - y) * size_t(W) + size_t(x); };
+  std::vector<float> depth(size_t(W * H)), normal(size_t(3 * W * H));
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const size_t i = gl_index(x, y), o = size_t(y * W + x);
+      depth[o] = r.depth[i] < 1e9f ? r.depth[i] : 0.0f;
+      for (int c = 0; c < 3; ++c) normal[3 * o + size_t(c)] = r.normal[3 * i + size_t(c)];
+    }
+  const std::vector<uint8_t> edges = discontinuity_mask(depth, normal, W, H, s.pattern_size);
+  const ShadowMapData sm = r.captured.shadow_map_data();
+  const Hsm hsm = build_hsm(sm);
+  const LightShape light = render::light_shape(r.captured.params);
+  const double eta = 0.5 * H * sc.cam.projection[1][1];
+  const double light_width = 2.0 * std::min(light.half_extent.x, light.half_extent.y);
+  int penumbra = 0, selected = 0, mismatched = 0, near_edges = 0;
+  std::vector<uint8_t> gpu_selected(size_t(W * H), 0);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const size_t i = gl_index(x, y);
+      const glm::vec3 pw(r.position[3 * i], r.position[3 * i + 1], r.position[3 * i + 2]);
+      const glm::vec3 nw(r.normal[3 * i], r.normal[3 * i + 1], r.normal[3 * i + 2]);
+      const Receiver rc = r.captured.receiver(pw, nw);
+      const SsmResult k = classify(sm, hsm, light, rc);
+      const bool gpu = r.debug[4 * i + 3] > 0.5f;
+      gpu_selected[size_t(y * W + x)] = gpu;
+      if (k.cls != PixelClass::Penumbra || int(r.debug[4 * i]) != 2) continue;
+      ++penumbra;
+      selected += gpu;
+      const double w = 2.0 * std::max(k.kernel_half.x, k.kernel_half.y);
+      const double z_occ = occluder_depth(sm, hsm, rc, w, s.kernel_threshold);
+      bool cpu = true;
+      if (edges[size_t(y * W + x)]) {
+        ++near_edges;
+      } else {
+        const double s_obj = z_occ > 0.0 ? penumbra_object_size(light_width, -rc.p.z, z_occ)
+                                         : kernel_penumbra_size(2.0 * std::min(k.kernel_half.x, k.kernel_half.y),
+                                                                -rc.p.z, sm.tan_half, sm.resolution);
+        const double n_dot_v = std::abs(glm::normalize(nw).z);  // the camera looks down -Z
+        cpu = selected_by_pattern(penumbra_screen_size(s_obj, eta, 1.0, n_dot_v), s.s_min, x, y, s.pattern_size);
+      }
+      mismatched += cpu != gpu;
+    }
+  EXPECT_GT(penumbra, 3000);
+  EXPECT_GT(near_edges, 200);
+  // The selection skips most of these wide penumbrae...
+  EXPECT_LT(selected, penumbra / 2);
+  EXPECT_GT(selected, penumbra / 16);
+  // ...exactly where eq. (6) says, but for float rounding at thresholds.
+  EXPECT_LE(mismatched, penumbra / 100) << mismatched << " of " << penumbra;
+
+  // The packed list: each selected pixel exactly once, either packed or in a
+  // dense block; packed pixels are selected; dense blocks are dense.
+  std::set<uint32_t> dense(r.dense_blocks.begin(), r.dense_blocks.end());
+  EXPECT_EQ(dense.size(), r.dense_blocks.size());
+  std::set<uint32_t> packed;
+  for (const uint32_t p : r.packed_pixels) {
+    const int x = int(p & 0xFFFF), y = int(p >> 16);
+    ASSERT_TRUE(x < W && y < H);
+    EXPECT_TRUE(packed.insert(p).second) << "duplicate " << x << "," << y;
+    EXPECT_TRUE(gpu_selected[size_t(y * W + x)]) << x << "," << y;
+    EXPECT_FALSE(dense.count(uint32_t(x / ASSM_BLOCK) | uint32_t(y / ASSM_BLOCK) << 16));
+  }
+  for (const uint32_t b : r.dense_blocks) {
+    int n = 0;
+    for (int k = 0; k < ASSM_BLOCK * ASSM_BLOCK; ++k) {
+      const int x = int(b & 0xFFFF) * ASSM_BLOCK + k % ASSM_BLOCK, y = int(b >> 16) * ASSM_BLOCK + k / ASSM_BLOCK;
+      n += x < W && y < H && gpu_selected[size_t(y * W + x)];
+    }
+    EXPECT_GE(n, ASSM_DENSE_BLOCK_PIXELS);
+  }
+  int listed = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      if (!gpu_selected[size_t(y * W + x)]) continue;
+      const bool in_dense = dense.count(uint32_t(x / ASSM_BLOCK) | uint32_t(y / ASSM_BLOCK) << 16) > 0;
+      const bool in_packed = packed.count(uint32_t(x) | uint32_t(y) << 16) > 0;
+      EXPECT_TRUE(in_dense != in_packed) << x << "," << y;
+      ++listed;
+    }
+  int dense_selected = 0;
+  for (const uint32_t b : r.dense_blocks)
+    for (int k = 0; k < ASSM_BLOCK * ASSM_BLOCK; ++k) {
+      const int x = int(b & 0xFFFF) * ASSM_BLOCK + k % ASSM_BLOCK, y = int(b >> 16) * ASSM_BLOCK + k / ASSM_BLOCK;
+      dense_selected += x < W && y < H && gpu_selected[size_t(y * W + x)];
+    }
+  EXPECT_EQ(size_t(listed), r.packed_pixels.size() + size_t(dense_selected));
+  EXPECT_GT(r.dense_blocks.size(), 0u);
+  EXPECT_GT(r.packed_pixels.size(), 0u);
+  const auto messages = device.take_debug_messages();
+  EXPECT_TRUE(messages.empty()) << messages.front();
+}
+
+TEST(ScreenAdaptiveGLTest, ComputedPixelsAreExactAndTheReconstructionStaysClose) {
+  render::Device device({.debug = true});
+  const ScreenAdaptiveScene sc;
+  render::RenderSettings s = sc.settings();
+  const render::RenderResult sparse = device.render(sc.scene, sc.cam, s);
+  s.screen_adaptive = false;
+  const render::RenderResult full = device.render(sc.scene, sc.cam, s);
+  // Computed pixels hold the visibility computed at them (the scatter);
+  // the others come from the pull-push and stay close to it.
+  int computed = 0, off = 0;
+  double sq = 0.0;
+  int n = 0;
+  for (size_t i = 0; i < full.visibility.size(); ++i) {
+    if (full.position.empty() || sparse.debug[4 * i] != 2.0f) continue;
+    const double d = double(sparse.visibility[i]) - full.visibility[i];
+    if (sparse.debug[4 * i + 3] > 0.5f) {
+      ++computed;
+      off += std::abs(d) > 1e-4;
+    }
+    sq += d * d;
+    ++n;
+  }
+  EXPECT_GT(computed, 200);
+  EXPECT_EQ(off, 0);
+  const double rmse = std::sqrt(sq / n);
+  EXPECT_LT(rmse, 0.02) << "over " << n << " penumbra pixels";
+  std::printf("pull-push RMSE over %d penumbra pixels: %.4f (%d computed)\n", n, rmse, computed);
+  EXPECT_TRUE(device.take_debug_messages().empty());
+}
+
+}  // namespace
