@@ -1,5 +1,7 @@
 #include "core/light_frustum.h"
 
+#include "shaders/gpu_types.h"
+
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
@@ -96,6 +98,30 @@ ShadowFrustum fit_shadow_frustum(const Light& light, const Bounds& b) {
     }
   }
   return {};
+}
+
+std::vector<ShadowFrustum> shadow_views(const Light& light, const Bounds& b) {
+  if (light.type != LightType::Point) {
+    ShadowFrustum f = fit_shadow_frustum(light, b);
+    return f.valid ? std::vector<ShadowFrustum>{f} : std::vector<ShadowFrustum>{};
+  }
+  std::vector<ShadowFrustum> views;
+  if (b.empty()) return views;
+  const glm::vec3 pos(light.world[3]);
+  // Face axes and up vectors of the usual cube-map convention.
+  const glm::vec3 axis[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  const glm::vec3 up[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
+  for (int face = 0; face < 6; ++face) {
+    const glm::mat4 view = glm::lookAt(pos, pos + axis[face], up[face]);
+    ShadowFrustum f = perspective(view, b, kMaxShadowTan);
+    if (!f.valid) continue;
+    const float t = ASSM_CUBE_FACE_TAN;
+    f.half_extent = t;
+    f.projection = glm::frustum(-t * f.z_near, t * f.z_near, -t * f.z_near, t * f.z_near, f.z_near, f.z_far);
+    f.cube_face = face;
+    views.push_back(f);
+  }
+  return views;
 }
 
 float shadow_texel_size(const ShadowFrustum& f, int resolution, float z) {

@@ -15,14 +15,15 @@ namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
 LightPlaneMeasure make_measure(const Receiver& r, Integral integral) {
-  return {integral, r.p, r.n};
+  return {integral, r.to_plane(r.p), r.plane_rot * r.n};
 }
 
 double light_measure(const LightShape& light, const LightPlaneMeasure& m) { return m(light.polygon); }
 
 // Back-projects the light-space point x (closer to the light than p) from p
-// onto the light plane z = 0.
-glm::dvec2 back_project(const glm::dvec3& p, const glm::dvec3& x) {
+// onto the light plane (z = 0 of the receiver's plane frame).
+glm::dvec2 back_project(const Receiver& r, const glm::dvec3& x_light) {
+  const glm::dvec3 p = r.to_plane(r.p), x = r.to_plane(x_light);
   const double k = -p.z / (x.z - p.z);
   return glm::dvec2(p) + (glm::dvec2(x) - glm::dvec2(p)) * k;
 }
@@ -33,9 +34,10 @@ struct KernelBox {
 
 KernelBox kernel_box(const ShadowMapData& sm, const LightShape& light, const Receiver& r, double z_min) {
   const double zp = -r.p.z;
+  const double s = r.kernel_scale;
   return {sm.image_coordinates(r.p),
-          {0.5 * kernel_width(2.0 * light.half_extent.x, z_min, zp, sm.resolution, sm.tan_half),
-           0.5 * kernel_width(2.0 * light.half_extent.y, z_min, zp, sm.resolution, sm.tan_half)}};
+          {0.5 * s * kernel_width(2.0 * light.half_extent.x, z_min, zp, sm.resolution, sm.tan_half, sm.orthographic),
+           0.5 * s * kernel_width(2.0 * light.half_extent.y, z_min, zp, sm.resolution, sm.tan_half, sm.orthographic)}};
 }
 
 // Min and max depth over the texels of HSM level l covering the box.
@@ -69,11 +71,12 @@ float ShadowMapData::at(int i, int j) const {
 
 glm::dvec3 ShadowMapData::sample_position(int i, int j, double z) const {
   const double x = (i + 0.5) / resolution * 2.0 - 1.0, y = (j + 0.5) / resolution * 2.0 - 1.0;
-  return {x * tan_half * z, y * tan_half * z, -z};
+  const double s = orthographic ? 1.0 : z;
+  return {x * tan_half * s, y * tan_half * s, -z};
 }
 
 glm::dvec2 ShadowMapData::image_coordinates(const glm::dvec3& p) const {
-  const double z = -p.z;
+  const double z = orthographic ? 1.0 : -p.z;
   return {(p.x / (tan_half * z) + 1.0) * 0.5 * resolution, (p.y / (tan_half * z) + 1.0) * 0.5 * resolution};
 }
 
@@ -108,9 +111,25 @@ Hsm build_hsm(const ShadowMapData& sm) {
   return h;
 }
 
-double kernel_width(double light_width, double z_min, double z_p, int resolution, double tan_half) {
+double kernel_width(double light_width, double z_min, double z_p, int resolution, double tan_half,
+                    bool orthographic) {
   // w_k = w_l z_n r / w_n (1/z_min - 1/z_p), with w_n = 2 z_n tan.
+  if (orthographic) return light_width * resolution / (2.0 * tan_half) * (z_p - z_min);
   return light_width * resolution / (2.0 * tan_half) * (1.0 / z_min - 1.0 / z_p);
+}
+
+void Receiver::set_light_plane(int plane) {
+  plane_rot = glm::dmat3(1.0);
+  plane_origin = glm::dvec3(0.0);
+  kernel_scale = 1.0;
+  if (plane == ASSM_PLANE_SPHERE) {
+    const glm::dvec3 d = -glm::normalize(p);
+    const glm::dvec3 e1 = glm::normalize(glm::cross(glm::dvec3(0, 1, 0), d)), e2 = glm::cross(d, e1);
+    plane_rot = glm::transpose(glm::dmat3(e1, e2, d));
+    kernel_scale = 1.0 / std::max(d.z, 0.2);
+  } else if (plane == ASSM_PLANE_SUN) {
+    plane_origin = p + glm::dvec3(0, 0, 1);
+  }
 }
 
 bool Receiver::occluded_by(const ShadowMapData& sm, int i, int j) const {
@@ -189,7 +208,8 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
           // The end point's image position in texels, at its holder's depth.
           const double u = i + 1 + 0.5 * local.x, v = j + 1 + 0.5 * local.y;
           const double x = u / sm.resolution * 2.0 - 1.0, y = v / sm.resolution * 2.0 - 1.0;
-          return back_project(r.p, {x * sm.tan_half * z, y * sm.tan_half * z, -z});
+          const double s = sm.orthographic ? 1.0 : z;
+          return back_project(r, {x * sm.tan_half * s, y * sm.tan_half * s, -z});
         };
         visible += edge_contribution(lift(ce.a, ce.holder_a), lift(ce.b, ce.holder_b), light.polygon, measure);
         ++count;
@@ -214,6 +234,7 @@ std::vector<ShadowMapData> hsm_level_maps(const ShadowMapData& sm, const Hsm& hs
     ShadowMapData m;
     m.resolution = hsm.size[size_t(l)];
     m.tan_half = sm.tan_half;
+    m.orthographic = sm.orthographic;
     m.depth.reserve(hsm.level[size_t(l)].size());
     for (const glm::vec2& b : hsm.level[size_t(l)]) m.depth.push_back(b.x);
     maps.push_back(std::move(m));
@@ -264,8 +285,8 @@ AdaptiveResult adaptive_visibility(const std::vector<ShadowMapData>& levels, con
   out.z_occ = z_occ;
   // w~k of eq. (1) with z_occ; lambda of eq. (3).
   const double w_smooth = z_occ > 0.0
-                              ? kernel_width(2.0 * std::max(light.half_extent.x, light.half_extent.y), z_occ, zp,
-                                             sm.resolution, sm.tan_half)
+                              ? r.kernel_scale * kernel_width(2.0 * std::max(light.half_extent.x, light.half_extent.y),
+                                                              z_occ, zp, sm.resolution, sm.tan_half, sm.orthographic)
                               : out.kernel;  // no occluder texel near p': the conservative width
   out.lambda = std::clamp(std::log2(std::max(w_smooth, 1e-9) / a.tk), 0.0, double(top));
   const auto vis = [&](int level) {
@@ -301,12 +322,14 @@ double gbp06_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShap
   const glm::dvec2 h = k.kernel_half;
   const int i0 = int(std::floor(c.x - h.x)), i1 = int(std::floor(c.x + h.x));
   const int j0 = int(std::floor(c.y - h.y)), j1 = int(std::floor(c.y + h.y));
-  // Back-projected border of texel column/row u at depth z (x or y).
+  // Back-projected border of texel column/row u at depth z (x or y) onto
+  // a light plane parallel to the map's (area and sun lights).
+  const glm::dvec3 pp = r.to_plane(r.p);
   const auto border = [&](double u, double z, int axis) {
     const double ndc = u / sm.resolution * 2.0 - 1.0;
-    const double w = ndc * sm.tan_half * z;
-    const double k2 = -r.p.z / (-z - r.p.z);
-    return r.p[axis] + (w - r.p[axis]) * k2;
+    const double w = ndc * sm.tan_half * (sm.orthographic ? 1.0 : z);
+    const double k2 = -pp.z / (-z - r.plane_origin.z - pp.z);
+    return pp[axis] + (w - r.plane_origin[axis] - pp[axis]) * k2;
   };
   double occluded = 0.0;
   for (int j = j0; j <= j1; ++j)
@@ -320,7 +343,15 @@ double gbp06_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShap
       if (r.occluded_by(sm, i + 1, j)) x1 = std::max(x1, border(i + 1, sm.at(i + 1, j), 0));
       if (r.occluded_by(sm, i, j - 1)) y0 = std::min(y0, border(j, sm.at(i, j - 1), 1));
       if (r.occluded_by(sm, i, j + 1)) y1 = std::max(y1, border(j + 1, sm.at(i, j + 1), 1));
-      const std::array<glm::dvec2, 4> quad = {glm::dvec2(x0, y0), {x1, y0}, {x1, y1}, {x0, y1}};
+      std::array<glm::dvec2, 4> quad = {glm::dvec2(x0, y0), {x1, y0}, {x1, y1}, {x0, y1}};
+      if (light.plane == ASSM_PLANE_SPHERE) {
+        // A tilted plane: the corners one by one, no gap filling (as in GLSL).
+        const auto corner = [&](double u, double v) {
+          const double x = u / sm.resolution * 2.0 - 1.0, y = v / sm.resolution * 2.0 - 1.0;
+          return back_project(r, {x * sm.tan_half * z, y * sm.tan_half * z, -z});
+        };
+        quad = {corner(i, j), corner(i + 1, j), corner(i + 1, j + 1), corner(i, j + 1)};
+      }
       occluded += measure(clip_to_convex(quad, light.polygon));
     }
   return std::clamp(1.0 - occluded / full, 0.0, 1.0);

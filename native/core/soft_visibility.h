@@ -21,7 +21,8 @@ namespace assm {
 
 struct ShadowMapData {
   int resolution = 0;
-  float tan_half = 1.0f;     // perspective frustum: tan of its half angle
+  float tan_half = 1.0f;     // perspective frustum: tan of its half angle; orthographic: half width
+  bool orthographic = false; // a sun's map
   std::vector<float> depth;  // resolution^2, +inf where nothing was seen
   float at(int i, int j) const;  // +inf outside the map
   glm::dvec3 sample_position(int i, int j, double z) const;  // light space
@@ -38,18 +39,33 @@ struct Hsm {
 };
 Hsm build_hsm(const ShadowMapData& sm);
 
-// Equation (1): kernel width in texels for a light of width w_l.
-double kernel_width(double light_width, double z_min, double z_p, int resolution, double tan_half);
+// Equation (1): kernel width in texels for a light of width w_l. For a
+// directional light (orthographic map, w_l = 2 tan of half the angular
+// size, tan_half the half width) it is w_l (z_p - z_min) r / (2 tan_half).
+double kernel_width(double light_width, double z_min, double z_p, int resolution, double tan_half,
+                    bool orthographic = false);
 
 struct LightShape {
-  std::vector<glm::dvec2> polygon;  // light space, counter-clockwise, contains the origin
+  std::vector<glm::dvec2> polygon;  // light plane, counter-clockwise, contains the origin
   glm::dvec2 half_extent{0.5};      // half widths along x and y (for eq. (1))
+  int plane = ASSM_PLANE_AREA;      // which plane (gpu_types.h): see Receiver::set_light_plane
 };
 
 struct Receiver {
   glm::dvec3 p;       // light space
   glm::dvec3 n;       // unit normal, light space
   double bias = 0.0;  // metres
+  // The back-projection plane as a frame where it is z = 0 with the light
+  // centre at the origin: x_plane = plane_rot (x - plane_origin). Identity
+  // for area lights (the light's own plane, section 3).
+  glm::dmat3 plane_rot{1.0};
+  glm::dvec3 plane_origin{0.0};
+  double kernel_scale = 1.0;  // a tilted plane's image grows by 1 / cos(tilt)
+  // ASSM_PLANE_SPHERE: the disk through the centre facing p (point and spot
+  // lights, as Cycles samples spheres); ASSM_PLANE_SUN: directions, the
+  // plane at unit distance from p towards the sun. Call after setting p.
+  void set_light_plane(int plane);
+  glm::dvec3 to_plane(const glm::dvec3& x) const { return plane_rot * (x - plane_origin); }
   // A sample occludes p when it is closer to the light than p and above p's
   // tangent plane: points below it cannot block any part of the light that p
   // sees, which removes self-shadowing of planar and convex receivers.

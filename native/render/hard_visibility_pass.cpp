@@ -12,11 +12,16 @@ void dispatch_pixels(int width, int height) {
 
 HardVisibilityPass::HardVisibilityPass() : program_(gl::make_compute_program("hard_visibility.comp")) {}
 
+void HardVisibilityPass::clear(int w, int h) {
+  if (!v_buffer_ || v_buffer_.width() != w || v_buffer_.height() != h) v_buffer_ = gl::Texture2D(GL_R32F, w, h);
+  const float one = 1.0f;
+  glClearTexImage(v_buffer_.id(), 0, GL_RED, GL_FLOAT, &one);
+}
+
 void HardVisibilityPass::execute(const gl::Texture2D& position, const gl::Texture2D& normal,
                                  const gl::Texture2D& shadow_map) {
   const int w = position.width(), h = position.height();
-  if (!v_buffer_ || v_buffer_.width() != w || v_buffer_.height() != h)
-    v_buffer_ = gl::Texture2D(GL_R32F, w, h);
+  if (!v_buffer_ || v_buffer_.width() != w || v_buffer_.height() != h) clear(w, h);
   glUseProgram(program_.id());
   glBindTextureUnit(0, position.id());
   glBindTextureUnit(1, normal.id());

@@ -9,6 +9,9 @@ namespace assm::render {
 class HardVisibilityPass {
  public:
   HardVisibilityPass();
+  // Before a light's first map: visibility 1 everywhere.
+  void clear(int width, int height);
+  // Writes the pixels this map owns (every one, or a cube face's).
   void execute(const gl::Texture2D& position, const gl::Texture2D& normal,
                const gl::Texture2D& shadow_map);
   const gl::Texture2D& v_buffer() const { return v_buffer_; }

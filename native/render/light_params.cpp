@@ -50,37 +50,70 @@ gpu::LightParams make_light_params(const Light& light, const ShadowFrustum& frus
   p.shadow = glm::vec4(has_map ? 1.0f : 0.0f, frustum.orthographic ? 1.0f : 0.0f,
                        shadow_texel_size(frustum, shadow_map_size, 1.0f),
                        bias_scale);
-  // The light in its shadow map's space (section 3: the light plane is z = 0,
-  // the centre at the origin) for the soft methods.
-  if (light.type == LightType::Area) {
-    const glm::vec3 u = glm::vec3(p.axis_u) * p.axis_u.w, v = glm::vec3(p.axis_v) * p.axis_v.w;
-    const bool round = p.direction_shape.w == float(ASSM_SHAPE_ELLIPSE);
-    const int n = round ? ASSM_ELLIPSE_VERTICES : 4;
-    const double k = round ? std::sqrt(2.0 * std::numbers::pi / (n * std::sin(2.0 * std::numbers::pi / n))) : 1.0;
-    for (int i = 0; i < n; ++i) {
+  // The light in its back-projection plane (section 4.2): for area lights
+  // the light's own plane in the shadow map's space (z = 0, the centre at
+  // the origin); for point and spot lights the disk through the centre that
+  // faces each receiver, for the sun its disk of directions at unit
+  // distance (both rotation invariant, so one polygon serves every
+  // receiver; the shaders set up the plane per receiver). Round lights are
+  // regular polygons of the same area.
+  const int n = light.type == LightType::Area && light.shape != AreaShape::Disk &&
+                        light.shape != AreaShape::Ellipse ? 4 : ASSM_ELLIPSE_VERTICES;
+  const double k = n == 4 ? 1.0 : std::sqrt(2.0 * std::numbers::pi / (n * std::sin(2.0 * std::numbers::pi / n)));
+  glm::vec2 half(0.0f);
+  for (int i = 0; i < n; ++i) {
+    glm::vec2 ls;
+    const double a = 2.0 * std::numbers::pi * i / n;
+    if (light.type == LightType::Area) {
+      const glm::vec3 u = glm::vec3(p.axis_u) * p.axis_u.w, v = glm::vec3(p.axis_v) * p.axis_v.w;
       glm::vec3 corner;
-      if (round) {
-        const double a = 2.0 * std::numbers::pi * i / n;
-        corner = centre + float(k * std::cos(a)) * u + float(k * std::sin(a)) * v;
-      } else {
+      if (n == 4) {
         const float su = (i == 1 || i == 2) ? 1.0f : -1.0f, sv = i >= 2 ? 1.0f : -1.0f;
         corner = centre + su * u + sv * v;
-      }
-      const glm::vec2 ls(frustum.view * glm::vec4(corner, 1.0f));
-      glm::vec4& slot = p.polygon[i / 2];
-      if (i % 2 == 0) {
-        slot.x = ls.x;
-        slot.y = ls.y;
       } else {
-        slot.z = ls.x;
-        slot.w = ls.y;
+        corner = centre + float(k * std::cos(a)) * u + float(k * std::sin(a)) * v;
       }
+      ls = glm::vec2(frustum.view * glm::vec4(corner, 1.0f));
+      half = glm::vec2(p.axis_u.w, p.axis_v.w) * float(k);
+    } else {
+      const double r = soft_light_radius(light);
+      ls = glm::vec2(float(k * r * std::cos(a)), float(k * r * std::sin(a)));
+      half = glm::vec2(float(k * r));
     }
-    p.soft = glm::vec4(float(n), p.axis_u.w * (round ? float(k) : 1.0f), p.axis_v.w * (round ? float(k) : 1.0f),
-                       frustum.half_extent);
+    glm::vec4& slot = p.polygon[i / 2];
+    if (i % 2 == 0) {
+      slot.x = ls.x;
+      slot.y = ls.y;
+    } else {
+      slot.z = ls.x;
+      slot.w = ls.y;
+    }
   }
+  p.soft = glm::vec4(float(n), half.x, half.y, frustum.half_extent);
+  const int plane = light.type == LightType::Area  ? ASSM_PLANE_AREA
+                    : light.type == LightType::Sun ? ASSM_PLANE_SUN
+                                                   : ASSM_PLANE_SPHERE;
+  p.plane = glm::vec4(float(plane), float(frustum.cube_face), 0.0f, 0.0f);
   p.soft_params = glm::vec4(contour_t, float(integral), float(shadow_map_size), bias_scale);
   return p;
+}
+
+double soft_light_radius(const Light& light) {
+  switch (light.type) {
+    case LightType::Area: return 0.5 * std::max(light.size, light.size_y);
+    case LightType::Point:
+    case LightType::Spot: return light.radius;
+    case LightType::Sun: return std::tan(0.5 * double(light.angle));
+  }
+  return 0.0;
+}
+
+bool has_soft_shadows(const Light& light) {
+  if (light.type == LightType::Area) {
+    const glm::vec2 e = area_light_extent(light);
+    return e.x > 0.0f && e.y > 0.0f;
+  }
+  return soft_light_radius(light) > 1e-7;
 }
 
 LightShape light_shape(const gpu::LightParams& p) {
@@ -91,6 +124,7 @@ LightShape light_shape(const gpu::LightParams& p) {
     s.polygon.emplace_back(i % 2 == 0 ? slot.x : slot.z, i % 2 == 0 ? slot.y : slot.w);
   }
   s.half_extent = {p.soft.y, p.soft.z};
+  s.plane = int(p.plane.x);
   return s;
 }
 

@@ -14,6 +14,12 @@ gpu::LightParams make_light_params(const Light& light, const ShadowFrustum& frus
                                    bool shadowed, int shadow_map_size, float bias_scale,
                                    float contour_t = 0.0f, int integral = ASSM_INTEGRAL_WEIGHTED);
 
+// The radius of a round light's disk: point and spot radius, tan of half
+// the sun's angular diameter; half the larger side of an area light.
+double soft_light_radius(const Light& light);
+// Whether the light has a size, so that its shadows are soft.
+bool has_soft_shadows(const Light& light);
+
 // The light polygon of `p` for the CPU reference (core/soft_visibility.h).
 LightShape light_shape(const gpu::LightParams& p);
 

@@ -16,6 +16,14 @@ void VisibilityBuffers::ensure(int w, int h) {
   debug = gl::Texture2D(GL_RGBA32F, w, h);
 }
 
+void VisibilityBuffers::clear(int w, int h) {
+  ensure(w, h);
+  const float one = 1.0f, zero[4] = {0, 0, 0, 0};
+  glClearTexImage(v_buffer.id(), 0, GL_RED, GL_FLOAT, &one);
+  glClearTexImage(weight.id(), 0, GL_RED, GL_FLOAT, &one);
+  glClearTexImage(debug.id(), 0, GL_RGBA, GL_FLOAT, zero);
+}
+
 namespace {
 size_t blocks_for(int n) { return size_t((n + ASSM_BLOCK - 1) / ASSM_BLOCK); }
 }  // namespace

@@ -21,6 +21,8 @@ struct VisibilityBuffers {
   gl::Texture2D state;     // RGBA32F: measure, cursor, done, selected
   gl::Texture2D debug;     // RGBA32F: class, lambda, kernel width, computed
   void ensure(int width, int height);
+  // Before a light's first map: visibility 1, weight 1, no debug values.
+  void clear(int width, int height);
 };
 
 struct PenumbraCounts {

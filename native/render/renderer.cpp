@@ -74,6 +74,7 @@ ShadowMapData CapturedLight::shadow_map_data() const {
   ShadowMapData sm;
   sm.resolution = resolution;
   sm.tan_half = params.soft.w;
+  sm.orthographic = params.shadow.y > 0.0f;
   sm.depth = shadow_map;
   return sm;
 }
@@ -82,7 +83,9 @@ Receiver CapturedLight::receiver(const glm::vec3& p, const glm::vec3& n) const {
   Receiver r;
   r.p = glm::dvec3(params.shadow_view * glm::vec4(p, 1.0f));
   r.n = glm::normalize(glm::dvec3(glm::mat3(params.shadow_view) * n));
-  r.bias = soft_shadow_bias(params.soft_params.w, params.soft.w, resolution, std::max(-r.p.z, 0.0));
+  const bool ortho = params.shadow.y > 0.0f;
+  r.bias = soft_shadow_bias(params.soft_params.w, params.soft.w, resolution, ortho ? 1.0 : std::max(-r.p.z, 0.0));
+  r.set_light_plane(int(params.plane.x));
   return r;
 }
 
@@ -198,83 +201,104 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
   for (size_t li = 0; li < scene.lights().size(); ++li) {
     const Light& light = scene.lights()[li];
     const bool shadowed = s.method != Method::None && light.cast_shadow;
-    const ShadowFrustum frustum = shadowed ? fit_shadow_frustum(light, bounds) : ShadowFrustum{};
-    // The soft methods handle area lights; other types keep hard shadows
-    // until their soft shadows land (issue 5).
-    const bool area = light.type == LightType::Area && !frustum.orthographic;
-    const bool soft_here = (soft || s.method == Method::Reference) && area;
-    if ((soft || s.method == Method::Reference) && !area && shadowed)
-      r.warnings.push_back("light '" + light.name + "': soft shadows for this light type come later; hard shadows used");
-    gpu::LightParams lp = make_light_params(light, frustum, shadowed, soft_here ? map_size : s.shadow_map_size,
-                                            s.bias_scale, s.contour_t, int(s.integral));
-    lp.adaptive = glm::vec4(s.light_adaptive ? s.kernel_threshold : 0.0f, s.blend_width,
-                            screen_adaptive ? s.s_min : 0.0f, float(s.pattern_size));
-    glNamedBufferSubData(light_ubo_.id(), 0, sizeof(lp), &lp);
+    const std::vector<ShadowFrustum> views = shadowed ? shadow_views(light, bounds) : std::vector<ShadowFrustum>{};
+    // Soft methods need a light with a size; a point, spot or sun light of
+    // size 0 casts hard shadows with any method.
+    const bool sized = has_soft_shadows(light);
+    const bool reference = s.method == Method::Reference && sized && light.type == LightType::Area;
+    const Method method = s.method == Method::Reference && !reference ? Method::Adaptive : s.method;
+    const bool soft_here = (soft || s.method == Method::Reference) && sized && !reference;
+    if (s.method == Method::Reference && sized && !reference)
+      r.warnings.push_back("light '" + light.name + "': REFERENCE renders area lights only; ADAPTIVE used");
+    const auto params = [&](const ShadowFrustum& f) {
+      gpu::LightParams lp = make_light_params(light, f, shadowed, soft_here ? map_size : s.shadow_map_size,
+                                              s.bias_scale, s.contour_t, int(s.integral));
+      lp.adaptive = glm::vec4(s.light_adaptive ? s.kernel_threshold : 0.0f, s.blend_width,
+                              screen_adaptive ? s.s_min : 0.0f, float(s.pattern_size));
+      glNamedBufferSubData(light_ubo_.id(), 0, sizeof(lp), &lp);
+      return lp;
+    };
     const gl::Texture2D* v_buffer = nullptr;
-    if (lp.shadow.x > 0.0f && s.method == Method::Reference && area) {
+    if (views.empty()) {
+      params(ShadowFrustum{});  // unshadowed: the pass writes 1 everywhere
+      TimedStage t(timers_, "visibility");
+      hard_visibility_.clear(w, h);
+      hard_visibility_.execute(gbuffer_.position(), gbuffer_.normal(), no_shadow_map_);
+      v_buffer = &hard_visibility_.v_buffer();
+    } else if (reference) {
+      params(views[0]);
       if (!reference_) reference_ = std::make_unique<ReferencePass>();
       TimedStage t(timers_, "visibility");
       reference_->execute(scene, gpu_scene_, light, bounds, gbuffer_.position(), gbuffer_.normal(),
                           light_ubo_.id(),
                           {s.light_samples, s.shadow_map_size, s.bias_scale, int(s.integral)});
-      glNamedBufferSubData(light_ubo_.id(), 0, sizeof(lp), &lp);  // the centre's again, for shading
+      params(views[0]);  // the centre's again, for shading
       v_buffer = &reference_->v_buffer();
       shadow_maps += uint32_t(s.light_samples);
     } else {
-      const gl::Texture2D* map = &no_shadow_map_;
-      if (lp.shadow.x > 0.0f) {
-        TimedStage t(timers_, "shadow_map");
-        shadow_map_.execute(scene, gpu_scene_, soft_here ? map_size : s.shadow_map_size);
-        map = &shadow_map_.shadow_map();
-        ++shadow_maps;
-      }
-      if (lp.shadow.x > 0.0f && soft_here) {
+      if (soft_here) soft_buffers_.clear(w, h);
+      else hard_visibility_.clear(w, h);
+      // One view per shadow map (six cube faces for a point light), each
+      // shading the receivers it owns.
+      for (size_t vi = 0; vi < views.size(); ++vi) {
+        const gpu::LightParams lp = params(views[vi]);
         {
-          TimedStage t(timers_, "hsm");
-          hsm_.execute(*map);
+          TimedStage t(timers_, "shadow_map");
+          shadow_map_.execute(scene, gpu_scene_, soft_here ? map_size : s.shadow_map_size);
+          ++shadow_maps;
         }
-        {
-          TimedStage t(timers_, "selection");
-          selection_.execute(int(s.method), gbuffer_.position(), gbuffer_.normal(), *map, hsm_.hsm(), discontinuity,
-                             soft_buffers_, penumbra_list_);
-        }
-        const PenumbraCounts counts = penumbra_list_.counts();
-        r.counters["packed_pixels"] += counts.packed_pixels;
-        r.counters["dense_blocks"] += counts.dense_blocks;
-        {
+        const gl::Texture2D& map = shadow_map_.shadow_map();
+        if (soft_here) {
+          {
+            TimedStage t(timers_, "hsm");
+            hsm_.execute(map);
+          }
+          {
+            TimedStage t(timers_, "selection");
+            selection_.execute(int(method), gbuffer_.position(), gbuffer_.normal(), map, hsm_.hsm(),
+                               discontinuity, soft_buffers_, penumbra_list_);
+          }
+          const PenumbraCounts counts = penumbra_list_.counts();
+          r.counters["packed_pixels"] += counts.packed_pixels;
+          r.counters["dense_blocks"] += counts.dense_blocks;
+          {
+            TimedStage t(timers_, "visibility");
+            soft_visibility_.execute(int(method), gbuffer_.position(), gbuffer_.normal(), map, hsm_.hsm(),
+                                     penumbra_list_, soft_buffers_);
+          }
+          r.counters["visibility_dispatches"] += soft_visibility_.passes();
+          if (s.want_penumbra_list && r.packed_pixels.empty() && r.dense_blocks.empty()) {
+            r.packed_pixels = penumbra_list_.packed_pixels();
+            r.dense_blocks = penumbra_list_.dense_blocks();
+          }
+        } else {
           TimedStage t(timers_, "visibility");
-          soft_visibility_.execute(int(s.method), gbuffer_.position(), gbuffer_.normal(), *map, hsm_.hsm(),
-                                   penumbra_list_, soft_buffers_);
+          hard_visibility_.execute(gbuffer_.position(), gbuffer_.normal(), map);
         }
-        r.counters["visibility_dispatches"] += soft_visibility_.passes();
-        if (screen_adaptive) {
-          TimedStage t(timers_, "pull_push");
-          pull_push_.execute(soft_buffers_.v_buffer, soft_buffers_.weight);
+        if (int(li) == s.capture_light && vi == 0) {
+          r.captured.params = lp;
+          r.captured.resolution = map.width();
+          read_texture(map, GL_RED, 1, r.captured.shadow_map);
         }
-        if (s.want_debug && r.debug.empty()) {
-          read_texture(soft_buffers_.debug, GL_RGBA, 4, r.debug);
-          flip_rows(r.debug, size_t(w), size_t(h), 4);
-        }
-        if (s.want_penumbra_list && r.packed_pixels.empty() && r.dense_blocks.empty()) {
-          r.packed_pixels = penumbra_list_.packed_pixels();
-          r.dense_blocks = penumbra_list_.dense_blocks();
-        }
-        v_buffer = &soft_buffers_.v_buffer;
-      } else {
-        TimedStage t(timers_, "visibility");
-        hard_visibility_.execute(gbuffer_.position(), gbuffer_.normal(), *map);
-        v_buffer = &hard_visibility_.v_buffer();
       }
-      if (int(li) == s.capture_light && lp.shadow.x > 0.0f) {
-        r.captured.params = lp;
-        r.captured.resolution = map->width();
-        read_texture(*map, GL_RED, 1, r.captured.shadow_map);
+      if (soft_here && screen_adaptive) {
+        TimedStage t(timers_, "pull_push");
+        pull_push_.execute(soft_buffers_.v_buffer, soft_buffers_.weight);
       }
+      if (soft_here && s.want_debug && r.debug.empty()) {
+        read_texture(soft_buffers_.debug, GL_RGBA, 4, r.debug);
+        flip_rows(r.debug, size_t(w), size_t(h), 4);
+      }
+      v_buffer = soft_here ? &soft_buffers_.v_buffer : &hard_visibility_.v_buffer();
     }
     {
       TimedStage t(timers_, "shade");
       shade_.accumulate(gbuffer_.position(), gbuffer_.normal(), gbuffer_.albedo(), *v_buffer);
     }
+    r.light_names.push_back(light.name);
+    r.light_visibility.emplace_back();
+    read_texture(*v_buffer, GL_RED, 1, r.light_visibility.back());
+    flip_rows(r.light_visibility.back(), size_t(w), size_t(h), 1);
     check_gl("the light passes");
   }
   r.counters["shadow_maps"] = shadow_maps;

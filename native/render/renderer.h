@@ -82,6 +82,8 @@ struct RenderResult {
   std::vector<float> normal;      // H x W x 3 world normals, on request
   std::vector<float> position;    // H x W x 3 world positions, on request
   std::vector<float> debug;       // H x W x 4 of the first soft-shadowed light, on request
+  std::vector<std::string> light_names;          // per scene light, in order
+  std::vector<std::vector<float>> light_visibility;  // per light H x W (1 where unlit or unshadowed)
   // Its packed pixels and dense blocks (x | y << 16, GL rows), on request.
   std::vector<uint32_t> packed_pixels, dense_blocks;
   CapturedLight captured;

@@ -25,6 +25,16 @@ using mat4 = glm::mat4;
 #define ASSM_ELLIPSE_VERTICES 16
 #define ASSM_MAX_LIGHT_VERTICES 16
 
+// The plane that soft shadows back-project onto (section 4.2), per light type.
+#define ASSM_PLANE_AREA 0    // the area light's own plane
+#define ASSM_PLANE_SPHERE 1  // point and spot lights: the disk through the centre facing the receiver
+#define ASSM_PLANE_SUN 2     // sun: its disk of directions, at unit distance from the receiver
+
+// Point lights: six shadow-map faces (a cube map) with this tan of the half
+// angle, wider than the cube's 1 so that kernels near a face border still
+// lie inside the face that owns the receiver (no seam; see light_views.h).
+#define ASSM_CUBE_FACE_TAN 1.25
+
 // Shadow methods (RenderSettings / scene.adaptive_ssm.method).
 #define ASSM_METHOD_NONE 0
 #define ASSM_METHOD_HARD 1
@@ -85,6 +95,8 @@ struct LightParams {
   vec4 soft;             // x polygon vertex count, y half extent along x, z along y,
                          // w tan of the shadow frustum's half angle
   vec4 soft_params;      // x contour t, y ASSM_INTEGRAL_*, z shadow-map resolution, w bias scale
+  vec4 plane;            // x ASSM_PLANE_*, y cube face 0..5 (+X -X +Y -Y +Z -Z) owning the
+                         // receivers this map shades, -1 for every receiver
   vec4 adaptive;         // section 5: x kernel threshold tk in texels (eq. 2; 0 = light-space
                          // multi-resolution off), y blending width beta (5.1), z s_min of eq. (6)
                          // (0 = screen-space selection off), w dithering pattern width h
@@ -92,6 +104,6 @@ struct LightParams {
 
 #ifdef __cplusplus
 static_assert(sizeof(FrameParams) == 2 * 64 + 4 * 16);
-static_assert(sizeof(LightParams) == 6 * 16 + 2 * 64 + 16 + 8 * 16 + 3 * 16);
+static_assert(sizeof(LightParams) == 6 * 16 + 2 * 64 + 16 + 8 * 16 + 4 * 16);
 }  // namespace assm::gpu
 #endif

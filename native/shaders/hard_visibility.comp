@@ -13,6 +13,7 @@ void main() {
   ivec2 px = ivec2(gl_GlobalInvocationID.xy);
   if (any(greaterThanEqual(px, ivec2(frame.size.xy)))) return;
   vec4 pos = texelFetch(g_position, px, 0);
+  if (pos.w > 0.0 && !map_owns(pos.xyz)) return;  // another cube face's receiver
   float v = 1.0;
   if (pos.w > 0.0 && light.shadow.x > 0.0) {
     vec3 n = texelFetch(g_normal, px, 0).xyz;

@@ -37,12 +37,14 @@ float view_factor(vec3 x, vec3 n) {
   return abs(dot(n, v)) / z_pe;
 }
 
-// Returns 0 for an exact pixel (v set), 1 for a selected one, 2 for a gap.
+// Returns 0 for an exact pixel (v set), 1 for a selected one, 2 for a gap,
+// 3 for a pixel another map of this light shades (its buffers untouched).
 int select_pixel(ivec2 px, out float v, out vec4 dbg) {
   v = 1.0;
   dbg = vec4(0.0);
   vec4 pos = texelFetch(g_position, px, 0);
   vec3 nw = texelFetch(g_normal, px, 0).xyz;
+  if (pos.w > 0.0 && !map_owns(pos.xyz)) return 3;  // another cube face's receiver
   if (!(pos.w > 0.0 && light.shadow.x > 0.0 && set_receiver(pos.xyz, nw))) return 0;
 #if ASSM_METHOD == ASSM_METHOD_PCSS
   dbg = vec4(2.0, 0.0, 0.0, 1.0);
@@ -67,8 +69,11 @@ int select_pixel(ivec2 px, out float v, out vec4 dbg) {
     // Eq. (4) with the light's smaller width (an underestimate only adds
     // samples); where no occluder texel is near p' the kernel's z_min of
     // eq. (1) stands for z_occ, the closest occluder as in the paper.
-    float s_obj = z_occ > 0.0 ? penumbra_object_size(2.0 * min(light.soft.y, light.soft.z), -R_p.z, z_occ)
-                              : kernel_penumbra_size(2.0 * min(h.x, h.y), -R_p.z, R_tan, R_res);
+    float zp = -R_p.z, texel = 2.0 * R_tan * (R_ortho ? 1.0 : zp) / R_res;  // at the receiver
+    float s_obj = z_occ > 0.0 ? penumbra_object_size(2.0 * min(light.soft.y, light.soft.z), zp, z_occ)
+                              : kernel_penumbra_size(2.0 * min(h.x, h.y), zp, R_tan, R_res);
+    // The sun's penumbra grows as tan * (z_p - z_occ); the map is orthographic.
+    if (R_ortho) s_obj = z_occ > 0.0 ? 2.0 * min(light.soft.y, light.soft.z) * (zp - z_occ) : 2.0 * min(h.x, h.y) * texel;
     float s_scr = frame.screen.x * s_obj * view_factor(pos.xyz, normalize(nw));
     if (!selected_by_pattern(s_scr, s_min, px, int(light.adaptive.w))) {
       dbg.w = 0.0;
@@ -94,9 +99,11 @@ void main() {
     vec4 dbg;
     kind = select_pixel(px, v, dbg);
     if (kind == 0) imageStore(v_buffer, px, vec4(v));
-    imageStore(weight, px, vec4(kind == 2 ? 0.0 : 1.0));
+    if (kind != 3) {
+      imageStore(weight, px, vec4(kind == 2 ? 0.0 : 1.0));
+      imageStore(debug_out, px, dbg);
+    }
     imageStore(state, px, vec4(0.0, 0.0, kind == 1 ? 0.0 : 1.0, kind == 1 ? 1.0 : 0.0));
-    imageStore(debug_out, px, dbg);
     if (kind == 1) atomicAdd(s_count, 1u);
   }
   barrier();

@@ -29,13 +29,8 @@ void main() {
   float w = 1.0;
   if (int(light.soft_params.y) == ASSM_INTEGRAL_WEIGHTED)
     w = max(dot(n, l), 0.0) * max(dot(-l, light.direction_shape.xyz), 0.0) / max(d2, 1e-20);
-  R_p = (light.shadow_view * vec4(pos.xyz, 1.0)).xyz;
-  R_n = normalize(mat3(light.shadow_view) * n);
-  R_res = light.soft_params.z;
-  R_tan = light.soft.w;
-  R_bias = light.soft_params.w * 2.0 * R_tan * max(-R_p.z, 0.0) / R_res;
   float visible = 1.0;
-  if (-R_p.z > 0.0) {
+  if (set_receiver(pos.xyz, n)) {
     vec2 uv = image_coords(R_p);
     if (all(greaterThanEqual(uv, vec2(0.0))) && all(lessThan(uv, vec2(R_res))))
       visible = occluded(ivec2(floor(uv))) ? 0.0 : 1.0;

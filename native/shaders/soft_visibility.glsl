@@ -26,7 +26,16 @@ vec3 R_p = vec3(0.0, 0.0, -1.0);  // position; its depth is z_p = -R_p.z
 vec3 R_n = vec3(0.0, 0.0, 1.0);   // unit normal
 float R_bias = 0.0;               // metres
 float R_res = 1.0;                // shadow-map resolution
-float R_tan = 1.0;                // tan of the frustum's half angle
+float R_tan = 1.0;                // tan of the frustum's half angle (orthographic: half width)
+bool R_ortho = false;             // orthographic shadow map (sun)
+// The back-projection plane (section 4.2) as a frame in which it is z = 0
+// with the light centre at the origin: x_plane = R_M (x - R_o). Identity for
+// area lights; see set_receiver().
+mat3 R_M = mat3(1.0);
+vec3 R_o = vec3(0.0);
+vec3 R_pp = vec3(0.0, 0.0, -1.0);  // the receiver in that frame
+vec3 R_np = vec3(0.0, 0.0, 1.0);
+float R_kscale = 1.0;              // kernel growth for a light plane tilted from the map's
 // Section 5.1: the HSM level the contour walk reads (its min depths), and
 // the level-0 values that set_level() scales.
 int R_level = 0;
@@ -71,7 +80,7 @@ float depth_at(ivec2 t) {
 
 vec3 sample_position(vec2 texel_coords, float z) {
   vec2 ndc = texel_coords / R_res * 2.0 - 1.0;
-  return vec3(ndc * R_tan * z, -z);
+  return vec3(ndc * R_tan * (R_ortho ? 1.0 : z), -z);
 }
 
 // Closer to the light than p and above p's tangent plane (see
@@ -82,12 +91,19 @@ bool occluded(ivec2 t) {
   return dot(R_n, sample_position(vec2(t) + 0.5, z) - R_p) > R_bias;
 }
 
-vec2 image_coords(vec3 p) { return (p.xy / (R_tan * -p.z) + 1.0) * 0.5 * R_res; }
+vec2 image_coords(vec3 p) { return (p.xy / (R_tan * (R_ortho ? 1.0 : -p.z)) + 1.0) * 0.5 * R_res; }
 
+// Back-projects the light-space point x (between p and the light) from p
+// onto the light plane, in the plane's frame.
 vec2 back_project(vec3 x) {
-  float k = -R_p.z / (x.z - R_p.z);
-  return R_p.xy + (x.xy - R_p.xy) * k;
+  vec3 y = R_M * (x - R_o);
+  float k = -R_pp.z / (y.z - R_pp.z);
+  return R_pp.xy + (y.xy - R_pp.xy) * k;
 }
+
+// Eq. (1)'s depth term: 1/z for a light at the map's origin, -z for a
+// directional one (the penumbra grows as tan * (z_p - z_occ)).
+float depth_term(float z) { return R_ortho ? -z : 1.0 / z; }
 
 vec2 hsm_at(int l, ivec2 t) {
   ivec2 n = max(ivec2(int(R_res0)) >> l, ivec2(1));
@@ -142,8 +158,8 @@ float measure_P(int integral) {
   vec3 c[MAXC + 1];
   int m = 0;
   for (int i = 0; i < PN; ++i) {
-    vec3 a = vec3(P[i], 0.0) - R_p, b = vec3(P[(i + 1) % PN], 0.0) - R_p;
-    float da = dot(R_n, a), db = dot(R_n, b);
+    vec3 a = vec3(P[i], 0.0) - R_pp, b = vec3(P[(i + 1) % PN], 0.0) - R_pp;
+    float da = dot(R_np, a), db = dot(R_np, b);
     if (da >= 0.0) c[m++] = a;
     if ((da >= 0.0) != (db >= 0.0)) c[m++] = a + (da / (da - db)) * (b - a);
   }
@@ -153,7 +169,7 @@ float measure_P(int integral) {
     vec3 a = normalize(c[i]), b = normalize(c[(i + 1) % m]);
     vec3 g = cross(a, b);
     float len = length(g);
-    if (len > 1e-12) sum += atan(len, dot(a, b)) * dot(R_n, g / len);
+    if (len > 1e-12) sum += atan(len, dot(a, b)) * dot(R_np, g / len);
   }
   return 0.5 * sum;
 }
@@ -247,7 +263,7 @@ uint block_mask(ivec2 t) {
 // --- section 3: kernel (eq. 1), refinement, classification -------------------
 vec2 kernel_half(float z_min) {
   float zp = -R_p.z;
-  return light.soft.yz * (1.0 / z_min - 1.0 / zp) * R_res / (2.0 * R_tan);
+  return light.soft.yz * R_kscale * (depth_term(z_min) - depth_term(zp)) * R_res / (2.0 * R_tan);
 }
 
 vec2 level_bounds(int l, vec2 c, vec2 h) {
@@ -407,7 +423,8 @@ float occluder_depth(float w, float tk) {
 float continuous_level(float w, float tk, float z_occ) {
   float w_smooth = w;  // no occluder texel near p': the conservative width
   if (z_occ > 0.0)
-    w_smooth = 2.0 * max(light.soft.y, light.soft.z) * (1.0 / z_occ + 1.0 / R_p.z) * R_res / (2.0 * R_tan);
+    w_smooth = 2.0 * max(light.soft.y, light.soft.z) * R_kscale * (depth_term(z_occ) - depth_term(-R_p.z)) *
+               R_res / (2.0 * R_tan);
   return clamp(log2(max(w_smooth, 1e-9) / tk), 0.0, float(hsm_top()));
 }
 
@@ -418,7 +435,28 @@ bool set_receiver(vec3 world, vec3 normal) {
   R_n = normalize(mat3(light.shadow_view) * normal);
   R_res0 = R_res = light.soft_params.z;
   R_tan = light.soft.w;
-  R_bias0 = R_bias = light.soft_params.w * 2.0 * R_tan * (-R_p.z) / R_res;
+  R_ortho = light.shadow.y > 0.0;
+  R_bias0 = R_bias = light.soft_params.w * 2.0 * R_tan * (R_ortho ? 1.0 : -R_p.z) / R_res;
+  R_M = mat3(1.0);
+  R_o = vec3(0.0);
+  R_kscale = 1.0;
+  int kind = int(light.plane.x);
+  if (kind == ASSM_PLANE_SPHERE) {
+    // The disk through the centre facing p (as Cycles samples a sphere
+    // light): normal d from p to the centre, basis e1, e2 with e1 x e2 = d.
+    vec3 d = -normalize(R_p);
+    vec3 e1 = normalize(cross(vec3(0.0, 1.0, 0.0), d));
+    vec3 e2 = cross(d, e1);
+    R_M = transpose(mat3(e1, e2, d));
+    // The disk leans from the map's plane by acos(d.z): its image in the
+    // map grows by up to 1 / cos.
+    R_kscale = 1.0 / max(d.z, 0.2);
+  } else if (kind == ASSM_PLANE_SUN) {
+    // Directions through the plane at unit distance towards the sun.
+    R_o = R_p + vec3(0.0, 0.0, 1.0);
+  }
+  R_pp = R_M * (R_p - R_o);
+  R_np = R_M * R_n;
   return -R_p.z > 0.0;
 }
 
@@ -488,10 +526,13 @@ bool ssm_resume(vec2 h, float t, int integral, inout float visible, inout int cu
 }
 
 // --- GBP06 -------------------------------------------------------------------
+// The back-projection of texel column (axis 0) or row (axis 1) border u at
+// depth z onto the light plane: for area lights (the method's case) a line
+// parallel to the plane's axes.
 float gbp_border(float u, float z, int axis) {
-  float w = (u / R_res * 2.0 - 1.0) * R_tan * z;
-  float k = -R_p.z / (-z - R_p.z);
-  return R_p[axis] + (w - R_p[axis]) * k;
+  float w = (u / R_res * 2.0 - 1.0) * R_tan * (R_ortho ? 1.0 : z);
+  float k = -R_pp.z / (-z - R_o.z - R_pp.z);
+  return R_pp[axis] + (w - R_o[axis] - R_pp[axis]) * k;
 }
 
 // [GBP06]: adds each occluding sample's back-projected quad (with gap
@@ -526,6 +567,14 @@ bool gbp06_resume(vec2 h, int integral, inout float occluded_measure, inout int 
     P[1] = vec2(x1, y0);
     P[2] = vec2(x1, y1);
     P[3] = vec2(x0, y1);
+    if (int(light.plane.x) == ASSM_PLANE_SPHERE) {
+      // A plane tilted from the map's: the texel's corners back-projected
+      // one by one (no gap filling; the method is defined for area lights).
+      P[0] = back_project(sample_position(vec2(i, j), z));
+      P[1] = back_project(sample_position(vec2(i + 1, j), z));
+      P[2] = back_project(sample_position(vec2(i + 1, j + 1), z));
+      P[3] = back_project(sample_position(vec2(i, j + 1), z));
+    }
     clip_P_to_light();
     occluded_measure += measure_P(integral);
   }

@@ -21,9 +21,23 @@ using namespace assm;
 struct Case {
   render::Method method;
   Integral integral;
-  float light_size;
+  float light_size;  // area side, spot radius, sun angular diameter (radians)
   int shadow_map_size = 256;
+  LightType type = LightType::Area;
 };
+
+Light test_light(const Case& c) {
+  Light l = test::area_light(c.light_size, 2.613f, 200.0f);
+  l.type = c.type;
+  if (c.type == LightType::Spot) {
+    l.radius = c.light_size;
+    l.spot_size = 2.2f;
+  } else if (c.type == LightType::Sun) {
+    l.angle = c.light_size;
+    l.power = 3.0f;
+  }
+  return l;
+}
 
 class SoftVisibilityGLTest : public ::testing::TestWithParam<Case> {};
 
@@ -36,7 +50,7 @@ TEST_P(SoftVisibilityGLTest, GpuMatchesCpuReference) {
   s.add_instance({.mesh = s.add_mesh(test::square(0.6f, 1.4f, -0.6f, 0.4f))});
   // Heights chosen off round numbers: kernel borders that fall exactly on an
   // HSM texel border round differently in float (GPU) and double (CPU).
-  s.add_light(test::area_light(param.light_size, 2.613f, 200.0f));
+  s.add_light(test_light(param));
   render::RenderSettings settings;
   settings.method = param.method;
   settings.integral = param.integral;
@@ -106,6 +120,10 @@ INSTANTIATE_TEST_SUITE_P(Methods, SoftVisibilityGLTest,
                                            Case{render::Method::Ssm, Integral::Weighted, 2.5f, 1024},
                                            Case{render::Method::Adaptive, Integral::Weighted, 2.5f, 1024},
                                            Case{render::Method::Adaptive, Integral::Area, 1.0f, 512},
+                                           Case{render::Method::Ssm, Integral::Weighted, 0.5f, 512, LightType::Spot},
+                                           Case{render::Method::Ssm, Integral::Area, 0.35f, 512, LightType::Sun},
+                                           Case{render::Method::Adaptive, Integral::Weighted, 0.35f, 512, LightType::Sun},
+                                           Case{render::Method::Gbp06, Integral::Weighted, 0.5f, 256, LightType::Spot},
                                            Case{render::Method::Gbp06, Integral::Weighted, 2.5f},
                                            Case{render::Method::Pcss, Integral::Weighted, 2.5f}));
 

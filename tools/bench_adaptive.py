@@ -1,0 +1,109 @@
+"""Section 5's speed-ups (a benchmark, not a test), measured in one run:
+
+    tools/bench_adaptive.sh [--resolution 320] [--shadow-map-size 1024] [--repeats 2] [--quick]
+
+Runs inside Blender (tools/blender -b) so that the bundled .blend scenes go
+through the addon's own export. For each bundled scene it prints the
+shadow-visibility time (discontinuity + selection + visibility + pull-push
+stages, wall time up to glFinish) and the whole-frame time of ADAPTIVE against
+SSM and HARD, with each of section 5's strategies alone as well; then the
+frame time against the light size over a 16-fold range (the default scene's
+light scaled 0.25x to 4x) relative to each method's smallest light. All
+ratios come from the same process and the same context.
+"""
+import argparse
+import os
+import statistics
+import sys
+import time
+
+import bpy
+
+sys.stdout.reconfigure(line_buffering=True)
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+SCENES = os.path.join(ROOT, "blend_scenes")
+
+from adaptive_ssm import engine, export  # noqa: E402
+
+VARIANTS = {
+    "HARD": dict(method="HARD"),
+    "SSM": dict(method="SSM"),
+    "ADAPTIVE": dict(method="ADAPTIVE"),
+    "5.1 only": dict(method="ADAPTIVE", screen_adaptive=False),
+    "5.2 only": dict(method="ADAPTIVE", light_adaptive=False),
+}
+SHADOW_STAGES = ("discontinuity", "selection", "visibility", "pull_push")
+
+
+def measure(ctx, scene, camera, kw, repeats):
+    ctx.render(scene, camera, **kw)  # warm-up: shader compilation, uploads
+    frames, shadows = [], []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        out = ctx.render(scene, camera, **kw)
+        frames.append(time.perf_counter() - t0)
+        stage = out["stats"]["stage_ms"]
+        shadows.append(sum(stage.get(k, 0.0) for k in SHADOW_STAGES) / 1e3)
+    return statistics.median(frames), statistics.median(shadows)
+
+
+def exported(name, width, height, light_scale=1.0):
+    bpy.ops.wm.open_mainfile(filepath=os.path.join(SCENES, name + ".blend"))
+    for light in bpy.data.lights:
+        if light.type == "AREA":
+            light.size *= light_scale
+            light.size_y *= light_scale
+    depsgraph = bpy.context.evaluated_depsgraph_get()
+    native = engine.native_module()
+    scene, _, _ = export.export_scene(native, depsgraph)
+    return scene, export.export_camera(native, depsgraph, width, height)
+
+
+def main():
+    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--resolution", type=int, default=320, help="image width (height 3/4 of it)")
+    ap.add_argument("--shadow-map-size", type=int, default=1024)
+    ap.add_argument("--repeats", type=int, default=2)
+    ap.add_argument("--quick", action="store_true", help="tiny sizes, one scene (the smoke test)")
+    a = ap.parse_args(argv)
+    if a.quick:
+        a.resolution, a.shadow_map_size, a.repeats = 64, 256, 1
+    w, h = a.resolution, a.resolution * 3 // 4
+    ctx = engine.native_module().Context()
+    gpu = "llvmpipe" not in ctx.gl_renderer.lower()
+    print(f"device: {ctx.gl_renderer} ({'GPU' if gpu else 'CPU rasteriser: ratios only'}); "
+          f"{w}x{h}, shadow maps {a.shadow_map_size}^2, median of {a.repeats}")
+    names = ["large_penumbra"] if a.quick else sorted(f[:-6] for f in os.listdir(SCENES) if f.endswith(".blend"))
+
+    print("\nper scene: shadow-visibility time and whole-frame time, ratios")
+    cols = ["vis A/SSM", "vis A/HARD", "frame A/SSM", "frame A/HARD", "frame 5.1/SSM", "frame 5.2/SSM"]
+    print(f"{'scene':16s}" + "".join(f"{c:>15s}" for c in cols))
+    for name in names:
+        scene, camera = exported(name, w, h)
+        t = {v: measure(ctx, scene, camera, dict(kw, shadow_map_size=a.shadow_map_size), a.repeats)
+             for v, kw in VARIANTS.items()}
+        cells = [t["ADAPTIVE"][1] / t["SSM"][1], t["ADAPTIVE"][1] / t["HARD"][1],
+                 t["ADAPTIVE"][0] / t["SSM"][0], t["ADAPTIVE"][0] / t["HARD"][0],
+                 t["5.1 only"][0] / t["SSM"][0], t["5.2 only"][0] / t["SSM"][0]]
+        print(f"{name:16s}" + "".join(f"{c:14.2f}x" for c in cells))
+        if gpu:
+            print(f"{'':16s}" + "".join(f"{v}: {1e3 * f:.2f} ms  " for v, (f, _) in t.items()))
+
+    scales = (0.25, 1.0) if a.quick else (0.25, 0.5, 1.0, 2.0, 4.0)
+    print("\nlight size (default scene, 16-fold): frame time / the same method's at the smallest light")
+    print(f"{'method':10s}" + "".join(f"{str(s) + 'x':>10s}" for s in scales))
+    rows = {m: [] for m in ("HARD", "SSM", "ADAPTIVE")}
+    for s in scales:
+        scene, camera = exported("default" if not a.quick else "large_penumbra", w, h, s)
+        for m in rows:
+            rows[m].append(measure(ctx, scene, camera, dict(VARIANTS[m], shadow_map_size=a.shadow_map_size),
+                                   a.repeats)[0])
+    for m, ts in rows.items():
+        print(f"{m:10s}" + "".join(f"{t / ts[0]:9.2f}x" for t in ts))
+    ctx.close()
+
+
+main()
