@@ -1,5 +1,6 @@
 """Generates the bundled scenes. Run:
-    blender -b --factory-startup --python blend_scenes/make_scenes.py -- blend_scenes
+    blender -b --factory-startup --python blend_scenes/make_scenes.py -- blend_scenes [NAME ...]
+(NAME: the scenes to write, all by default).
 Every material is a Diffuse BSDF, so a Cycles direct-light-only render is the
 exact reference for this engine. The world is black.
 """
@@ -10,7 +11,9 @@ import sys
 import bpy
 from mathutils import Vector
 
-OUT = os.path.abspath(sys.argv[sys.argv.index("--") + 1] if "--" in sys.argv else os.path.dirname(__file__))
+ARGS = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+OUT = os.path.abspath(ARGS[0] if ARGS else os.path.dirname(__file__))
+ONLY = set(ARGS[1:])
 
 
 def reset(resolution=(640, 480)):
@@ -63,6 +66,83 @@ def area_light(location, target, size, power, shape="SQUARE", size_y=None):
     aim(obj, target)
     bpy.context.scene.collection.objects.link(obj)
     return obj
+
+
+def light(kind, name, location, target, power, color=(1.0, 1.0, 1.0), **props):
+    """A light of any type; props are bpy.types.*Light attributes."""
+    data = bpy.data.lights.new(name, kind)
+    data.energy, data.color = power, color
+    for k, v in props.items():
+        setattr(data, k, v)
+    obj = bpy.data.objects.new(name, data)
+    obj.location = location
+    aim(obj, target)
+    bpy.context.scene.collection.objects.link(obj)
+    return obj
+
+
+def props_scene(mat):
+    """Objects whose shadows fall in every direction around the origin."""
+    bpy.ops.mesh.primitive_cube_add(size=0.8, location=(1.0, 0.3, 0.4), rotation=(0, 0, 0.3))
+    assign(bpy.context.object, mat)
+    bpy.ops.mesh.primitive_uv_sphere_add(radius=0.4, location=(-0.9, -0.6, 0.7))
+    assign(bpy.context.object, mat, smooth=True)
+    bpy.ops.mesh.primitive_cylinder_add(radius=0.12, depth=1.2, location=(-0.2, 1.1, 0.6))
+    assign(bpy.context.object, mat, smooth=True)
+    bpy.ops.mesh.primitive_torus_add(major_radius=0.35, minor_radius=0.08, location=(0.5, -1.2, 0.9),
+                                     rotation=(0.6, 0.0, 0.0))
+    assign(bpy.context.object, mat, smooth=True)
+
+
+def point_scene():
+    """A point light among objects: shadows cross the cube map's face borders."""
+    reset()
+    floor()
+    props_scene(diffuse("Objects", (0.75, 0.7, 0.6)))
+    light("POINT", "Point", (0.0, 0.0, 1.7), (0, 0, 0), 300.0, shadow_soft_size=0.15)
+    camera((0.0, -6.0, 5.0), (0, 0, 0.3), lens=32.0)
+    save("light_point")
+
+
+def spot_scene():
+    reset()
+    floor()
+    props_scene(diffuse("Objects", (0.7, 0.75, 0.6)))
+    light("SPOT", "Spot", (1.8, -1.6, 3.2), (0, 0, 0), 1200.0, shadow_soft_size=0.25,
+          spot_size=math.radians(70.0), spot_blend=0.25)
+    camera((0.0, -6.0, 5.0), (0, 0, 0.3), lens=32.0)
+    save("light_spot")
+
+
+def sun_scene():
+    reset()
+    floor()
+    props_scene(diffuse("Objects", (0.6, 0.7, 0.75)))
+    light("SUN", "Sun", (0.0, 0.0, 5.0), (3.0, 2.0, 0), 3.0, angle=math.radians(10.0))
+    camera((0.0, -6.0, 5.0), (0, 0, 0.3), lens=32.0)
+    save("light_sun")
+
+
+def disk_scene():
+    reset()
+    floor()
+    props_scene(diffuse("Objects", (0.7, 0.7, 0.7)))
+    light("AREA", "Disk", (-0.8, -0.8, 3.0), (0, 0, 0), 400.0, shape="DISK", size=1.4)
+    camera((0.0, -6.0, 5.0), (0, 0, 0.3), lens=32.0)
+    save("light_disk")
+
+
+def mixed_scene():
+    """Several lights of different types and colours."""
+    reset()
+    floor()
+    props_scene(diffuse("Objects", (0.7, 0.7, 0.7)))
+    light("AREA", "Ellipse", (1.5, -1.0, 3.0), (0, 0, 0), 300.0, color=(1.0, 0.8, 0.6),
+          shape="ELLIPSE", size=1.6, size_y=0.6)
+    light("POINT", "Point", (-1.2, 0.8, 1.8), (0, 0, 0), 150.0, color=(0.6, 0.8, 1.0), shadow_soft_size=0.1)
+    light("SUN", "Sun", (0.0, 0.0, 5.0), (-0.8, 1.0, 0), 1.0, color=(1.0, 1.0, 0.9), angle=math.radians(4.0))
+    camera((0.0, -6.0, 5.0), (0, 0, 0.3), lens=32.0)
+    save("lights_mixed")
 
 
 def aim(obj, target):
@@ -159,7 +239,9 @@ def large_penumbra_scene():
 
 
 if __name__ == "__main__":
-    default_scene()
-    contact_scene()
-    thin_scene()
-    large_penumbra_scene()
+    scenes = {"default": default_scene, "contact": contact_scene, "thin": thin_scene,
+              "large_penumbra": large_penumbra_scene, "light_point": point_scene, "light_spot": spot_scene,
+              "light_sun": sun_scene, "light_disk": disk_scene, "lights_mixed": mixed_scene}
+    for name, make in scenes.items():
+        if not ONLY or name in ONLY:
+            make()

@@ -10,7 +10,7 @@ import numpy as np
 from . import export
 from .properties import render_kwargs
 
-PASS_VISIBILITY = "Visibility"
+PASS_VISIBILITY = "Visibility"  # all lights; "Visibility <light>" per light
 # Debug passes (scene.adaptive_ssm.debug_passes): channel of the native
 # debug image each one shows, for the first soft-shadowed light.
 DEBUG_PASSES = (("Shadow Class", 0), ("Shadow Level", 1), ("Shadow Kernel", 2), ("Shadow Computed", 3))
@@ -67,7 +67,13 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
     def update_render_passes(self, scene=None, renderlayer=None):
         self.register_pass(scene, renderlayer, "Combined", 4, "RGBA", "COLOR")
         self.register_pass(scene, renderlayer, PASS_VISIBILITY, 1, "X", "VALUE")
-        if scene is not None and scene.adaptive_ssm.debug_passes:
+        if scene is None:
+            return
+        # One Visibility pass per light, named after it (for the compositor).
+        for obj in scene.objects:
+            if obj.type == "LIGHT":
+                self.register_pass(scene, renderlayer, f"{PASS_VISIBILITY} {obj.name}", 1, "X", "VALUE")
+        if scene.adaptive_ssm.debug_passes:
             for name, _ in DEBUG_PASSES:
                 self.register_pass(scene, renderlayer, name, 1, "X", "VALUE")
 
@@ -100,6 +106,9 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
         if not scene.render.film_transparent:
             out["combined"][..., 3] = 1.0  # the (black) world is opaque, as in Cycles
         self.add_pass(PASS_VISIBILITY, 1, "X")
+        light_passes = [(f"{PASS_VISIBILITY} {name}", v) for name, v in zip(out["light_names"], out["light_visibility"])]
+        for name, _ in light_passes:
+            self.add_pass(name, 1, "X")
         debug = out.get("debug")
         if debug is not None:
             for name, _ in DEBUG_PASSES:
@@ -112,6 +121,10 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
             visibility = layer.passes.find_by_name(PASS_VISIBILITY, "")
             if visibility is not None:
                 write_pass(visibility, out["visibility"])
+            for name, v in light_passes:
+                p = layer.passes.find_by_name(name, "")
+                if p is not None:
+                    write_pass(p, v)
             if debug is not None:
                 for name, channel in DEBUG_PASSES:
                     p = layer.passes.find_by_name(name, "")

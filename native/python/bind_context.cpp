@@ -44,6 +44,7 @@ class Context {
         else if (key == "depth") s.want_depth = py::cast<bool>(value);
         else if (key == "normal") s.want_normal = py::cast<bool>(value);
         else if (key == "debug") s.want_debug = py::cast<bool>(value);
+        else if (key == "position") s.want_position = py::cast<bool>(value);
         else if (key == "contour_t") s.contour_t = py::cast<float>(value);
         else if (key == "light_samples") s.light_samples = py::cast<int>(value);
         else if (key == "kernel_threshold") s.kernel_threshold = py::cast<float>(value);
@@ -66,7 +67,7 @@ class Context {
   py::dict render(const Scene& scene, const Camera& camera, const py::kwargs& kw) {
     std::string method, integral;
     const render::RenderSettings s = parse_settings(kw, method, integral);
-    const bool depth = s.want_depth, normal = s.want_normal, debug = s.want_debug;
+    const bool depth = s.want_depth, normal = s.want_normal, debug = s.want_debug, position = s.want_position;
     render::RenderResult r;
     {
       py::gil_scoped_release release;  // the render thread works; we wait
@@ -81,6 +82,11 @@ class Context {
     if (depth) out["depth"] = to_numpy(std::move(r.depth), {h, w});
     if (normal) out["normal"] = to_numpy(std::move(r.normal), {h, w, 3});
     if (debug) out["debug"] = to_numpy(std::move(r.debug), {h, w, 4});
+    if (position) out["position"] = to_numpy(std::move(r.position), {h, w, 3});
+    py::list lights;
+    for (auto& v : r.light_visibility) lights.append(to_numpy(std::move(v), {h, w}));
+    out["light_visibility"] = lights;
+    out["light_names"] = r.light_names;
     py::dict stats;
     stats["gpu_ms"] = r.gpu_ms;
     stats["stage_ms"] = r.stage_ms;
@@ -116,9 +122,10 @@ void bind_context(py::module_& m) {
            "(irradiance) or AREA, contour_t in [-1, 1] (section 4.1), light_samples (1024); ADAPTIVE: "
            "light_adaptive (True, section 5.1) with kernel_threshold tk (32 texels) and blend_width beta (0.05), "
            "screen_adaptive (True, section 5.2) with s_min (16 pixels) and pattern_size (4: 2, 4, 8 or 16); "
-           "depth, normal, debug (False): extra outputs. Returns a dict of numpy arrays (row 0 at the top): "
+           "depth, normal, position, debug (False): extra outputs. Returns a dict of numpy arrays (row 0 at the top): "
            "'combined' (H, W, 4) float32, 'visibility' (H, W), on request 'depth' (H, W), 'normal' (H, W, 3) "
-           "and 'debug' (H, W, 4: class, lambda, kernel width, computed); and 'stats': per-stage milliseconds "
+           "'position' (H, W, 3, world) and 'debug' (H, W, 4: class, lambda, kernel width, computed); "
+           "'light_visibility', one (H, W) array per light in 'light_names' order; and 'stats': per-stage milliseconds "
            "from GPU timer queries ('gpu_ms') and as wall time up to glFinish ('stage_ms'; the one to read on "
            "llvmpipe), counters, warnings and settings.")
       .def("close", &Context::close, "Stops the render thread and frees every GL object.")

@@ -35,6 +35,10 @@ using mat4 = glm::mat4;
 // lie inside the face that owns the receiver (no seam; see light_views.h).
 #define ASSM_CUBE_FACE_TAN 1.25
 
+// Point and spot lights with a radius: points of the disk that the
+// unshadowed irradiance integrates (lighting.glsl).
+#define ASSM_DISK_SAMPLES 32
+
 // Shadow methods (RenderSettings / scene.adaptive_ssm.method).
 #define ASSM_METHOD_NONE 0
 #define ASSM_METHOD_HARD 1

@@ -71,13 +71,34 @@ vec3 unshadowed_irradiance(LightParams L, vec3 p, vec3 n) {
   vec3 e = L.emission.rgb;
   if (type == ASSM_LIGHT_AREA) return e * area_light_projected_solid_angle(L, p, n);
   if (type == ASSM_LIGHT_SUN) return e * max(dot(n, -L.direction_shape.xyz), 0.0);
-  // Point and spot: intensity / d^2 with the receiver's cosine; the sphere's
-  // radius (later issue) only bounds the distance here.
-  vec3 d = L.position_type.xyz - p;
-  float r = max(L.emission.w, 1e-4);
-  float dist2 = max(dot(d, d), r * r);
-  vec3 l = d * inversesqrt(max(dot(d, d), 1e-20));
-  float f = max(dot(n, l), 0.0) / dist2;
-  if (type == ASSM_LIGHT_SPOT) f *= spot_attenuation(L, -l);
+  // Point and spot: intensity / d^2 with the receiver's cosine. With a
+  // radius, Cycles 3.4 samples the disk through the centre facing the
+  // receiver (radiance I / (pi r^2)) and evaluates the cone from each sample
+  // point, which softens the cone's edge: the same integral here, over a
+  // fixed spiral of ASSM_DISK_SAMPLES points.
+  vec3 c = L.position_type.xyz;
+  float r = L.emission.w;
+  float f = 0.0;
+  if (r > 0.0) {
+    vec3 nd = normalize(p - c);
+    vec3 t1 = normalize(abs(nd.x) < 0.9 ? cross(nd, vec3(1.0, 0.0, 0.0)) : cross(nd, vec3(0.0, 1.0, 0.0)));
+    vec3 t2 = cross(nd, t1);
+    for (int k = 0; k < ASSM_DISK_SAMPLES; ++k) {
+      float rho = r * sqrt((float(k) + 0.5) / float(ASSM_DISK_SAMPLES)), phi = 2.39996323 * float(k);
+      vec3 d = c + rho * (cos(phi) * t1 + sin(phi) * t2) - p;
+      float dist2 = max(dot(d, d), 1e-12);
+      vec3 l = d * inversesqrt(dist2);
+      float g = max(dot(n, l), 0.0) * max(dot(nd, -l), 0.0) / dist2;
+      if (type == ASSM_LIGHT_SPOT) g *= spot_attenuation(L, -l);
+      f += g;
+    }
+    f /= float(ASSM_DISK_SAMPLES);
+  } else {
+    vec3 d = c - p;
+    float dist2 = max(dot(d, d), 1e-12);
+    vec3 l = d * inversesqrt(dist2);
+    f = max(dot(n, l), 0.0) / dist2;
+    if (type == ASSM_LIGHT_SPOT) f *= spot_attenuation(L, -l);
+  }
   return e * f;
 }

@@ -14,6 +14,9 @@ sys.path.insert(0, os.path.join(ROOT, "tools"))
 import imaging  # noqa: E402
 
 BUNDLED = sorted(f[:-6] for f in os.listdir(SCENES) if f.endswith(".blend"))
+# Scenes of the paper's case (one area light) and scenes of one light type each.
+PAPER_SCENES = [n for n in BUNDLED if not n.startswith("light")]
+LIGHT_SCENES = [n for n in BUNDLED if n.startswith("light")]
 
 
 def open_scene(name):

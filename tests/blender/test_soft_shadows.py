@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import bpy
-from conftest import BUNDLED, imaging, open_scene, reference, render_engine
+from conftest import PAPER_SCENES, imaging, open_scene, reference, render_engine
 
 METHODS = ("REFERENCE", "HARD", "PCSS", "GBP06", "SSM", "ADAPTIVE")
 
@@ -24,7 +24,7 @@ def render_methods(tmp_path, name):
     return out
 
 
-@pytest.mark.parametrize("name", BUNDLED)
+@pytest.mark.parametrize("name", PAPER_SCENES)
 def test_soft_shadow_quality(tmp_path, name):
     unshadowed, shadowed = reference(name, False), reference(name, True)
     mask = imaging.lit_mask(unshadowed)
