@@ -226,14 +226,26 @@ def test_soft_settings_are_validated(native, context):
         context.render(s, cam, method="SSM", shadow_map_size=300)
 
 
-def test_soft_methods_keep_hard_shadows_for_other_light_types(native, context):
+def test_lights_without_a_size_cast_hard_shadows_with_soft_methods(native, context):
     view, proj = look_down()
     s = simple_scene(native)
     s.clear_lights()
-    s.add_light("POINT", translation(0, 0, 3), power=100.0, name="Bulb")
-    with pytest.warns(UserWarning, match="Bulb"):
+    s.add_light("POINT", translation(0, 0, 3), power=100.0, name="Bulb")  # radius 0
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
         out = context.render(s, native.Camera(view, proj, 16, 16), method="SSM")
-    assert out["visibility"].min() == 0.0
+    v = out["visibility"]
+    assert v.min() == 0.0 and set(np.unique(v)) <= {0.0, 1.0}
+
+
+def test_reference_falls_back_to_adaptive_for_round_lights(native, context):
+    view, proj = look_down()
+    s = simple_scene(native)
+    s.clear_lights()
+    s.add_light("POINT", translation(0, 0, 3), power=100.0, radius=0.2, name="Bulb")
+    with pytest.warns(UserWarning, match="Bulb.*REFERENCE renders area lights only"):
+        out = context.render(s, native.Camera(view, proj, 16, 16), method="REFERENCE")
+    assert out["visibility"].min() < 0.5
 
 
 def test_debug_output_shows_the_classification_and_kernel(native, context):
