@@ -14,9 +14,9 @@ samples="${CYCLES_SAMPLES:-256}"
 mkdir -p "$out" "$cache"
 rm -f "$out"/ours_*.exr
 
-# The engine's default method (HARD until 'ADAPTIVE' lands) and the paper's
-# visibility 'SSM' at the finest level, with a 512^2 map so that llvmpipe
-# renders it in well under a minute.
+# The engine's default method 'ADAPTIVE' (the paper's full method) with a
+# 512^2 map so that llvmpipe renders it in seconds, and hard shadows from
+# the light centre as the baseline.
 render() {  # method shadow_map_size
   echo "== Adaptive Soft Shadows render of $(basename "$scene"), method $1 =="
   "$root/tools/blender" -b "$scene" -E ADAPTIVE_SSM \
@@ -24,8 +24,8 @@ render() {  # method shadow_map_size
     -o "$out/ours_$1_" -F OPEN_EXR_MULTILAYER -f 1 > "$out/ours_$1.log" 2>&1 \
     || { cat "$out/ours_$1.log"; exit 1; }
 }
+render ADAPTIVE 512
 render HARD 2048
-render SSM 512
 
 key="$(cat "$scene" "$root/tools/cycles_reference.py" "$root/tools/render_setup.py" | sha256sum | cut -c1-16)"
 for mode in shadows no_shadows; do
@@ -43,7 +43,7 @@ for mode in shadows no_shadows; do
   fi
 done
 
-for method in HARD SSM; do
+for method in ADAPTIVE HARD; do
   /usr/bin/python3 "$root/tools/demo_report.py" --ours "$out/ours_${method}_0001.exr" \
     --stats "$out/stats_$method.json" --cycles "$cache/default_${key}_${samples}_shadows.exr" \
     --cycles-unshadowed "$cache/default_${key}_${samples}_no_shadows.exr" --out "$out" --name "$method"

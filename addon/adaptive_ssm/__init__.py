@@ -9,7 +9,7 @@ so that `adaptive_ssm._native` can be used from plain Python too.
 bl_info = {
     "name": "Adaptive Soft Shadows",
     "author": "Adaptive SSM team",
-    "version": (0, 1, 0),
+    "version": (0, 5, 0),
     "blender": (3, 4, 0),
     "location": "Render Properties > Render Engine > Adaptive Soft Shadows",
     "description": "Soft shadows from one shadow map per light (Guennebaud et al. 2007)",

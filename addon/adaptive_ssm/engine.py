@@ -7,7 +7,7 @@ import warnings
 import bpy
 import numpy as np
 
-from . import export
+from . import export, viewport
 from .properties import render_kwargs
 
 PASS_VISIBILITY = "Visibility"  # all lights; "Visibility <light>" per light
@@ -63,6 +63,28 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
     bl_label = "Adaptive Soft Shadows"
     bl_use_preview = False
     bl_use_postprocess = True
+
+    # --- viewport (Rendered shading): see viewport.py --------------------------
+    def view_update(self, context, depsgraph):
+        session = getattr(self, "_viewport", None)
+        try:
+            if session is None:
+                session = self._viewport = viewport.ViewportSession(self, native_module())
+            session.update(depsgraph)
+        except Exception as e:  # shown in the viewport's status, never a crash
+            self.update_stats("", f"Adaptive Soft Shadows: {e}")
+            if session is not None:
+                session.error = str(e)
+
+    def view_draw(self, context, depsgraph):
+        session = getattr(self, "_viewport", None)
+        if session is not None:
+            session.draw(context, depsgraph)
+
+    def __del__(self):
+        session = getattr(self, "_viewport", None)
+        if session is not None:
+            session.close()
 
     def update_render_passes(self, scene=None, renderlayer=None):
         self.register_pass(scene, renderlayer, "Combined", 4, "RGBA", "COLOR")

@@ -26,7 +26,9 @@ def material_albedo(material):
 
 
 class Materials:
-    """Global material table: one entry per Blender material used."""
+    """Global material table: one entry per Blender material used. Entries
+    keep their index for the table's life (meshes store them), and every
+    lookup refreshes the albedo (a colour edit needs no mesh export)."""
 
     def __init__(self):
         self.index = {}
@@ -38,7 +40,8 @@ class Materials:
         key = material.name_full
         if key not in self.index:
             self.index[key] = len(self.albedo)
-            self.albedo.append(material_albedo(material))
+            self.albedo.append(DEFAULT_ALBEDO)
+        self.albedo[self.index[key]] = material_albedo(material)
         return self.index[key]
 
     def array(self):
@@ -90,49 +93,98 @@ def light_arguments(obj, matrix):
     return kw
 
 
+def mesh_key(obj):
+    """Objects without modifiers share their evaluated mesh (linked
+    duplicates, collection instances); materials linked to the object make
+    otherwise equal meshes differ."""
+    return (obj.data.name if obj.data else "", obj.name if obj.modifiers else "",
+            tuple(s.material.name_full if s.material else "" for s in obj.material_slots))
+
+
+class Exporter:
+    """Keeps a native Scene in step with a depsgraph across syncs, so that the
+    viewport and animation frames upload only what changed: instances and
+    lights are rebuilt on every sync (cheap), a mesh is exported again only
+    when its geometry changed (`dirty`), and uploaded only when its arrays
+    differ from the previous ones (the native scene keeps the GPU copy of an
+    unchanged mesh)."""
+
+    def __init__(self, native):
+        self.native = native
+        self.scene = native.Scene()
+        self.meshes = {}   # mesh key -> (native mesh id or None, arrays)
+        self.materials = Materials()
+        self.lights = []
+        self.warnings = []
+        self.exported_meshes = 0  # meshes read from Blender by the last sync
+
+    def sync(self, depsgraph, dirty=None):
+        """dirty: names of objects and data whose geometry changed (None: all)."""
+        scene, materials = self.scene, self.materials
+        scene.clear_instances()
+        scene.clear_lights()
+        self.lights, self.warnings, self.exported_meshes = [], [], 0
+        seen = set()
+        for inst in depsgraph.object_instances:
+            obj = inst.object
+            matrix = np.array(inst.matrix_world, dtype=np.float32)
+            if obj.type == "LIGHT":
+                try:
+                    scene.add_light(**light_arguments(obj, matrix))
+                    self.lights.append(obj.name)
+                except ValueError as e:
+                    self.warnings.append(f"light '{obj.name}' skipped: {e}")
+                continue
+            if obj.type not in GEOMETRY_TYPES:
+                continue
+            camera_visible = bool(getattr(obj, "visible_camera", True))
+            cast_shadow = bool(getattr(obj, "visible_shadow", True))
+            if not camera_visible and not cast_shadow:
+                continue
+            key = mesh_key(obj)
+            stale = dirty is None or key[0] in dirty or obj.name in dirty
+            if key not in seen and (key not in self.meshes or stale):
+                arrays = mesh_arrays(obj, materials)
+                self.exported_meshes += 1
+                self._store(key, arrays, obj.name)
+            elif key not in seen:
+                for slot in obj.material_slots:  # refresh their albedo
+                    materials.lookup(slot.material)
+            seen.add(key)
+            mesh_id = self.meshes[key][0]
+            if mesh_id is not None:
+                scene.add_instance(mesh_id, matrix, cast_shadow=cast_shadow, camera_visible=camera_visible)
+        for key in [k for k in self.meshes if k not in seen]:
+            mesh_id = self.meshes.pop(key)[0]
+            if mesh_id is not None:
+                scene.remove_mesh(mesh_id)
+        scene.set_materials(materials.array())
+        return scene, self.lights, self.warnings
+
+    def _store(self, key, arrays, name):
+        old_id, old_arrays = self.meshes.get(key, (None, None))
+        if arrays is None:
+            if old_id is not None:
+                self.scene.remove_mesh(old_id)
+            self.meshes[key] = (None, None)
+            return
+        if old_id is not None and all(np.array_equal(a, b) for a, b in zip(arrays, old_arrays)):
+            return  # unchanged: nothing to upload
+        try:
+            if old_id is None:
+                mesh_id = self.scene.add_mesh(*arrays)
+            else:
+                self.scene.update_mesh(old_id, *arrays)
+                mesh_id = old_id
+            self.meshes[key] = (mesh_id, arrays)
+        except ValueError as e:
+            self.warnings.append(f"object '{name}' skipped: {e}")
+            self.meshes[key] = (old_id, old_arrays) if old_id is not None else (None, None)
+
+
 def export_scene(native, depsgraph):
     """Returns (native.Scene, light names, warnings)."""
-    scene = native.Scene()
-    materials = Materials()
-    meshes = {}  # mesh key -> native mesh id, shared by instances
-    lights, warnings = [], []
-    for inst in depsgraph.object_instances:
-        obj = inst.object
-        matrix = np.array(inst.matrix_world, dtype=np.float32)
-        if obj.type == "LIGHT":
-            kw = light_arguments(obj, matrix)
-            try:
-                scene.add_light(**kw)
-                lights.append(obj.name)
-            except ValueError as e:
-                warnings.append(f"light '{obj.name}' skipped: {e}")
-            continue
-        if obj.type not in GEOMETRY_TYPES:
-            continue
-        camera_visible = bool(getattr(obj, "visible_camera", True))
-        cast_shadow = bool(getattr(obj, "visible_shadow", True))
-        if not camera_visible and not cast_shadow:
-            continue
-        # Objects without modifiers share their evaluated mesh (linked
-        # duplicates, collection instances); materials linked to the object
-        # make otherwise equal meshes differ.
-        key = (obj.data.name if obj.data else "", obj.name if obj.modifiers else "",
-               tuple(s.material.name_full if s.material else "" for s in obj.material_slots))
-        if key not in meshes:
-            arrays = mesh_arrays(obj, materials)
-            if arrays is None:
-                meshes[key] = None
-                continue
-            try:
-                meshes[key] = scene.add_mesh(*arrays)
-            except ValueError as e:
-                warnings.append(f"object '{obj.name}' skipped: {e}")
-                meshes[key] = None
-        if meshes[key] is not None:
-            scene.add_instance(meshes[key], matrix, cast_shadow=cast_shadow,
-                               camera_visible=camera_visible)
-    scene.set_materials(materials.array())
-    return scene, lights, warnings
+    return Exporter(native).sync(depsgraph)
 
 
 def render_size(scene):

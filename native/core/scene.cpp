@@ -140,7 +140,7 @@ Scene::Scene() : uid_(g_next_scene_uid++) {}
 uint32_t Scene::add_mesh(Mesh mesh) {
   mesh.version = next_version_++;
   const uint32_t id = next_mesh_id_++;
-  meshes_.emplace(id, std::move(mesh));
+  meshes_.emplace(id, std::make_shared<const Mesh>(std::move(mesh)));
   return id;
 }
 
@@ -148,7 +148,7 @@ void Scene::update_mesh(uint32_t id, Mesh mesh) {
   auto it = meshes_.find(id);
   if (it == meshes_.end()) throw bad("no mesh with id " + std::to_string(id));
   mesh.version = next_version_++;
-  it->second = std::move(mesh);
+  it->second = std::make_shared<const Mesh>(std::move(mesh));
 }
 
 void Scene::remove_mesh(uint32_t id) {
@@ -160,7 +160,7 @@ void Scene::remove_mesh(uint32_t id) {
 const Mesh& Scene::mesh(uint32_t id) const {
   auto it = meshes_.find(id);
   if (it == meshes_.end()) throw bad("no mesh with id " + std::to_string(id));
-  return it->second;
+  return *it->second;
 }
 
 uint32_t Scene::add_instance(const Instance& instance) {
@@ -214,7 +214,7 @@ Bounds Scene::bounds() const {
 void Scene::check_references() const {
   const size_t material_count = std::max<size_t>(materials_.size(), 1);
   for (const auto& [id, m] : meshes_)
-    for (uint32_t index : m.material_indices)
+    for (uint32_t index : m->material_indices)
       if (index >= material_count)
         throw bad("mesh " + std::to_string(id) + " uses material " + std::to_string(index) +
                   " but the scene has " + std::to_string(materials_.size()) + " materials");

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -90,7 +91,10 @@ class Scene {
   uint32_t add_mesh(Mesh mesh);
   void update_mesh(uint32_t id, Mesh mesh);
   void remove_mesh(uint32_t id);
-  const std::map<uint32_t, Mesh>& meshes() const { return meshes_; }
+  // Meshes are immutable once added (update_mesh replaces one), so a copy
+  // of the Scene is a cheap snapshot that shares them (the viewport renders
+  // one on the render thread while Blender edits the next).
+  const std::map<uint32_t, std::shared_ptr<const Mesh>>& meshes() const { return meshes_; }
 
   uint32_t add_instance(const Instance& instance);
   void set_instance_matrix(uint32_t id, const glm::mat4& world);
@@ -115,7 +119,7 @@ class Scene {
   uint64_t uid_;
   uint32_t next_mesh_id_ = 0;
   uint64_t next_version_ = 1;
-  std::map<uint32_t, Mesh> meshes_;
+  std::map<uint32_t, std::shared_ptr<const Mesh>> meshes_;
   std::vector<Instance> instances_;
   std::vector<Material> materials_;
   std::vector<Light> lights_;

@@ -33,6 +33,17 @@ class RenderThread {
     return result.get();
   }
 
+  // Queues f on the render thread and returns at once; the future holds its
+  // result (or exception). f must own what it uses.
+  template <class F>
+  auto submit(F&& f) -> std::future<decltype(f())> {
+    using R = decltype(f());
+    auto task = std::make_shared<std::packaged_task<R()>>(std::forward<F>(f));
+    std::future<R> result = task->get_future();
+    post([task] { (*task)(); });
+    return result;
+  }
+
   const EglContext& context() const { return *context_; }
   DebugLog& debug_log() { return log_; }
 

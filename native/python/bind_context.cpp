@@ -4,6 +4,8 @@
 
 #include <pybind11/stl.h>
 
+#include <chrono>
+#include <future>
 #include <memory>
 
 namespace assm::python {
@@ -26,6 +28,8 @@ class Context {
 
   void close() {
     py::gil_scoped_release release;
+    if (pending_.valid()) pending_.wait();  // the frame in flight finishes first
+    pending_ = {};
     device_.reset();
   }
 
@@ -65,24 +69,62 @@ class Context {
   }
 
   py::dict render(const Scene& scene, const Camera& camera, const py::kwargs& kw) {
-    std::string method, integral;
-    const render::RenderSettings s = parse_settings(kw, method, integral);
-    const bool depth = s.want_depth, normal = s.want_normal, debug = s.want_debug, position = s.want_position;
+    Job job;
+    job.settings = parse_settings(kw, job.method, job.integral);
     render::RenderResult r;
     {
       py::gil_scoped_release release;  // the render thread works; we wait
-      r = device().render(scene, camera, s);
+      r = device().render(scene, camera, job.settings);
     }
+    return to_dict(std::move(r), job);
+  }
+
+  // The viewport's asynchronous frame: queues a snapshot of the scene and
+  // returns; poll() hands back the finished frame (as render() does) or None.
+  void submit(const Scene& scene, const Camera& camera, const py::kwargs& kw) {
+    if (pending_.valid()) throw std::runtime_error("a frame is already being rendered: poll() it first");
+    Job job;
+    job.settings = parse_settings(kw, job.method, job.integral);
+    validate(camera);
+    py::gil_scoped_release release;
+    pending_ = device().render_async(scene, camera, job.settings);
+    pending_job_ = job;
+  }
+
+  bool busy() const { return pending_.valid(); }
+
+  py::object poll(double timeout_s) {
+    if (!pending_.valid()) return py::none();
+    {
+      py::gil_scoped_release release;
+      if (pending_.wait_for(std::chrono::duration<double>(std::max(timeout_s, 0.0))) != std::future_status::ready)
+        return py::none();
+    }
+    render::RenderResult r = [&] {
+      auto f = std::move(pending_);
+      return f.get();  // rethrows the render's error
+    }();
+    return to_dict(std::move(r), pending_job_);
+  }
+
+ private:
+  struct Job {
+    render::RenderSettings settings;
+    std::string method, integral;
+  };
+
+  static py::dict to_dict(render::RenderResult&& r, const Job& job) {
+    const render::RenderSettings& s = job.settings;
     for (const std::string& w : r.warnings)
       if (PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 1) < 0) throw py::error_already_set();
     const py::ssize_t h = r.height, w = r.width;
     py::dict out;
     out["combined"] = to_numpy(std::move(r.combined), {h, w, 4});
     out["visibility"] = to_numpy(std::move(r.visibility), {h, w});
-    if (depth) out["depth"] = to_numpy(std::move(r.depth), {h, w});
-    if (normal) out["normal"] = to_numpy(std::move(r.normal), {h, w, 3});
-    if (debug) out["debug"] = to_numpy(std::move(r.debug), {h, w, 4});
-    if (position) out["position"] = to_numpy(std::move(r.position), {h, w, 3});
+    if (s.want_depth) out["depth"] = to_numpy(std::move(r.depth), {h, w});
+    if (s.want_normal) out["normal"] = to_numpy(std::move(r.normal), {h, w, 3});
+    if (s.want_debug) out["debug"] = to_numpy(std::move(r.debug), {h, w, 4});
+    if (s.want_position) out["position"] = to_numpy(std::move(r.position), {h, w, 3});
     py::list lights;
     for (auto& v : r.light_visibility) lights.append(to_numpy(std::move(v), {h, w}));
     out["light_visibility"] = lights;
@@ -93,8 +135,8 @@ class Context {
     stats["counters"] = r.counters;
     stats["warnings"] = r.warnings;
     stats["settings"] = py::dict(
-        py::arg("method") = method, py::arg("shadow_map_size") = s.shadow_map_size, py::arg("bias") = s.bias_scale,
-        py::arg("contour_t") = s.contour_t, py::arg("integral") = integral,
+        py::arg("method") = job.method, py::arg("shadow_map_size") = s.shadow_map_size,
+        py::arg("bias") = s.bias_scale, py::arg("contour_t") = s.contour_t, py::arg("integral") = job.integral,
         py::arg("light_samples") = s.light_samples, py::arg("kernel_threshold") = s.kernel_threshold,
         py::arg("blend_width") = s.blend_width, py::arg("light_adaptive") = s.light_adaptive,
         py::arg("screen_adaptive") = s.screen_adaptive, py::arg("s_min") = s.s_min,
@@ -103,7 +145,8 @@ class Context {
     return out;
   }
 
- private:
+  std::future<render::RenderResult> pending_;
+  Job pending_job_;
   std::unique_ptr<render::Device> device_;
 };
 
@@ -128,6 +171,13 @@ void bind_context(py::module_& m) {
            "'light_visibility', one (H, W) array per light in 'light_names' order; and 'stats': per-stage milliseconds "
            "from GPU timer queries ('gpu_ms') and as wall time up to glFinish ('stage_ms'; the one to read on "
            "llvmpipe), counters, warnings and settings.")
+      .def("submit", &Context::submit, py::arg("scene"), py::arg("camera"),
+           "submit(scene, camera, **settings): renders a snapshot of the scene on the render thread "
+           "and returns at once (later edits to the scene do not affect it); one frame at a time.")
+      .def("poll", &Context::poll, py::arg("timeout") = 0.0,
+           "The submitted frame as render() returns it once finished (waiting up to timeout seconds), "
+           "else None; rethrows its error.")
+      .def_property_readonly("busy", &Context::busy, "Whether a submitted frame has not been polled yet.")
       .def("close", &Context::close, "Stops the render thread and frees every GL object.")
       .def("debug_messages", [](Context& c) { return c.device().take_debug_messages(); },
            "KHR_debug messages (all but notifications) since the last call.")

@@ -154,7 +154,7 @@ void bind_scene(py::module_& m) {
       .def_property_readonly("material_count", [](const Scene& s) { return s.materials().size(); })
       .def_property_readonly("triangle_count", [](const Scene& s) {
         size_t n = 0;
-        for (const auto& [id, mesh] : s.meshes()) n += mesh.triangles.size();
+        for (const auto& [id, mesh] : s.meshes()) n += mesh->triangles.size();
         return n;
       });
 }

@@ -15,6 +15,12 @@ RenderResult Device::render(const Scene& scene, const Camera& camera, const Rend
   return thread_.run([&] { return renderer_->render(scene, camera, settings); });
 }
 
+std::future<RenderResult> Device::render_async(Scene scene, Camera camera, RenderSettings settings) {
+  return thread_.submit([this, scene = std::move(scene), camera, settings] {
+    return renderer_->render(scene, camera, settings);
+  });
+}
+
 DeviceInfo Device::info() const {
   const gl::EglContext& c = thread_.context();
   return {c.platform_name(), c.renderer(), c.version(), c.debug()};

@@ -5,6 +5,7 @@
 #include "gl/render_thread.h"
 #include "render/renderer.h"
 
+#include <future>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,6 +25,10 @@ class Device {
   Device& operator=(const Device&) = delete;
 
   RenderResult render(const Scene& scene, const Camera& camera, const RenderSettings& settings);
+  // Renders a snapshot of the scene (Scene copies share their meshes) on the
+  // render thread and returns at once: the caller keeps editing its scene.
+  // Jobs run in order; the destructor finishes them first.
+  std::future<RenderResult> render_async(Scene scene, Camera camera, RenderSettings settings);
   DeviceInfo info() const;
   // KHR_debug messages since the last call (debug contexts only).
   std::vector<std::string> take_debug_messages();

@@ -73,10 +73,10 @@ SyncStats GpuScene::sync(const Scene& scene) {
     it = scene.meshes().count(it->first) ? std::next(it) : meshes_.erase(it);
   for (const auto& [id, mesh] : scene.meshes()) {
     auto it = meshes_.find(id);
-    if (it != meshes_.end() && it->second.version == mesh.version) continue;
-    GpuMesh g = upload(mesh);
+    if (it != meshes_.end() && it->second.version == mesh->version) continue;
+    GpuMesh g = upload(*mesh);
     ++stats.meshes_uploaded;
-    stats.triangles_uploaded += mesh.triangles.size();
+    stats.triangles_uploaded += mesh->triangles.size();
     meshes_[id] = std::move(g);
   }
   for (const auto& [id, g] : meshes_) stats.degenerate_skipped += g.skipped_degenerate;

@@ -41,7 +41,7 @@ void PenumbraList::ensure(int w, int h) {
 
 void PenumbraList::reset() {
   // Counts start at zero; penumbra_dispatch.comp writes the group counts.
-  const GLuint header[8] = {0, 1, 1, 0, 0, 1, 1, 0};
+  const GLuint header[12] = {0, 1, 1, 0, 0, 1, 1, 0, 0, 0, 0, 0};
   glNamedBufferSubData(list_.id(), 0, sizeof(header), header);
 }
 
@@ -52,9 +52,9 @@ void PenumbraList::bind() const {
 }
 
 PenumbraCounts PenumbraList::counts() const {
-  GLuint header[8] = {};
+  GLuint header[12] = {};
   glGetNamedBufferSubData(list_.id(), 0, sizeof(header), header);
-  return {header[3], header[7]};
+  return {header[3], header[7], header[8]};
 }
 
 std::vector<uint32_t> PenumbraList::packed_pixels() const {

@@ -28,6 +28,7 @@ struct VisibilityBuffers {
 struct PenumbraCounts {
   uint32_t packed_pixels = 0;  // selected pixels of sparse blocks
   uint32_t dense_blocks = 0;   // blocks that run whole
+  uint32_t gaps = 0;           // skipped penumbra pixels (the pull-push fills them)
 };
 
 // The packed list: indirect dispatch arguments, then pixels; dense blocks
@@ -41,7 +42,7 @@ class PenumbraList {
   // Read back for tests: the packed pixels and the dense blocks (x | y << 16).
   std::vector<uint32_t> packed_pixels() const;
   std::vector<uint32_t> dense_blocks() const;
-  static constexpr GLintptr kPixelDispatch = 0, kBlockDispatch = 16, kHeader = 32;
+  static constexpr GLintptr kPixelDispatch = 0, kBlockDispatch = 16, kHeader = 48;
 
  private:
   gl::Buffer list_, blocks_;

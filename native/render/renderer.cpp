@@ -238,6 +238,7 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
     } else {
       if (soft_here) soft_buffers_.clear(w, h);
       else hard_visibility_.clear(w, h);
+      uint32_t gaps = 0;
       // One view per shadow map (six cube faces for a point light), each
       // shading the receivers it owns.
       for (size_t vi = 0; vi < views.size(); ++vi) {
@@ -261,6 +262,8 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
           const PenumbraCounts counts = penumbra_list_.counts();
           r.counters["packed_pixels"] += counts.packed_pixels;
           r.counters["dense_blocks"] += counts.dense_blocks;
+          r.counters["skipped_pixels"] += counts.gaps;
+          gaps += counts.gaps;
           {
             TimedStage t(timers_, "visibility");
             soft_visibility_.execute(int(method), gbuffer_.position(), gbuffer_.normal(), map, hsm_.hsm(),
@@ -281,7 +284,7 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
           read_texture(map, GL_RED, 1, r.captured.shadow_map);
         }
       }
-      if (soft_here && screen_adaptive) {
+      if (soft_here && screen_adaptive && gaps > 0) {  // nothing skipped: nothing to fill
         TimedStage t(timers_, "pull_push");
         pull_push_.execute(soft_buffers_.v_buffer, soft_buffers_.weight);
       }

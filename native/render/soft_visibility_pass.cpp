@@ -17,7 +17,7 @@ void SoftVisibilityPass::execute(int method, const gl::Texture2D& position, cons
              .first;
   if (!unfinished_) {
     unfinished_ = gl::Buffer::create();
-    glNamedBufferStorage(unfinished_.id(), sizeof(GLuint), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    glNamedBufferStorage(unfinished_.id(), 2 * sizeof(GLuint), nullptr, GL_DYNAMIC_STORAGE_BIT);
   }
   const GLuint program = it->second.id();
   glUseProgram(program);
@@ -36,7 +36,14 @@ void SoftVisibilityPass::execute(int method, const gl::Texture2D& position, cons
   passes_ = 0;
   // ADAPTIVE: stage 0 at level floor(lambda), stage 1 at the blended level.
   const int stages = method == ASSM_METHOD_ADAPTIVE ? 2 : 1;
+  const GLuint zeros[2] = {0, 0};
+  glNamedBufferSubData(unfinished_.id(), 0, sizeof(zeros), zeros);
   for (int stage = 0; stage < stages; ++stage) {
+    if (stage == 1) {  // nothing near a level change: no second stage
+      GLuint blend = 0;
+      glGetNamedBufferSubData(unfinished_.id(), sizeof(GLuint), sizeof(blend), &blend);
+      if (blend == 0) break;
+    }
     glProgramUniform1i(program, u_stage, stage);
     GLuint unfinished = 1;
     for (int pass = 0; unfinished > 0 && pass < kMaxPasses; ++pass, ++passes_) {

@@ -3,6 +3,7 @@
 layout(std430, binding = 6) buffer PenumbraList {
   uvec4 pixel_dispatch;  // xyz: work groups over `pixels`, w: packed pixel count
   uvec4 block_dispatch;  // xyz: one work group per dense block, w: dense block count
+  uvec4 gaps;            // x: penumbra pixels left to the pull-push
   uint pixels[];         // x | y << 16, each sparse block's run contiguous
 };
 layout(std430, binding = 7) buffer PenumbraBlocks { uint blocks[]; };  // bx | by << 16

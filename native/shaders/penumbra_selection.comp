@@ -105,6 +105,7 @@ void main() {
     }
     imageStore(state, px, vec4(0.0, 0.0, kind == 1 ? 0.0 : 1.0, kind == 1 ? 1.0 : 0.0));
     if (kind == 1) atomicAdd(s_count, 1u);
+    if (kind == 2) atomicAdd(gaps.x, 1u);
   }
   barrier();
   if (gl_LocalInvocationIndex == 0u) {

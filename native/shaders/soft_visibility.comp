@@ -18,7 +18,10 @@ layout(binding = 0) uniform sampler2D g_position;
 layout(binding = 1) uniform sampler2D g_normal;
 layout(r32f, binding = 0) uniform image2D v_buffer;
 layout(rgba32f, binding = 1) uniform image2D state;  // x measure, y cursor, z done, w selected
-layout(std430, binding = 5) buffer Unfinished { uint unfinished; };
+layout(std430, binding = 5) buffer Counters {
+  uint unfinished;    // pixels that need another dispatch
+  uint blend_pixels;  // ADAPTIVE: pixels that stage 1 blends
+};
 uniform int u_mode;
 uniform int u_pass;
 uniform int u_budget;
@@ -30,8 +33,6 @@ void finish(ivec2 px, float v) {
   imageStore(v_buffer, px, vec4(v));
   imageStore(state, px, vec4(0.0, 0.0, 1.0, 1.0));
 }
-
-void finish_keep(ivec2 px) { imageStore(state, px, vec4(0.0, 0.0, 1.0, 1.0)); }
 
 bool list_pixel(out ivec2 px) {
   if (u_mode == 0) {
@@ -49,6 +50,10 @@ void main() {
   if (!list_pixel(px)) return;
   vec4 st = imageLoad(state, px);
   if (st.w == 0.0 || (u_pass > 0 && st.z > 0.0)) return;  // not selected, or done
+#if ASSM_METHOD == ASSM_METHOD_ADAPTIVE
+  // Stage 0 left the neighbouring level lb in state.y (-1: no blending here).
+  if (u_stage == 1 && u_pass == 0 && st.y < 0.0) return;
+#endif
   vec4 pos = texelFetch(g_position, px, 0);
   set_receiver(pos.xyz, texelFetch(g_normal, px, 0).xyz);
   int integral = int(light.soft_params.y);
@@ -65,14 +70,10 @@ void main() {
   int la, lb;
   float wb;
   blend_levels(lambda, light.adaptive.y, la, lb, wb);
-  if (u_stage == 1 && lb < 0) {
-    finish_keep(px);
-    return;
-  }
 #endif
   float full = light_measure(integral);
   float measure = st.x;
-  int cursor = int(st.y);
+  int cursor = u_pass == 0 ? 0 : int(st.y);
 #if ASSM_METHOD == ASSM_METHOD_SSM || ASSM_METHOD == ASSM_METHOD_ADAPTIVE
   float t = light.soft_params.x;
 #if ASSM_METHOD == ASSM_METHOD_ADAPTIVE
@@ -95,6 +96,12 @@ void main() {
 #endif
   if (done) {
     finish(px, clamp(v, 0.0, 1.0));
+#if ASSM_METHOD == ASSM_METHOD_ADAPTIVE
+    if (u_stage == 0) {
+      imageStore(state, px, vec4(0.0, float(lb), 1.0, 1.0));
+      if (lb >= 0) atomicAdd(blend_pixels, 1u);
+    }
+#endif
   } else {
     imageStore(state, px, vec4(measure, float(cursor), 0.0, 1.0));
     atomicAdd(unfinished, 1u);
