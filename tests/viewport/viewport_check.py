@@ -21,7 +21,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 
 OUT = os.path.abspath(sys.argv[sys.argv.index("--") + 1])
 os.makedirs(OUT, exist_ok=True)
-TIMEOUT_S = 240.0
+TIMEOUT_S = 120.0
 result = {"steps": [], "ok": False}
 
 
@@ -66,6 +66,7 @@ def camera_frame_in_region():
 def steps():
     """A generator of waits: each yield returns a predicate to wait for."""
     window, area, region = view3d()
+    bpy.context.scene.render.engine = "ADAPTIVE_SSM"
     space = area.spaces.active
     space.overlay.show_overlays = False
     space.show_gizmo = False
@@ -148,7 +149,11 @@ def finish(code):
         view3d()[1].spaces.active.shading.type = "SOLID"
     except Exception:
         pass
-    bpy.app.timers.register(lambda: os._exit(code) if False else bpy.ops.wm.quit_blender(), first_interval=0.5)
+    def quit_blender():
+        bpy.ops.wm.quit_blender()
+        return None
+
+    bpy.app.timers.register(quit_blender, first_interval=0.5)
 
 
 drive()
