@@ -37,7 +37,23 @@ def shared_context():
     return _context
 
 
+_final = {}  # (file, scene) -> export.Exporter of F12 and animation renders
+
+
+def final_exporter(native, scene):
+    """The Exporter that F12 and animation renders of this file's scene share,
+    so that frame after frame only changed meshes upload (the native scene and
+    its GPU copy live on with the shared context)."""
+    import bpy
+    key = (bpy.data.filepath, scene.name)
+    if key not in _final:
+        _final.clear()  # another file or scene: let the old one go
+        _final[key] = export.Exporter(native)
+    return _final[key]
+
+
 def release_context():
+    _final.clear()
     global _context
     if _context is not None:
         _context.close()
@@ -107,7 +123,8 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
         try:
             native = native_module()
             self.update_stats("", "Exporting scene")
-            native_scene, light_names, notes = export.export_scene(native, depsgraph)
+            native_scene, light_names, notes = final_exporter(native, scene).sync(depsgraph)
+            notes = list(notes)
             camera = export.export_camera(native, depsgraph, width, height)
             exported = time.perf_counter()
             if self.test_break():

@@ -101,6 +101,16 @@ def mesh_key(obj):
             tuple(s.material.name_full if s.material else "" for s in obj.material_slots))
 
 
+def same_array(a, b):
+    """Equal arrays; floats within 1e-6 (Blender's split normals differ in
+    the last bits from one evaluation to the next)."""
+    if a.shape != b.shape:
+        return False
+    if a.dtype.kind == "f":
+        return bool(np.allclose(a, b, rtol=0.0, atol=1e-6))
+    return bool(np.array_equal(a, b))
+
+
 class Exporter:
     """Keeps a native Scene in step with a depsgraph across syncs, so that the
     viewport and animation frames upload only what changed: instances and
@@ -168,7 +178,7 @@ class Exporter:
                 self.scene.remove_mesh(old_id)
             self.meshes[key] = (None, None)
             return
-        if old_id is not None and all(np.array_equal(a, b) for a, b in zip(arrays, old_arrays)):
+        if old_id is not None and all(same_array(a, b) for a, b in zip(arrays, old_arrays)):
             return  # unchanged: nothing to upload
         try:
             if old_id is None:

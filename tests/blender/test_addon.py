@@ -6,7 +6,7 @@ import bpy
 import numpy as np
 import pytest
 
-from conftest import open_scene, render_engine, BUNDLED
+from conftest import BUNDLED, imaging, open_scene, render_engine
 
 
 def test_addon_is_enabled_and_registers_the_engine():
@@ -55,6 +55,33 @@ def test_each_bundled_scene_renders_combined_and_visibility(tmp_path, name):
     assert np.isfinite(layers["Combined"]).all()
     assert 0.0 <= v.min() and v.max() <= 1.0
     assert (v < 0.5).any() and (v > 0.5).any()  # every bundled scene has shadows and light
+
+
+def test_animation_frames_reuse_the_context_and_uploaded_geometry(tmp_path):
+    """`-a`-style animation renders: each frame renders, and frames after the
+    first upload no mesh when only transforms change (README, render farms)."""
+    open_scene("contact")
+    sc = bpy.context.scene
+    obj = next(o for o in sc.objects if o.type == "MESH" and o.name != "Plane")
+    obj.location.x -= 0.3
+    obj.keyframe_insert("location", frame=1)
+    obj.location.x += 0.6
+    obj.keyframe_insert("location", frame=3)
+    sc.frame_start, sc.frame_end = 1, 3
+    sc.render.engine = "ADAPTIVE_SSM"
+    sc.render.resolution_x, sc.render.resolution_y, sc.render.resolution_percentage = 64, 48, 100
+    sc.adaptive_ssm.method, sc.adaptive_ssm.shadow_map_size = "HARD", 512
+    sc.adaptive_ssm.stats_path = str(tmp_path / "stats_#.json")
+    sc.render.image_settings.file_format = "OPEN_EXR"
+    sc.render.filepath = str(tmp_path / "frame_#")
+    bpy.ops.render.render(animation=True)
+    records = [json.loads((tmp_path / f"stats_{f}.json").read_text()) for f in (1, 2, 3)]
+    assert [r["frame"] for r in records] == [1, 2, 3]
+    for r in records[1:]:
+        assert r["counters"]["meshes_uploaded"] == 0
+        assert r["counters"]["triangles"] == records[0]["counters"]["triangles"]
+    frames = [imaging.read_layers(str(tmp_path / f"frame_{f}.exr"))["Combined"] for f in (1, 3)]
+    assert float(np.abs(frames[0] - frames[1]).mean()) > 1e-3  # the object moved
 
 
 def test_stats_file_holds_timings_counts_and_settings(tmp_path):
