@@ -33,7 +33,8 @@ class AdaptiveSSMSettings(bpy.types.PropertyGroup):
         description="Texels per side of each light's shadow map (paper section 3)")
     shadow_bias: bpy.props.FloatProperty(
         name="Shadow Bias", default=1.0, min=0.0, soft_max=10.0, max=100.0,
-        description="Slope-scaled depth bias in shadow-map texels; raise it if surfaces shadow themselves")
+        description="Slope-scaled depth bias in shadow-map texels; raise it if surfaces shadow themselves "
+                    "(the shadow-map test of section 3)")
     integral: bpy.props.EnumProperty(
         name="Integral", items=INTEGRALS, default="WEIGHTED",
         description="What the radial integration of section 4.2 measures on the light")

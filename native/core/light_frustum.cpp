@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
+#include <glm/vector_relational.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -66,7 +67,24 @@ ShadowFrustum perspective(const glm::mat4& view, const Bounds& b, float max_tan)
 
 }  // namespace
 
-ShadowFrustum fit_shadow_frustum(const Light& light, const Bounds& b) {
+Bounds visible_bounds(const Camera& camera, const Bounds& b) {
+  // The camera frustum's box (its 8 corners back from NDC), cut by the scene's.
+  const glm::mat4 inv = glm::inverse(camera.projection * camera.view);
+  Bounds f;
+  for (int k = 0; k < 8; ++k) {
+    const glm::vec4 ndc((k & 1) ? 1.0f : -1.0f, (k & 2) ? 1.0f : -1.0f, (k & 4) ? 1.0f : -1.0f, 1.0f);
+    const glm::vec4 w = inv * ndc;
+    if (!(std::abs(w.w) > 1e-20f)) return b;
+    f.extend(glm::vec3(w) / w.w);
+  }
+  Bounds out;
+  out.lo = glm::max(f.lo, b.lo);
+  out.hi = glm::min(f.hi, b.hi);
+  if (glm::any(glm::greaterThan(out.lo, out.hi))) return {};
+  return out;
+}
+
+ShadowFrustum fit_shadow_frustum(const Light& light, const Bounds& b, const Camera* camera) {
   if (b.empty()) return {};
   switch (light.type) {
     case LightType::Area:
@@ -92,17 +110,37 @@ ShadowFrustum fit_shadow_frustum(const Light& light, const Bounds& b) {
       f.view = look_along(b.centre() - 2.0f * r * dir, dir);
       f.z_near = r;  // the box's nearest point is 2r - r away
       f.z_far = 3.0f * r;
-      f.half_extent = r;
-      f.projection = glm::ortho(-r, r, -r, r, 0.5f * r, 3.5f * r);
+      // Across the sun's direction the map covers what the camera sees of
+      // the scene (the receivers), the depth range the whole scene (every
+      // occluder between them and the sun).
+      float half = r;
+      if (camera) {
+        const Bounds seen = visible_bounds(*camera, b);
+        if (!seen.empty()) {
+          glm::vec3 c[8];
+          corners(seen, c);
+          glm::vec2 lo(1e30f), hi(-1e30f);
+          for (const glm::vec3& w : c) {
+            const glm::vec2 l(f.view * glm::vec4(w, 1.0f));
+            lo = glm::min(lo, l);
+            hi = glm::max(hi, l);
+          }
+          const glm::vec2 mid = 0.5f * (lo + hi);
+          half = std::clamp(0.5f * std::max(hi.x - lo.x, hi.y - lo.y) * 1.01f, 1e-3f, r);
+          f.view = glm::translate(glm::mat4(1.0f), glm::vec3(-mid, 0.0f)) * f.view;
+        }
+      }
+      f.half_extent = half;
+      f.projection = glm::ortho(-half, half, -half, half, 0.5f * r, 3.5f * r);
       return f;
     }
   }
   return {};
 }
 
-std::vector<ShadowFrustum> shadow_views(const Light& light, const Bounds& b) {
+std::vector<ShadowFrustum> shadow_views(const Light& light, const Bounds& b, const Camera* camera) {
   if (light.type != LightType::Point) {
-    ShadowFrustum f = fit_shadow_frustum(light, b);
+    ShadowFrustum f = fit_shadow_frustum(light, b, camera);
     return f.valid ? std::vector<ShadowFrustum>{f} : std::vector<ShadowFrustum>{};
   }
   std::vector<ShadowFrustum> views;

@@ -29,7 +29,13 @@ inline constexpr float kMaxShadowTan = 4.0f;
 
 // Fits the frustum of `light` to the world bounds of the scene (for point
 // lights: one map aimed at the scene, see shadow_views for the cube).
-ShadowFrustum fit_shadow_frustum(const Light& light, const Bounds& scene_bounds);
+// camera: for a sun, the map covers across its direction only what this
+// camera sees of the scene (all of the scene without one).
+ShadowFrustum fit_shadow_frustum(const Light& light, const Bounds& scene_bounds, const Camera* camera = nullptr);
+
+// The part of the scene's bounds inside the camera frustum's bounding box
+// (empty when they do not meet).
+Bounds visible_bounds(const Camera& camera, const Bounds& scene_bounds);
 
 // The shadow maps a light needs: one for area, spot and sun lights; six for
 // point lights, the faces of a cube map around the light, each a perspective
@@ -37,7 +43,8 @@ ShadowFrustum fit_shadow_frustum(const Light& light, const Bounds& scene_bounds)
 // that a kernel near a face border stays inside the face that owns the
 // receiver: no seam) owning the receivers in its cube face. Faces that see
 // nothing of the scene are left out.
-std::vector<ShadowFrustum> shadow_views(const Light& light, const Bounds& scene_bounds);
+std::vector<ShadowFrustum> shadow_views(const Light& light, const Bounds& scene_bounds,
+                                        const Camera* camera = nullptr);
 
 // World-space width of one shadow-map texel at light-space depth z.
 float shadow_texel_size(const ShadowFrustum& f, int resolution, float z);

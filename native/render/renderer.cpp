@@ -201,7 +201,7 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
   for (size_t li = 0; li < scene.lights().size(); ++li) {
     const Light& light = scene.lights()[li];
     const bool shadowed = s.method != Method::None && light.cast_shadow;
-    const std::vector<ShadowFrustum> views = shadowed ? shadow_views(light, bounds) : std::vector<ShadowFrustum>{};
+    const std::vector<ShadowFrustum> views = shadowed ? shadow_views(light, bounds, &camera) : std::vector<ShadowFrustum>{};
     // Soft methods need a light with a size; a point, spot or sun light of
     // size 0 casts hard shadows with any method.
     const bool sized = has_soft_shadows(light);

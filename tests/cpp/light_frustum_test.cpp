@@ -71,3 +71,27 @@ TEST(LightFrustumTest, SunIsOrthographicAndCoversTheScene) {
 }
 
 }  // namespace
+
+TEST(LightFrustumTest, SunMapCoversWhatTheCameraSees) {
+  // A 100 m ground, a camera looking at a 4 m patch of it: the sun's map
+  // narrows to that patch across its direction and keeps the whole depth.
+  assm::Light sun;
+  sun.type = assm::LightType::Sun;
+  sun.world = glm::mat4(1.0f);  // shining down -Z
+  const assm::Bounds ground = box({-50, -50, 0}, {50, 50, 2});
+  assm::Camera cam;
+  cam.view = glm::lookAt(glm::vec3(10, 10, 5), glm::vec3(10, 10, 0), glm::vec3(0, 1, 0));
+  cam.projection = glm::ortho(-2.0f, 2.0f, -2.0f, 2.0f, 0.1f, 10.0f);
+  cam.width = cam.height = 64;
+  const auto wide = assm::fit_shadow_frustum(sun, ground);
+  const auto fitted = assm::fit_shadow_frustum(sun, ground, &cam);
+  ASSERT_TRUE(fitted.valid && fitted.orthographic);
+  EXPECT_GT(wide.half_extent, 50.0f);
+  EXPECT_NEAR(fitted.half_extent, 2.0f * 1.01f, 0.05f);
+  EXPECT_EQ(fitted.z_far, wide.z_far);
+  // The patch's centre maps to the map's centre.
+  const glm::vec4 c = fitted.projection * fitted.view * glm::vec4(10, 10, 0, 1);
+  EXPECT_NEAR(c.x / c.w, 0.0f, 1e-3f);
+  EXPECT_NEAR(c.y / c.w, 0.0f, 1e-3f);
+}
+

@@ -58,6 +58,9 @@ def test_viewport_matches_f12_and_follows_edits(tmp_path):
     # A moved object: a new frame and no geometry exported; a view change: no export at all.
     assert r["move"]["syncs"] and all(s["meshes_exported"] == 0 for s in r["move"]["syncs"])
     assert r["view"]["syncs"] == []
+    # Leaving Rendered mode stopped the viewport's render thread; Blender quit cleanly.
+    assert r["closed_after_leaving_rendered_s"] is not None
+    assert p.returncode == 0, p.stderr[-2000:]
     moved, view = read_png(r["moved_shot"]), read_png(r["view_shot"])
     assert float(np.abs(moved - shot).mean()) > 1e-3
     assert float(np.abs(view - moved).mean()) > 1e-3

@@ -141,19 +141,32 @@ def drive():
 
 
 def finish(code):
-    result["log"] = [(t, what, details) for t, what, details in viewport_log()]
-    with open(os.path.join(OUT, "viewport.json"), "w") as f:
-        json.dump(result, f, indent=1, default=str)
-    # Leave Rendered mode first so the engine stops its render thread cleanly.
+    def write():
+        result["log"] = [(t, what, details) for t, what, details in viewport_log()]
+        with open(os.path.join(OUT, "viewport.json"), "w") as f:
+            json.dump(result, f, indent=1, default=str)
+
+    write()
+    # Leave Rendered mode: the engine must stop its render thread (a "closed"
+    # event), then Blender quits.
+    t_leave = time.perf_counter()
     try:
         view3d()[1].spaces.active.shading.type = "SOLID"
     except Exception:
         pass
-    def quit_blender():
-        bpy.ops.wm.quit_blender()
-        return None
 
-    bpy.app.timers.register(quit_blender, first_interval=0.5)
+    def wait_closed():
+        closed = any(e[1] == "closed" and e[0] > t_leave for e in viewport_log())
+        if closed or time.perf_counter() - t_leave > 30.0:
+            result["closed_after_leaving_rendered_s"] = (time.perf_counter() - t_leave) if closed else None
+            write()
+            bpy.ops.wm.quit_blender()
+            return None
+        import gc
+        gc.collect()  # the engine instance goes when Python lets it go
+        return 0.2
+
+    bpy.app.timers.register(wait_closed, first_interval=0.5)
 
 
 drive()
