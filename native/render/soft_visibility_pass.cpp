@@ -31,6 +31,7 @@ void SoftVisibilityPass::execute(int method, const gl::Texture2D& position, cons
   glBindTextureUnit(4, hsm.id());
   glBindImageTexture(0, b.v_buffer.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32F);
   glBindImageTexture(1, b.state.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+  glBindImageTexture(2, b.debug.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA32F);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, unfinished_.id());
   list.bind();
   passes_ = 0;

@@ -18,6 +18,7 @@ layout(binding = 0) uniform sampler2D g_position;
 layout(binding = 1) uniform sampler2D g_normal;
 layout(r32f, binding = 0) uniform image2D v_buffer;
 layout(rgba32f, binding = 1) uniform image2D state;  // x measure, y cursor, z done, w selected
+layout(rgba32f, binding = 2) uniform readonly image2D selection_debug;  // class, lambda, kernel, computed
 layout(std430, binding = 5) buffer Counters {
   uint unfinished;    // pixels that need another dispatch
   uint blend_pixels;  // ADAPTIVE: pixels that stage 1 blends
@@ -65,8 +66,7 @@ void main() {
   int level;
   classify(h, level);
 #if ASSM_METHOD == ASSM_METHOD_ADAPTIVE
-  float w = 2.0 * max(h.x, h.y);
-  float lambda = continuous_level(w, kernel_threshold(), occluder_depth(w, kernel_threshold()));
+  float lambda = imageLoad(selection_debug, px).y;  // eq. (3), as the selection computed it
   int la, lb;
   float wb;
   blend_levels(lambda, light.adaptive.y, la, lb, wb);

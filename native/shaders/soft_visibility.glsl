@@ -75,7 +75,9 @@ vec2 hsm_fetch(ivec2 t, int l) {
 
 float depth_at(ivec2 t) {
   if (any(lessThan(t, ivec2(0))) || any(greaterThanEqual(t, ivec2(int(R_res))))) return INF;
-  return R_level == 0 ? texelFetch(shadow_map, t, 0).r : hsm_fetch(t, R_level).r;
+  // An if, not ?: (which may evaluate both sides): most pixels read level 0.
+  if (R_level == 0) return texelFetch(shadow_map, t, 0).r;
+  return hsm_fetch(t, R_level).r;
 }
 
 vec3 sample_position(vec2 texel_coords, float z) {
