@@ -4,6 +4,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -45,7 +46,7 @@ double LightPlaneMeasure::operator()(std::span<const glm::dvec2> polygon) const 
   if (integral == Integral::Area) return signed_area(polygon);
   // Signed Lambert sum: positive for a counter-clockwise polygon above a
   // receiver that faces it; clipped to the receiver's horizon first.
-  std::array<glm::dvec3, 2 * kMaxPolygonVertices> rel{}, clipped{};
+  std::array<glm::dvec3, 2 * kMaxRoundSegments> rel{}, clipped{};
   const size_t n = std::min(polygon.size(), rel.size() - 1);
   for (size_t i = 0; i < n; ++i) rel[i] = glm::dvec3(polygon[i], 0.0) - receiver;
   const int m = clip_polygon_to_horizon(std::span(rel.data(), n), normal, clipped);
@@ -128,6 +129,50 @@ double edge_contribution(const glm::dvec2& a, const glm::dvec2& b,
   const std::vector<glm::dvec2> t = clip_to_convex(tri, light);
   const std::vector<glm::dvec2> w = light_wedge(a, b, light);
   return measure(t) - measure(w);
+}
+
+std::vector<glm::dvec2> ellipse_polygon(const glm::dvec2& axes, int segments) {
+  std::vector<glm::dvec2> out;
+  for (int k = 0; k < segments; ++k) {
+    // float angles, as the GLSL walks them (k = 1..segments ends where 0 starts)
+    const double t = 2.0 * M_PI * double(k) / double(segments);
+    out.emplace_back(axes.x * std::cos(t), axes.y * std::sin(t));
+  }
+  return out;
+}
+
+double round_light_measure(const glm::dvec2& axes, const LightPlaneMeasure& m) {
+  if (m.integral == Integral::Area) return M_PI * axes.x * axes.y;
+  // The polygon scaled to the ellipse's area (as the GLSL does).
+  const double n = kMaxRoundSegments, k = std::sqrt(2.0 * M_PI / (n * std::sin(2.0 * M_PI / n)));
+  return m(ellipse_polygon(k * axes, kMaxRoundSegments));
+}
+
+double round_edge_contribution(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& axes,
+                               const LightPlaneMeasure& m) {
+  const glm::dvec2 A = a / axes, d = b / axes - A;
+  const double qa = glm::dot(d, d), qb = 2.0 * glm::dot(A, d), qc = glm::dot(A, A) - 1.0;
+  const double disc = qb * qb - 4.0 * qa * qc;
+  if (!(qa > 1e-30) || !(disc > 0.0)) return 0.0;
+  const double r = std::sqrt(disc);
+  const double s0 = std::max(0.0, (-qb - r) / (2.0 * qa)), s1 = std::min(1.0, (-qb + r) / (2.0 * qa));
+  if (!(s1 > s0)) return 0.0;
+  const glm::dvec2 p = A + s0 * d, q = A + s1 * d;  // in the unit disk
+  // An edge in line with the centre adds nothing (as for polygon lights).
+  if (std::abs(cross2(A, A + d)) < 1e-12 * glm::length(A) * glm::length(A + d)) return 0.0;
+  const double sweep = std::atan2(cross2(p, q), glm::dot(p, q));
+  if (m.integral == Integral::Area) return axes.x * axes.y * 0.5 * (cross2(p, q) - sweep);
+  if (glm::length(p) < 1e-12 || glm::length(q) < 1e-12) return 0.0;
+  // Lambert over the sliver: chord p -> q, then q's rim point back along the
+  // arc to p's (as many edges as the GLSL, which bounds them by its arrays).
+  const int k = std::clamp(int(std::ceil(std::abs(sweep) / (2.0 * M_PI / kMaxRoundSegments))), 1, kMaxSliverArc);
+  const double tq = std::atan2(q.y, q.x);
+  std::vector<glm::dvec2> sliver = {p * axes, q * axes};
+  for (int i = 0; i <= k; ++i) {
+    const double t = tq - sweep * double(i) / double(k);
+    sliver.emplace_back(std::cos(t) * axes.x, std::sin(t) * axes.y);
+  }
+  return m(sliver);
 }
 
 }  // namespace assm

@@ -56,4 +56,19 @@ bool segment_misses_light(const glm::dvec2& a, const glm::dvec2& b, std::span<co
 double edge_contribution(const glm::dvec2& a, const glm::dvec2& b,
                          std::span<const glm::dvec2> light, const LightPlaneMeasure& measure);
 
+// Round lights (disk, ellipse, sphere, sun): the ellipse of semi-axes
+// `axes` around the origin, exactly. The map x / axes to the unit disk keeps
+// area ratios, and there the part of T inside the disk minus the wedge has a
+// closed form edge by edge: for the part p -> q of the edge inside the disk,
+// (cross(p, q) - angle(p, q)) / 2. The irradiance-weighted measure sums
+// Lambert's terms over that sliver, its arc as short chords (native/shaders
+// /soft_visibility.glsl does the same).
+inline constexpr int kMaxRoundSegments = 64;  // ASSM_ROUND_SEGMENTS
+inline constexpr int kMaxSliverArc = 21;      // the GLSL's MAXC - 5
+double round_light_measure(const glm::dvec2& axes, const LightPlaneMeasure& measure);
+double round_edge_contribution(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& axes,
+                               const LightPlaneMeasure& measure);
+// The ellipse as a polygon of `segments` vertices on it (for the full Lambert sum).
+std::vector<glm::dvec2> ellipse_polygon(const glm::dvec2& axes, int segments);
+
 }  // namespace assm

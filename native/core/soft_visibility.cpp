@@ -14,11 +14,19 @@ namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
+double cross(const glm::dvec2& u, const glm::dvec2& v) { return u.x * v.y - u.y * v.x; }
+
 LightPlaneMeasure make_measure(const Receiver& r, Integral integral) {
   return {integral, r.to_plane(r.p), r.plane_rot * r.n};
 }
 
-double light_measure(const LightShape& light, const LightPlaneMeasure& m) { return m(light.polygon); }
+double light_measure(const LightShape& light, const LightPlaneMeasure& m) {
+  return light.round() ? round_light_measure(light.round_axes, m) : m(light.polygon);
+}
+
+double edge_measure(const glm::dvec2& a, const glm::dvec2& b, const LightShape& light, const LightPlaneMeasure& m) {
+  return light.round() ? round_edge_contribution(a, b, light.round_axes, m) : edge_contribution(a, b, light.polygon, m);
+}
 
 // Back-projects the light-space point x (closer to the light than p) from p
 // onto the light plane (z = 0 of the receiver's plane frame).
@@ -211,7 +219,7 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
           const double s = sm.orthographic ? 1.0 : z;
           return back_project(r, {x * sm.tan_half * s, y * sm.tan_half * s, -z});
         };
-        visible += edge_contribution(lift(ce.a, ce.holder_a), lift(ce.b, ce.holder_b), light.polygon, measure);
+        visible += edge_measure(lift(ce.a, ce.holder_a), lift(ce.b, ce.holder_b), light, measure);
         ++count;
       }
     }
@@ -351,6 +359,17 @@ double gbp06_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShap
           return back_project(r, {x * sm.tan_half * z, y * sm.tan_half * z, -z});
         };
         quad = {corner(i, j), corner(i + 1, j), corner(i + 1, j + 1), corner(i, j + 1)};
+      }
+      if (light.round()) {
+        // Inside the ellipse: the quad's edges plus the light if it holds the centre.
+        bool holds = true;
+        for (int e = 0; e < 4; ++e)
+          holds = holds && cross(quad[size_t((e + 1) % 4)] - quad[size_t(e)], -quad[size_t(e)]) >= 0.0;
+        double m = holds ? full : 0.0;
+        for (int e = 0; e < 4; ++e) m += round_edge_contribution(quad[size_t(e)], quad[size_t((e + 1) % 4)],
+                                                                 light.round_axes, measure);
+        occluded += m;
+        continue;
       }
       occluded += measure(clip_to_convex(quad, light.polygon));
     }

@@ -49,6 +49,8 @@ struct LightShape {
   std::vector<glm::dvec2> polygon;  // light plane, counter-clockwise, contains the origin
   glm::dvec2 half_extent{0.5};      // half widths along x and y (for eq. (1))
   int plane = ASSM_PLANE_AREA;      // which plane (gpu_types.h): see Receiver::set_light_plane
+  glm::dvec2 round_axes{0.0};       // round lights: the ellipse's semi-axes (exact); 0: the polygon
+  bool round() const { return round_axes.x > 0.0; }
 };
 
 struct Receiver {

@@ -89,11 +89,15 @@ gpu::LightParams make_light_params(const Light& light, const ShadowFrustum& frus
       slot.w = ls.y;
     }
   }
+  // Round lights' soft shadows use the exact ellipse (plane.zw), its
+  // semi-axes also bounding the kernel of eq. (1).
+  const bool round = n != 4;
+  if (round) half /= float(k);
   p.soft = glm::vec4(float(n), half.x, half.y, frustum.half_extent);
   const int plane = light.type == LightType::Area  ? ASSM_PLANE_AREA
                     : light.type == LightType::Sun ? ASSM_PLANE_SUN
                                                    : ASSM_PLANE_SPHERE;
-  p.plane = glm::vec4(float(plane), float(frustum.cube_face), 0.0f, 0.0f);
+  p.plane = glm::vec4(float(plane), float(frustum.cube_face), round ? half.x : 0.0f, round ? half.y : 0.0f);
   p.soft_params = glm::vec4(contour_t, float(integral), float(shadow_map_size), bias_scale);
   return p;
 }
@@ -125,6 +129,7 @@ LightShape light_shape(const gpu::LightParams& p) {
   }
   s.half_extent = {p.soft.y, p.soft.z};
   s.plane = int(p.plane.x);
+  s.round_axes = {p.plane.z, p.plane.w};
   return s;
 }
 

@@ -20,9 +20,12 @@ using mat4 = glm::mat4;
 #define ASSM_SHAPE_RECTANGLE 0
 #define ASSM_SHAPE_ELLIPSE 1
 
-// Disk and ellipse lights are shaded as this regular polygon with the same
-// area until the exact round-light integral lands (issue 5).
+// Disk and ellipse area lights are shaded (unshadowed irradiance) as this
+// regular polygon with the same area; their soft shadows are exact ellipses.
 #define ASSM_ELLIPSE_VERTICES 16
+// Edges of the polygon along which Lambert's formula sums a round light's
+// full projected solid angle (its area is exact: pi a b).
+#define ASSM_ROUND_SEGMENTS 64
 #define ASSM_MAX_LIGHT_VERTICES 16
 
 // The plane that soft shadows back-project onto (section 4.2), per light type.
@@ -100,7 +103,8 @@ struct LightParams {
                          // w tan of the shadow frustum's half angle
   vec4 soft_params;      // x contour t, y ASSM_INTEGRAL_*, z shadow-map resolution, w bias scale
   vec4 plane;            // x ASSM_PLANE_*, y cube face 0..5 (+X -X +Y -Y +Z -Z) owning the
-                         // receivers this map shades, -1 for every receiver
+                         // receivers this map shades, -1 for every receiver; zw the semi-axes
+                         // of a round light (disk, ellipse, sphere, sun), 0 for a rectangle
   vec4 adaptive;         // section 5: x kernel threshold tk in texels (eq. 2; 0 = light-space
                          // multi-resolution off), y blending width beta (5.1), z s_min of eq. (6)
                          // (0 = screen-space selection off), w dithering pattern width h

@@ -147,6 +147,15 @@ void clip_P_to_light() {
   }
 }
 
+// One edge's term of Lambert's formula, the edge relative to the receiver.
+float lambert_edge(vec3 a, vec3 b) {
+  a = normalize(a);
+  b = normalize(b);
+  vec3 g = cross(a, b);
+  float len = length(g);
+  return len > 1e-12 ? atan(len, dot(a, b)) * dot(R_np, g / len) : 0.0;
+}
+
 // Signed measure of P: shoelace area, or the signed projected solid angle
 // from the receiver (Lambert's formula, clipped to the horizon).
 float measure_P(int integral) {
@@ -176,7 +185,89 @@ float measure_P(int integral) {
   return 0.5 * sum;
 }
 
+// --- round lights (disk, ellipse, sphere, sun): exact, edge by edge --------
+// The light is the ellipse x^2/a^2 + y^2/b^2 <= 1 of the plane (a = b for
+// disks); the map (x / a, y / b) takes it to the unit disk and keeps area
+// ratios (issue 5).
+bool light_round() { return light.plane.z > 0.0; }
+vec2 light_axes() { return light.plane.zw; }
+
+// The full measure: the area pi a b, or Lambert's sum along the ellipse as
+// a polygon of ASSM_ROUND_SEGMENTS edges clipped to the receiver's horizon
+// as it streams (the chord where it dips below closes it).
+float round_light_measure(int integral) {
+  vec2 ab = light_axes();
+  if (integral == ASSM_INTEGRAL_AREA) return PI * ab.x * ab.y;
+  // The polygon scaled to the ellipse's area.
+  const float n = float(ASSM_ROUND_SEGMENTS);
+  ab *= sqrt(2.0 * PI / (n * sin(2.0 * PI / n)));
+  float sum = 0.0;
+  vec3 prev = vec3(ab.x, 0.0, 0.0) - R_pp;
+  float dprev = dot(R_np, prev);
+  vec3 exit_pt = vec3(0.0), first_entry = vec3(0.0);
+  bool pending_exit = false, have_first_entry = false;
+  for (int k = 1; k <= ASSM_ROUND_SEGMENTS; ++k) {
+    float t = 2.0 * PI * float(k) / float(ASSM_ROUND_SEGMENTS);
+    vec3 cur = vec3(ab.x * cos(t), ab.y * sin(t), 0.0) - R_pp;
+    float dcur = dot(R_np, cur);
+    if (dprev >= 0.0 && dcur >= 0.0) {
+      sum += lambert_edge(prev, cur);
+    } else if (dprev >= 0.0) {  // leaves the horizon
+      vec3 c = prev + (dprev / (dprev - dcur)) * (cur - prev);
+      sum += lambert_edge(prev, c);
+      exit_pt = c;
+      pending_exit = true;
+    } else if (dcur >= 0.0) {  // comes back: the horizon chord closes the gap
+      vec3 c = prev + (dprev / (dprev - dcur)) * (cur - prev);
+      if (pending_exit) sum += lambert_edge(exit_pt, c);
+      else first_entry = c;
+      have_first_entry = have_first_entry || !pending_exit;
+      pending_exit = false;
+      sum += lambert_edge(c, cur);
+    }
+    prev = cur;
+    dprev = dcur;
+  }
+  if (pending_exit && have_first_entry) sum += lambert_edge(exit_pt, first_entry);
+  g_iter += ASSM_ROUND_SEGMENTS;
+  return 0.5 * sum;
+}
+
+// T - W (core/radial_integration.h) for the back-projected edge a -> b
+// against the ellipse: only the part of the edge inside it counts, and
+// there it is minus the sliver between that part and the ellipse's arc at
+// the same angles (chord p -> q, out to the rim, back along the arc, in).
+float round_edge_contribution(vec2 a, vec2 b, int integral) {
+  vec2 ab = light_axes();
+  vec2 A = a / ab, d = b / ab - A;
+  float qa = dot(d, d), qb = 2.0 * dot(A, d), qc = dot(A, A) - 1.0;
+  float disc = qb * qb - 4.0 * qa * qc;
+  if (!(qa > 1e-30) || !(disc > 0.0)) return 0.0;
+  float r = sqrt(disc);
+  float s0 = max(0.0, (-qb - r) / (2.0 * qa)), s1 = min(1.0, (-qb + r) / (2.0 * qa));
+  if (!(s1 > s0)) return 0.0;
+  vec2 p = A + s0 * d, q = A + s1 * d;  // in the unit disk
+  // An edge in line with the centre adds nothing (as for polygon lights).
+  if (abs(cross2(A, A + d)) < 1e-12 * length(A) * length(A + d)) return 0.0;
+  float sweep = atan(cross2(p, q), dot(p, q));
+  if (integral == ASSM_INTEGRAL_AREA) return ab.x * ab.y * 0.5 * (cross2(p, q) - sweep);
+  float lp = length(p), lq = length(q);
+  if (lp < 1e-12 || lq < 1e-12) return 0.0;
+  int k = clamp(int(ceil(abs(sweep) / (2.0 * PI / float(ASSM_ROUND_SEGMENTS)))), 1, MAXC - 5);
+  float tq = atan(q.y, q.x);
+  PN = 0;
+  P[PN++] = p * ab;
+  P[PN++] = q * ab;
+  for (int i = 0; i <= k; ++i) {  // q's rim point back to p's
+    float t = tq - sweep * float(i) / float(k);
+    P[PN++] = vec2(cos(t), sin(t)) * ab;
+  }
+  g_iter += k;
+  return measure_P(integral);
+}
+
 float light_measure(int integral) {
+  if (light_round()) return round_light_measure(integral);
   PN = light_count();
   for (int i = 0; i < PN; ++i) P[i] = light_vertex(i);
   return measure_P(integral);
@@ -222,6 +313,7 @@ bool segment_misses_light(vec2 a, vec2 b) {
 // measure(T) - measure(W) for the back-projected edge a -> b (occluder on
 // its right): see core/radial_integration.h.
 float edge_contribution(vec2 a, vec2 b, int integral) {
+  if (light_round()) return round_edge_contribution(a, b, integral);
   float la = length(a), lb = length(b);
   if (la < 1e-20 || lb < 1e-20 || abs(cross2(a, b)) < 1e-12 * la * lb) return 0.0;
   if (segment_misses_light(a, b)) return 0.0;
@@ -576,6 +668,17 @@ bool gbp06_resume(vec2 h, int integral, inout float occluded_measure, inout int 
       P[1] = back_project(sample_position(vec2(i + 1, j), z));
       P[2] = back_project(sample_position(vec2(i + 1, j + 1), z));
       P[3] = back_project(sample_position(vec2(i, j + 1), z));
+    }
+    if (light_round()) {
+      // The quad's measure inside the ellipse: its edges' contributions plus
+      // the whole light when the quad holds the centre (radial integration).
+      vec2 q[4] = vec2[](P[0], P[1], P[2], P[3]);
+      bool holds = true;
+      for (int e = 0; e < 4; ++e) holds = holds && cross2(q[(e + 1) % 4] - q[e], -q[e]) >= 0.0;
+      float m = holds ? light_measure(integral) : 0.0;
+      for (int e = 0; e < 4; ++e) m += round_edge_contribution(q[e], q[(e + 1) % 4], integral);
+      occluded_measure += m;
+      continue;
     }
     clip_P_to_light();
     occluded_measure += measure_P(integral);

@@ -113,3 +113,71 @@ TEST(RadialIntegrationTest, SegmentsMissingTheLightAreFoundAndAddNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+// Round lights: the exact ellipse, against brute force on a fine grid.
+const glm::dvec2 kAxes(1.0, 0.6);
+
+double integrate_round(const std::vector<glm::dvec2>& occluder, const LightPlaneMeasure& m) {
+  double v = inside(occluder, {0.0, 0.0}) ? 0.0 : assm::round_light_measure(kAxes, m);
+  for (size_t i = 0; i < occluder.size(); ++i)
+    v += assm::round_edge_contribution(occluder[i], occluder[(i + 1) % occluder.size()], kAxes, m);
+  return v;
+}
+
+// Midpoint rule over the ellipse's bounding box: the unoccluded area, or the
+// projected solid angle from the receiver (cos_r cos_l / d^2).
+double brute_round(const std::vector<glm::dvec2>& occ, const LightPlaneMeasure& m, int n) {
+  double sum = 0.0;
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) {
+      const glm::dvec2 x(kAxes.x * (-1.0 + 2.0 * (a + 0.5) / n), kAxes.y * (-1.0 + 2.0 * (b + 0.5) / n));
+      if (glm::dot(x / kAxes, x / kAxes) > 1.0 || inside(occ, x)) continue;
+      if (m.integral == Integral::Area) {
+        sum += 1.0;
+        continue;
+      }
+      const glm::dvec3 d = glm::dvec3(x, 0.0) - m.receiver;
+      const double d2 = glm::dot(d, d);
+      sum += std::max(0.0, glm::dot(m.normal, d)) / std::sqrt(d2) * (-m.receiver.z) / std::sqrt(d2) / d2;
+    }
+  return sum * 4.0 * kAxes.x * kAxes.y / (double(n) * n);
+}
+
+TEST(RoundLightTest, FullMeasures) {
+  EXPECT_NEAR(assm::round_light_measure(kAxes, {Integral::Area}), std::numbers::pi * 0.6, 1e-12);
+  const LightPlaneMeasure w{Integral::Weighted, {0.2, 0.1, -1.5}, glm::normalize(glm::dvec3(0.2, -0.1, 1.0))};
+  EXPECT_NEAR(assm::round_light_measure(kAxes, w), brute_round({}, w, 1200), 1e-3 * assm::round_light_measure(kAxes, w));
+}
+
+TEST(RoundLightTest, AreaIsExactAgainstBruteForce) {
+  std::mt19937 rng(21);
+  const LightPlaneMeasure area{Integral::Area};
+  for (int k = 0; k < 60; ++k) {
+    const auto occ = random_occluder(rng);
+    EXPECT_NEAR(integrate_round(occ, area), brute_round(occ, area, 1000), 4e-3) << "case " << k;
+  }
+  // An edge outside the ellipse adds nothing; a chord adds the segment
+  // between it and the rim: at y = b / 2 it cuts 120 degrees of the mapped
+  // disk, (theta - sin theta) / 2 times a b, positive as it turns clockwise.
+  EXPECT_EQ(assm::round_edge_contribution({2.0, 2.0}, {-2.0, 2.0}, kAxes, area), 0.0);
+  const double theta = 2.0 * std::numbers::pi / 3.0;
+  EXPECT_NEAR(assm::round_edge_contribution({-2.0, 0.3}, {2.0, 0.3}, kAxes, area),
+              0.6 * 0.5 * (theta - std::sin(theta)), 1e-9);
+}
+
+TEST(RoundLightTest, WeightedMatchesNumericalProjectedSolidAngle) {
+  std::mt19937 rng(8);
+  // One receiver facing the light, one tilted so that the horizon cuts it.
+  for (const glm::dvec3 n : {glm::dvec3(0.1, 0.2, 1.0), glm::dvec3(3.0, 0.0, 1.0)}) {
+    const LightPlaneMeasure w{Integral::Weighted, {0.3, -0.2, -0.8}, glm::normalize(n)};
+    for (int k = 0; k < 12; ++k) {
+      const auto occ = random_occluder(rng);
+      EXPECT_NEAR(integrate_round(occ, w), brute_round(occ, w, 500), 3e-3 * assm::round_light_measure(kAxes, w))
+          << "case " << k;
+    }
+  }
+}
+
+}  // namespace

@@ -24,11 +24,14 @@ struct Case {
   float light_size;  // area side, spot radius, sun angular diameter (radians)
   int shadow_map_size = 256;
   LightType type = LightType::Area;
+  AreaShape shape = AreaShape::Square;
 };
 
 Light test_light(const Case& c) {
   Light l = test::area_light(c.light_size, 2.613f, 200.0f);
   l.type = c.type;
+  l.shape = c.shape;
+  l.size_y = 0.6f * c.light_size;  // ellipses
   if (c.type == LightType::Spot) {
     l.radius = c.light_size;
     l.spot_size = 2.2f;
@@ -124,6 +127,9 @@ INSTANTIATE_TEST_SUITE_P(Methods, SoftVisibilityGLTest,
                                            Case{render::Method::Ssm, Integral::Area, 0.35f, 512, LightType::Sun},
                                            Case{render::Method::Adaptive, Integral::Weighted, 0.35f, 512, LightType::Sun},
                                            Case{render::Method::Gbp06, Integral::Weighted, 0.5f, 256, LightType::Spot},
+                                           Case{render::Method::Ssm, Integral::Weighted, 2.0f, 512, LightType::Area, AreaShape::Ellipse},
+                                           Case{render::Method::Ssm, Integral::Area, 2.0f, 256, LightType::Area, AreaShape::Disk},
+                                           Case{render::Method::Gbp06, Integral::Weighted, 2.0f, 256, LightType::Area, AreaShape::Disk},
                                            Case{render::Method::Gbp06, Integral::Weighted, 2.5f},
                                            Case{render::Method::Pcss, Integral::Weighted, 2.5f}));
 
