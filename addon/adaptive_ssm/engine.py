@@ -226,61 +226,49 @@ class RENDER_PT_adaptive_ssm(AdaptiveSSMPanel, bpy.types.Panel):
         col.prop(s, "light_samples")
 
 
-class RENDER_PT_adaptive_ssm_shadow_map(AdaptiveSSMPanel, bpy.types.Panel):
+class AdaptiveSSMSubPanel(AdaptiveSSMPanel):
+    """A group of settings: `props` drawn under the header; `toggle`, when
+    set, is the switch in the header, and the group is live only with it on
+    and the method ADAPTIVE."""
+    bl_parent_id = "RENDER_PT_adaptive_ssm"
+    props = ()
+    toggle = None
+
+    def draw_header(self, context):
+        if self.toggle:
+            self.layout.prop(context.scene.adaptive_ssm, self.toggle, text="")
+
+    def draw(self, context):
+        s = context.scene.adaptive_ssm
+        layout = self.layout
+        layout.use_property_split = True
+        if self.toggle:
+            layout.active = s.method == "ADAPTIVE" and getattr(s, self.toggle)
+        for name in self.props:
+            layout.prop(s, name)
+
+
+class RENDER_PT_adaptive_ssm_shadow_map(AdaptiveSSMSubPanel, bpy.types.Panel):
     bl_label = "Shadow Map"
-    bl_parent_id = "RENDER_PT_adaptive_ssm"
-
-    def draw(self, context):
-        s = context.scene.adaptive_ssm
-        layout = self.layout
-        layout.use_property_split = True
-        layout.prop(s, "shadow_map_size")
-        layout.prop(s, "shadow_bias")
+    props = ("shadow_map_size", "shadow_bias")
 
 
-class RENDER_PT_adaptive_ssm_light_space(AdaptiveSSMPanel, bpy.types.Panel):
+class RENDER_PT_adaptive_ssm_light_space(AdaptiveSSMSubPanel, bpy.types.Panel):
     bl_label = "Light-Space Adaptivity"
-    bl_parent_id = "RENDER_PT_adaptive_ssm"
-
-    def draw_header(self, context):
-        self.layout.prop(context.scene.adaptive_ssm, "light_adaptive", text="")
-
-    def draw(self, context):
-        s = context.scene.adaptive_ssm
-        layout = self.layout
-        layout.use_property_split = True
-        layout.active = s.method == "ADAPTIVE" and s.light_adaptive
-        layout.prop(s, "kernel_threshold")
-        layout.prop(s, "blend_width")
+    toggle = "light_adaptive"
+    props = ("kernel_threshold", "blend_width")
 
 
-class RENDER_PT_adaptive_ssm_screen_space(AdaptiveSSMPanel, bpy.types.Panel):
+class RENDER_PT_adaptive_ssm_screen_space(AdaptiveSSMSubPanel, bpy.types.Panel):
     bl_label = "Screen-Space Adaptivity"
-    bl_parent_id = "RENDER_PT_adaptive_ssm"
-
-    def draw_header(self, context):
-        self.layout.prop(context.scene.adaptive_ssm, "screen_adaptive", text="")
-
-    def draw(self, context):
-        s = context.scene.adaptive_ssm
-        layout = self.layout
-        layout.use_property_split = True
-        layout.active = s.method == "ADAPTIVE" and s.screen_adaptive
-        layout.prop(s, "s_min")
-        layout.prop(s, "pattern_size")
+    toggle = "screen_adaptive"
+    props = ("s_min", "pattern_size")
 
 
-class RENDER_PT_adaptive_ssm_debug(AdaptiveSSMPanel, bpy.types.Panel):
+class RENDER_PT_adaptive_ssm_debug(AdaptiveSSMSubPanel, bpy.types.Panel):
     bl_label = "Debug"
-    bl_parent_id = "RENDER_PT_adaptive_ssm"
     bl_options = {"DEFAULT_CLOSED"}
-
-    def draw(self, context):
-        s = context.scene.adaptive_ssm
-        layout = self.layout
-        layout.use_property_split = True
-        layout.prop(s, "debug_passes")
-        layout.prop(s, "stats_path")
+    props = ("debug_passes", "stats_path")
 
 
 PANELS = (RENDER_PT_adaptive_ssm, RENDER_PT_adaptive_ssm_shadow_map, RENDER_PT_adaptive_ssm_light_space,

@@ -5,6 +5,7 @@
 // set, makes files be read from that folder instead (quick iteration).
 #include "gl/handles.h"
 
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,5 +20,22 @@ std::string shader_source(const std::string& name);
 Program make_compute_program(const std::string& file, const Defines& defines = {});
 Program make_graphics_program(const std::string& vertex_file, const std::string& fragment_file,
                               const Defines& defines = {});
+
+// One compute file built per value of one define (e.g. a pass per shadow
+// method), each compiled on first use.
+class ComputeVariants {
+ public:
+  ComputeVariants(std::string file, std::string define) : file_(std::move(file)), define_(std::move(define)) {}
+  const Program& get(int value) {
+    auto it = programs_.find(value);
+    if (it == programs_.end())
+      it = programs_.emplace(value, make_compute_program(file_, {{define_, std::to_string(value)}})).first;
+    return it->second;
+  }
+
+ private:
+  std::string file_, define_;
+  std::map<int, Program> programs_;
+};
 
 }  // namespace assm::gl

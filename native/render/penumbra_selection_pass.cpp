@@ -74,17 +74,13 @@ PenumbraSelectionPass::PenumbraSelectionPass() : dispatch_(gl::make_compute_prog
 void PenumbraSelectionPass::execute(int method, const gl::Texture2D& position, const gl::Texture2D& normal,
                                     const gl::Texture2D& shadow_map, const gl::Texture2D& hsm,
                                     const gl::Texture2D& discontinuity, VisibilityBuffers& b, PenumbraList& list) {
-  auto it = programs_.find(method);
-  if (it == programs_.end())
-    it = programs_.emplace(method, gl::make_compute_program("penumbra_selection.comp",
-                                                            {{"ASSM_METHOD", std::to_string(method)}}))
-             .first;
+  const gl::Program& program_object = programs_.get(method);
   const int w = position.width(), h = position.height();
   b.ensure(w, h);
   list.ensure(w, h);
   list.bind();
   list.reset();
-  glUseProgram(it->second.id());
+  glUseProgram(program_object.id());
   glBindTextureUnit(0, position.id());
   glBindTextureUnit(1, normal.id());
   glBindTextureUnit(2, shadow_map.id());

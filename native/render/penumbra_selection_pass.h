@@ -8,6 +8,7 @@
 //            weights for the pull-push, per-pixel state, debug) and the
 //            PenumbraList of selected pixels with its indirect dispatches
 #include "gl/handles.h"
+#include "gl/program.h"
 
 #include <map>
 #include <vector>
@@ -58,7 +59,7 @@ class PenumbraSelectionPass {
                VisibilityBuffers& buffers, PenumbraList& list);
 
  private:
-  std::map<int, gl::Program> programs_;  // compiled on first use
+  gl::ComputeVariants programs_{"penumbra_selection.comp", "ASSM_METHOD"};
   gl::Program dispatch_;
 };
 

@@ -10,16 +10,12 @@ namespace assm::render {
 void SoftVisibilityPass::execute(int method, const gl::Texture2D& position, const gl::Texture2D& normal,
                                  const gl::Texture2D& shadow_map, const gl::Texture2D& hsm,
                                  const PenumbraList& list, VisibilityBuffers& b) {
-  auto it = programs_.find(method);
-  if (it == programs_.end())
-    it = programs_.emplace(method, gl::make_compute_program("soft_visibility.comp",
-                                                            {{"ASSM_METHOD", std::to_string(method)}}))
-             .first;
+  const gl::Program& program_object = programs_.get(method);
   if (!unfinished_) {
     unfinished_ = gl::Buffer::create();
     glNamedBufferStorage(unfinished_.id(), 2 * sizeof(GLuint), nullptr, GL_DYNAMIC_STORAGE_BIT);
   }
-  const GLuint program = it->second.id();
+  const GLuint program = program_object.id();
   glUseProgram(program);
   glProgramUniform1i(program, glGetUniformLocation(program, "u_budget"), kBudget);
   const GLint u_pass = glGetUniformLocation(program, "u_pass");

@@ -6,9 +6,9 @@
 //            (UBO), the PenumbraList from PenumbraSelectionPass
 //   outputs: the v-buffer of VisibilityBuffers at the selected pixels
 #include "gl/handles.h"
+#include "gl/program.h"
 #include "render/penumbra_selection_pass.h"
 
-#include <map>
 
 namespace assm::render {
 
@@ -29,7 +29,7 @@ class SoftVisibilityPass {
   static constexpr int kMaxPasses = 100000;
 
  private:
-  std::map<int, gl::Program> programs_;  // compiled on first use
+  gl::ComputeVariants programs_{"soft_visibility.comp", "ASSM_METHOD"};
   gl::Buffer unfinished_;
   int passes_ = 0;
 };
