@@ -59,6 +59,7 @@ add_library(assm_core STATIC
   native/core/polygon_irradiance.cpp
   native/core/light_units.cpp
   native/core/light_frustum.cpp
+  native/core/shadow_fit.cpp
   native/core/scene.cpp
   native/core/contour.cpp
   native/core/radial_integration.cpp
@@ -84,6 +85,7 @@ add_library(assm_gl STATIC
   native/render/hsm_pass.cpp
   native/render/soft_visibility_pass.cpp
   native/render/discontinuity_pass.cpp
+  native/render/receiver_window_pass.cpp
   native/render/penumbra_selection_pass.cpp
   native/render/pull_push_pass.cpp
   native/render/reference_pass.cpp
@@ -113,6 +115,7 @@ if(ASSM_BUILD_TESTS)
     tests/cpp/polygon_irradiance_test.cpp
     tests/cpp/light_units_test.cpp
     tests/cpp/light_frustum_test.cpp
+    tests/cpp/shadow_fit_test.cpp
     tests/cpp/scene_test.cpp
     tests/cpp/contour_test.cpp
     tests/cpp/radial_integration_test.cpp
@@ -126,7 +129,8 @@ if(ASSM_BUILD_TESTS)
     tests/cpp/context_gltest.cpp
     tests/cpp/render_gltest.cpp
     tests/cpp/soft_visibility_gltest.cpp
-    tests/cpp/screen_adaptive_gltest.cpp)
+    tests/cpp/screen_adaptive_gltest.cpp
+    tests/cpp/shadow_fit_gltest.cpp)
   target_link_libraries(assm_gl_tests PRIVATE assm_gl OpenImageIO::OpenImageIO GTest::gtest_main)
   target_compile_options(assm_gl_tests PRIVATE ${ASSM_WARNINGS})
   gtest_discover_tests(assm_gl_tests DISCOVERY_TIMEOUT 60)

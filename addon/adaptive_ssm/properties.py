@@ -35,6 +35,11 @@ class AdaptiveSSMSettings(bpy.types.PropertyGroup):
         name="Shadow Bias", default=1.0, min=0.0, soft_max=10.0, max=100.0,
         description="Slope-scaled depth bias in shadow-map texels; raise it if surfaces shadow themselves "
                     "(the shadow-map test of section 3)")
+    fit_to_view: bpy.props.BoolProperty(
+        name="Fit to View", default=True,
+        description="Fit each area, spot and sun shadow map to the surfaces the camera sees and the "
+                    "occluders that can shadow them, for sharper shadows from the same map size; the maps "
+                    "change as the camera moves. Off: each map covers the whole scene")
     integral: bpy.props.EnumProperty(
         name="Integral", items=INTEGRALS, default="WEIGHTED",
         description="What the radial integration of section 4.2 measures on the light")
@@ -90,7 +95,8 @@ def render_kwargs(s):
                 contour_t=s.contour_t, integral=s.integral, light_samples=s.light_samples,
                 kernel_threshold=s.kernel_threshold, blend_width=s.blend_width,
                 light_adaptive=s.light_adaptive, screen_adaptive=s.screen_adaptive,
-                s_min=s.s_min, pattern_size=int(s.pattern_size), debug=s.debug_passes)
+                s_min=s.s_min, pattern_size=int(s.pattern_size), fit_to_view=s.fit_to_view,
+                debug=s.debug_passes)
 
 
 def register():

@@ -95,6 +95,8 @@ class Scene {
   // of the Scene is a cheap snapshot that shares them (the viewport renders
   // one on the render thread while Blender edits the next).
   const std::map<uint32_t, std::shared_ptr<const Mesh>>& meshes() const { return meshes_; }
+  // The mesh of this id (throws if there is none).
+  const Mesh& mesh(uint32_t id) const;
 
   uint32_t add_instance(const Instance& instance);
   void set_instance_matrix(uint32_t id, const glm::mat4& world);
@@ -115,7 +117,6 @@ class Scene {
   void check_references() const;
 
  private:
-  const Mesh& mesh(uint32_t id) const;
   uint64_t uid_;
   uint32_t next_mesh_id_ = 0;
   uint64_t next_version_ = 1;

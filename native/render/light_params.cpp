@@ -112,6 +112,11 @@ double soft_light_radius(const Light& light) {
   return 0.0;
 }
 
+glm::vec2 occluder_extent(const Light& light) {
+  if (light.type == LightType::Area) return 0.5f * area_light_extent(light);
+  return glm::vec2(float(soft_light_radius(light)));
+}
+
 bool has_soft_shadows(const Light& light) {
   if (light.type == LightType::Area) {
     const glm::vec2 e = area_light_extent(light);

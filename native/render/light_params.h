@@ -17,6 +17,10 @@ gpu::LightParams make_light_params(const Light& light, const ShadowFrustum& frus
 // The radius of a round light's disk: point and spot radius, tan of half
 // the sun's angular diameter; half the larger side of an area light.
 double soft_light_radius(const Light& light);
+// The light's half-extent in its shadow map's image units per unit of
+// 1/depth (area: half its sides; point and spot: the radius) or per unit of
+// depth (sun: tan of the half angle): the e of core/shadow_fit.h.
+glm::vec2 occluder_extent(const Light& light);
 // Whether the light has a size, so that its shadows are soft.
 bool has_soft_shadows(const Light& light);
 

@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include "core/light_frustum.h"
+#include "core/shadow_fit.h"
 #include "render/light_params.h"
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -190,7 +191,8 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
   const gl::Texture2D& discontinuity = screen_adaptive ? discontinuity_.discontinuity() : no_discontinuity_;
 
   const Bounds bounds = scene.bounds();
-  uint32_t shadow_maps = 0;
+  uint32_t shadow_maps = 0, fitted_maps = 0;
+  double fit_ratio_sum = 0.0;
   const bool soft = s.method == Method::Ssm || s.method == Method::Gbp06 || s.method == Method::Pcss ||
                     s.method == Method::Adaptive;
   // Soft methods need a power-of-two map for the HSM's mip chain.
@@ -201,13 +203,21 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
   for (size_t li = 0; li < scene.lights().size(); ++li) {
     const Light& light = scene.lights()[li];
     const bool shadowed = s.method != Method::None && light.cast_shadow;
-    const std::vector<ShadowFrustum> views = shadowed ? shadow_views(light, bounds, &camera) : std::vector<ShadowFrustum>{};
+    std::vector<ShadowFrustum> views = shadowed ? shadow_views(light, bounds, &camera) : std::vector<ShadowFrustum>{};
     // Soft methods need a light with a size; a point, spot or sun light of
     // size 0 casts hard shadows with any method.
     const bool sized = has_soft_shadows(light);
     const bool reference = s.method == Method::Reference && sized && light.type == LightType::Area;
     const Method method = s.method == Method::Reference && !reference ? Method::Adaptive : s.method;
     const bool soft_here = (soft || s.method == Method::Reference) && sized && !reference;
+    if (s.fit_to_view && !reference && views.size() == 1 && views[0].cube_face < 0) {
+      TimedStage t(timers_, "fit");
+      const ReceiverWindow window = receiver_window_.execute(gbuffer_.position(), views[0]);
+      const float before = views[0].half_extent;
+      views[0] = fit_to_receivers(views[0], window, scene, soft_here ? occluder_extent(light) : glm::vec2(0.0f));
+      fit_ratio_sum += double(views[0].half_extent / before);
+      ++fitted_maps;
+    }
     if (s.method == Method::Reference && sized && !reference)
       r.warnings.push_back("light '" + light.name + "': REFERENCE renders area lights only; ADAPTIVE used");
     const auto params = [&](const ShadowFrustum& f) {
@@ -305,6 +315,9 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
     check_gl("the light passes");
   }
   r.counters["shadow_maps"] = shadow_maps;
+  // How much of each fitted map's width the receivers kept (1: none cut).
+  r.counters["fitted_maps"] = fitted_maps;
+  if (fitted_maps) r.counters["fit_ratio"] = fit_ratio_sum / fitted_maps;
   r.counters["lights"] = double(scene.lights().size());
 
   const auto t1 = std::chrono::steady_clock::now();

@@ -11,6 +11,7 @@
 #include "render/hsm_pass.h"
 #include "render/penumbra_selection_pass.h"
 #include "render/pull_push_pass.h"
+#include "render/receiver_window_pass.h"
 #include "render/reference_pass.h"
 #include "render/soft_visibility_pass.h"
 #include "render/shade_pass.h"
@@ -52,6 +53,7 @@ struct RenderSettings {
   bool screen_adaptive = true;     // ADAPTIVE: section 5.2 on (off: every penumbra pixel)
   float s_min = 16.0f;             // ADAPTIVE: s_min of eq. (6), pixels
   int pattern_size = 4;            // ADAPTIVE: dithering pattern width h (2, 4, 8 or 16)
+  bool fit_to_view = true;         // shadow maps fitted to the receivers the camera sees (core/shadow_fit.h)
   bool want_debug = false;     // per-pixel class, lambda, kernel width, computed
   bool want_depth = false;
   bool want_normal = false;
@@ -106,6 +108,7 @@ class Renderer {
   HardVisibilityPass hard_visibility_;
   HsmPass hsm_;
   DiscontinuityPass discontinuity_;
+  ReceiverWindowPass receiver_window_;
   PenumbraSelectionPass selection_;
   PenumbraList penumbra_list_;
   VisibilityBuffers soft_buffers_;

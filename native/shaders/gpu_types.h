@@ -76,6 +76,7 @@ using mat4 = glm::mat4;
 #define ASSM_UBO_LIGHT 1
 #define ASSM_SSBO_TRIANGLE_MATERIALS 2
 #define ASSM_SSBO_MATERIALS 3
+#define ASSM_SSBO_RECEIVER_WINDOW 8  // receiver_window.comp: 5 ordered float keys
 
 struct FrameParams {
   mat4 view;        // world -> camera
