@@ -56,7 +56,9 @@ void ReferencePass::execute(const Scene& scene, const GpuScene& gpu, const Light
   for (const glm::vec2& q : light_sample_points(light, s.samples)) {
     Light at = light;  // the same light plane and orientation, moved to the sample
     at.world[3] = glm::vec4(glm::vec3(light.world[3]) + q.x * ax + q.y * ay, 1.0f);
-    const ShadowFrustum f = fit_shadow_frustum(at, bounds);
+    ShadowFrustum f = fit_shadow_frustum(at, bounds);
+    // A hard shadow map per sample: the receivers alone need to be in it.
+    if (s.fit_to_view && f.valid) f = fit_to_receivers(f, receiver_window_.execute(position, f), scene, glm::vec2(0.0f));
     const gpu::LightParams lp = make_light_params(at, f, true, s.shadow_map_size, s.bias_scale, 0.0f, s.integral);
     glNamedBufferSubData(light_ubo, 0, sizeof(lp), &lp);
     if (!f.valid) continue;

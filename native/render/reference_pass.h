@@ -8,6 +8,7 @@
 #include "core/scene.h"
 #include "gl/handles.h"
 #include "render/gpu_scene.h"
+#include "render/receiver_window_pass.h"
 #include "render/shadow_map_pass.h"
 
 namespace assm::render {
@@ -17,6 +18,7 @@ struct ReferenceSettings {
   int shadow_map_size = 2048;
   float bias_scale = 1.0f;
   int integral = 1;  // ASSM_INTEGRAL_*
+  bool fit_to_view = true;  // each sample's map fitted to the receivers (core/shadow_fit.h)
 };
 
 // Stratified (jittered grid) points on the light in its local frame, inside
@@ -34,6 +36,7 @@ class ReferencePass {
  private:
   gl::Program accumulate_, resolve_;
   ShadowMapPass shadow_map_;
+  ReceiverWindowPass receiver_window_;
   gl::Texture2D accum_, v_buffer_;
 };
 

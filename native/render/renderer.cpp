@@ -241,7 +241,7 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
       TimedStage t(timers_, "visibility");
       reference_->execute(scene, gpu_scene_, light, bounds, gbuffer_.position(), gbuffer_.normal(),
                           light_ubo_.id(),
-                          {s.light_samples, s.shadow_map_size, s.bias_scale, int(s.integral)});
+                          {s.light_samples, s.shadow_map_size, s.bias_scale, int(s.integral), s.fit_to_view});
       params(views[0]);  // the centre's again, for shading
       v_buffer = &reference_->v_buffer();
       shadow_maps += uint32_t(s.light_samples);

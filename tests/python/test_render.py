@@ -266,8 +266,9 @@ def test_adaptive_matches_ssm_closely_and_validates_its_settings(native, context
     view, proj = look_down(extent=6.0, height=3.0)
     cam = native.Camera(view, proj, 32, 32)
     ssm = context.render(soft_scene(native), cam, method="SSM", shadow_map_size=512)["visibility"]
+    # tk = 16: kernels here reach about 150 texels of the fitted map.
     out = context.render(soft_scene(native), cam, method="ADAPTIVE", shadow_map_size=512,
-                         kernel_threshold=8.0, debug=True)
+                         kernel_threshold=16.0, debug=True)
     assert out["debug"][..., 1].max() >= 1.0  # coarser HSM levels were used
     pen = (ssm > 0.02) & (ssm < 0.98)
     assert np.sqrt(np.mean((out["visibility"][pen] - ssm[pen]) ** 2)) < 0.05
