@@ -296,7 +296,11 @@ AdaptiveResult adaptive_visibility(const std::vector<ShadowMapData>& levels, con
                               ? r.kernel_scale * kernel_width(2.0 * std::max(light.half_extent.x, light.half_extent.y),
                                                               z_occ, zp, sm.resolution, sm.tan_half, sm.orthographic)
                               : out.kernel;  // no occluder texel near p': the conservative width
-  out.lambda = std::clamp(std::log2(std::max(w_smooth, 1e-9) / a.tk), 0.0, double(top));
+  // Held at most ASSM_LEVEL_SLACK levels finer than eq. (2)'s level of the
+  // conservative kernel (see continuous_level in soft_visibility.glsl).
+  const double lambda = std::max(std::log2(std::max(w_smooth, 1e-9) / a.tk),
+                                 std::log2(std::max(out.kernel, 1e-9) / a.tk) - ASSM_LEVEL_SLACK);
+  out.lambda = std::clamp(lambda, 0.0, double(top));
   const auto vis = [&](int level) {
     const Receiver rl = receiver_at_level(r, level);
     return contour_visibility(levels[size_t(level)], light, rl, k.kernel_half / std::ldexp(1.0, level),

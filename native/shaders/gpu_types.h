@@ -68,6 +68,9 @@ using mat4 = glm::mat4;
 // with at least this many selected pixels runs whole, the selected pixels of
 // the others are packed into a list, and blocks without any are skipped.
 #define ASSM_BLOCK 8
+// Section 5.1: lambda is at most this many levels finer than eq. (2)'s
+// level of the conservative kernel (soft_visibility.glsl continuous_level).
+#define ASSM_LEVEL_SLACK 1.0
 #define ASSM_DENSE_BLOCK_PIXELS 52  // 80% of 64, the paper's example ratio
 #define ASSM_LIST_GROUP 64          // invocations per group over the packed list
 

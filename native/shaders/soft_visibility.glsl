@@ -434,13 +434,19 @@ float occluder_depth(float w, float tk) {
   return weight > 0.0 ? sum / weight : 0.0;
 }
 
-// Section 5.1: the continuous level lambda of eq. (3) from z_occ.
+// Section 5.1: the continuous level lambda of eq. (3) from z_occ, held at
+// most ASSM_LEVEL_SLACK levels finer than eq. (2)'s level of the
+// conservative width w: z_occ, the occluder depth over p', can be far
+// deeper than the kernel's z_min (a receiver at the foot of a tall
+// occluder), and the finest level would then loop over a kernel of w texels
+// where section 5.2 relies on it being bounded (at most 2^(1 + slack) tk).
 float continuous_level(float w, float tk, float z_occ) {
   float w_smooth = w;  // no occluder texel near p': the conservative width
   if (z_occ > 0.0)
     w_smooth = 2.0 * max(light.soft.y, light.soft.z) * R_kscale * (depth_term(z_occ) - depth_term(-R_p.z)) *
                R_res / (2.0 * R_tan);
-  return clamp(log2(max(w_smooth, 1e-9) / tk), 0.0, float(hsm_top()));
+  float lambda = max(log2(max(w_smooth, 1e-9) / tk), log2(max(w, 1e-9) / tk) - ASSM_LEVEL_SLACK);
+  return clamp(lambda, 0.0, float(hsm_top()));
 }
 
 // Sets the R_* receiver globals from a world-space point and normal for the

@@ -229,3 +229,47 @@ TEST(AdaptiveVisibilityTest, BlendingRemovesTheStepAtALevelChange) {
 }
 
 }  // namespace
+
+namespace {
+
+// A receiver at the foot of a tall occluder: the kernel's z_min (the tower
+// top near the light) is far nearer than z_occ over p' (a plate just above
+// the receiver), so eq. (3)'s lambda alone would loop over the whole
+// conservative kernel at level 0. It stays within ASSM_LEVEL_SLACK levels of
+// eq. (2)'s, so the kernel at the level used is at most 2^(1 + slack) tk.
+TEST(AdaptiveVisibilityTest, KernelAtTheLevelUsedStaysBounded) {
+  ShadowMapData sm;
+  sm.resolution = 512;
+  sm.tan_half = 1.0f;
+  const double z_f = 3.0;
+  for (int j = 0; j < sm.resolution; ++j)
+    for (int i = 0; i < sm.resolution; ++i) {
+      const glm::dvec3 d = sm.sample_position(i, j, 1.0);
+      double z = z_f;
+      if (std::abs(d.x * 2.7) <= 0.4 && std::abs(d.y * 2.7) <= 0.4) z = 2.7;                   // the plate
+      if (std::abs(d.x * 0.8 - 0.5) <= 0.03 && std::abs(d.y * 0.8) <= 0.03) z = 0.8;           // the tower top
+      sm.depth.push_back(float(z));
+    }
+  const Hsm hsm = build_hsm(sm);
+  const auto levels = hsm_level_maps(sm, hsm);
+  LightShape light;
+  light.half_extent = {0.5, 0.5};
+  light.polygon = {{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}};
+  const double tk = 8.0;
+  int bound = 0;
+  for (int k = 0; k <= 60; ++k) {
+    const double texel = 2.0 * z_f / sm.resolution;
+    const Receiver r{{-0.6 + 1.3 * k / 60.0, 0.0123, -z_f}, {0.0, 0.0, 1.0}, texel};
+    const AdaptiveResult a = adaptive_visibility(levels, hsm, light, r, {tk, 0.05, 0.0f, Integral::Weighted});
+    if (a.cls != PixelClass::Penumbra) continue;
+    EXPECT_LE(a.kernel / std::ldexp(1.0, int(std::floor(a.lambda))), std::exp2(1.0 + ASSM_LEVEL_SLACK) * tk * 1.0001)
+        << "receiver " << k;
+    if (a.z_occ > 0.0) {
+      const double smooth = std::log2(kernel_width(1.0, a.z_occ, z_f, sm.resolution, sm.tan_half, false) / tk);
+      bound += smooth < a.lambda - 0.5;  // eq. (3) alone would have gone finer
+    }
+  }
+  EXPECT_GT(bound, 0);
+}
+
+}  // namespace
