@@ -60,6 +60,7 @@ add_library(assm_core STATIC
   native/core/light_units.cpp
   native/core/light_frustum.cpp
   native/core/shadow_fit.cpp
+  native/core/light_split.cpp
   native/core/scene.cpp
   native/core/contour.cpp
   native/core/radial_integration.cpp
@@ -116,6 +117,7 @@ if(ASSM_BUILD_TESTS)
     tests/cpp/light_units_test.cpp
     tests/cpp/light_frustum_test.cpp
     tests/cpp/shadow_fit_test.cpp
+    tests/cpp/light_split_test.cpp
     tests/cpp/scene_test.cpp
     tests/cpp/contour_test.cpp
     tests/cpp/radial_integration_test.cpp

@@ -250,7 +250,7 @@ class AdaptiveSSMSubPanel(AdaptiveSSMPanel):
 
 class RENDER_PT_adaptive_ssm_shadow_map(AdaptiveSSMSubPanel, bpy.types.Panel):
     bl_label = "Shadow Map"
-    props = ("shadow_map_size", "shadow_bias", "fit_to_view")
+    props = ("shadow_map_size", "shadow_bias", "fit_to_view", "light_split")
 
 
 class RENDER_PT_adaptive_ssm_light_space(AdaptiveSSMSubPanel, bpy.types.Panel):

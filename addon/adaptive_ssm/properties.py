@@ -40,6 +40,16 @@ class AdaptiveSSMSettings(bpy.types.PropertyGroup):
         description="Fit each area, spot and sun shadow map to the surfaces the camera sees and the "
                     "occluders that can shadow them, for sharper shadows from the same map size; the maps "
                     "change as the camera moves. Off: each map covers the whole scene")
+    light_split: bpy.props.EnumProperty(
+        name="Light Split", default="0",
+        items=[("0", "Automatic", "Split where a light is large against its distance to the nearest occluder "
+                "(each part at most 1 radian seen from it)"),
+               ("1", "Off", "One shadow map per light"),
+               ("2", "2x2", "Four parts per light"), ("3", "3x3", "Nine parts per light"),
+               ("4", "4x4", "Sixteen parts per light")],
+        description="Soft Shadow Mapping and Adaptive: split square and rectangular area lights into parts "
+                    "with a shadow map each, which reduces the single-shadow-map approximation where large "
+                    "occluders are close to a large light (paper section 8); each part costs a shadow map")
     integral: bpy.props.EnumProperty(
         name="Integral", items=INTEGRALS, default="WEIGHTED",
         description="What the radial integration of section 4.2 measures on the light")
@@ -96,7 +106,7 @@ def render_kwargs(s):
                 kernel_threshold=s.kernel_threshold, blend_width=s.blend_width,
                 light_adaptive=s.light_adaptive, screen_adaptive=s.screen_adaptive,
                 s_min=s.s_min, pattern_size=int(s.pattern_size), fit_to_view=s.fit_to_view,
-                debug=s.debug_passes)
+                light_split=int(s.light_split), debug=s.debug_passes)
 
 
 def register():

@@ -58,6 +58,7 @@ class Context {
         else if (key == "s_min") s.s_min = py::cast<float>(value);
         else if (key == "pattern_size") s.pattern_size = py::cast<int>(value);
         else if (key == "fit_to_view") s.fit_to_view = py::cast<bool>(value);
+        else if (key == "light_split") s.light_split = py::cast<int>(value);
         else throw py::type_error("render() got an unknown setting '" + key + "'");
       } catch (const py::cast_error&) {
         throw py::type_error("render(): setting '" + key + "' has the wrong type (" +
@@ -141,7 +142,8 @@ class Context {
         py::arg("light_samples") = s.light_samples, py::arg("kernel_threshold") = s.kernel_threshold,
         py::arg("blend_width") = s.blend_width, py::arg("light_adaptive") = s.light_adaptive,
         py::arg("screen_adaptive") = s.screen_adaptive, py::arg("s_min") = s.s_min,
-        py::arg("pattern_size") = s.pattern_size, py::arg("fit_to_view") = s.fit_to_view, py::arg("width") = r.width, py::arg("height") = r.height);
+        py::arg("pattern_size") = s.pattern_size, py::arg("fit_to_view") = s.fit_to_view,
+        py::arg("light_split") = s.light_split, py::arg("width") = r.width, py::arg("height") = r.height);
     out["stats"] = stats;
     return out;
   }
@@ -164,7 +166,8 @@ void bind_context(py::module_& m) {
            "sections 3-4), GBP06, PCSS, REFERENCE (light_samples hard shadow maps) or ADAPTIVE (the default: "
            "SSM with section 5's multi-resolution); shadow_map_size (2048), bias (1.0 texel), integral WEIGHTED "
            "(irradiance) or AREA, contour_t in [-1, 1] (section 4.1), light_samples (1024), fit_to_view (True: "
-           "each area, spot and sun map fitted to the receivers the camera sees); ADAPTIVE: "
+           "each area, spot and sun map fitted to the receivers the camera sees), light_split (SSM and ADAPTIVE: "
+           "square and rectangular area lights in n x n parts with a map each, 1 off, 0 automatic); ADAPTIVE: "
            "light_adaptive (True, section 5.1) with kernel_threshold tk (32 texels) and blend_width beta (0.05), "
            "screen_adaptive (True, section 5.2) with s_min (16 pixels) and pattern_size (4: 2, 4, 8 or 16); "
            "depth, normal, position, debug (False): extra outputs. Returns a dict of numpy arrays (row 0 at the top): "

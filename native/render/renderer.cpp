@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include "core/light_frustum.h"
+#include "core/light_split.h"
 #include "core/shadow_fit.h"
 #include "render/light_params.h"
 
@@ -133,6 +134,9 @@ void Renderer::check_limits(const Camera& camera, const RenderSettings& s) const
   if (!(s.s_min > 0.0f && s.s_min <= 1e4f)) throw std::invalid_argument("s_min must be in (0, 10000] pixels");
   if (s.pattern_size != 2 && s.pattern_size != 4 && s.pattern_size != 8 && s.pattern_size != 16)
     throw std::invalid_argument("pattern_size must be 2, 4, 8 or 16, got " + std::to_string(s.pattern_size));
+  if (s.light_split < 0 || s.light_split > kMaxLightSplit)
+    throw std::invalid_argument("light_split must be 0 (automatic) to " + std::to_string(kMaxLightSplit) +
+                                " parts per axis, got " + std::to_string(s.light_split));
   if (s.light_samples < 1 || s.light_samples > 65536)
     throw std::invalid_argument("light_samples must be in [1, 65536], got " + std::to_string(s.light_samples));
 }
@@ -200,8 +204,8 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
   if (map_size != s.shadow_map_size)
     r.warnings.push_back("shadow map size rounded up to " + std::to_string(map_size) + " for the HSM");
   if (map_size > max_texture_size_) throw std::invalid_argument("shadow map too large for this GL");
-  for (size_t li = 0; li < scene.lights().size(); ++li) {
-    const Light& light = scene.lights()[li];
+  // The v-buffer of one light, or of one part of a split light.
+  const auto light_v_buffer = [&](const Light& light, size_t li) -> const gl::Texture2D* {
     const bool shadowed = s.method != Method::None && light.cast_shadow;
     std::vector<ShadowFrustum> views = shadowed ? shadow_views(light, bounds, &camera) : std::vector<ShadowFrustum>{};
     // Soft methods need a light with a size; a point, spot or sun light of
@@ -288,7 +292,7 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
           TimedStage t(timers_, "visibility");
           hard_visibility_.execute(gbuffer_.position(), gbuffer_.normal(), map);
         }
-        if (int(li) == s.capture_light && vi == 0) {
+        if (int(li) == s.capture_light && vi == 0 && r.captured.resolution == 0) {
           r.captured.params = lp;
           r.captured.resolution = map.width();
           read_texture(map, GL_RED, 1, r.captured.shadow_map);
@@ -304,14 +308,49 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
       }
       v_buffer = soft_here ? &soft_buffers_.v_buffer : &hard_visibility_.v_buffer();
     }
-    {
+    return v_buffer;
+  };
+
+  for (size_t li = 0; li < scene.lights().size(); ++li) {
+    const Light& light = scene.lights()[li];
+    // Section 8: the paper's visibility from several smaller parts of a large
+    // light, each with its own shadow map, for less of the single light
+    // sample approximation (the baselines keep one map per light).
+    std::vector<Light> parts{light};
+    if (s.light_split != 1 && (s.method == Method::Ssm || s.method == Method::Adaptive) &&
+        light.cast_shadow && can_split(light)) {
+      glm::ivec2 n(s.light_split);
+      if (s.light_split == 0) {
+        ShadowFrustum f = fit_shadow_frustum(light, bounds, &camera);
+        if (s.fit_to_view && f.valid)
+          f = fit_to_receivers(f, receiver_window_.execute(gbuffer_.position(), f), scene, occluder_extent(light));
+        n = automatic_split(light, f, scene);
+      }
+      parts = split_area_light(light, n.x, n.y);
+    }
+    const bool split = parts.size() > 1;
+    if (split) light_shade_.clear(w, h);
+    const gl::Texture2D* v_buffer = nullptr;
+    for (const Light& part : parts) {
+      v_buffer = light_v_buffer(part, li);
       TimedStage t(timers_, "shade");
       shade_.accumulate(gbuffer_.position(), gbuffer_.normal(), gbuffer_.albedo(), *v_buffer);
+      if (split) light_shade_.accumulate(gbuffer_.position(), gbuffer_.normal(), gbuffer_.albedo(), *v_buffer);
     }
+    r.counters["light_parts"] += double(parts.size());
     r.light_names.push_back(light.name);
-    r.light_visibility.emplace_back();
-    read_texture(*v_buffer, GL_RED, 1, r.light_visibility.back());
-    flip_rows(r.light_visibility.back(), size_t(w), size_t(h), 1);
+    std::vector<float>& v = r.light_visibility.emplace_back();
+    if (split) {
+      // The parts' shadowed over unshadowed irradiance, as the Visibility pass.
+      std::vector<float> weights;
+      read_texture(light_shade_.weights(), GL_RG, 2, weights);
+      v.resize(weights.size() / 2);
+      for (size_t i = 0; i < v.size(); ++i)
+        v[i] = weights[2 * i + 1] > 0.0f ? std::min(weights[2 * i] / weights[2 * i + 1], 1.0f) : 1.0f;
+    } else {
+      read_texture(*v_buffer, GL_RED, 1, v);
+    }
+    flip_rows(v, size_t(w), size_t(h), 1);
     check_gl("the light passes");
   }
   r.counters["shadow_maps"] = shadow_maps;

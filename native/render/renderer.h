@@ -54,6 +54,7 @@ struct RenderSettings {
   float s_min = 16.0f;             // ADAPTIVE: s_min of eq. (6), pixels
   int pattern_size = 4;            // ADAPTIVE: dithering pattern width h (2, 4, 8 or 16)
   bool fit_to_view = true;         // shadow maps fitted to the receivers the camera sees (core/shadow_fit.h)
+  int light_split = 0;             // SSM, ADAPTIVE: area light parts per axis, 0 automatic (core/light_split.h)
   bool want_debug = false;     // per-pixel class, lambda, kernel width, computed
   bool want_depth = false;
   bool want_normal = false;
@@ -116,6 +117,7 @@ class Renderer {
   PullPushPass pull_push_;
   std::unique_ptr<ReferencePass> reference_;  // built on first use
   ShadePass shade_;
+  ShadePass light_shade_;  // one split light's parts, for its Visibility pass
   StageTimers timers_;
   gl::Buffer frame_ubo_, light_ubo_;
   gl::Texture2D no_shadow_map_;  // bound when a light has no shadow map

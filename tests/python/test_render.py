@@ -276,3 +276,66 @@ def test_adaptive_matches_ssm_closely_and_validates_its_settings(native, context
         context.render(soft_scene(native), cam, method="ADAPTIVE", kernel_threshold=0.0)
     with pytest.raises(ValueError, match="beta"):
         context.render(soft_scene(native), cam, method="ADAPTIVE", blend_width=0.9)
+
+
+def uv_sphere(centre, radius, segments=32, rings=16):
+    """Positions and triangles of a UV sphere (poles included)."""
+    pts = [(0.0, 0.0, radius)]
+    for i in range(1, rings):
+        th = np.pi * i / rings
+        for j in range(segments):
+            ph = 2 * np.pi * j / segments
+            pts.append((radius * np.sin(th) * np.cos(ph), radius * np.sin(th) * np.sin(ph), radius * np.cos(th)))
+    pts.append((0.0, 0.0, -radius))
+    tris = [(0, 1 + j, 1 + (j + 1) % segments) for j in range(segments)]
+    for i in range(rings - 2):
+        a, b = 1 + i * segments, 1 + (i + 1) * segments
+        for j in range(segments):
+            k = (j + 1) % segments
+            tris += [(a + j, b + j, b + k), (a + j, b + k, a + k)]
+    last = len(pts) - 1
+    c = 1 + (rings - 2) * segments
+    tris += [(c + j, last, c + (j + 1) % segments) for j in range(segments)]
+    return np.array(pts, np.float32) + np.array(centre, np.float32), np.array(tris, np.uint32)
+
+
+def test_light_split_removes_the_single_sample_bias(native, context):
+    """Paper section 8: a sphere close under a large light. One shadow map sees
+    the silhouette from the light's centre only, so SSM is too light around
+    the shadow; split into parts, each with its own map, it stays at the
+    reference. The light itself is unchanged by the split."""
+    s = native.Scene()
+    p, t = plane(size=12.0)
+    s.add_instance(s.add_mesh(p, t), np.eye(4))
+    p2, t2 = uv_sphere((0.3, 0.0, 1.3), 0.5)
+    s.add_instance(s.add_mesh(p2, t2), np.eye(4), camera_visible=False)
+    s.add_light("AREA", translation(0, 0, 2.8), power=100.0, size=3.0, name="Big")
+    view, proj = look_down(extent=6.0, height=3.0)
+    cam = native.Camera(view, proj, 32, 32)
+    kw = dict(shadow_map_size=512)
+    ref = context.render(s, cam, method="REFERENCE", light_samples=256, **kw)["visibility"]
+    one = context.render(s, cam, method="SSM", light_split=1, **kw)
+    four = context.render(s, cam, method="SSM", light_split=4, **kw)
+    auto = context.render(s, cam, method="ADAPTIVE", **kw)
+    assert one["stats"]["counters"]["light_parts"] == 1
+    assert four["stats"]["counters"]["light_parts"] == 16
+    assert auto["stats"]["counters"]["light_parts"] == 9  # 3 m seen from 1 m away: 3x3
+    pen = (ref > 0.02) & (ref < 0.98)
+    assert pen.sum() > 100
+
+    def err(v):
+        d = v[pen] - ref[pen]
+        return float(np.sqrt(np.mean(d ** 2))), float(np.mean(d))
+
+    (rmse_one, bias_one), (rmse_four, bias_four) = err(one["visibility"]), err(four["visibility"])
+    assert bias_one > 0.01, "one map should show the single-sample approximation here"
+    assert abs(bias_four) < 0.3 * bias_one and rmse_four < 0.5 * rmse_one
+    assert err(auto["visibility"])[0] < 0.5 * rmse_one
+    # Where every part is unshadowed, the parts shade exactly as the light.
+    lit = (one["visibility"] == 1.0) & (four["visibility"] == 1.0)
+    assert lit.sum() > 50
+    np.testing.assert_allclose(four["combined"][lit][:, :3], one["combined"][lit][:, :3], rtol=1e-4)
+    # The light's own Visibility pass combines its parts.
+    np.testing.assert_allclose(four["light_visibility"][0], four["visibility"], atol=1e-5)
+    with pytest.raises(ValueError, match="light_split"):
+        context.render(s, cam, method="SSM", light_split=5)
