@@ -8,8 +8,10 @@ shadow-visibility time (discontinuity + selection + visibility + pull-push
 stages, wall time up to glFinish) and the whole-frame time of ADAPTIVE against
 SSM and HARD, with each of section 5's strategies alone as well; then the
 frame time against the light size over a 16-fold range (the default scene's
-light scaled 0.25x to 4x) relative to each method's smallest light. All
-ratios come from the same process and the same context.
+light scaled 0.25x to 4x) relative to each method's smallest light, with
+one shadow map per light (light_split 1, as in the paper's section 5); last
+the automatic light split of section 8 against one map per light. All ratios
+come from the same process and the same context.
 """
 import argparse
 import os
@@ -27,12 +29,14 @@ SCENES = os.path.join(ROOT, "blend_scenes")
 
 from adaptive_ssm import engine, export  # noqa: E402
 
+# One shadow map per light, as in the paper's section 5 and 7 (light_split 1);
+# the split of section 8 is measured on its own at the end.
 VARIANTS = {
     "HARD": dict(method="HARD"),
-    "SSM": dict(method="SSM"),
-    "ADAPTIVE": dict(method="ADAPTIVE"),
-    "5.1 only": dict(method="ADAPTIVE", screen_adaptive=False),
-    "5.2 only": dict(method="ADAPTIVE", light_adaptive=False),
+    "SSM": dict(method="SSM", light_split=1),
+    "ADAPTIVE": dict(method="ADAPTIVE", light_split=1),
+    "5.1 only": dict(method="ADAPTIVE", screen_adaptive=False, light_split=1),
+    "5.2 only": dict(method="ADAPTIVE", light_adaptive=False, light_split=1),
 }
 SHADOW_STAGES = ("discontinuity", "selection", "visibility", "pull_push")
 
@@ -103,6 +107,15 @@ def main():
                                    a.repeats)[0])
     for m, ts in rows.items():
         print(f"{m:10s}" + "".join(f"{t / ts[0]:9.2f}x" for t in ts))
+
+    # Section 8's light split (the default, automatic): frame time against
+    # one map per light for the same method, on the large-penumbra scene.
+    scene, camera = exported("large_penumbra", w, h)
+    print("\nlight split (large_penumbra): frame time with the automatic split / with one map per light")
+    for m in ("SSM", "ADAPTIVE"):
+        one = measure(ctx, scene, camera, dict(method=m, light_split=1, shadow_map_size=a.shadow_map_size), a.repeats)[0]
+        auto = measure(ctx, scene, camera, dict(method=m, light_split=0, shadow_map_size=a.shadow_map_size), a.repeats)[0]
+        print(f"{m:10s}{auto / one:9.2f}x")
     ctx.close()
 
 

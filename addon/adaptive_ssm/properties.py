@@ -49,7 +49,8 @@ class AdaptiveSSMSettings(bpy.types.PropertyGroup):
                ("4", "4x4", "Sixteen parts per light")],
         description="Soft Shadow Mapping and Adaptive: split square and rectangular area lights into parts "
                     "with a shadow map each, which reduces the single-shadow-map approximation where large "
-                    "occluders are close to a large light (paper section 8); each part costs a shadow map")
+                    "occluders are close to a large light (paper section 8); each part costs a shadow map. "
+                    "With the Irradiance integral only (the Light Area one measures the whole light)")
     integral: bpy.props.EnumProperty(
         name="Integral", items=INTEGRALS, default="WEIGHTED",
         description="What the radial integration of section 4.2 measures on the light")
@@ -92,7 +93,7 @@ class AdaptiveSSMSettings(bpy.types.PropertyGroup):
         description="Adds render passes for the first soft-shadowed light: Shadow Class (0 lit, "
                     "1 umbra, 2 penumbra, section 3), Shadow Level (the continuous HSM level of "
                     "section 5.1), Shadow Kernel (the kernel width of equation 1, in texels) and "
-                    "Shadow Computed (1 where the visibility was computed)")
+                    "Shadow Computed (1 where the visibility was computed); of the first part of a split light")
     stats_path: bpy.props.StringProperty(
         name="Stats File", subtype="FILE_PATH", default="",
         description="When set, every render writes a JSON file here with the stage timings, "

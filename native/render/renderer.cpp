@@ -317,8 +317,10 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
     // light, each with its own shadow map, for less of the single light
     // sample approximation (the baselines keep one map per light).
     std::vector<Light> parts{light};
+    // The plain area integral measures the light as a whole, so only the
+    // irradiance-weighted one (whose parts add up) splits.
     if (s.light_split != 1 && (s.method == Method::Ssm || s.method == Method::Adaptive) &&
-        light.cast_shadow && can_split(light)) {
+        s.integral == Integral::Weighted && light.cast_shadow && can_split(light)) {
       glm::ivec2 n(s.light_split);
       if (s.light_split == 0) {
         ShadowFrustum f = fit_shadow_frustum(light, bounds, &camera);

@@ -35,6 +35,7 @@ def test_screen_space_selection_skips_pixels_in_wide_penumbrae(tmp_path):
         open_scene("large_penumbra")
         s = bpy.context.scene.adaptive_ssm
         s.shadow_map_size, s.debug_passes, s.screen_adaptive = 512, True, screen
+        s.light_split = "1"  # one map: the debug passes show a split light's first part
         layers = render_engine(tmp_path, "ADAPTIVE")
         penumbra = layers["Shadow Class"][..., 0] == 2.0
         computed = layers["Shadow Computed"][..., 0] > 0.5
@@ -136,6 +137,7 @@ def test_debug_passes_show_classification_level_and_kernel(tmp_path):
     s = bpy.context.scene.adaptive_ssm
     s.debug_passes = True
     s.shadow_map_size = 256
+    s.light_split = "1"  # one map: the debug passes show a split light's first part
     layers = render_engine(tmp_path, "ADAPTIVE", resolution=(64, 48))
     cls, level = layers["Shadow Class"][..., 0], layers["Shadow Level"][..., 0]
     kernel, computed = layers["Shadow Kernel"][..., 0], layers["Shadow Computed"][..., 0]

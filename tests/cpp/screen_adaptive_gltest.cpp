@@ -66,6 +66,7 @@ struct ScreenAdaptiveScene {
     s.shadow_map_size = 512;
     s.want_debug = s.want_depth = s.want_normal = s.want_position = s.want_penumbra_list = true;
     s.capture_light = 0;
+    s.light_split = 1;  // the CPU evaluations take the light whole
     return s;
   }
 };

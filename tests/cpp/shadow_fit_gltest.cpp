@@ -93,6 +93,7 @@ TEST_F(FitRenderGLTest, KeepsOccludersOutsideTheReceiversWindow) {
   const Camera cam = test::top_camera(2.0f, 48);
   for (const auto method : {render::Method::Ssm, render::Method::Adaptive}) {
     render::RenderSettings fit{.method = method, .shadow_map_size = 256};
+    fit.light_split = 1;  // one map, the one being fitted
     render::RenderSettings whole = fit;
     whole.fit_to_view = false;
     const auto a = device.render(s, cam, fit), b = device.render(s, cam, whole);

@@ -60,6 +60,7 @@ TEST_P(SoftVisibilityGLTest, GpuMatchesCpuReference) {
   settings.shadow_map_size = param.shadow_map_size;
   settings.want_position = settings.want_normal = true;
   settings.capture_light = 0;
+  settings.light_split = 1;  // the CPU reference computes the light whole
   settings.want_debug = true;
   settings.kernel_threshold = 16.0f;  // small, so that coarse HSM levels are exercised
   settings.screen_adaptive = false;   // every penumbra pixel computed (section 5.2 has its own tests)

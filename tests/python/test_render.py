@@ -208,6 +208,8 @@ def test_area_and_weighted_integrals_differ_where_the_light_is_large(native, con
                               light_samples=256, integral="AREA")
     d = np.abs(area["visibility"] - weighted["visibility"])
     assert d.max() > 0.03  # the two integrals measure different things here
+    # The plain area is of the light as a whole: it is never split.
+    assert area["stats"]["counters"]["light_parts"] == 1 < weighted["stats"]["counters"]["light_parts"]
     pen = (ref_area["visibility"] > 0.02) & (ref_area["visibility"] < 0.98)
     assert np.sqrt(np.mean((area["visibility"][pen] - ref_area["visibility"][pen]) ** 2)) < 0.03
 
@@ -250,8 +252,9 @@ def test_reference_falls_back_to_adaptive_for_round_lights(native, context):
 
 def test_debug_output_shows_the_classification_and_kernel(native, context):
     view, proj = look_down(extent=6.0, height=3.0)
+    # One map per light: with a split light the debug image shows its first part.
     out = context.render(soft_scene(native), native.Camera(view, proj, 32, 32), method="SSM",
-                         shadow_map_size=256, debug=True)
+                         shadow_map_size=256, debug=True, light_split=1)
     d = out["debug"]
     assert d.shape == (32, 32, 4)
     cls, kernel, computed = d[..., 0], d[..., 2], d[..., 3]
