@@ -59,3 +59,20 @@ def test_soft_shadow_quality(tmp_path, name):
     # +0.01 visibility RMSE of SSM against the same references.
     for against in (vs_cycles, vs_ref):
         assert against["ADAPTIVE"][0] < against["SSM"][0] + 0.01
+
+
+def test_ssm_beats_the_baselines_on_thin_occluders_at_1024(tmp_path):
+    """On `thin` at 512^2 the wireframe's 0.02 m wires are about a texel wide
+    and SSM and GBP06 alias alike (a tie, README); with 1024^2 maps SSM is
+    strictly closer to Cycles than both baselines."""
+    unshadowed, shadowed = reference("thin", False), reference("thin", True)
+    mask = imaging.lit_mask(unshadowed)
+    cycles = imaging.visibility_ratio(shadowed, unshadowed, mask)
+    rmse = {}
+    for method in ("SSM", "GBP06", "PCSS"):
+        open_scene("thin")
+        bpy.context.scene.adaptive_ssm.shadow_map_size = 1024
+        v = render_engine(tmp_path, method)["Visibility"][..., 0]
+        rmse[method] = float(np.sqrt(np.mean((v[mask] - cycles[mask]) ** 2)))
+    print(f"thin at 1024^2: {rmse}")
+    assert rmse["SSM"] < min(rmse["GBP06"], rmse["PCSS"]) and rmse["SSM"] < 0.015

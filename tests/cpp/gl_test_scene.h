@@ -2,8 +2,10 @@
 // Small scenes with answers known in closed form, for the *GLTest suites.
 #include "core/primitives.h"
 #include "core/scene.h"
+#include "render/device.h"
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
 
 #include <vector>
 
@@ -34,5 +36,16 @@ inline Camera top_camera(float extent, uint32_t pixels) {
   c.width = c.height = pixels;
   return c;
 }
+
+// A render device with KHR_debug output on: any GL debug message a test
+// provokes fails it.
+class DeviceTest : public ::testing::Test {
+ protected:
+  render::Device device{{.platform = gl::Platform::Auto, .debug = true}};
+  void TearDown() override {
+    const auto messages = device.take_debug_messages();
+    EXPECT_TRUE(messages.empty()) << messages.front();
+  }
+};
 
 }  // namespace assm::test

@@ -22,14 +22,7 @@ double corner_rectangle(double a, double b, double h) {
                 B / std::sqrt(1 + B * B) * std::atan(A / std::sqrt(1 + B * B)));
 }
 
-class RenderGLTest : public ::testing::Test {
- protected:
-  render::Device device{{.platform = gl::Platform::Auto, .debug = true}};
-  void TearDown() override {
-    const auto messages = device.take_debug_messages();
-    EXPECT_TRUE(messages.empty()) << messages.front();
-  }
-};
+class RenderGLTest : public test::DeviceTest {};
 
 TEST_F(RenderGLTest, UnshadowedShadingMatchesTheClosedForm) {
   Scene s;

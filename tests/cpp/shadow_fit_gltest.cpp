@@ -69,14 +69,7 @@ TEST(ReceiverWindowGLTest, MatchesACpuReduction) {
   }
 }
 
-class FitRenderGLTest : public ::testing::Test {
- protected:
-  render::Device device{{.platform = gl::Platform::Auto, .debug = true}};
-  void TearDown() override {
-    const auto messages = device.take_debug_messages();
-    EXPECT_TRUE(messages.empty()) << messages.front();
-  }
-};
+class FitRenderGLTest : public test::DeviceTest {};
 
 TEST_F(FitRenderGLTest, KeepsOccludersOutsideTheReceiversWindow) {
   // A 2 m light at 4 m over a 20 m floor; the camera sees 2 m of it (image
