@@ -15,7 +15,7 @@ mkdir -p "$out" "$cache"
 rm -f "$out"/ours_*.exr
 
 # The engine's default method 'ADAPTIVE' (the paper's full method) with a
-# 512^2 map so that llvmpipe renders it in seconds, and hard shadows from
+# 256^2 map (fitted to the view) so that llvmpipe renders it in seconds, and hard shadows from
 # the light centre as the baseline.
 render() {  # method shadow_map_size
   echo "== Adaptive Soft Shadows render of $(basename "$scene"), method $1 =="
@@ -24,7 +24,7 @@ render() {  # method shadow_map_size
     -o "$out/ours_$1_" -F OPEN_EXR_MULTILAYER -f 1 > "$out/ours_$1.log" 2>&1 \
     || { cat "$out/ours_$1.log"; exit 1; }
 }
-render ADAPTIVE 512
+render ADAPTIVE 256
 render HARD 2048
 
 key="$(cat "$scene" "$root/tools/cycles_reference.py" "$root/tools/render_setup.py" | sha256sum | cut -c1-16)"
