@@ -1,6 +1,8 @@
 """Section 5's speed-ups (a benchmark, not a test), measured in one run:
 
     tools/bench_adaptive.sh [--resolution 320] [--shadow-map-size 1024] [--repeats 2] [--quick]
+                            [--only scenes|sweep|split] [--sweep-resolution W] [--sweep-shadow-map-size N]
+                            [--budget SECONDS]
 
 Runs inside Blender (tools/blender -b) so that the bundled .blend scenes go
 through the addon's own export. For each bundled scene it prints the
@@ -9,9 +11,17 @@ stages, wall time up to glFinish) and the whole-frame time of ADAPTIVE against
 SSM and HARD, with each of section 5's strategies alone as well; then the
 frame time against the light size over a 16-fold range (the default scene's
 light scaled 0.25x to 4x) relative to each method's smallest light, with
-one shadow map per light (light_split 1, as in the paper's section 5); last
-the automatic light split of section 8 against one map per light. All ratios
-come from the same process and the same context.
+one shadow map per light (light_split 1, as in the paper's section 5), with
+ADAPTIVE's computed pixels and its kernel width at the HSM level it reads,
+which section 5 keeps bounded; last the automatic light split of section 8
+against one map per light. All ratios come from the same process and the
+same context.
+
+Section 5 pays off where kernels exceed tk and penumbrae span more than
+s_min pixels: the sweep can run at a larger image and map
+(--sweep-resolution, --sweep-shadow-map-size) than the per-scene table. A
+method whose frame took longer than --budget seconds skips the larger lights
+(its cost only grows with them).
 """
 import argparse
 import os
@@ -20,6 +30,7 @@ import sys
 import time
 
 import bpy
+import numpy as np
 
 sys.stdout.reconfigure(line_buffering=True)
 
@@ -41,16 +52,28 @@ VARIANTS = {
 SHADOW_STAGES = ("discontinuity", "selection", "visibility", "pull_push")
 
 
-def measure(ctx, scene, camera, kw, repeats):
-    ctx.render(scene, camera, **kw)  # warm-up: shader compilation, uploads
+def measure(ctx, scene, camera, kw, repeats, warm_camera=None, out=None):
+    # Warm-up (shader compilation, uploads), on a small image where given.
+    ctx.render(scene, warm_camera or camera, **kw)
     frames, shadows = [], []
     for _ in range(repeats):
         t0 = time.perf_counter()
-        out = ctx.render(scene, camera, **kw)
+        result = ctx.render(scene, camera, **kw)
         frames.append(time.perf_counter() - t0)
-        stage = out["stats"]["stage_ms"]
+        stage = result["stats"]["stage_ms"]
         shadows.append(sum(stage.get(k, 0.0) for k in SHADOW_STAGES) / 1e3)
+        if out is not None:
+            out.update(result)
     return statistics.median(frames), statistics.median(shadows)
+
+
+def section5_work(debug):
+    """Penumbra pixels, computed ones and the mean kernel width (texels) at
+    the HSM level read, floor(lambda), over the computed pixels."""
+    pen = debug[..., 0] == 2
+    done = pen & (debug[..., 3] > 0)
+    level_kernel = debug[..., 2] / 2.0 ** np.floor(debug[..., 1])
+    return int(pen.sum()), int(done.sum()), float(level_kernel[done].mean()) if done.any() else 0.0
 
 
 def exported(name, width, height, light_scale=1.0):
@@ -72,16 +95,32 @@ def main():
     ap.add_argument("--shadow-map-size", type=int, default=1024)
     ap.add_argument("--repeats", type=int, default=2)
     ap.add_argument("--quick", action="store_true", help="tiny sizes, one scene (the smoke test)")
+    ap.add_argument("--only", choices=("scenes", "sweep", "split"), help="run one part (default: all three)")
+    ap.add_argument("--sweep-resolution", type=int, help="image width of the light-size sweep (default --resolution)")
+    ap.add_argument("--sweep-shadow-map-size", type=int, help="shadow maps of the sweep (default --shadow-map-size)")
+    ap.add_argument("--budget", type=float, default=60.0,
+                    help="seconds: a method whose sweep frame took longer skips the larger lights")
     a = ap.parse_args(argv)
     if a.quick:
         a.resolution, a.shadow_map_size, a.repeats = 64, 256, 1
+        a.sweep_resolution = a.sweep_shadow_map_size = None
     w, h = a.resolution, a.resolution * 3 // 4
     ctx = engine.native_module().Context()
-    gpu = "llvmpipe" not in ctx.gl_renderer.lower()
+    gpu = gpu_device(ctx)
     print(f"device: {ctx.gl_renderer} ({'GPU' if gpu else 'CPU rasteriser: ratios only'}); "
           f"{w}x{h}, shadow maps {a.shadow_map_size}^2, median of {a.repeats}")
-    names = ["large_penumbra"] if a.quick else sorted(f[:-6] for f in os.listdir(SCENES) if f.endswith(".blend"))
 
+    if a.only in (None, "scenes"):
+        per_scene(ctx, a, w, h, gpu)
+    if a.only in (None, "sweep"):
+        light_size_sweep(ctx, a)
+    if a.only in (None, "split"):
+        light_split(ctx, a, w, h)
+    ctx.close()
+
+
+def per_scene(ctx, a, w, h, gpu):
+    names = ["large_penumbra"] if a.quick else sorted(f[:-6] for f in os.listdir(SCENES) if f.endswith(".blend"))
     print("\nper scene: shadow-visibility time and whole-frame time, ratios")
     cols = ["vis A/SSM", "vis A/HARD", "frame A/SSM", "frame A/HARD", "frame 5.1/SSM", "frame 5.2/SSM"]
     print(f"{'scene':16s}" + "".join(f"{c:>15s}" for c in cols))
@@ -96,27 +135,59 @@ def main():
         if gpu:
             print(f"{'':16s}" + "".join(f"{v}: {1e3 * f:.2f} ms  " for v, (f, _) in t.items()))
 
-    scales = (0.25, 1.0) if a.quick else (0.25, 0.5, 1.0, 2.0, 4.0)
-    print("\nlight size (default scene, 16-fold): frame time / the same method's at the smallest light")
-    print(f"{'method':10s}" + "".join(f"{str(s) + 'x':>10s}" for s in scales))
-    rows = {m: [] for m in ("HARD", "SSM", "ADAPTIVE")}
-    for s in scales:
-        scene, camera = exported("default" if not a.quick else "large_penumbra", w, h, s)
-        for m in rows:
-            rows[m].append(measure(ctx, scene, camera, dict(VARIANTS[m], shadow_map_size=a.shadow_map_size),
-                                   a.repeats)[0])
-    for m, ts in rows.items():
-        print(f"{m:10s}" + "".join(f"{t / ts[0]:9.2f}x" for t in ts))
 
-    # Section 8's light split (the default, automatic): frame time against
-    # one map per light for the same method, on the large-penumbra scene.
+def light_size_sweep(ctx, a):
+    """Frame time against the light size (16-fold) on the default scene."""
+    w = a.sweep_resolution or a.resolution
+    h = w * 3 // 4
+    size = a.sweep_shadow_map_size or a.shadow_map_size
+    scales = (0.25, 1.0) if a.quick else (0.25, 0.5, 1.0, 2.0, 4.0)
+    name = "large_penumbra" if a.quick else "default"
+    print(f"\nlight size ({name} scene, {w}x{h}, shadow maps {size}^2, tk {engine_default('kernel_threshold')}, "
+          f"s_min {engine_default('s_min')}): frame time / the same method's at the smallest light")
+    rows = {m: [] for m in ("HARD", "SSM", "ADAPTIVE")}
+    work = []
+    for s in scales:
+        scene, camera = exported(name, w, h, s)
+        _, warm = exported(name, 32, 24, s)
+        for m, ts in rows.items():
+            if ts and (ts[-1] is None or ts[-1] > a.budget):
+                ts.append(None)  # over the budget at a smaller light: it only grows
+                continue
+            result = {}
+            ts.append(measure(ctx, scene, camera, dict(VARIANTS[m], shadow_map_size=size, debug=True), a.repeats,
+                              warm_camera=warm, out=result)[0])
+            if m == "ADAPTIVE":
+                work.append(section5_work(result["debug"]))
+    print(f"{'method':10s}" + "".join(f"{str(s) + 'x':>10s}" for s in scales))
+    for m, ts in rows.items():
+        print(f"{m:10s}" + "".join(f"{t / ts[0]:9.2f}x" if t is not None else f"{'> budget':>10s}" for t in ts))
+    print(f"{'':10s}ADAPTIVE's work: penumbra pixels, computed (section 5.2), kernel width at the level read (5.1)")
+    for s, (pen, done, kernel) in zip(scales, work):
+        print(f"{'':10s}{str(s) + 'x':>6s}: {pen:7d} penumbra, {done:7d} computed ({done / max(pen, 1):4.0%}), "
+              f"kernel {kernel:5.1f} texels")
+    if gpu_device(ctx):
+        print(f"{'':10s}" + "  ".join(f"{m}: " + ", ".join(f"{1e3 * t:.1f}" if t else "-" for t in ts) + " ms"
+                                    for m, ts in rows.items()))
+
+
+def light_split(ctx, a, w, h):
+    """Section 8's light split (the default, automatic): frame time against
+    one map per light for the same method, on the large-penumbra scene."""
     scene, camera = exported("large_penumbra", w, h)
     print("\nlight split (large_penumbra): frame time with the automatic split / with one map per light")
     for m in ("SSM", "ADAPTIVE"):
         one = measure(ctx, scene, camera, dict(method=m, light_split=1, shadow_map_size=a.shadow_map_size), a.repeats)[0]
         auto = measure(ctx, scene, camera, dict(method=m, light_split=0, shadow_map_size=a.shadow_map_size), a.repeats)[0]
         print(f"{m:10s}{auto / one:9.2f}x")
-    ctx.close()
+
+
+def gpu_device(ctx):
+    return "llvmpipe" not in ctx.gl_renderer.lower()
+
+
+def engine_default(prop):
+    return bpy.types.Scene.bl_rna.properties["adaptive_ssm"].fixed_type.properties[prop].default
 
 
 main()

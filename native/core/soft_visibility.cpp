@@ -261,14 +261,25 @@ double occluder_depth(const ShadowMapData& sm, const Hsm& hsm, const Receiver& r
   const double zp = -r.p.z;
   // The level the conservative kernel selects (eq. 2 with the min-depth kernel).
   const int l0 = std::clamp(int(std::floor(std::log2(std::max(kernel / tk, 1.0)))), 0, top);
-  const glm::dvec2 c = sm.image_coordinates(r.p) / std::ldexp(1.0, l0) - 0.5;
+  // An occluder texel is one that occludes p at that level (occluded_by with
+  // the level's texels and bias, as the contour walk reads it): a coarse
+  // min depth also holds p's own surface across 2^l0 texels, nearer to the
+  // light than p wherever the surface slopes, and counting it would put
+  // z_occ at the receiver (eq. 4's penumbra near 0, lambda too fine).
+  ShadowMapData level;
+  level.resolution = hsm.size[size_t(l0)];
+  level.tan_half = sm.tan_half;
+  level.orthographic = sm.orthographic;
+  const Receiver rl = receiver_at_level(r, l0);
+  const glm::dvec2 c = level.image_coordinates(r.p) - 0.5;
   const glm::dvec2 f = c - glm::floor(c);
   double sum = 0.0, weight = 0.0;
   for (int dj = 0; dj < 2; ++dj)
     for (int di = 0; di < 2; ++di) {
-      const float z = hsm.at(l0, int(std::floor(c.x)) + di, int(std::floor(c.y)) + dj).x;
+      const int i = int(std::floor(c.x)) + di, j = int(std::floor(c.y)) + dj;
+      const float z = hsm.at(l0, i, j).x;
       const double w = (di ? f.x : 1.0 - f.x) * (dj ? f.y : 1.0 - f.y);
-      if (z < zp - r.bias && w > 0.0) {
+      if (w > 0.0 && z < zp - rl.bias && glm::dot(rl.n, level.sample_position(i, j, z) - rl.p) > rl.bias) {
         sum += w * z;
         weight += w;
       }

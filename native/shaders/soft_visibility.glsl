@@ -414,23 +414,28 @@ KernelWalk kernel_walk(ivec2 lo, ivec2 hi) {
 
 // Section 5.1's z_occ: a bilinear filtering of the occluder depths in the
 // HSM level that the conservative kernel width w (level-0 texels) selects by
-// eq. (2); 0 when no occluder texel is near p'. Call at level 0.
+// eq. (2); 0 when no occluder texel is near p'. An occluder texel occludes p
+// at that level (occluded(), the level's texels and bias): a coarse min depth
+// also holds p's own sloping surface, which would put z_occ at p. Call at
+// level 0; returns at level 0.
 float occluder_depth(float w, float tk) {
   int top = hsm_top();
   int l0 = clamp(int(floor(log2(max(w / tk, 1.0)))), 0, top);
-  vec2 c = image_coords(R_p) / exp2(float(l0)) - 0.5;
+  set_level(l0);
+  vec2 c = image_coords(R_p) - 0.5;
   vec2 f = c - floor(c);
   ivec2 i0 = ivec2(floor(c));
   float sum = 0.0, weight = 0.0;
   for (int k = 0; k < 4; ++k) {
-    ivec2 d = ivec2(k & 1, k >> 1);
-    float z = hsm_at(l0, i0 + d).x;
-    float wk = (d.x == 1 ? f.x : 1.0 - f.x) * (d.y == 1 ? f.y : 1.0 - f.y);
-    if (z < -R_p.z - R_bias && wk > 0.0) {
+    ivec2 t = i0 + ivec2(k & 1, k >> 1);
+    float z = hsm_at(l0, t).x;
+    float wk = ((k & 1) == 1 ? f.x : 1.0 - f.x) * ((k >> 1) == 1 ? f.y : 1.0 - f.y);
+    if (wk > 0.0 && z < -R_p.z - R_bias && dot(R_n, sample_position(vec2(t) + 0.5, z) - R_p) > R_bias) {
       sum += wk * z;
       weight += wk;
     }
   }
+  set_level(0);
   return weight > 0.0 ? sum / weight : 0.0;
 }
 

@@ -273,3 +273,46 @@ TEST(AdaptiveVisibilityTest, KernelAtTheLevelUsedStaysBounded) {
 }
 
 }  // namespace
+
+namespace {
+
+// Section 5.1's z_occ over a floor that slopes away from the light: at the
+// coarse level that eq. (2) selects, a texel's min depth is the floor's own
+// nearest point across 2^l texels, closer to the light than p. It must not
+// count as an occluder (it would put z_occ at p: eq. (4)'s penumbra near 0
+// and lambda far too fine), while a plate above p still does.
+TEST(AdaptiveVisibilityTest, OccluderDepthIgnoresTheReceiversOwnSlope) {
+  const double z_f = 3.0, g = 0.6;  // the floor: depth = z_f + g x
+  for (const bool plate : {false, true}) {
+    ShadowMapData sm;
+    sm.resolution = 256;
+    sm.tan_half = 1.0f;
+    for (int j = 0; j < sm.resolution; ++j)
+      for (int i = 0; i < sm.resolution; ++i) {
+        const glm::dvec3 d = sm.sample_position(i, j, 1.0);
+        double z = z_f / (1.0 - g * d.x);
+        if (plate && std::abs(d.x - 0.1) <= 0.2 && std::abs(d.y) <= 0.2) z = 1.0;
+        sm.depth.push_back(float(z));
+      }
+    const Hsm hsm = build_hsm(sm);
+    int tested = 0;
+    for (int i = 120; i < 160; i += 6)
+      for (int j = 110; j < 146; j += 5) {
+        const glm::dvec3 d = sm.sample_position(i, j, 1.0);
+        const double z = z_f / (1.0 - g * d.x);
+        const Receiver r{d * z, glm::normalize(glm::dvec3(g, 0.0, 1.0)),
+                         soft_shadow_bias(1.0, sm.tan_half, sm.resolution, z)};
+        for (const double kernel : {20.0, 70.0, 130.0}) {  // levels 1, 3 and 4 with tk = 8
+          const double z_occ = occluder_depth(sm, hsm, r, kernel, 8.0);
+          if (plate)
+            EXPECT_NEAR(z_occ, 1.0, 1e-6) << i << "," << j << " kernel " << kernel;
+          else
+            EXPECT_EQ(z_occ, 0.0) << i << "," << j << " kernel " << kernel;
+          ++tested;
+        }
+      }
+    EXPECT_GT(tested, 100);
+  }
+}
+
+}  // namespace

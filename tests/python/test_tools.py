@@ -43,3 +43,18 @@ def test_bench_prints_ratio_tables_and_a_plot(tmp_path):
     ratios = [float(x) for x in re.findall(r"([\d.]+)x", p.stdout)]
     assert len(ratios) == 4 * 2 * 2 and all(r > 0 for r in ratios)
     assert plot.stat().st_size > 0
+
+
+def test_bench_adaptive_prints_the_light_size_sweep_and_section5_work():
+    p = subprocess.run([os.path.join(ROOT, "tools", "bench_adaptive.sh"), "--quick", "--only", "sweep"],
+                       capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert "per scene" not in p.stdout and "light split" not in p.stdout  # --only
+    rows = {m: [float(x) for x in re.findall(r"([\d.]+)x", line)]
+            for line in p.stdout.splitlines() for m in ("HARD", "SSM", "ADAPTIVE") if line.startswith(m)}
+    assert set(rows) == {"HARD", "SSM", "ADAPTIVE"}
+    assert all(len(r) == 2 and r[0] == 1.0 and r[1] > 0 for r in rows.values())
+    work = re.findall(r"(\d+) penumbra, +(\d+) computed .* kernel +([\d.]+) texels", p.stdout)
+    assert len(work) == 2
+    for pen, done, kernel in work:
+        assert 0 < int(done) <= int(pen) and float(kernel) > 0
