@@ -20,8 +20,8 @@ same context.
 Section 5 pays off where kernels exceed tk and penumbrae span more than
 s_min pixels: the sweep can run at a larger image and map
 (--sweep-resolution, --sweep-shadow-map-size) than the per-scene table. A
-method whose frame took longer than --budget seconds skips the larger lights
-(its cost only grows with them).
+method skips the larger lights once its next frame, predicted from its last
+growth, would take longer than --budget seconds (its cost only grows).
 """
 import argparse
 import os
@@ -99,7 +99,8 @@ def main():
     ap.add_argument("--sweep-resolution", type=int, help="image width of the light-size sweep (default --resolution)")
     ap.add_argument("--sweep-shadow-map-size", type=int, help="shadow maps of the sweep (default --shadow-map-size)")
     ap.add_argument("--budget", type=float, default=60.0,
-                    help="seconds: a method whose sweep frame took longer skips the larger lights")
+                    help="seconds: the sweep skips a method's larger lights once its next frame, predicted "
+                         "from the last growth, would take longer")
     a = ap.parse_args(argv)
     if a.quick:
         a.resolution, a.shadow_map_size, a.repeats = 64, 256, 1
@@ -107,8 +108,7 @@ def main():
     w, h = a.resolution, a.resolution * 3 // 4
     ctx = engine.native_module().Context()
     gpu = gpu_device(ctx)
-    print(f"device: {ctx.gl_renderer} ({'GPU' if gpu else 'CPU rasteriser: ratios only'}); "
-          f"{w}x{h}, shadow maps {a.shadow_map_size}^2, median of {a.repeats}")
+    print(f"device: {ctx.gl_renderer} ({'GPU' if gpu else 'CPU rasteriser: ratios only'}); median of {a.repeats}")
 
     if a.only in (None, "scenes"):
         per_scene(ctx, a, w, h, gpu)
@@ -121,7 +121,8 @@ def main():
 
 def per_scene(ctx, a, w, h, gpu):
     names = ["large_penumbra"] if a.quick else sorted(f[:-6] for f in os.listdir(SCENES) if f.endswith(".blend"))
-    print("\nper scene: shadow-visibility time and whole-frame time, ratios")
+    print(f"\nper scene ({w}x{h}, shadow maps {a.shadow_map_size}^2): shadow-visibility time and whole-frame "
+          "time, ratios")
     cols = ["vis A/SSM", "vis A/HARD", "frame A/SSM", "frame A/HARD", "frame 5.1/SSM", "frame 5.2/SSM"]
     print(f"{'scene':16s}" + "".join(f"{c:>15s}" for c in cols))
     for name in names:
@@ -151,8 +152,11 @@ def light_size_sweep(ctx, a):
         scene, camera = exported(name, w, h, s)
         _, warm = exported(name, 32, 24, s)
         for m, ts in rows.items():
-            if ts and (ts[-1] is None or ts[-1] > a.budget):
-                ts.append(None)  # over the budget at a smaller light: it only grows
+            # The next frame predicted from the last growth: over the budget,
+            # this light and the larger ones are skipped (they only grow).
+            growth = ts[-1] / ts[-2] if len(ts) > 1 and ts[-1] is not None else 1.0
+            if ts and (ts[-1] is None or ts[-1] * max(growth, 1.0) > a.budget):
+                ts.append(None)
                 continue
             result = {}
             ts.append(measure(ctx, scene, camera, dict(VARIANTS[m], shadow_map_size=size, debug=True), a.repeats,
@@ -175,7 +179,8 @@ def light_split(ctx, a, w, h):
     """Section 8's light split (the default, automatic): frame time against
     one map per light for the same method, on the large-penumbra scene."""
     scene, camera = exported("large_penumbra", w, h)
-    print("\nlight split (large_penumbra): frame time with the automatic split / with one map per light")
+    print(f"\nlight split (large_penumbra, {w}x{h}, shadow maps {a.shadow_map_size}^2): frame time with the "
+          "automatic split / with one map per light")
     for m in ("SSM", "ADAPTIVE"):
         one = measure(ctx, scene, camera, dict(method=m, light_split=1, shadow_map_size=a.shadow_map_size), a.repeats)[0]
         auto = measure(ctx, scene, camera, dict(method=m, light_split=0, shadow_map_size=a.shadow_map_size), a.repeats)[0]
