@@ -76,7 +76,9 @@ def section5_work(debug):
     return int(pen.sum()), int(done.sum()), float(level_kernel[done].mean()) if done.any() else 0.0
 
 
-def exported(name, width, height, light_scale=1.0):
+def exported(name, width, height, light_scale=1.0, warm_size=None):
+    """The scene and its camera at width x height; with warm_size, also the
+    same camera at that (small) size for the warm-up render."""
     bpy.ops.wm.open_mainfile(filepath=os.path.join(SCENES, name + ".blend"))
     for light in bpy.data.lights:
         if light.type == "AREA":
@@ -85,7 +87,10 @@ def exported(name, width, height, light_scale=1.0):
     depsgraph = bpy.context.evaluated_depsgraph_get()
     native = engine.native_module()
     scene, _, _ = export.export_scene(native, depsgraph)
-    return scene, export.export_camera(native, depsgraph, width, height)
+    camera = export.export_camera(native, depsgraph, width, height)
+    if warm_size:
+        return scene, camera, export.export_camera(native, depsgraph, *warm_size)
+    return scene, camera
 
 
 def main():
@@ -149,8 +154,7 @@ def light_size_sweep(ctx, a):
     rows = {m: [] for m in ("HARD", "SSM", "ADAPTIVE")}
     work = []
     for s in scales:
-        scene, camera = exported(name, w, h, s)
-        _, warm = exported(name, 32, 24, s)
+        scene, camera, warm = exported(name, w, h, s, warm_size=(32, 24))
         for m, ts in rows.items():
             # The next frame predicted from the last growth: over the budget,
             # this light and the larger ones are skipped (they only grow).
