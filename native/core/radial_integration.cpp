@@ -62,47 +62,67 @@ double LightPlaneMeasure::operator()(std::span<const glm::dvec2> polygon) const 
   return 0.5 * sum;
 }
 
-std::vector<glm::dvec2> clip_to_convex(std::span<const glm::dvec2> polygon,
-                                       std::span<const glm::dvec2> clip) {
-  std::vector<glm::dvec2> out(polygon.begin(), polygon.end()), in;
-  for (size_t i = 0; i < clip.size() && !out.empty(); ++i) {
-    const glm::dvec2 p = clip[i], e = clip[(i + 1) % clip.size()] - p;
-    in.swap(out);
-    out.clear();
-    for (size_t k = 0; k < in.size(); ++k) {
-      const glm::dvec2 a = in[k], b = in[(k + 1) % in.size()];
-      const double da = cross2(e, a - p), db = cross2(e, b - p);  // >= 0: inside
-      if (da >= 0.0) out.push_back(a);
-      if ((da >= 0.0) != (db >= 0.0)) out.push_back(a + (da / (da - db)) * (b - a));
+void clip_to_convex(std::span<const glm::dvec2> polygon, std::span<const glm::dvec2> clip, ClipPolygon& out) {
+  ClipPolygon tmp;
+  ClipPolygon* cur = &out;
+  ClipPolygon* next = &tmp;
+  // Start in `out` or `tmp` so that the last clip edge writes `out`.
+  if (clip.size() % 2 == 1) std::swap(cur, next);
+  cur->n = 0;
+  for (const glm::dvec2& p : polygon) cur->push(p);
+  for (size_t i = 0; i < clip.size(); ++i) {
+    next->n = 0;
+    if (cur->n > 0) {
+      const glm::dvec2 p = clip[i], e = clip[(i + 1) % clip.size()] - p;
+      for (size_t k = 0; k < cur->n; ++k) {
+        const glm::dvec2 a = cur->v[k], b = cur->v[(k + 1) % cur->n];
+        const double da = cross2(e, a - p), db = cross2(e, b - p);  // >= 0: inside
+        if (da >= 0.0) next->push(a);
+        if ((da >= 0.0) != (db >= 0.0)) next->push(a + (da / (da - db)) * (b - a));
+      }
     }
+    std::swap(cur, next);
   }
-  return out;
 }
 
-std::vector<glm::dvec2> light_wedge(const glm::dvec2& a, const glm::dvec2& b,
-                                    std::span<const glm::dvec2> light) {
+std::vector<glm::dvec2> clip_to_convex(std::span<const glm::dvec2> polygon,
+                                       std::span<const glm::dvec2> clip) {
+  ClipPolygon out;
+  clip_to_convex(polygon, clip, out);
+  return {out.span().begin(), out.span().end()};
+}
+
+void light_wedge(const glm::dvec2& a, const glm::dvec2& b, std::span<const glm::dvec2> light, ClipPolygon& w) {
+  w.n = 0;
   const double la = glm::length(a), lb = glm::length(b);
-  if (la < 1e-300 || lb < 1e-300) return {};
+  if (la < 1e-300 || lb < 1e-300) return;
   const glm::dvec2 da = a / la, db = b / lb;
   const double sweep = cross2(da, db);
   size_t ea = 0, eb = 0;
   const double ra = border_distance(da, light, ea);
   const double rb = border_distance(db, light, eb);
-  std::vector<glm::dvec2> w = {{0.0, 0.0}, ra * da};
+  w.push({0.0, 0.0});
+  w.push(ra * da);
   const size_t n = light.size();
   if (sweep > 0.0) {
     for (size_t k = (ea + 1) % n; ea != eb; k = (k + 1) % n) {  // corners ea+1 .. eb
-      w.push_back(light[k]);
+      w.push(light[k]);
       if (k == eb) break;
     }
   } else if (sweep < 0.0) {
     for (size_t k = ea; ea != eb; k = (k + n - 1) % n) {  // corners ea .. eb+1
-      w.push_back(light[k]);
+      w.push(light[k]);
       if (k == (eb + 1) % n) break;
     }
   }
-  w.push_back(rb * db);
-  return w;
+  w.push(rb * db);
+}
+
+std::vector<glm::dvec2> light_wedge(const glm::dvec2& a, const glm::dvec2& b,
+                                    std::span<const glm::dvec2> light) {
+  ClipPolygon w;
+  light_wedge(a, b, light, w);
+  return {w.span().begin(), w.span().end()};
 }
 
 bool segment_misses_light(const glm::dvec2& a, const glm::dvec2& b, std::span<const glm::dvec2> light) {
@@ -126,9 +146,10 @@ double edge_contribution(const glm::dvec2& a, const glm::dvec2& b,
   // A segment outside the light leaves T = W: it adds exactly nothing.
   if (segment_misses_light(a, b, light)) return 0.0;
   const std::array<glm::dvec2, 3> tri = {glm::dvec2(0.0), a, b};
-  const std::vector<glm::dvec2> t = clip_to_convex(tri, light);
-  const std::vector<glm::dvec2> w = light_wedge(a, b, light);
-  return measure(t) - measure(w);
+  ClipPolygon t, w;
+  clip_to_convex(tri, light, t);
+  light_wedge(a, b, light, w);
+  return measure(t.span()) - measure(w.span());
 }
 
 std::vector<glm::dvec2> ellipse_polygon(const glm::dvec2& axes, int segments) {
@@ -145,7 +166,12 @@ double round_light_measure(const glm::dvec2& axes, const LightPlaneMeasure& m) {
   if (m.integral == Integral::Area) return M_PI * axes.x * axes.y;
   // The polygon scaled to the ellipse's area (as the GLSL does).
   const double n = kMaxRoundSegments, k = std::sqrt(2.0 * M_PI / (n * std::sin(2.0 * M_PI / n)));
-  return m(ellipse_polygon(k * axes, kMaxRoundSegments));
+  FixedPolygon<kMaxRoundSegments> polygon;
+  for (int i = 0; i < kMaxRoundSegments; ++i) {
+    const double t = 2.0 * M_PI * double(i) / double(kMaxRoundSegments);
+    polygon.push({k * axes.x * std::cos(t), k * axes.y * std::sin(t)});
+  }
+  return m(polygon.span());
 }
 
 double round_edge_contribution(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& axes,
@@ -167,12 +193,14 @@ double round_edge_contribution(const glm::dvec2& a, const glm::dvec2& b, const g
   // arc to p's (as many edges as the GLSL, which bounds them by its arrays).
   const int k = std::clamp(int(std::ceil(std::abs(sweep) / (2.0 * M_PI / kMaxRoundSegments))), 1, kMaxSliverArc);
   const double tq = std::atan2(q.y, q.x);
-  std::vector<glm::dvec2> sliver = {p * axes, q * axes};
+  ClipPolygon sliver;
+  sliver.push(p * axes);
+  sliver.push(q * axes);
   for (int i = 0; i <= k; ++i) {
     const double t = tq - sweep * double(i) / double(k);
-    sliver.emplace_back(std::cos(t) * axes.x, std::sin(t) * axes.y);
+    sliver.push({std::cos(t) * axes.x, std::sin(t) * axes.y});
   }
-  return m(sliver);
+  return m(sliver.span());
 }
 
 }  // namespace assm

@@ -22,10 +22,27 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <array>
 #include <span>
 #include <vector>
 
 namespace assm {
+
+// A polygon of at most N vertices held in place, so that the per-edge work
+// of section 4.2 allocates nothing (the CPU backend runs it per pixel).
+template <size_t N>
+struct FixedPolygon {
+  std::array<glm::dvec2, N> v{};
+  size_t n = 0;
+  void push(const glm::dvec2& p) {
+    if (n < N) v[n++] = p;
+  }
+  std::span<const glm::dvec2> span() const { return {v.data(), n}; }
+};
+// A triangle clipped to a light of ASSM_MAX_LIGHT_VERTICES corners, a wedge,
+// or a round light's sliver of kMaxSliverArc + 3 points all fit.
+inline constexpr size_t kMaxClipVertices = 32;
+using ClipPolygon = FixedPolygon<kMaxClipVertices>;
 
 enum class Integral { Area = 0, Weighted = 1 };
 
@@ -43,11 +60,14 @@ double signed_area(std::span<const glm::dvec2> polygon);
 // Clips `polygon` to the convex counter-clockwise `clip` (Sutherland-Hodgman).
 std::vector<glm::dvec2> clip_to_convex(std::span<const glm::dvec2> polygon,
                                        std::span<const glm::dvec2> clip);
+// The same into `out`, without allocating (at most kMaxClipVertices kept).
+void clip_to_convex(std::span<const glm::dvec2> polygon, std::span<const glm::dvec2> clip, ClipPolygon& out);
 
 // The light's wedge between the rays from the origin through a and b (the
 // shorter way round), as a polygon: origin, border points, corners between.
 std::vector<glm::dvec2> light_wedge(const glm::dvec2& a, const glm::dvec2& b,
                                     std::span<const glm::dvec2> light);
+void light_wedge(const glm::dvec2& a, const glm::dvec2& b, std::span<const glm::dvec2> light, ClipPolygon& out);
 
 // Whether the segment a-b misses the convex light (separating axes).
 bool segment_misses_light(const glm::dvec2& a, const glm::dvec2& b, std::span<const glm::dvec2> light);

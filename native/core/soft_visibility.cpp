@@ -181,12 +181,36 @@ SsmResult ssm_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightSha
                          const Receiver& r, float t, Integral integral) {
   SsmResult res = classify(sm, hsm, light, r);
   if (res.cls != PixelClass::Penumbra) return res;
-  res.visibility = contour_visibility(sm, light, r, res.kernel_half, t, integral, &res.edges);
+  const HsmTiles tiles{&hsm, &sm, 0};
+  res.visibility = contour_visibility(sm, light, r, res.kernel_half, t, integral, &res.edges, &tiles);
   return res;
 }
 
+bool HsmTiles::uniform(const Receiver& r, glm::ivec2 t0) const {
+  const int top = hsm->top(), l = std::min(level + 3, top), d = l - level;
+  const glm::ivec2 lo = t0 >> d, hi = (t0 + 8) >> d;
+  glm::vec2 b(kInf, -kInf);
+  for (int j = lo.y; j <= hi.y; ++j)
+    for (int i = lo.x; i <= hi.x; ++i) {
+      const glm::vec2 v = hsm->at(l, i, j);
+      b = {std::min(b.x, v.x), std::max(b.y, v.y)};
+    }
+  const double zp = -r.p.z;
+  if (!(b.x < zp - r.bias)) return true;   // no sample occludes: every mask 0
+  if (!(b.y < zp - r.bias)) return false;  // some sample is not closer
+  // Every sample above p's tangent plane too (every mask 15): n.(s - p) is
+  // multilinear in x, y and depth, so the box's 8 corners bound it.
+  for (int k = 0; k < 8; ++k) {
+    const int ci = t0.x + (k & 1) * 8, cj = t0.y + ((k >> 1) & 1) * 8;
+    const double z = (k & 4) ? b.y : b.x;
+    if (!(glm::dot(r.n, map->sample_position(ci, cj, z) - r.p) > r.bias)) return false;
+  }
+  return true;
+}
+
 double contour_visibility(const ShadowMapData& sm, const LightShape& light, const Receiver& r,
-                          const glm::dvec2& kernel_half, float t, Integral integral, int* edge_count) {
+                          const glm::dvec2& kernel_half, float t, Integral integral, int* edge_count,
+                          const HsmTiles* tiles) {
   const LightPlaneMeasure measure = make_measure(r, integral);
   const double full = light_measure(light, measure);
   if (!(std::abs(full) > 1e-12)) return 1.0;  // the light is below the horizon: nothing to shadow
@@ -203,24 +227,37 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   const int bj0 = int(std::ceil(c.y - h.y - 1.5)), bj1 = int(std::floor(c.y + h.y - 0.5));
   std::array<ContourEdge, 2> edges;
   int count = 0;
-  for (int j = bj0; j <= bj1; ++j)
-    for (int i = bi0; i <= bi1; ++i) {
-      const unsigned mask = block_mask(sm, r, i, j);
-      if (mask == 0u || mask == 15u) continue;
-      const int n = contour_edges(mask, t, edges);
-      for (int e = 0; e < n; ++e) {
-        const ContourEdge& ce = edges[size_t(e)];
-        const auto lift = [&](const glm::vec2& local, int holder) {
-          const glm::ivec2 tx = block_texel(i, j, holder);
-          const double z = sm.at(tx.x, tx.y);
-          // The end point's image position in texels, at its holder's depth.
-          const double u = i + 1 + 0.5 * local.x, v = j + 1 + 0.5 * local.y;
-          const double x = u / sm.resolution * 2.0 - 1.0, y = v / sm.resolution * 2.0 - 1.0;
-          const double s = sm.orthographic ? 1.0 : z;
-          return back_project(r, {x * sm.tan_half * s, y * sm.tan_half * s, -z});
-        };
-        visible += edge_measure(lift(ce.a, ce.holder_a), lift(ce.b, ce.holder_b), light, measure);
-        ++count;
+  const auto lift = [&](int i, int j, const glm::vec2& local, int holder) {
+    const glm::ivec2 tx = block_texel(i, j, holder);
+    const double z = sm.at(tx.x, tx.y);
+    // The end point's image position in texels, at its holder's depth.
+    const double u = i + 1 + 0.5 * local.x, v = j + 1 + 0.5 * local.y;
+    const double x = u / sm.resolution * 2.0 - 1.0, y = v / sm.resolution * 2.0 - 1.0;
+    const double s = sm.orthographic ? 1.0 : z;
+    return back_project(r, {x * sm.tan_half * s, y * sm.tan_half * s, -z});
+  };
+  // The kernel's blocks in tiles of 8x8, as the GLSL walks them: a tile
+  // whose samples all pass or all fail the occlusion test has no contour
+  // edge (tile_state), and along a row the blocks share a column of samples.
+  const int ti0 = bi0 & ~7, tj0 = bj0 & ~7;
+  for (int tj = tj0; tj <= bj1; tj += 8)
+    for (int ti = ti0; ti <= bi1; ti += 8) {
+      if (tiles && tiles->uniform(r, {ti, tj})) continue;
+      for (int j = std::max(tj, bj0); j <= std::min(tj + 7, bj1); ++j) {
+        const int i_lo = std::max(ti, bi0), i_hi = std::min(ti + 7, bi1);
+        unsigned left = unsigned(r.occluded_by(sm, i_lo, j)) | unsigned(r.occluded_by(sm, i_lo, j + 1)) << 3;
+        for (int i = i_lo; i <= i_hi; ++i) {
+          const unsigned mask =
+              left | unsigned(r.occluded_by(sm, i + 1, j)) << 1 | unsigned(r.occluded_by(sm, i + 1, j + 1)) << 2;
+          left = (mask >> 1 & 1u) | (mask >> 2 & 1u) << 3;
+          if (mask == 0u || mask == 15u) continue;
+          const int n = contour_edges(mask, t, edges);
+          for (int e = 0; e < n; ++e) {
+            const ContourEdge& ce = edges[size_t(e)];
+            visible += edge_measure(lift(i, j, ce.a, ce.holder_a), lift(i, j, ce.b, ce.holder_b), light, measure);
+            ++count;
+          }
+        }
       }
     }
   if (edge_count) *edge_count = count;
@@ -287,20 +324,15 @@ double occluder_depth(const ShadowMapData& sm, const Hsm& hsm, const Receiver& r
   return weight > 0.0 ? sum / weight : 0.0;
 }
 
-AdaptiveResult adaptive_visibility(const std::vector<ShadowMapData>& levels, const Hsm& hsm,
-                                   const LightShape& light, const Receiver& r, const AdaptiveParams& a) {
+AdaptiveResult adaptive_level(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light, const Receiver& r,
+                              const SsmResult& k, double tk) {
   AdaptiveResult out;
-  const ShadowMapData& sm = levels[0];
-  const SsmResult k = classify(sm, hsm, light, r);
   out.cls = k.cls;
+  out.visibility = k.visibility;
   out.kernel = 2.0 * std::max(k.kernel_half.x, k.kernel_half.y);
-  if (k.cls != PixelClass::Penumbra) {
-    out.visibility = k.visibility;
-    return out;
-  }
-  const int top = hsm.top();
+  if (k.cls != PixelClass::Penumbra) return out;
   const double zp = -r.p.z;
-  const double z_occ = occluder_depth(sm, hsm, r, out.kernel, a.tk);
+  const double z_occ = occluder_depth(sm, hsm, r, out.kernel, tk);
   out.z_occ = z_occ;
   // w~k of eq. (1) with z_occ; lambda of eq. (3).
   const double w_smooth = z_occ > 0.0
@@ -309,19 +341,26 @@ AdaptiveResult adaptive_visibility(const std::vector<ShadowMapData>& levels, con
                               : out.kernel;  // no occluder texel near p': the conservative width
   // Held at most ASSM_LEVEL_SLACK levels finer than eq. (2)'s level of the
   // conservative kernel (see continuous_level in soft_visibility.glsl).
-  const double lambda = std::max(std::log2(std::max(w_smooth, 1e-9) / a.tk),
-                                 std::log2(std::max(out.kernel, 1e-9) / a.tk) - ASSM_LEVEL_SLACK);
-  out.lambda = std::clamp(lambda, 0.0, double(top));
+  const double lambda = std::max(std::log2(std::max(w_smooth, 1e-9) / tk),
+                                 std::log2(std::max(out.kernel, 1e-9) / tk) - ASSM_LEVEL_SLACK);
+  out.lambda = std::clamp(lambda, 0.0, double(hsm.top()));
+  return out;
+}
+
+double adaptive_blend(const std::vector<ShadowMapData>& levels, const Hsm& hsm, const LightShape& light,
+                      const Receiver& r, const SsmResult& k, double lambda, const AdaptiveParams& a) {
+  const int top = hsm.top();
   const auto vis = [&](int level) {
     const Receiver rl = receiver_at_level(r, level);
+    const HsmTiles tiles{&hsm, &levels[size_t(level)], level};
     return contour_visibility(levels[size_t(level)], light, rl, k.kernel_half / std::ldexp(1.0, level),
-                              level > 0 ? 1.0f : a.t, a.integral);
+                              level > 0 ? 1.0f : a.t, a.integral, nullptr, &tiles);
   };
   // The paper's pseudo-code; its second weight reads (d / beta) / 2, which
   // exceeds 1 for d near 1: (1 - (1 - d) / beta) / 2 is the one that meets
   // the next level's (1 - d' / beta) / 2 at 1/2, so the result is continuous.
-  const int lod = std::min(int(std::floor(out.lambda)), top);
-  const double d = out.lambda - lod;
+  const int lod = std::min(int(std::floor(lambda)), top);
+  const double d = lambda - lod;
   double v = vis(lod);
   if (d < a.beta && lod > 0) {
     const double w = (1.0 - d / a.beta) / 2.0;
@@ -330,13 +369,24 @@ AdaptiveResult adaptive_visibility(const std::vector<ShadowMapData>& levels, con
     const double w = (1.0 - (1.0 - d) / a.beta) / 2.0;
     v = (1.0 - w) * v + w * vis(lod + 1);
   }
-  out.visibility = v;
+  return v;
+}
+
+AdaptiveResult adaptive_visibility(const std::vector<ShadowMapData>& levels, const Hsm& hsm,
+                                   const LightShape& light, const Receiver& r, const AdaptiveParams& a) {
+  const SsmResult k = classify(levels[0], hsm, light, r);
+  AdaptiveResult out = adaptive_level(levels[0], hsm, light, r, k, a.tk);
+  if (k.cls == PixelClass::Penumbra) out.visibility = adaptive_blend(levels, hsm, light, r, k, out.lambda, a);
   return out;
 }
 
 double gbp06_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light,
                         const Receiver& r, Integral integral) {
-  const SsmResult k = classify(sm, hsm, light, r);
+  return gbp06_visibility(sm, light, r, integral, classify(sm, hsm, light, r));
+}
+
+double gbp06_visibility(const ShadowMapData& sm, const LightShape& light, const Receiver& r, Integral integral,
+                        const SsmResult& k) {
   if (k.cls != PixelClass::Penumbra) return k.visibility;
   const LightPlaneMeasure measure = make_measure(r, integral);
   const double full = light_measure(light, measure);
@@ -386,7 +436,9 @@ double gbp06_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShap
         occluded += m;
         continue;
       }
-      occluded += measure(clip_to_convex(quad, light.polygon));
+      ClipPolygon clipped;
+      clip_to_convex(quad, light.polygon, clipped);
+      occluded += measure(clipped.span());
     }
   return std::clamp(1.0 - occluded / full, 0.0, 1.0);
 }

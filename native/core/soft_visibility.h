@@ -101,11 +101,25 @@ SsmResult classify(const ShadowMapData& sm, const Hsm& hsm, const LightShape& li
 SsmResult ssm_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light,
                          const Receiver& r, float t, Integral integral);
 
+// HSM level `level` + 3 as bounds of 8x8 tiles of blocks of the map that
+// holds level `level`'s texels: a tile whose samples are all unoccluded, or
+// all occluding, adds no contour edge (the GLSL's tile_is_empty/_full).
+struct HsmTiles {
+  const Hsm* hsm = nullptr;
+  const ShadowMapData* map = nullptr;  // the level's texels
+  int level = 0;
+  // True when every block of the tile whose lower-left block is t0 has
+  // mask 0 or every one mask 15 for receiver r.
+  bool uniform(const Receiver& r, glm::ivec2 t0) const;
+};
+
 // The contour and radial integration of section 4 on any map (a level of
 // the HSM included), for the kernel half size `kernel_half` in that map's
-// texels; the classification is the caller's.
+// texels; the classification is the caller's. `tiles` (optional) skips
+// tiles of blocks without contour edges; the result is the same.
 double contour_visibility(const ShadowMapData& map, const LightShape& light, const Receiver& r,
-                          const glm::dvec2& kernel_half, float t, Integral integral, int* edges = nullptr);
+                          const glm::dvec2& kernel_half, float t, Integral integral, int* edges = nullptr,
+                          const HsmTiles* tiles = nullptr);
 
 // The HSM's levels as maps of their minimum depth (section 5.1: coarse
 // levels use the min depth), level 0 being the shadow map itself.
@@ -138,6 +152,13 @@ double occluder_depth(const ShadowMapData& sm, const Hsm& hsm, const Receiver& r
 // next level as in the paper's pseudo-code.
 AdaptiveResult adaptive_visibility(const std::vector<ShadowMapData>& levels, const Hsm& hsm,
                                    const LightShape& light, const Receiver& r, const AdaptiveParams& params);
+// Its two steps, for a receiver classified as `k` by classify(): lambda and
+// z_occ (visibility left at the classification's), then the visibility at
+// floor(lambda) blended with the next level within beta.
+AdaptiveResult adaptive_level(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light, const Receiver& r,
+                              const SsmResult& k, double tk);
+double adaptive_blend(const std::vector<ShadowMapData>& levels, const Hsm& hsm, const LightShape& light,
+                      const Receiver& r, const SsmResult& k, double lambda, const AdaptiveParams& params);
 
 // The receiver as seen by HSM level `level`: the depth bias grows with the
 // level's texel size (its samples are the min over 2^level texels).
@@ -148,6 +169,9 @@ Receiver receiver_at_level(const Receiver& r, int level);
 // to fill gaps, areas summed (overlaps count twice: overestimation).
 double gbp06_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light,
                         const Receiver& r, Integral integral);
+// The same for a receiver classified as `k` by classify().
+double gbp06_visibility(const ShadowMapData& sm, const LightShape& light, const Receiver& r, Integral integral,
+                        const SsmResult& k);
 
 // PCSS (Fernando 2005): blocker search over the eq. (1) kernel of the
 // scene's minimum depth, penumbra estimate from the average blocker depth,
