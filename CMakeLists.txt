@@ -34,6 +34,7 @@ set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python whose ABI the modu
 find_package(Python 3.11 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
 find_package(pybind11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(TBB CONFIG REQUIRED)  # oneTBB, the scheduler Blender and Cycles use
 
 set(ASSM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(ASSM_WERROR)
@@ -67,10 +68,21 @@ add_library(assm_core STATIC
   native/core/soft_visibility.cpp
   native/core/primitives.cpp
   native/core/screen_selection.cpp
-  native/core/pull_push.cpp)
+  native/core/pull_push.cpp
+  native/core/lighting.cpp
+  native/render/light_params.cpp)
 target_include_directories(assm_core PUBLIC ${CMAKE_SOURCE_DIR}/native)
 target_link_libraries(assm_core PUBLIC glm::glm)
 target_compile_options(assm_core PRIVATE ${ASSM_WARNINGS})
+
+# --- CPU backend: the per-pixel stages on every core (oneTBB) ---------------
+add_library(assm_cpu STATIC
+  native/cpu/tiles.cpp
+  native/cpu/soft_shadow_pass.cpp
+  native/cpu/light_passes.cpp)
+target_include_directories(assm_cpu PUBLIC ${CMAKE_SOURCE_DIR}/native)
+target_link_libraries(assm_cpu PUBLIC assm_core TBB::tbb)
+target_compile_options(assm_cpu PRIVATE ${ASSM_WARNINGS})
 
 # --- GL renderer ----------------------------------------------------------------
 add_library(assm_gl STATIC
@@ -82,7 +94,6 @@ add_library(assm_gl STATIC
   native/render/gbuffer_pass.cpp
   native/render/hard_visibility_pass.cpp
   native/render/shade_pass.cpp
-  native/render/light_params.cpp
   native/render/hsm_pass.cpp
   native/render/soft_visibility_pass.cpp
   native/render/discontinuity_pass.cpp
@@ -91,10 +102,12 @@ add_library(assm_gl STATIC
   native/render/pull_push_pass.cpp
   native/render/reference_pass.cpp
   native/render/renderer.cpp
+  native/render/renderer_gpu.cpp
+  native/render/renderer_cpu.cpp
   native/render/device.cpp
   ${ASSM_EMBEDDED})
 target_include_directories(assm_gl PUBLIC ${CMAKE_SOURCE_DIR}/native)
-target_link_libraries(assm_gl PUBLIC assm_core PkgConfig::EPOXY Threads::Threads)
+target_link_libraries(assm_gl PUBLIC assm_cpu assm_core PkgConfig::EPOXY Threads::Threads)
 target_compile_options(assm_gl PRIVATE ${ASSM_WARNINGS})
 
 # --- Python module: adaptive_ssm._native, placed inside the addon -------------

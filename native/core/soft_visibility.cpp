@@ -94,28 +94,40 @@ glm::vec2 Hsm::at(int l, int i, int j) const {
   return level[size_t(l)][size_t(j) * size_t(n) + size_t(i)];
 }
 
-Hsm build_hsm(const ShadowMapData& sm) {
+Hsm allocate_hsm(const ShadowMapData& sm) {
   Hsm h;
   h.size.push_back(sm.resolution);
   h.level.emplace_back(sm.depth.size());
   for (size_t k = 0; k < sm.depth.size(); ++k) h.level[0][k] = {sm.depth[k], sm.depth[k]};
   while (h.size.back() > 1) {
-    const int l = int(h.size.size()) - 1, n = (h.size.back() + 1) / 2;
-    std::vector<glm::vec2> next(size_t(n) * size_t(n));
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        glm::vec2 b(kInf, -kInf);
-        for (int dj = 0; dj < 2; ++dj)
-          for (int di = 0; di < 2; ++di) {
-            if (2 * i + di >= h.size.back() || 2 * j + dj >= h.size.back()) continue;
-            const glm::vec2 v = h.at(l, 2 * i + di, 2 * j + dj);
-            b = {std::min(b.x, v.x), std::max(b.y, v.y)};
-          }
-        next[size_t(j) * size_t(n) + size_t(i)] = b;
-      }
+    const int n = (h.size.back() + 1) / 2;
     h.size.push_back(n);
-    h.level.push_back(std::move(next));
+    h.level.emplace_back(size_t(n) * size_t(n));
   }
+  return h;
+}
+
+void reduce_hsm_rows(Hsm& h, int l, int j0, int j1) {
+  const int n = h.size[size_t(l)], below = h.size[size_t(l) - 1];
+  const std::vector<glm::vec2>& src = h.level[size_t(l) - 1];
+  std::vector<glm::vec2>& dst = h.level[size_t(l)];
+  for (int j = j0; j < j1; ++j)
+    for (int i = 0; i < n; ++i) {
+      glm::vec2 b(kInf, -kInf);
+      for (int dj = 0; dj < 2; ++dj)
+        for (int di = 0; di < 2; ++di) {
+          const int x = 2 * i + di, y = 2 * j + dj;
+          if (x >= below || y >= below) continue;
+          const glm::vec2 v = src[size_t(y) * size_t(below) + size_t(x)];
+          b = {std::min(b.x, v.x), std::max(b.y, v.y)};
+        }
+      dst[size_t(j) * size_t(n) + size_t(i)] = b;
+    }
+}
+
+Hsm build_hsm(const ShadowMapData& sm) {
+  Hsm h = allocate_hsm(sm);
+  for (int l = 1; l <= h.top(); ++l) reduce_hsm_rows(h, l, 0, h.size[size_t(l)]);
   return h;
 }
 

@@ -38,6 +38,11 @@ struct Hsm {
   int top() const { return int(size.size()) - 1; }
 };
 Hsm build_hsm(const ShadowMapData& sm);
+// build_hsm in steps, for callers that spread the rows over threads: the
+// levels allocated with level 0 filled, then rows [j0, j1) of level l >= 1
+// from level l - 1.
+Hsm allocate_hsm(const ShadowMapData& sm);
+void reduce_hsm_rows(Hsm& hsm, int level, int j0, int j1);
 
 // Equation (1): kernel width in texels for a light of width w_l. For a
 // directional light (orthographic map, w_l = 2 tan of half the angular

@@ -34,10 +34,12 @@ class Context {
   }
 
   // Keyword settings of render(): each one a RenderSettings field.
-  static render::RenderSettings parse_settings(const py::kwargs& kw, std::string& method, std::string& integral) {
+  static render::RenderSettings parse_settings(const py::kwargs& kw, std::string& method, std::string& integral,
+                                               std::string& device) {
     render::RenderSettings s;
     method = "ADAPTIVE";
     integral = "WEIGHTED";
+    device = "AUTO";
     for (const auto& [key_obj, value] : kw) {
       const std::string key = py::cast<std::string>(key_obj);
       try {
@@ -59,6 +61,8 @@ class Context {
         else if (key == "pattern_size") s.pattern_size = py::cast<int>(value);
         else if (key == "fit_to_view") s.fit_to_view = py::cast<bool>(value);
         else if (key == "light_split") s.light_split = py::cast<int>(value);
+        else if (key == "device") device = py::cast<std::string>(value);
+        else if (key == "threads") s.threads = py::cast<int>(value);
         else throw py::type_error("render() got an unknown setting '" + key + "'");
       } catch (const py::cast_error&) {
         throw py::type_error("render(): setting '" + key + "' has the wrong type (" +
@@ -67,12 +71,13 @@ class Context {
     }
     s.method = render::method_from_string(method);
     s.integral = render::integral_from_string(integral);
+    s.device = render::backend_from_string(device);
     return s;
   }
 
   py::dict render(const Scene& scene, const Camera& camera, const py::kwargs& kw) {
     Job job;
-    job.settings = parse_settings(kw, job.method, job.integral);
+    job.settings = parse_settings(kw, job.method, job.integral, job.device);
     render::RenderResult r;
     {
       py::gil_scoped_release release;  // the render thread works; we wait
@@ -86,7 +91,7 @@ class Context {
   void submit(const Scene& scene, const Camera& camera, const py::kwargs& kw) {
     if (pending_.valid()) throw std::runtime_error("a frame is already being rendered: poll() it first");
     Job job;
-    job.settings = parse_settings(kw, job.method, job.integral);
+    job.settings = parse_settings(kw, job.method, job.integral, job.device);
     validate(camera);
     py::gil_scoped_release release;
     pending_ = device().render_async(scene, camera, job.settings);
@@ -94,6 +99,13 @@ class Context {
   }
 
   bool busy() const { return pending_.valid(); }
+
+  // From any Python thread: the frame in flight (render() on another
+  // thread, or the submitted one) stops and raises Cancelled.
+  void cancel() {
+    if (device_) device_->cancel();
+  }
+  double progress() const { return device_ ? device_->progress() : 0.0; }
 
   py::object poll(double timeout_s) {
     if (!pending_.valid()) return py::none();
@@ -112,7 +124,7 @@ class Context {
  private:
   struct Job {
     render::RenderSettings settings;
-    std::string method, integral;
+    std::string method, integral, device;
   };
 
   static py::dict to_dict(render::RenderResult&& r, const Job& job) {
@@ -136,6 +148,7 @@ class Context {
     stats["stage_ms"] = r.stage_ms;
     stats["counters"] = r.counters;
     stats["warnings"] = r.warnings;
+    stats["backend"] = render::to_string(r.backend);
     stats["settings"] = py::dict(
         py::arg("method") = job.method, py::arg("shadow_map_size") = s.shadow_map_size,
         py::arg("bias") = s.bias_scale, py::arg("contour_t") = s.contour_t, py::arg("integral") = job.integral,
@@ -143,7 +156,8 @@ class Context {
         py::arg("blend_width") = s.blend_width, py::arg("light_adaptive") = s.light_adaptive,
         py::arg("screen_adaptive") = s.screen_adaptive, py::arg("s_min") = s.s_min,
         py::arg("pattern_size") = s.pattern_size, py::arg("fit_to_view") = s.fit_to_view,
-        py::arg("light_split") = s.light_split, py::arg("width") = r.width, py::arg("height") = r.height);
+        py::arg("light_split") = s.light_split, py::arg("device") = job.device, py::arg("threads") = s.threads,
+        py::arg("width") = r.width, py::arg("height") = r.height);
     out["stats"] = stats;
     return out;
   }
@@ -156,6 +170,8 @@ class Context {
 }  // namespace
 
 void bind_context(py::module_& m) {
+  // A cancelled frame raises this (a RuntimeError), and writes nothing.
+  py::register_exception<Cancelled>(m, "Cancelled", PyExc_RuntimeError);
   py::class_<Context>(m, "Context",
                       "An OpenGL 4.5 context on its own native render thread. platform: 'auto' "
                       "(a hardware EGL device, else Mesa surfaceless; ASSM_EGL_PLATFORM overrides), "
@@ -168,12 +184,14 @@ void bind_context(py::module_& m) {
            "(irradiance) or AREA, contour_t in [-1, 1] (section 4.1), light_samples (1024), fit_to_view (True: "
            "each area, spot and sun map fitted to the receivers the camera sees), light_split (SSM and ADAPTIVE: "
            "square and rectangular area lights in n x n parts with a map each, 1 off, 0 automatic); ADAPTIVE: "
-           "light_adaptive (True, section 5.1) with kernel_threshold tk (32 texels) and blend_width beta (0.05), "
+           "device AUTO (CPU where GL is a software rasteriser, else GPU), GPU or CPU: where the per-pixel stages run; "
+           "threads (0: every core) for the CPU backend; light_adaptive (True, section 5.1) with kernel_threshold tk (32 texels) and blend_width beta (0.05), "
            "screen_adaptive (True, section 5.2) with s_min (16 pixels) and pattern_size (4: 2, 4, 8 or 16); "
            "depth, normal, position, debug (False): extra outputs. Returns a dict of numpy arrays (row 0 at the top): "
            "'combined' (H, W, 4) float32, 'visibility' (H, W), on request 'depth' (H, W), 'normal' (H, W, 3) "
            "'position' (H, W, 3, world) and 'debug' (H, W, 4: class, lambda, kernel width, computed); "
-           "'light_visibility', one (H, W) array per light in 'light_names' order; and 'stats': per-stage milliseconds "
+           "'light_visibility', one (H, W) array per light in 'light_names' order; and 'stats': 'backend' (GPU or CPU, "
+           "the one that ran), per-stage milliseconds "
            "from GPU timer queries ('gpu_ms') and as wall time up to glFinish ('stage_ms'; the one to read on "
            "llvmpipe), counters, warnings and settings.")
       .def("submit", &Context::submit, py::arg("scene"), py::arg("camera"),
@@ -183,6 +201,13 @@ void bind_context(py::module_& m) {
            "The submitted frame as render() returns it once finished (waiting up to timeout seconds), "
            "else None; rethrows its error.")
       .def_property_readonly("busy", &Context::busy, "Whether a submitted frame has not been polled yet.")
+      .def("cancel", &Context::cancel,
+           "Stops the frame in flight (render() from another thread, or the submitted frame) between tiles "
+           "or dispatches: it raises Cancelled. Frames started later are not affected.")
+      .def_property_readonly("progress", &Context::progress, "Fraction of the frame in flight done, 0 to 1.")
+      .def_property_readonly("software_gl", [](Context& c) { return c.device().software_gl(); },
+                             "Whether GL is a software rasteriser (llvmpipe, softpipe, swrast): device AUTO "
+                             "then runs the per-pixel stages on the CPU.")
       .def("close", &Context::close, "Stops the render thread and frees every GL object.")
       .def("debug_messages", [](Context& c) { return c.device().take_debug_messages(); },
            "KHR_debug messages (all but notifications) since the last call.")

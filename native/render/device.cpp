@@ -12,14 +12,18 @@ Device::~Device() {
 }
 
 RenderResult Device::render(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
-  return thread_.run([&] { return renderer_->render(scene, camera, settings); });
+  const FrameToken token(&control_);
+  return thread_.run([&] { return renderer_->render(scene, camera, settings, token); });
 }
 
 std::future<RenderResult> Device::render_async(Scene scene, Camera camera, RenderSettings settings) {
-  return thread_.submit([this, scene = std::move(scene), camera, settings] {
-    return renderer_->render(scene, camera, settings);
+  const FrameToken token(&control_);
+  return thread_.submit([this, scene = std::move(scene), camera, settings, token] {
+    return renderer_->render(scene, camera, settings, token);
   });
 }
+
+bool Device::software_gl() const { return renderer_->software_gl(); }
 
 DeviceInfo Device::info() const {
   const gl::EglContext& c = thread_.context();

@@ -30,12 +30,20 @@ class Device {
   // Jobs run in order; the destructor finishes them first.
   std::future<RenderResult> render_async(Scene scene, Camera camera, RenderSettings settings);
   DeviceInfo info() const;
+  // Cancels every frame started or queued before the call (from any
+  // thread): render() and the futures of render_async() throw Cancelled.
+  void cancel() { control_.cancel(); }
+  // Fraction of the frame in flight done.
+  double progress() const { return control_.progress(); }
+  // Whether AUTO runs the CPU backend here (a software GL rasteriser).
+  bool software_gl() const;
   // KHR_debug messages since the last call (debug contexts only).
   std::vector<std::string> take_debug_messages();
 
  private:
   gl::RenderThread thread_;
   std::unique_ptr<Renderer> renderer_;
+  FrameControl control_;
 };
 
 }  // namespace assm::render

@@ -138,4 +138,24 @@ LightShape light_shape(const gpu::LightParams& p) {
   return s;
 }
 
+Receiver light_space_receiver(const gpu::LightParams& p, const glm::vec3& world, const glm::vec3& normal) {
+  Receiver r;
+  r.p = glm::dvec3(p.shadow_view * glm::vec4(world, 1.0f));
+  r.n = glm::normalize(glm::dvec3(glm::mat3(p.shadow_view) * normal));
+  const bool ortho = p.shadow.y > 0.0f;
+  r.bias = soft_shadow_bias(p.soft_params.w, p.soft.w, int(p.soft_params.z), ortho ? 1.0 : std::max(-r.p.z, 0.0));
+  r.set_light_plane(int(p.plane.x));
+  return r;
+}
+
+bool map_owns(const gpu::LightParams& p, const glm::vec3& x) {
+  const int face = int(p.plane.y);
+  if (face < 0) return true;
+  const glm::vec3 d = x - glm::vec3(p.position_type), a = glm::abs(d);
+  const int owner = a.x >= a.y && a.x >= a.z ? (d.x >= 0.0f ? 0 : 1)
+                    : a.y >= a.z             ? (d.y >= 0.0f ? 2 : 3)
+                                             : (d.z >= 0.0f ? 4 : 5);
+  return owner == face;
+}
+
 }  // namespace assm::render

@@ -27,4 +27,13 @@ bool has_soft_shadows(const Light& light);
 // The light polygon of `p` for the CPU reference (core/soft_visibility.h).
 LightShape light_shape(const gpu::LightParams& p);
 
+// A receiver at world point `world` with world normal `normal` in the light
+// space of `p`'s shadow map, with the depth bias and back-projection plane
+// the GLSL's set_receiver() computes.
+Receiver light_space_receiver(const gpu::LightParams& p, const glm::vec3& world, const glm::vec3& normal);
+
+// Whether `p`'s map shades the receiver at world point x: every receiver,
+// or those of its cube face for point lights (common.glsl map_owns).
+bool map_owns(const gpu::LightParams& p, const glm::vec3& x);
+
 }  // namespace assm::render

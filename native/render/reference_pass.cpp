@@ -43,7 +43,7 @@ ReferencePass::ReferencePass()
 
 void ReferencePass::execute(const Scene& scene, const GpuScene& gpu, const Light& light, const Bounds& bounds,
                             const gl::Texture2D& position, const gl::Texture2D& normal, GLuint light_ubo,
-                            const ReferenceSettings& s) {
+                            const ReferenceSettings& s, const FrameToken& token) {
   const int w = position.width(), h = position.height();
   if (!accum_ || accum_.width() != w || accum_.height() != h) {
     accum_ = gl::Texture2D(GL_RG32F, w, h);
@@ -53,7 +53,14 @@ void ReferencePass::execute(const Scene& scene, const GpuScene& gpu, const Light
   glClearTexImage(accum_.id(), 0, GL_RG, GL_FLOAT, zero);
   const glm::vec3 ax = glm::normalize(glm::vec3(light.world[0]));
   const glm::vec3 ay = glm::normalize(glm::vec3(light.world[1]));
-  for (const glm::vec2& q : light_sample_points(light, s.samples)) {
+  const std::vector<glm::vec2> samples = light_sample_points(light, s.samples);
+  for (size_t k = 0; k < samples.size(); ++k) {
+    const glm::vec2 q = samples[k];
+    if (k % 8 == 7) {  // every few maps: wait for them, so that a cancel stops here
+      glFinish();
+      token.check();
+      token.report(double(k) / double(samples.size()));
+    }
     Light at = light;  // the same light plane and orientation, moved to the sample
     at.world[3] = glm::vec4(glm::vec3(light.world[3]) + q.x * ax + q.y * ay, 1.0f);
     ShadowFrustum f = fit_shadow_frustum(at, bounds);

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/frame_control.h"
 // REFERENCE pass: ground truth from `samples` hard shadow maps rendered from
 // stratified points on the light (the paper's figure 1: 1024), each weighted
 // by its irradiance term (weighted integral) or equally (plain area).
@@ -30,7 +31,7 @@ class ReferencePass {
   ReferencePass();
   void execute(const Scene& scene, const GpuScene& gpu, const Light& light, const Bounds& bounds,
                const gl::Texture2D& position, const gl::Texture2D& normal, GLuint light_ubo,
-               const ReferenceSettings& settings);
+               const ReferenceSettings& settings, const FrameToken& token = FrameToken());
   const gl::Texture2D& v_buffer() const { return v_buffer_; }
 
  private:

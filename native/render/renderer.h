@@ -17,6 +17,9 @@
 #include "render/shade_pass.h"
 #include "render/shadow_map_pass.h"
 #include "render/stage_timers.h"
+#include "core/frame_control.h"
+#include "cpu/frame.h"
+#include "cpu/tiles.h"
 
 #include <map>
 #include <memory>
@@ -40,6 +43,14 @@ Method method_from_string(const std::string& s);
 std::string to_string(Method m);
 Integral integral_from_string(const std::string& s);  // "AREA", "WEIGHTED"
 
+// Where the per-pixel stages run. GL always rasterises the G-buffer and the
+// shadow maps; CPU then reads them back and runs every other stage on the
+// CPU's cores (native/cpu), GPU runs them as compute shaders. AUTO picks
+// CPU where the GL renderer is a software rasteriser (driver_workarounds.h).
+enum class Backend : uint32_t { Auto = 0, Gpu = 1, Cpu = 2 };
+Backend backend_from_string(const std::string& s);  // "AUTO", "GPU", "CPU"
+std::string to_string(Backend b);
+
 struct RenderSettings {
   Method method = Method::Adaptive;
   int shadow_map_size = 2048;  // texels per side (soft methods round up to a power of two)
@@ -55,6 +66,8 @@ struct RenderSettings {
   int pattern_size = 4;            // ADAPTIVE: dithering pattern width h (2, 4, 8 or 16)
   bool fit_to_view = true;         // shadow maps fitted to the receivers the camera sees (core/shadow_fit.h)
   int light_split = 0;             // SSM, ADAPTIVE: area light parts per axis, 0 automatic (core/light_split.h)
+  Backend device = Backend::Auto;  // where the per-pixel stages run
+  int threads = 0;                 // CPU backend threads, 0 every core
   bool want_debug = false;     // per-pixel class, lambda, kernel width, computed
   bool want_depth = false;
   bool want_normal = false;
@@ -94,14 +107,32 @@ struct RenderResult {
   std::map<std::string, double> stage_ms;  // per stage, wall time up to glFinish
   std::map<std::string, double> counters;  // pixels, triangles, uploads, ...
   std::vector<std::string> warnings;
+  Backend backend = Backend::Gpu;  // the one that ran (AUTO resolved)
 };
 
 class Renderer {
  public:
   Renderer();
-  RenderResult render(const Scene& scene, const Camera& camera, const RenderSettings& settings);
+  // `token` cancels the frame (Cancelled is thrown) and takes its progress.
+  RenderResult render(const Scene& scene, const Camera& camera, const RenderSettings& settings,
+                      FrameToken token = FrameToken());
+  // Whether GL is a software rasteriser (llvmpipe, softpipe, swrast).
+  bool software_gl() const { return software_gl_; }
 
  private:
+  struct Frame;
+  // One light part's visibility, by technique: the GL compute passes or the
+  // CPU backend. Each ends with the part's visibility in its backend's
+  // v-buffer (v_gl_ or v_cpu_) and the part's shading parameters returned.
+  gpu::LightParams gpu_part(Frame& f, const Light& light, size_t li);
+  gpu::LightParams cpu_part(Frame& f, const Light& light, size_t li);
+  std::vector<ShadowFrustum> part_views(Frame& f, const Light& light, bool reference);
+  ReceiverWindow receiver_window(const Frame& f, const ShadowFrustum& view);
+  void read_gbuffer(const Frame& f);
+  void compose(Frame& f, const gpu::LightParams& shading, bool split);
+  void finish(Frame& f);
+  const cpu::TileRunner& runner(int threads);
+
   void check_limits(const Camera& camera, const RenderSettings& settings) const;
   GpuScene gpu_scene_;
   GBufferPass gbuffer_;
@@ -123,6 +154,16 @@ class Renderer {
   gl::Texture2D no_shadow_map_;  // bound when a light has no shadow map
   gl::Texture2D no_discontinuity_;  // bound when section 5.2 is off
   GLint max_texture_size_ = 0, max_fb_width_ = 0, max_fb_height_ = 0;
+  bool software_gl_ = false;
+  gpu::FrameParams frame_params_{};
+  const gl::Texture2D* v_gl_ = nullptr;  // the GPU part's v-buffer
+  // The CPU backend's frame: the read-back G-buffer, one map's hierarchy,
+  // one part's v-buffer, the shading sums.
+  std::unique_ptr<cpu::TileRunner> runner_;
+  cpu::GBuffer g_;
+  cpu::ShadowMapHierarchy map_;
+  cpu::VBuffer v_cpu_;
+  cpu::ShadeBuffers shade_cpu_, light_shade_cpu_;
 };
 
 }  // namespace assm::render

@@ -9,7 +9,7 @@ namespace assm::render {
 
 void SoftVisibilityPass::execute(int method, const gl::Texture2D& position, const gl::Texture2D& normal,
                                  const gl::Texture2D& shadow_map, const gl::Texture2D& hsm,
-                                 const PenumbraList& list, VisibilityBuffers& b) {
+                                 const PenumbraList& list, VisibilityBuffers& b, const FrameToken& token) {
   const gl::Program& program_object = programs_.get(method);
   if (!unfinished_) {
     unfinished_ = gl::Buffer::create();
@@ -55,6 +55,7 @@ void SoftVisibilityPass::execute(int method, const gl::Texture2D& position, cons
       glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT |
                       GL_TEXTURE_FETCH_BARRIER_BIT);
       glGetNamedBufferSubData(unfinished_.id(), 0, sizeof(unfinished), &unfinished);
+      token.check();  // the read-back waited for the dispatches: a cancel stops here
     }
   }
 }

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/frame_control.h"
 // Soft-shadow visibility pass over the packed penumbra pixels: SSM (paper
 // sections 3-4), ADAPTIVE (section 5.1), GBP06 or PCSS; section 6's third
 // pass with indirect dispatches, scattering each result to its pixel.
@@ -17,7 +18,7 @@ class SoftVisibilityPass {
   // `method` is ASSM_METHOD_SSM, _GBP06, _PCSS or _ADAPTIVE.
   void execute(int method, const gl::Texture2D& position, const gl::Texture2D& normal,
                const gl::Texture2D& shadow_map, const gl::Texture2D& hsm, const PenumbraList& list,
-               VisibilityBuffers& buffers);
+               VisibilityBuffers& buffers, const FrameToken& token = FrameToken());
   // Dispatches the last execute() needed (see soft_visibility.comp).
   int passes() const { return passes_; }
 

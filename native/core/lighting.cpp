@@ -1,0 +1,94 @@
+#include "core/lighting.h"
+
+#include "core/polygon_irradiance.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+namespace assm {
+namespace {
+
+constexpr float kPi = std::numbers::pi_v<float>;
+
+double area_light_projected_solid_angle(const gpu::LightParams& L, const glm::vec3& p, const glm::vec3& n) {
+  const glm::vec3 centre(L.position_type);
+  // One-sided emitter: nothing behind the light's plane receives light.
+  if (glm::dot(p - centre, glm::vec3(L.direction_shape)) <= 0.0f) return 0.0;
+  const glm::vec3 u = glm::vec3(L.axis_u) * L.axis_u.w, v = glm::vec3(L.axis_v) * L.axis_v.w;
+  std::array<glm::dvec3, ASSM_ELLIPSE_VERTICES> poly;
+  size_t count = 4;
+  if (int(L.direction_shape.w) == ASSM_SHAPE_ELLIPSE) {
+    // A regular polygon of the ellipse's area (as lighting.glsl).
+    const float N = float(ASSM_ELLIPSE_VERTICES);
+    const float k = std::sqrt(2.0f * kPi / (N * std::sin(2.0f * kPi / N)));
+    for (int i = 0; i < ASSM_ELLIPSE_VERTICES; ++i) {
+      const float a = 2.0f * kPi * float(i) / N;
+      poly[size_t(i)] = glm::dvec3(centre + k * (std::cos(a) * u + std::sin(a) * v) - p);
+    }
+    count = ASSM_ELLIPSE_VERTICES;
+  } else {
+    poly[0] = glm::dvec3(centre - u - v - p);
+    poly[1] = glm::dvec3(centre + u - v - p);
+    poly[2] = glm::dvec3(centre + u + v - p);
+    poly[3] = glm::dvec3(centre - u + v - p);
+  }
+  return polygon_projected_solid_angle(std::span(poly.data(), count), glm::dvec3(0.0), glm::dvec3(n));
+}
+
+float smoothstep01(float x) {
+  x = std::clamp(x, 0.0f, 1.0f);
+  return x * x * (3.0f - 2.0f * x);
+}
+
+// Cycles' spot cone: the cosine to the axis, zero outside spot_size / 2,
+// times a smoothstep over the blend.
+float spot_attenuation(const gpu::LightParams& L, const glm::vec3& to_receiver) {
+  const float c = glm::dot(to_receiver, glm::vec3(L.direction_shape));
+  const float t = c - L.spot.x;
+  if (t <= 0.0f) return 0.0f;
+  return t < L.spot.y ? c * smoothstep01(t / L.spot.y) : c;
+}
+
+}  // namespace
+
+glm::vec3 unshadowed_irradiance(const gpu::LightParams& L, const glm::vec3& p, const glm::vec3& n) {
+  const int type = int(L.position_type.w);
+  const glm::vec3 e(L.emission);
+  if (type == ASSM_LIGHT_AREA) return e * float(area_light_projected_solid_angle(L, p, n));
+  if (type == ASSM_LIGHT_SUN) return e * std::max(glm::dot(n, -glm::vec3(L.direction_shape)), 0.0f);
+  // Point and spot: intensity / d^2 with the receiver's cosine; with a
+  // radius, the disk through the centre facing the receiver over a fixed
+  // spiral of ASSM_DISK_SAMPLES points (as Cycles 3.4 samples it).
+  const glm::vec3 c(L.position_type);
+  const float r = L.emission.w;
+  float f = 0.0f;
+  if (r > 0.0f) {
+    const glm::vec3 nd = glm::normalize(p - c);
+    const glm::vec3 t1 = glm::normalize(std::abs(nd.x) < 0.9f ? glm::cross(nd, glm::vec3(1, 0, 0))
+                                                              : glm::cross(nd, glm::vec3(0, 1, 0)));
+    const glm::vec3 t2 = glm::cross(nd, t1);
+    for (int k = 0; k < ASSM_DISK_SAMPLES; ++k) {
+      const float rho = r * std::sqrt((float(k) + 0.5f) / float(ASSM_DISK_SAMPLES)), phi = 2.39996323f * float(k);
+      const glm::vec3 d = c + rho * (std::cos(phi) * t1 + std::sin(phi) * t2) - p;
+      const float dist2 = std::max(glm::dot(d, d), 1e-12f);
+      const glm::vec3 l = d / std::sqrt(dist2);
+      float g = std::max(glm::dot(n, l), 0.0f) * std::max(glm::dot(nd, -l), 0.0f) / dist2;
+      if (type == ASSM_LIGHT_SPOT) g *= spot_attenuation(L, -l);
+      f += g;
+    }
+    f /= float(ASSM_DISK_SAMPLES);
+  } else {
+    const glm::vec3 d = c - p;
+    const float dist2 = std::max(glm::dot(d, d), 1e-12f);
+    const glm::vec3 l = d / std::sqrt(dist2);
+    f = std::max(glm::dot(n, l), 0.0f) / dist2;
+    if (type == ASSM_LIGHT_SPOT) f *= spot_attenuation(L, -l);
+  }
+  return e * f;
+}
+
+}  // namespace assm

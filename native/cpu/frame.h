@@ -1,0 +1,48 @@
+#pragma once
+// The CPU backend's frame data: what GL rasterised (the camera G-buffer and
+// each shadow map), read back once, and the per-pixel buffers the CPU passes
+// share. Images keep GL's row order (row 0 at the bottom), as the GPU
+// passes see them, so pixel (x, y) means the same on both backends.
+#include "core/soft_visibility.h"
+#include "shaders/gpu_types.h"
+
+#include <glm/vec4.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace assm::cpu {
+
+struct GBuffer {
+  int width = 0, height = 0;
+  std::vector<glm::vec4> position;  // world xyz, w coverage
+  std::vector<glm::vec4> normal;    // world, facing the eye
+  std::vector<glm::vec4> albedo;
+  size_t pixels() const { return size_t(width) * size_t(height); }
+};
+
+// One light view's shadow map with its min/max HSM (section 3) and, for
+// section 5.1, every level as a map of its min depths.
+struct ShadowMapHierarchy {
+  ShadowMapData map;
+  Hsm hsm;
+  std::vector<ShadowMapData> levels;  // level 0 included; empty unless built with levels
+};
+
+// Per-pixel buffers of one light's visibility (the GPU's VisibilityBuffers).
+struct VBuffer {
+  std::vector<float> v;       // visibility factor
+  std::vector<float> weight;  // 1 known, 0 a gap left to the pull-push
+  std::vector<glm::vec4> debug;  // class, lambda, kernel width, computed (on request)
+  // Before a light's first map: visibility 1, weight 1, no debug values.
+  void clear(size_t pixels, bool debug_too);
+};
+
+// The frame's accumulated shading (the GPU's ShadePass buffers).
+struct ShadeBuffers {
+  std::vector<glm::vec4> radiance;  // rgb sum over lights
+  std::vector<glm::vec2> weights;   // (visibility x irradiance, irradiance) luminance sums
+  void clear(size_t pixels);
+};
+
+}  // namespace assm::cpu

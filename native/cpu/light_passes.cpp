@@ -1,0 +1,139 @@
+// The CPU backend's passes other than the soft visibility: HSM, receiver
+// window, discontinuity buffer, hard shadows and shading.
+#include "core/lighting.h"
+#include "core/screen_selection.h"
+#include "cpu/passes.h"
+#include "render/light_params.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <numbers>
+
+namespace assm::cpu {
+
+void VBuffer::clear(size_t pixels, bool debug_too) {
+  v.assign(pixels, 1.0f);
+  weight.assign(pixels, 1.0f);
+  debug.assign(debug_too ? pixels : 0, glm::vec4(0.0f));
+}
+
+void ShadeBuffers::clear(size_t pixels) {
+  radiance.assign(pixels, glm::vec4(0.0f));
+  weights.assign(pixels, glm::vec2(0.0f));
+}
+
+void build_hierarchy(ShadowMapHierarchy& h, bool levels, const TileRunner& run, const FrameToken& token) {
+  h.hsm = allocate_hsm(h.map);
+  for (int l = 1; l <= h.hsm.top(); ++l)
+    run.for_each(h.hsm.size[size_t(l)], [&](int j0, int j1) { reduce_hsm_rows(h.hsm, l, j0, j1); }, token);
+  h.levels.clear();
+  if (levels) h.levels = hsm_level_maps(h.map, h.hsm);
+}
+
+ReceiverWindow receiver_window(const GBuffer& g, const ShadowFrustum& view, const TileRunner& run,
+                               const FrameToken& token) {
+  ReceiverWindow w;
+  std::mutex merge;
+  run.for_each(
+      g.height,
+      [&](int y0, int y1) {
+        ReceiverWindow part;
+        for (size_t i = size_t(y0) * size_t(g.width); i < size_t(y1) * size_t(g.width); ++i) {
+          const glm::vec4 pos = g.position[i];
+          const glm::vec3 q(view.view * glm::vec4(glm::vec3(pos), 1.0f));
+          const float d = -q.z;
+          if (!(pos.w > 0.0f && (view.orthographic || d > view.z_near))) continue;
+          const glm::vec2 c = view.orthographic ? glm::vec2(q) : glm::vec2(q) / d;
+          part.lo = glm::min(part.lo, c);
+          part.hi = glm::max(part.hi, c);
+          part.depth_max = std::max(part.depth_max, d);
+        }
+        const std::lock_guard lock(merge);
+        w.lo = glm::min(w.lo, part.lo);
+        w.hi = glm::max(w.hi, part.hi);
+        w.depth_max = std::max(w.depth_max, part.depth_max);
+      },
+      token);
+  return w;
+}
+
+std::vector<uint8_t> discontinuity(const GBuffer& g, const glm::mat4& view, int radius) {
+  std::vector<float> depth(g.pixels()), normal(3 * g.pixels());
+  for (size_t i = 0; i < g.pixels(); ++i) {
+    const glm::vec4 pos = g.position[i];
+    depth[i] = pos.w > 0.0f ? -(view * glm::vec4(glm::vec3(pos), 1.0f)).z : 0.0f;
+    for (int c = 0; c < 3; ++c) normal[3 * i + size_t(c)] = g.normal[i][c];
+  }
+  return discontinuity_mask(depth, normal, g.width, g.height, radius);
+}
+
+void hard_visibility(const GBuffer& g, const gpu::LightParams& light, const ShadowMapData* map,
+                     std::vector<float>& v, const TileRunner& run, const FrameToken& token) {
+  const bool ortho = light.shadow.y > 0.0f;
+  run.for_each_tile(
+      g.width, g.height,
+      [&](int x0, int y0, int x1, int y1) {
+        for (int y = y0; y < y1; ++y)
+          for (int x = x0; x < x1; ++x) {
+            const size_t i = size_t(y) * size_t(g.width) + size_t(x);
+            const glm::vec4 pos4 = g.position[i];
+            const glm::vec3 pos(pos4);
+            if (pos4.w > 0.0f && !render::map_owns(light, pos)) continue;  // another cube face's receiver
+            float vis = 1.0f;
+            if (pos4.w > 0.0f && map && light.shadow.x > 0.0f) {
+              const glm::vec3 n(g.normal[i]);
+              const glm::vec3 to_light = ortho ? -glm::vec3(light.direction_shape)
+                                               : glm::normalize(glm::vec3(light.position_type) - pos);
+              const float cos_t = std::clamp(std::abs(glm::dot(n, to_light)), 0.05f, 1.0f);
+              const float sin_t = std::sqrt(1.0f - cos_t * cos_t), tan_t = sin_t / cos_t;
+              const float z_p0 = -(light.shadow_view * glm::vec4(pos, 1.0f)).z;
+              const float texel = ortho ? light.shadow.z : light.shadow.z * z_p0;
+              // Normal offset plus a slope-scaled depth bias (hard_visibility.comp).
+              const glm::vec3 q = pos + n * (light.shadow.w * texel * sin_t);
+              const glm::vec4 clip = light.shadow_view_proj * glm::vec4(q, 1.0f);
+              const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+              const float z_p = -(light.shadow_view * glm::vec4(q, 1.0f)).z;
+              if (clip.w > 0.0f && std::abs(ndc.x) <= 1.0f && std::abs(ndc.y) <= 1.0f) {
+                const int size = map->resolution;
+                const int ti = std::clamp(int((ndc.x * 0.5f + 0.5f) * float(size)), 0, size - 1);
+                const int tj = std::clamp(int((ndc.y * 0.5f + 0.5f) * float(size)), 0, size - 1);
+                const float z_s = map->at(ti, tj);
+                const float bias = light.shadow.w * texel * (1.0f + std::min(tan_t, 10.0f));
+                vis = z_s < z_p - bias ? 0.0f : 1.0f;
+              }
+            }
+            v[i] = vis;
+          }
+      },
+      token);
+}
+
+void shade(const GBuffer& g, const gpu::LightParams& light, const std::vector<float>& v, ShadeBuffers& out,
+           ShadeBuffers* also, const TileRunner& run, const FrameToken& token) {
+  constexpr float kPi = std::numbers::pi_v<float>;
+  run.for_each_tile(
+      g.width, g.height,
+      [&](int x0, int y0, int x1, int y1) {
+        for (int y = y0; y < y1; ++y)
+          for (int x = x0; x < x1; ++x) {
+            const size_t i = size_t(y) * size_t(g.width) + size_t(x);
+            const glm::vec4 pos = g.position[i];
+            if (pos.w <= 0.0f) continue;
+            const glm::vec3 e = unshadowed_irradiance(light, glm::vec3(pos), glm::vec3(g.normal[i]));
+            const glm::vec3 albedo(g.albedo[i]);
+            const glm::vec3 c = albedo / kPi * e * v[i];
+            const float lum = luminance(e);
+            for (ShadeBuffers* b : {&out, also}) {
+              if (!b) continue;
+              b->radiance[i] = glm::vec4(glm::vec3(b->radiance[i]) + c, 1.0f);
+              b->weights[i] += glm::vec2(v[i] * lum, lum);
+            }
+          }
+      },
+      token);
+}
+
+}  // namespace assm::cpu

@@ -1,0 +1,56 @@
+#pragma once
+// The CPU backend's passes: every per-pixel stage of the frame after GL has
+// rasterised the G-buffer and a shadow map, on the TileRunner's threads.
+// Each is the CPU twin of a compute shader and runs the core's algorithm
+// (core/soft_visibility.h, core/screen_selection.h, core/pull_push.h,
+// core/lighting.h); the GPU passes are in native/render/.
+#include "core/frame_control.h"
+#include "core/shadow_fit.h"
+#include "cpu/frame.h"
+#include "cpu/tiles.h"
+
+namespace assm::cpu {
+
+// Section 3's min/max HSM of `h.map` (hsm.comp), and with `levels` every
+// level as a map of its min depths (section 5.1).
+void build_hierarchy(ShadowMapHierarchy& h, bool levels, const TileRunner& run, const FrameToken& token);
+
+// The receivers' window in a light view (receiver_window.comp).
+ReceiverWindow receiver_window(const GBuffer& g, const ShadowFrustum& view, const TileRunner& run,
+                               const FrameToken& token);
+
+// Section 5.2's discontinuity buffer (discontinuity.comp) for the camera
+// `view`, widened by `radius` pixels.
+std::vector<uint8_t> discontinuity(const GBuffer& g, const glm::mat4& view, int radius);
+
+struct SoftInputs {
+  int method = ASSM_METHOD_SSM;  // ASSM_METHOD_SSM, _GBP06, _PCSS or _ADAPTIVE
+  const gpu::FrameParams* frame = nullptr;
+  const gpu::LightParams* light = nullptr;
+  const ShadowMapHierarchy* map = nullptr;
+  const std::vector<uint8_t>* discontinuity = nullptr;  // null: section 5.2 off
+};
+
+struct SoftCounts {
+  uint64_t computed = 0;  // pixels whose visibility ran (section 3's penumbra, selected by 5.2)
+  uint64_t gaps = 0;      // penumbra pixels left to the pull-push
+};
+
+// Classification, selection and visibility of one shadow map's receivers
+// (penumbra_selection.comp and soft_visibility.comp): exact lit and umbra
+// values, the selected penumbra pixels computed, the others marked as gaps.
+// Pixels that another cube face owns are left as they are.
+SoftCounts soft_visibility(const GBuffer& g, const SoftInputs& in, VBuffer& out, const TileRunner& run,
+                           const FrameToken& token);
+
+// Hard shadows from the light centre (hard_visibility.comp); `map` null for
+// an unshadowed light (visibility 1).
+void hard_visibility(const GBuffer& g, const gpu::LightParams& light, const ShadowMapData* map,
+                     std::vector<float>& v, const TileRunner& run, const FrameToken& token);
+
+// Adds one light's Lambert shading with visibility `v` (shade.comp) to
+// `out`, and to `also` when given (a split light's own Visibility pass).
+void shade(const GBuffer& g, const gpu::LightParams& light, const std::vector<float>& v, ShadeBuffers& out,
+           ShadeBuffers* also, const TileRunner& run, const FrameToken& token);
+
+}  // namespace assm::cpu

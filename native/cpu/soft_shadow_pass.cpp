@@ -1,0 +1,149 @@
+// Sections 3, 4, 5.1 and 5.2 per pixel on the CPU: the twin of
+// penumbra_selection.comp followed by soft_visibility.comp, as one pass
+// (the CPU needs no packed list: the tile scheduler balances the work).
+#include "core/screen_selection.h"
+#include "cpu/passes.h"
+#include "render/light_params.h"
+
+#include <glm/geometric.hpp>
+
+#include <atomic>
+#include <cmath>
+
+namespace assm::cpu {
+namespace {
+
+// Eq. (5)'s camera terms at world point x with normal n: |n . v| / z_pe.
+double view_factor(const gpu::FrameParams& frame, const glm::vec3& x, const glm::vec3& n) {
+  const bool perspective = frame.camera_pos.w > 0.0f;
+  const glm::vec3 v = perspective ? glm::normalize(glm::vec3(frame.camera_pos) - x) : -glm::vec3(frame.camera_dir);
+  const float z_pe = perspective ? -(frame.view * glm::vec4(x, 1.0f)).z : 1.0f;
+  return std::abs(glm::dot(n, v)) / z_pe;
+}
+
+struct Pixel {
+  float v = 1.0f;
+  float weight = 1.0f;
+  glm::vec4 debug{0.0f};
+  bool computed = false, gap = false;
+};
+
+class SoftPixel {
+ public:
+  explicit SoftPixel(const SoftInputs& in)
+      : in_(in), light_(*in.light), sm_(in.map->map), hsm_(in.map->hsm), shape_(render::light_shape(light_)) {
+    tk_ = light_.adaptive.x > 0.0f ? light_.adaptive.x : 1e30;  // 0: section 5.1 off
+    params_ = {tk_, light_.adaptive.y, light_.soft_params.x, Integral(int(light_.soft_params.y))};
+  }
+
+  // penumbra_selection.comp's select_pixel, then the visibility.
+  Pixel run(int x, int y, const glm::vec4& pos, const glm::vec3& nw) const {
+    Pixel px;
+    if (!(pos.w > 0.0f && light_.shadow.x > 0.0f)) return px;
+    const Receiver r = render::light_space_receiver(light_, glm::vec3(pos), nw);
+    if (!(-r.p.z > 0.0)) return px;
+    if (in_.method == ASSM_METHOD_PCSS) {  // no classification: every receiver runs
+      px.debug = {2.0f, 0.0f, 0.0f, 1.0f};
+      px.v = float(pcss_visibility(sm_, hsm_, shape_, r));
+      px.computed = true;
+      return px;
+    }
+    const SsmResult k = classify(sm_, hsm_, shape_, r);
+    const double w = 2.0 * std::max(k.kernel_half.x, k.kernel_half.y);
+    px.debug = {float(k.cls), 0.0f, float(w), 0.0f};
+    if (k.cls != PixelClass::Penumbra) {
+      px.v = k.cls == PixelClass::Umbra ? 0.0f : 1.0f;
+      return px;
+    }
+    if (!(std::abs(light_measure(r)) > 1e-12)) return px;  // the light is below the horizon
+    px.debug.w = 1.0f;
+    AdaptiveResult level;
+    if (in_.method == ASSM_METHOD_ADAPTIVE) {
+      level = adaptive_level(sm_, hsm_, shape_, r, k, tk_);
+      px.debug.y = float(level.lambda);
+      if (!selected(x, y, pos, nw, r, k, level.z_occ)) {
+        px.debug.w = 0.0f;
+        px.weight = 0.0f;
+        px.gap = true;
+        return px;
+      }
+    }
+    px.computed = true;
+    const Integral integral = params_.integral;
+    double v = 1.0;
+    if (in_.method == ASSM_METHOD_ADAPTIVE) {
+      v = adaptive_blend(in_.map->levels, hsm_, shape_, r, k, level.lambda, params_);
+    } else if (in_.method == ASSM_METHOD_GBP06) {
+      v = gbp06_visibility(sm_, shape_, r, integral, k);
+    } else {
+      const HsmTiles tiles{&hsm_, &sm_, 0};
+      v = contour_visibility(sm_, shape_, r, k.kernel_half, params_.t, integral, nullptr, &tiles);
+    }
+    px.v = float(v);
+    return px;
+  }
+
+ private:
+  double light_measure(const Receiver& r) const {
+    const LightPlaneMeasure m{params_.integral, r.to_plane(r.p), r.plane_rot * r.n};
+    return shape_.round() ? round_light_measure(shape_.round_axes, m) : m(shape_.polygon);
+  }
+
+  // Section 5.2, eq. (4)-(6), away from the discontinuity buffer's marks.
+  bool selected(int x, int y, const glm::vec4& pos, const glm::vec3& nw, const Receiver& r, const SsmResult& k,
+                double z_occ) const {
+    const float s_min = light_.adaptive.z;
+    if (!(s_min > 0.0f) || !in_.discontinuity) return true;
+    if ((*in_.discontinuity)[size_t(y) * size_t(in_.frame->size.x) + size_t(x)]) return true;
+    // Eq. (4) with the light's smaller width (an underestimate only adds
+    // samples); without an occluder texel near p' the kernel's z_min.
+    const double zp = -r.p.z, res = sm_.resolution, tan = sm_.tan_half;
+    const double lw = 2.0 * std::min(light_.soft.y, light_.soft.z);
+    const double kw = 2.0 * std::min(k.kernel_half.x, k.kernel_half.y);
+    double s_obj = z_occ > 0.0 ? penumbra_object_size(lw, zp, z_occ) : kernel_penumbra_size(kw, zp, tan, int(res));
+    // The sun's penumbra grows as tan * (z_p - z_occ); its map is orthographic.
+    if (sm_.orthographic) s_obj = z_occ > 0.0 ? lw * (zp - z_occ) : kw * (2.0 * tan / res);
+    const double s_scr = double(in_.frame->screen.x) * s_obj * view_factor(*in_.frame, glm::vec3(pos), glm::normalize(nw));
+    return selected_by_pattern(s_scr, s_min, x, y, int(light_.adaptive.w));
+  }
+
+  const SoftInputs& in_;
+  const gpu::LightParams& light_;
+  const ShadowMapData& sm_;
+  const Hsm& hsm_;
+  LightShape shape_;
+  double tk_ = 1e30;
+  AdaptiveParams params_;
+};
+
+}  // namespace
+
+SoftCounts soft_visibility(const GBuffer& g, const SoftInputs& in, VBuffer& out, const TileRunner& run,
+                           const FrameToken& token) {
+  const SoftPixel pixel(in);
+  std::atomic<uint64_t> computed{0}, gaps{0};
+  const bool debug = !out.debug.empty();
+  run.for_each_tile(
+      g.width, g.height,
+      [&](int x0, int y0, int x1, int y1) {
+        uint64_t c = 0, gp = 0;
+        for (int y = y0; y < y1; ++y)
+          for (int x = x0; x < x1; ++x) {
+            const size_t i = size_t(y) * size_t(g.width) + size_t(x);
+            const glm::vec4 pos = g.position[i];
+            if (pos.w > 0.0f && !render::map_owns(*in.light, glm::vec3(pos))) continue;  // another face's
+            const Pixel p = pixel.run(x, y, pos, glm::vec3(g.normal[i]));
+            if (!p.gap) out.v[i] = p.v;
+            out.weight[i] = p.weight;
+            if (debug) out.debug[i] = p.debug;
+            c += p.computed;
+            gp += p.gap;
+          }
+        computed += c;
+        gaps += gp;
+      },
+      token);
+  return {computed.load(), gaps.load()};
+}
+
+}  // namespace assm::cpu

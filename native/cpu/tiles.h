@@ -1,0 +1,38 @@
+#pragma once
+// The CPU backend's scheduler: per-pixel work over screen tiles on a oneTBB
+// work-stealing arena (as Cycles' CPU device runs its kernels). Per-pixel
+// cost varies by orders of magnitude between lit pixels and wide penumbrae,
+// so tiles are small and stolen, not split evenly. Every pixel's result
+// depends on that pixel alone, so the thread count never changes an image.
+#include "core/frame_control.h"
+
+#include <functional>
+#include <memory>
+
+namespace assm::cpu {
+
+inline constexpr int kTile = 8;  // pixels per tile side
+
+class TileRunner {
+ public:
+  explicit TileRunner(int threads = 0);  // 0: every core
+  ~TileRunner();
+  TileRunner(const TileRunner&) = delete;
+  TileRunner& operator=(const TileRunner&) = delete;
+  int threads() const { return threads_; }
+
+  // f(x0, y0, x1, y1) on each tile [x0, x1) x [y0, y1) of a width x height
+  // image. Checks `token` between tiles and throws Cancelled once it is
+  // cancelled (remaining tiles are dropped); reports tiles done to it.
+  void for_each_tile(int width, int height, const std::function<void(int, int, int, int)>& f,
+                     const FrameToken& token) const;
+  // f(begin, end) over [0, n) in chunks, for work that is not per pixel.
+  void for_each(int n, const std::function<void(int, int)>& f, const FrameToken& token) const;
+
+ private:
+  struct Arena;  // a tbb::task_arena of threads_ threads
+  int threads_ = 1;
+  std::unique_ptr<Arena> arena_;
+};
+
+}  // namespace assm::cpu

@@ -1,0 +1,100 @@
+// One light part's visibility with the CPU backend: GL rasterises each
+// shadow map, which is read back once; every per-pixel stage runs on the
+// CPU's cores (native/cpu/passes.h).
+#include "core/pull_push.h"
+#include "core/shadow_fit.h"
+#include "cpu/passes.h"
+#include "render/light_params.h"
+#include "render/renderer.h"
+#include "render/renderer_frame.h"
+
+namespace assm::render {
+
+gpu::LightParams Renderer::cpu_part(Frame& f, const Light& light, size_t li) {
+  const RenderSettings& s = f.s;
+  RenderResult& r = f.r;
+  const cpu::TileRunner& run = *runner_;
+  const size_t n = g_.pixels();
+  const PartPlan plan = plan_part(s, f.soft, light);
+  const std::vector<ShadowFrustum> views = part_views(f, light, plan.reference);
+  const auto params = [&](const ShadowFrustum& fr) {
+    gpu::LightParams lp = make_light_params(light, fr, plan.shadowed, plan.soft ? f.map_size : s.shadow_map_size,
+                                            s.bias_scale, s.contour_t, int(s.integral));
+    lp.adaptive = glm::vec4(s.light_adaptive ? s.kernel_threshold : 0.0f, s.blend_width,
+                            f.screen_adaptive ? s.s_min : 0.0f, float(s.pattern_size));
+    glNamedBufferSubData(light_ubo_.id(), 0, sizeof(lp), &lp);  // the shadow-map pass reads it
+    return lp;
+  };
+  gpu::LightParams lp{};
+  v_cpu_.clear(n, plan.soft && s.want_debug && r.debug.empty());
+  if (views.empty()) return params(ShadowFrustum{});  // unshadowed: visibility 1
+  if (plan.reference) {
+    // REFERENCE stays on GL: per sample it is one rasterised map and one
+    // depth test per pixel, which llvmpipe does as fast as the CPU would.
+    params(views[0]);
+    if (!reference_) reference_ = std::make_unique<ReferencePass>();
+    {
+      TimedStage t(timers_, "visibility");
+      reference_->execute(f.scene, gpu_scene_, light, f.bounds, gbuffer_.position(), gbuffer_.normal(),
+                          light_ubo_.id(),
+                          {s.light_samples, s.shadow_map_size, s.bias_scale, int(s.integral), s.fit_to_view},
+                          f.token);
+      read_texture(reference_->v_buffer(), GL_RED, 1, v_cpu_.v);
+    }
+    f.shadow_maps += uint32_t(s.light_samples);
+    return params(views[0]);  // the centre's, for shading
+  }
+  uint64_t gaps = 0;
+  for (size_t vi = 0; vi < views.size(); ++vi) {
+    lp = params(views[vi]);
+    const int size = plan.soft ? f.map_size : s.shadow_map_size;
+    {
+      TimedStage t(timers_, "shadow_map");
+      shadow_map_.execute(f.scene, gpu_scene_, size);
+      ++f.shadow_maps;
+    }
+    {
+      TimedStage t(timers_, "readback_map");
+      map_.map.resolution = size;
+      map_.map.tan_half = lp.soft.w;
+      map_.map.orthographic = lp.shadow.y > 0.0f;
+      read_texture(shadow_map_.shadow_map(), GL_RED, 1, map_.map.depth);
+      check_gl("the shadow-map read-back");
+    }
+    f.token.check();
+    if (plan.soft) {
+      {
+        TimedStage t(timers_, "hsm");
+        cpu::build_hierarchy(map_, plan.method == Method::Adaptive, run, f.token);
+      }
+      TimedStage t(timers_, "visibility");
+      const cpu::SoftInputs in{int(plan.method), &frame_params_, &lp, &map_,
+                               f.screen_adaptive ? &f.discontinuity_cpu : nullptr};
+      const cpu::SoftCounts c = cpu::soft_visibility(g_, in, v_cpu_, run, f.token);
+      r.counters["computed_pixels"] += double(c.computed);
+      r.counters["skipped_pixels"] += double(c.gaps);
+      gaps += c.gaps;
+    } else {
+      TimedStage t(timers_, "visibility");
+      cpu::hard_visibility(g_, lp, &map_.map, v_cpu_.v, run, f.token);
+    }
+    if (int(li) == s.capture_light && vi == 0 && r.captured.resolution == 0) {
+      r.captured.params = lp;
+      r.captured.resolution = size;
+      r.captured.shadow_map = map_.map.depth;
+    }
+  }
+  if (plan.soft && f.screen_adaptive && gaps > 0) {  // nothing skipped: nothing to fill
+    TimedStage t(timers_, "pull_push");
+    v_cpu_.v = pull_push(v_cpu_.v, v_cpu_.weight, f.w, f.h);
+  }
+  if (!v_cpu_.debug.empty()) {
+    r.debug.resize(4 * n);
+    for (size_t i = 0; i < n; ++i)
+      for (int c = 0; c < 4; ++c) r.debug[4 * i + size_t(c)] = v_cpu_.debug[i][c];
+    flip_rows(r.debug, size_t(f.w), size_t(f.h), 4);
+  }
+  return lp;
+}
+
+}  // namespace assm::render

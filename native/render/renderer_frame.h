@@ -1,0 +1,77 @@
+#pragma once
+// The state of one frame that the renderer's steps share (renderer.cpp,
+// renderer_gpu.cpp, renderer_cpu.cpp): settings resolved once per frame.
+#include "render/renderer.h"
+
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+namespace assm::render {
+
+struct Renderer::Frame {
+  Frame(const Scene& sc, const Camera& cam, const RenderSettings& st, RenderResult& res, FrameToken& tok)
+      : scene(sc), camera(cam), s(st), r(res), token(tok) {}
+  const Scene& scene;
+  const Camera& camera;
+  const RenderSettings& s;
+  RenderResult& r;
+  FrameToken& token;
+  int w = 0, h = 0;
+  bool cpu = false;              // the CPU backend runs the per-pixel stages
+  bool soft = false;             // a soft method (SSM, GBP06, PCSS, ADAPTIVE)
+  bool screen_adaptive = false;  // section 5.2 on
+  int map_size = 0;              // soft maps: a power of two for the HSM
+  Bounds bounds;
+  const gl::Texture2D* discontinuity = nullptr;  // GPU: section 5.2's buffer, or the empty one
+  std::vector<uint8_t> discontinuity_cpu;        // CPU: section 5.2's buffer, empty when off
+  uint32_t shadow_maps = 0, fitted_maps = 0;
+  double fit_ratio_sum = 0.0;
+};
+
+// What one light part needs, decided once for both backends.
+struct PartPlan {
+  bool shadowed = false;   // the method shadows and the light casts shadows
+  bool reference = false;  // REFERENCE on an area light with a size
+  bool soft = false;       // a soft method on a light with a size
+  Method method = Method::None;
+};
+
+inline PartPlan plan_part(const RenderSettings& s, bool soft_method, const Light& light) {
+  PartPlan p;
+  p.shadowed = s.method != Method::None && light.cast_shadow;
+  // Soft methods need a light with a size; a point, spot or sun light of
+  // size 0 casts hard shadows with any method.
+  const bool sized = has_soft_shadows(light);
+  p.reference = s.method == Method::Reference && sized && light.type == LightType::Area;
+  p.method = s.method == Method::Reference && !p.reference ? Method::Adaptive : s.method;
+  p.soft = (soft_method || s.method == Method::Reference) && sized && !p.reference;
+  return p;
+}
+
+inline void check_gl(const char* stage) {
+  const GLenum e = glGetError();
+  if (e == GL_OUT_OF_MEMORY) throw std::runtime_error(std::string("the GPU ran out of memory during ") + stage);
+  if (e != GL_NO_ERROR) {
+    char code[16];
+    std::snprintf(code, sizeof(code), "0x%04X", unsigned(e));
+    throw std::runtime_error(std::string("GL error ") + code + " during " + stage);
+  }
+}
+
+// GL images start at the bottom row; results start at the top.
+template <class T>
+void flip_rows(std::vector<T>& data, size_t width, size_t height, size_t channels) {
+  const size_t row = width * channels;
+  for (size_t y = 0; y < height / 2; ++y)
+    std::swap_ranges(data.begin() + long(y * row), data.begin() + long((y + 1) * row),
+                     data.begin() + long((height - 1 - y) * row));
+}
+
+template <class T>
+void read_texture(const gl::Texture2D& t, GLenum format, int channels, std::vector<T>& out) {
+  out.resize(size_t(t.width()) * size_t(t.height()) * size_t(channels) * sizeof(float) / sizeof(T));
+  glGetTextureImage(t.id(), 0, format, GL_FLOAT, GLsizei(out.size() * sizeof(T)), out.data());
+}
+
+}  // namespace assm::render
