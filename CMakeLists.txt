@@ -145,7 +145,8 @@ if(ASSM_BUILD_TESTS)
     tests/cpp/render_gltest.cpp
     tests/cpp/soft_visibility_gltest.cpp
     tests/cpp/screen_adaptive_gltest.cpp
-    tests/cpp/shadow_fit_gltest.cpp)
+    tests/cpp/shadow_fit_gltest.cpp
+    tests/cpp/backend_gltest.cpp)
   target_link_libraries(assm_gl_tests PRIVATE assm_gl OpenImageIO::OpenImageIO GTest::gtest_main)
   target_compile_options(assm_gl_tests PRIVATE ${ASSM_WARNINGS})
   gtest_discover_tests(assm_gl_tests DISCOVERY_TIMEOUT 60)

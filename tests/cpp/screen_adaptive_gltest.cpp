@@ -71,10 +71,19 @@ struct ScreenAdaptiveScene {
   }
 };
 
-TEST(ScreenAdaptiveGLTest, SelectionMatchesEquation6AndThePackedListHoldsExactlyIt) {
+// Both backends select by eq. (6); the GPU's packed list (section 6) is
+// checked on the GPU backend only (the CPU's tile scheduler needs none).
+class ScreenAdaptiveGLTest : public ::testing::TestWithParam<render::Backend> {};
+
+std::string backend_name(const ::testing::TestParamInfo<render::Backend>& info) {
+  return render::to_string(info.param);
+}
+
+TEST_P(ScreenAdaptiveGLTest, SelectionMatchesEquation6AndThePackedListHoldsExactlyIt) {
   render::Device device({.debug = true});
   const ScreenAdaptiveScene sc;
-  const render::RenderSettings s = sc.settings();
+  render::RenderSettings s = sc.settings();
+  s.device = GetParam();
   const render::RenderResult r = device.render(sc.scene, sc.cam, s);
   const int W = 160, H = 160;
 
@@ -128,6 +137,8 @@ TEST(ScreenAdaptiveGLTest, SelectionMatchesEquation6AndThePackedListHoldsExactly
   EXPECT_GT(selected, penumbra / 16);
   // ...exactly where eq. (6) says, but for float rounding at thresholds.
   EXPECT_LE(mismatched, penumbra / 100) << mismatched << " of " << penumbra;
+  EXPECT_EQ(r.backend, GetParam());
+  if (GetParam() == render::Backend::Cpu) return;
 
   // The packed list: each selected pixel exactly once, either packed or in a
   // dense block; packed pixels are selected; dense blocks are dense.
@@ -171,10 +182,11 @@ TEST(ScreenAdaptiveGLTest, SelectionMatchesEquation6AndThePackedListHoldsExactly
   EXPECT_TRUE(messages.empty()) << messages.front();
 }
 
-TEST(ScreenAdaptiveGLTest, ComputedPixelsAreExactAndTheReconstructionStaysClose) {
+TEST_P(ScreenAdaptiveGLTest, ComputedPixelsAreExactAndTheReconstructionStaysClose) {
   render::Device device({.debug = true});
   const ScreenAdaptiveScene sc;
   render::RenderSettings s = sc.settings();
+  s.device = GetParam();
   const render::RenderResult sparse = device.render(sc.scene, sc.cam, s);
   s.screen_adaptive = false;
   const render::RenderResult full = device.render(sc.scene, sc.cam, s);
@@ -200,5 +212,8 @@ TEST(ScreenAdaptiveGLTest, ComputedPixelsAreExactAndTheReconstructionStaysClose)
   std::printf("pull-push RMSE over %d penumbra pixels: %.4f (%d computed)\n", n, rmse, computed);
   EXPECT_TRUE(device.take_debug_messages().empty());
 }
+
+INSTANTIATE_TEST_SUITE_P(Backends, ScreenAdaptiveGLTest,
+                         ::testing::Values(render::Backend::Gpu, render::Backend::Cpu), backend_name);
 
 }  // namespace

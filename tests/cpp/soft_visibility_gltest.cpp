@@ -42,10 +42,23 @@ Light test_light(const Case& c) {
   return l;
 }
 
-class SoftVisibilityGLTest : public ::testing::TestWithParam<Case> {};
+// Each case on both backends: the GL compute passes and the CPU backend
+// against the CPU reference of the same algorithm.
+class SoftVisibilityGLTest : public ::testing::TestWithParam<std::tuple<Case, render::Backend>> {};
 
-TEST_P(SoftVisibilityGLTest, GpuMatchesCpuReference) {
-  const Case param = GetParam();
+std::string case_name(const ::testing::TestParamInfo<std::tuple<Case, render::Backend>>& info) {
+  const auto& [c, backend] = info.param;
+  const char* types[] = {"Point", "Spot", "Sun", "Area"};
+  const char* shapes[] = {"Square", "Rectangle", "Disk", "Ellipse"};
+  std::string name = render::to_string(c.method) + "_" + (c.integral == Integral::Area ? "Area" : "Weighted") + "_" +
+                     types[int(c.type)] + (c.type == LightType::Area ? shapes[int(c.shape)] : "") + "_" +
+                     std::to_string(int(c.light_size * 100)) + "cm_map" + std::to_string(c.shadow_map_size) + "_" +
+                     render::to_string(backend);
+  return name;
+}
+
+TEST_P(SoftVisibilityGLTest, BackendMatchesCpuReference) {
+  const Case param = std::get<0>(GetParam());
   render::Device device({.debug = true});
   Scene s;
   s.add_instance({.mesh = s.add_mesh(test::square(8.0f, 0.0f))});
@@ -64,6 +77,7 @@ TEST_P(SoftVisibilityGLTest, GpuMatchesCpuReference) {
   settings.want_debug = true;
   settings.kernel_threshold = 16.0f;  // small, so that coarse HSM levels are exercised
   settings.screen_adaptive = false;   // every penumbra pixel computed (section 5.2 has its own tests)
+  settings.device = std::get<1>(GetParam());
   const Camera cam = test::top_camera(4.0f, 48);
   const render::RenderResult r = device.render(s, cam, settings);
   ASSERT_EQ(r.captured.resolution, param.shadow_map_size);
@@ -118,7 +132,7 @@ TEST_P(SoftVisibilityGLTest, GpuMatchesCpuReference) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, SoftVisibilityGLTest,
-                         ::testing::Values(Case{render::Method::Ssm, Integral::Weighted, 1.0f},
+                         ::testing::Combine(::testing::Values(Case{render::Method::Ssm, Integral::Weighted, 1.0f},
                                            Case{render::Method::Ssm, Integral::Area, 2.5f},
                                            Case{render::Method::Ssm, Integral::Weighted, 2.5f},
                                            Case{render::Method::Ssm, Integral::Weighted, 2.5f, 1024},
@@ -132,7 +146,9 @@ INSTANTIATE_TEST_SUITE_P(Methods, SoftVisibilityGLTest,
                                            Case{render::Method::Ssm, Integral::Area, 2.0f, 256, LightType::Area, AreaShape::Disk},
                                            Case{render::Method::Gbp06, Integral::Weighted, 2.0f, 256, LightType::Area, AreaShape::Disk},
                                            Case{render::Method::Gbp06, Integral::Weighted, 2.5f},
-                                           Case{render::Method::Pcss, Integral::Weighted, 2.5f}));
+                                           Case{render::Method::Pcss, Integral::Weighted, 2.5f}),
+                                            ::testing::Values(render::Backend::Gpu, render::Backend::Cpu)),
+                         case_name);
 
 }  // namespace
 

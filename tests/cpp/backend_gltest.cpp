@@ -1,0 +1,179 @@
+// The two backends of the per-pixel stages (needs EGL): the GL compute
+// passes and the CPU backend (native/cpu) render the same images, AUTO picks
+// the CPU on a software rasteriser, the CPU's image does not depend on its
+// thread count, and a cancelled CPU frame stops at once.
+#include "gl_test_scene.h"
+#include "render/device.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <future>
+#include <string>
+#include <thread>
+
+namespace {
+
+using namespace assm;
+
+// A sphere, a raised square and a floor under one light of each type.
+Scene test_scene(LightType type) {
+  Scene s;
+  s.add_instance({.mesh = s.add_mesh(test::square(8.0f, 0.0f))});
+  s.add_instance({.mesh = s.add_mesh(uv_sphere_mesh({0.3f, -0.2f, 0.9f}, 0.45f))});
+  s.add_instance({.mesh = s.add_mesh(test::square(0.6f, 1.4f, -0.6f, 0.4f))});
+  Light l = test::area_light(1.5f, 2.613f, 200.0f);
+  l.type = type;
+  if (type == LightType::Point || type == LightType::Spot) {
+    l.radius = 0.3f;
+    l.spot_size = 2.2f;
+    l.power = 500.0f;
+  } else if (type == LightType::Sun) {
+    l.angle = 0.2f;
+    l.power = 3.0f;
+    l.world = glm::rotate(l.world, 0.3f, glm::vec3(1, 0, 0));
+  }
+  s.add_light(l);
+  return s;
+}
+
+// A perspective view from the side, so that section 5.2 sees a sloped floor.
+Camera side_camera(uint32_t pixels) {
+  Camera c;
+  c.view = glm::lookAt(glm::vec3(0, -3.5f, 3.0f), glm::vec3(0, 0, 0.3f), glm::vec3(0, 0, 1));
+  c.projection = glm::perspective(0.9f, 1.0f, 0.05f, 50.0f);
+  c.width = c.height = pixels;
+  return c;
+}
+
+class BackendGLTest : public test::DeviceTest {};
+
+TEST_F(BackendGLTest, AutoPicksTheCpuOnASoftwareRasteriser) {
+  const std::string gl = device.info().renderer;
+  const bool software = gl.find("llvmpipe") != std::string::npos || gl.find("softpipe") != std::string::npos;
+  EXPECT_EQ(device.software_gl(), software) << gl;
+  const Scene s = test_scene(LightType::Area);
+  const auto r = device.render(s, side_camera(24), {.method = render::Method::Hard});
+  EXPECT_EQ(r.backend, software ? render::Backend::Cpu : render::Backend::Gpu);
+  // GPU still runs where AUTO would not pick it: the GL path keeps working.
+  const auto g = device.render(s, side_camera(24), {.method = render::Method::Hard, .device = render::Backend::Gpu});
+  EXPECT_EQ(g.backend, render::Backend::Gpu);
+  const auto c = device.render(s, side_camera(24), {.method = render::Method::Hard, .device = render::Backend::Cpu});
+  EXPECT_EQ(c.backend, render::Backend::Cpu);
+}
+
+struct BackendCase {
+  render::Method method;
+  LightType type;
+};
+
+class BackendMatchGLTest : public ::testing::TestWithParam<BackendCase> {};
+
+std::string match_name(const ::testing::TestParamInfo<BackendCase>& info) {
+  const char* types[] = {"Point", "Spot", "Sun", "Area"};
+  return render::to_string(info.param.method) + "_" + types[int(info.param.type)];
+}
+
+// Default settings (ADAPTIVE with both of section 5's strategies and its
+// pull-push, fitted maps, the automatic split): the same image pixel for
+// pixel, up to float rounding. Stated bound: 1e-4 in visibility on all but
+// 0.5% of the pixels (a receiver on a kernel or pattern threshold can fall
+// the other way in the GPU's float than in the CPU's double), and 1e-3 in
+// the mean.
+TEST_P(BackendMatchGLTest, CpuMatchesGpu) {
+  render::Device device({.debug = true});
+  const BackendCase c = GetParam();
+  const Scene s = test_scene(c.type);
+  render::RenderSettings rs{.method = c.method, .shadow_map_size = 512, .light_samples = 64};
+  rs.device = render::Backend::Gpu;
+  const auto g = device.render(s, side_camera(64), rs);
+  rs.device = render::Backend::Cpu;
+  const auto k = device.render(s, side_camera(64), rs);
+  ASSERT_EQ(g.visibility.size(), k.visibility.size());
+  int off = 0;
+  double worst = 0.0, mean = 0.0, shadowed = 0.0;
+  for (size_t i = 0; i < g.visibility.size(); ++i) {
+    const double d = std::abs(double(g.visibility[i]) - k.visibility[i]);
+    worst = std::max(worst, d);
+    off += d > 1e-4;
+    mean += double(g.visibility[i]) - k.visibility[i];
+    shadowed += g.visibility[i] < 0.99f;
+  }
+  const double n = double(g.visibility.size());
+  if (c.method != render::Method::None) {
+    EXPECT_GT(shadowed, n / 50) << "the scene must have shadows";
+  }
+  EXPECT_LE(off, int(n / 200)) << "worst " << worst;
+  EXPECT_LT(std::abs(mean / n), 1e-3);
+  // The shading (lighting.glsl against core/lighting.cpp) where the
+  // visibility agrees: within 1e-3 of the image's brightest value.
+  double radiance = 0.0, brightest = 0.0;
+  for (size_t i = 0; i < g.combined.size(); ++i) {
+    brightest = std::max(brightest, std::abs(double(g.combined[i])));
+    if (std::abs(g.visibility[i / 4] - k.visibility[i / 4]) <= 1e-4f)
+      radiance = std::max(radiance, std::abs(double(g.combined[i]) - k.combined[i]));
+  }
+  EXPECT_LT(radiance, 1e-3 * brightest);
+  std::printf("%s: %d of %d pixels over 1e-4, worst %.2e\n", match_name({GetParam(), 0}).c_str(), off, int(n), worst);
+  const auto messages = device.take_debug_messages();
+  EXPECT_TRUE(messages.empty()) << messages.front();
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Methods, BackendMatchGLTest,
+    ::testing::Values(BackendCase{render::Method::None, LightType::Area}, BackendCase{render::Method::Hard, LightType::Area},
+                      BackendCase{render::Method::Hard, LightType::Point}, BackendCase{render::Method::Ssm, LightType::Area},
+                      BackendCase{render::Method::Gbp06, LightType::Area}, BackendCase{render::Method::Pcss, LightType::Area},
+                      BackendCase{render::Method::Adaptive, LightType::Area},
+                      BackendCase{render::Method::Adaptive, LightType::Point},
+                      BackendCase{render::Method::Adaptive, LightType::Spot},
+                      BackendCase{render::Method::Adaptive, LightType::Sun},
+                      BackendCase{render::Method::Reference, LightType::Area}),
+    match_name);
+
+TEST_F(BackendGLTest, TheThreadCountDoesNotChangeTheImage) {
+  const Scene s = test_scene(LightType::Area);
+  render::RenderSettings rs{.method = render::Method::Adaptive, .shadow_map_size = 512};
+  rs.device = render::Backend::Cpu;
+  rs.threads = 1;
+  const auto one = device.render(s, side_camera(96), rs);
+  EXPECT_EQ(one.counters.at("threads"), 1.0);
+  for (int threads : {2, 3, 0}) {
+    rs.threads = threads;
+    const auto many = device.render(s, side_camera(96), rs);
+    EXPECT_GT(many.counters.at("threads"), threads == 0 ? 0.0 : double(threads) - 0.5);
+    EXPECT_EQ(one.visibility, many.visibility) << threads << " threads";  // bit-identical
+    EXPECT_EQ(one.combined, many.combined) << threads << " threads";
+  }
+}
+
+// A bound on the wait after cancel (not a speed test): a frame that takes
+// seconds on the CPU backend returns Cancelled within 0.2 s of cancel().
+TEST_F(BackendGLTest, ACancelledCpuFrameStopsWithinAFifthOfASecond) {
+  Scene s;
+  s.add_instance({.mesh = s.add_mesh(test::square(8.0f, 0.0f))});
+  s.add_instance({.mesh = s.add_mesh(uv_sphere_mesh({0.3f, -0.2f, 0.9f}, 0.45f))});
+  s.add_light(test::area_light(6.0f, 2.613f, 200.0f));
+  render::RenderSettings rs{.method = render::Method::Ssm, .shadow_map_size = 2048, .light_split = 1};
+  rs.device = render::Backend::Cpu;
+  rs.threads = 1;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto frame = device.render_async(s, side_camera(256), rs);
+  // Progress moves during the visibility stage (tiles done over all lights).
+  while (device.progress() < 0.02 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20))
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  EXPECT_GE(device.progress(), 0.02);
+  ASSERT_EQ(frame.wait_for(std::chrono::seconds(0)), std::future_status::timeout) << "the frame must still run";
+  const auto cancelled_at = std::chrono::steady_clock::now();
+  device.cancel();
+  EXPECT_THROW(frame.get(), Cancelled);
+  const double wait = std::chrono::duration<double>(std::chrono::steady_clock::now() - cancelled_at).count();
+  EXPECT_LT(wait, 0.2) << "after " << std::chrono::duration<double>(cancelled_at - t0).count() << " s";
+  // A frame after the cancel renders.
+  const auto after = device.render(test_scene(LightType::Area), side_camera(16), {.method = render::Method::Hard});
+  EXPECT_EQ(after.visibility.size(), 256u);
+}
+
+}  // namespace
