@@ -14,9 +14,9 @@ samples="${CYCLES_SAMPLES:-256}"
 mkdir -p "$out" "$cache"
 rm -f "$out"/ours_*.exr
 
-# The engine's default method 'ADAPTIVE' (the paper's full method) with a
-# 256^2 map (fitted to the view) so that llvmpipe renders it in seconds, and hard shadows from
-# the light centre as the baseline.
+# The engine's defaults: method 'ADAPTIVE' (the paper's full method) with
+# 2048^2 maps fitted to the view, on the device AUTO picks (the CPU backend
+# where GL is llvmpipe), and hard shadows from the light centre as the baseline.
 render() {  # method shadow_map_size
   echo "== Adaptive Soft Shadows render of $(basename "$scene"), method $1 =="
   "$root/tools/blender" -b "$scene" -E ADAPTIVE_SSM \
@@ -24,7 +24,7 @@ render() {  # method shadow_map_size
     -o "$out/ours_$1_" -F OPEN_EXR_MULTILAYER -f 1 > "$out/ours_$1.log" 2>&1 \
     || { cat "$out/ours_$1.log"; exit 1; }
 }
-render ADAPTIVE 256
+render ADAPTIVE 2048
 render HARD 2048
 
 key="$(cat "$scene" "$root/tools/cycles_reference.py" "$root/tools/render_setup.py" | sha256sum | cut -c1-16)"

@@ -2,11 +2,12 @@
 
     blender -b SCENE.blend --python tools/render_one.py -- --engine CYCLES|EEVEE|ADAPTIVE_SSM \\
         --out OUT.exr [--samples N] [--method M] [--no-shadows] [--scale PERCENT] \\
-        [--shadow-map-size N] [--light-samples N]
+        [--shadow-map-size N] [--light-samples N] [--device AUTO|GPU|CPU] [--resolution W H] [--warm]
 
 Writes OUT.exr (multilayer for ADAPTIVE_SSM: Combined and Visibility) and
 OUT.json with the render's wall seconds (Blender's start-up excluded) and,
-for this engine, its stats.
+for this engine, its stats. --warm renders once before the timed render
+(shader compilation, uploads and scene sync excluded from the time).
 """
 import argparse
 import json
@@ -28,10 +29,13 @@ ap.add_argument("--no-shadows", action="store_true")
 ap.add_argument("--scale", type=int)
 ap.add_argument("--shadow-map-size", type=int)
 ap.add_argument("--light-samples", type=int)
+ap.add_argument("--device", choices=["AUTO", "GPU", "CPU"])
+ap.add_argument("--resolution", type=int, nargs=2)
+ap.add_argument("--warm", action="store_true")
 a = ap.parse_args(sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else [])
 
 sc = bpy.context.scene
-render_setup.common(sc, scale=a.scale)
+render_setup.common(sc, resolution=a.resolution, scale=a.scale)
 stats_path = a.out + ".stats.json"
 if a.engine == "CYCLES":
     render_setup.cycles(sc, a.samples, no_shadows=a.no_shadows)
@@ -45,8 +49,12 @@ else:
         s.shadow_map_size = a.shadow_map_size
     if a.light_samples:
         s.light_samples = a.light_samples
+    if a.device:
+        s.device = a.device
     s.stats_path = stats_path
 render_setup.exr_output(sc, a.out, multilayer=a.engine == "ADAPTIVE_SSM")
+if a.warm:
+    bpy.ops.render.render(write_still=False)
 start = time.perf_counter()
 bpy.ops.render.render(write_still=True)
 seconds = time.perf_counter() - start

@@ -8,7 +8,7 @@ import bpy
 import numpy as np
 
 from . import export, viewport
-from .properties import render_kwargs
+from .properties import render_kwargs, render_threads
 
 PASS_VISIBILITY = "Visibility"  # all lights; "Visibility <light>" per light
 # Debug passes (scene.adaptive_ssm.debug_passes): channel of the native
@@ -134,8 +134,11 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
                                   f"{len(light_names)} lights")
             with warnings.catch_warnings(record=True) as caught:
                 warnings.simplefilter("always")
-                out = shared_context().render(native_scene, camera, **render_kwargs(settings))
+                out = self.wait_for_frame(native, native_scene, camera,
+                                          dict(render_kwargs(settings), threads=render_threads(scene)))
             notes += [str(w.message) for w in caught]
+            if out is None:  # cancelled: nothing is written
+                return
         except Exception as e:  # shown to the user, never a crash
             self.report({"ERROR"}, f"Adaptive Soft Shadows: {e}")
             return
@@ -173,6 +176,9 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
             self.end_result(result)
         self.update_progress(1.0)
         finished = time.perf_counter()
+        stats = out["stats"]
+        self.update_stats("", f"Adaptive Soft Shadows: {settings.method} on the {stats['backend']}, "
+                              f"{finished - exported:.2f} s")
 
         if settings.stats_path:
             stats = out["stats"]
@@ -181,6 +187,7 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
                 "scene": scene.name,
                 "frame": scene.frame_current,
                 "method": settings.method,
+                "backend": stats["backend"],
                 "settings": dict(render_kwargs(settings), width=width, height=height),
                 "lights": light_names,
                 "gpu_ms": stats["gpu_ms"],
@@ -198,6 +205,24 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
                     json.dump(record, f, indent=2)
             except OSError as e:
                 self.report({"WARNING"}, f"could not write stats to {path}: {e}")
+
+
+    def wait_for_frame(self, native, native_scene, camera, kwargs):
+        """Renders on the native thread while Blender's stays responsive: the
+        progress bar follows the frame, and Esc (test_break) cancels it
+        within a tile. Returns the frame, or None when cancelled."""
+        ctx = shared_context()
+        ctx.submit(native_scene, camera, **kwargs)
+        while True:
+            try:
+                out = ctx.poll(timeout=0.05)
+            except native.Cancelled:
+                return None
+            if out is not None:
+                return out
+            if self.test_break():
+                ctx.cancel()
+            self.update_progress(0.2 + 0.75 * ctx.progress)
 
 
 class AdaptiveSSMPanel:
@@ -219,6 +244,7 @@ class RENDER_PT_adaptive_ssm(AdaptiveSSMPanel, bpy.types.Panel):
         layout = self.layout
         layout.use_property_split = True
         layout.prop(s, "method")
+        layout.prop(s, "device")
         layout.prop(s, "integral")
         layout.prop(s, "contour_t")
         col = layout.column()

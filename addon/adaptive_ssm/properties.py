@@ -24,10 +24,23 @@ INTEGRALS = [
 ]
 
 
+DEVICES = [
+    ("AUTO", "Automatic", "The CPU where OpenGL is a software rasteriser (Mesa llvmpipe: render farms, "
+             "containers, machines without a GPU driver), else the GPU"),
+    ("GPU", "GPU", "Every per-pixel stage as OpenGL compute shaders"),
+    ("CPU", "CPU", "OpenGL rasterises the G-buffer and shadow maps; every other stage runs on all "
+            "render threads of the CPU"),
+]
+
+
 class AdaptiveSSMSettings(bpy.types.PropertyGroup):
     method: bpy.props.EnumProperty(
         name="Method", items=METHODS, default="ADAPTIVE",
         description="How shadows are computed")
+    device: bpy.props.EnumProperty(
+        name="Device", items=DEVICES, default="AUTO",
+        description="Where the per-pixel stages run (classification, visibility, pull-push, shading); "
+                    "the CPU follows Performance > Threads")
     shadow_map_size: bpy.props.IntProperty(
         name="Shadow Map Size", default=2048, min=16, soft_max=8192, max=16384,
         description="Texels per side of each light's shadow map (paper section 3)")
@@ -100,9 +113,15 @@ class AdaptiveSSMSettings(bpy.types.PropertyGroup):
                     "pixel counts and settings ('#' is replaced by the frame number)")
 
 
+def render_threads(scene):
+    """Blender's render threads (Performance > Threads) as the native
+    `threads` keyword: 0 (every core) in Auto-detect mode."""
+    return scene.render.threads if scene.render.threads_mode == "FIXED" else 0
+
+
 def render_kwargs(s):
     """The native Context.render() keywords for these settings."""
-    return dict(method=s.method, shadow_map_size=s.shadow_map_size, bias=s.shadow_bias,
+    return dict(method=s.method, device=s.device, shadow_map_size=s.shadow_map_size, bias=s.shadow_bias,
                 contour_t=s.contour_t, integral=s.integral, light_samples=s.light_samples,
                 kernel_threshold=s.kernel_threshold, blend_width=s.blend_width,
                 light_adaptive=s.light_adaptive, screen_adaptive=s.screen_adaptive,

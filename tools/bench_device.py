@@ -1,0 +1,130 @@
+"""The CPU and GPU backends against Cycles (a benchmark, not a test):
+
+    tools/bench_device.sh [--resolution 512] [--scenes a,b,...] [--method ADAPTIVE]
+                          [--cycles-samples 16,64] [--reference-samples 256] [--gpu-budget 120]
+                          [--out out/bench_device]
+
+Renders every bundled scene at RESOLUTION^2 with the engine's default
+settings (2048^2 maps, automatic light split) on each backend and with
+Cycles (direct light only, tools/render_setup.py) at a few sample counts,
+each once warm (shader compilation and scene sync excluded), in its own
+Blender process. Visibility RMSE is measured against a Cycles reference at
+--reference-samples of the same image (the ratio of its render with and
+without shadows; cached in out/cache/bench_device), over the pixels the
+light reaches and away from geometric edges (tools/imaging.py). A GPU
+backend frame that runs past --gpu-budget seconds is stopped and reported
+as over budget. Prints the table with frame times as ratios to Cycles at
+the first sample count, and writes OUT/metrics.json.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+import compare  # noqa: E402
+import imaging  # noqa: E402
+
+
+def render(scene, out, engine, timeout=None, **kw):
+    """compare.render with a time limit: None when the render ran past it."""
+    cmd = compare.blender_command(engine) + ["-b", scene, "--python", os.path.join(HERE, "render_one.py"), "--",
+                                             "--engine", engine, "--out", out]
+    for k, v in kw.items():
+        if v is None or v is False:
+            continue
+        flag = "--" + k.replace("_", "-")
+        cmd += [flag] if v is True else [flag] + ([str(x) for x in v] if isinstance(v, (list, tuple)) else [str(v)])
+    try:
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return None
+    if p.returncode != 0 or not os.path.exists(out + ".json"):
+        raise RuntimeError(f"{engine} failed: {(p.stderr or p.stdout)[-800:]}")
+    return json.load(open(out + ".json"))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--resolution", type=int, default=512)
+    ap.add_argument("--scenes", help="comma separated (default: every bundled scene)")
+    ap.add_argument("--method", default="ADAPTIVE")
+    ap.add_argument("--cycles-samples", default="16,64")
+    ap.add_argument("--reference-samples", type=int, default=256)
+    ap.add_argument("--gpu-budget", type=float, default=120.0, help="seconds per GPU-backend render")
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", "bench_device"))
+    a = ap.parse_args()
+    scenes_dir = os.path.join(ROOT, "blend_scenes")
+    names = a.scenes.split(",") if a.scenes else sorted(f[:-6] for f in os.listdir(scenes_dir) if f.endswith(".blend"))
+    res = (a.resolution, a.resolution)
+    cache = os.path.join(ROOT, "out", "cache", "bench_device")
+    images = os.path.join(a.out, "images")
+    os.makedirs(cache, exist_ok=True)
+    os.makedirs(images, exist_ok=True)
+    spp = [int(s) for s in a.cycles_samples.split(",") if s]
+    print(f"{a.resolution}x{a.resolution}, engine defaults, {a.method}; visibility RMSE against Cycles at "
+          f"{a.reference_samples} samples; times of one warm render each", flush=True)
+    header = ["CPU s", "GPU s"] + [f"C{n} s" for n in spp] + [f"CPU/C{spp[0]}", f"GPU/C{spp[0]}", "CPU/GPU"] + \
+             ["CPU vis", "GPU vis"] + [f"C{n} vis" for n in spp]
+    print(f"{'scene':16s}" + "".join(f"{h:>10s}" for h in header), flush=True)
+    rows = []
+    for name in names:
+        scene = os.path.join(scenes_dir, name + ".blend")
+        base = compare.digest(scene, os.path.join(HERE, "render_setup.py"), extra=f"res={res}")
+        refs = {}
+        for label, kw in (("reference", {}), ("unshadowed", {"no_shadows": True})):
+            key = f"{base}_{label}_{a.reference_samples}"
+            path = os.path.join(images, f"{name}_{label}.exr")
+            compare.cached(cache, key, path, lambda p, kw=kw: render(scene, p, "CYCLES", samples=a.reference_samples,
+                                                                      resolution=res, **kw))
+            refs[label] = imaging.read_layers(path)["Combined"]
+        mask = imaging.lit_mask(refs["unshadowed"])
+        truth = imaging.visibility_ratio(refs["reference"], refs["unshadowed"], mask)
+
+        def vis_rmse(v):
+            return float(np.sqrt(np.mean((v[mask] - truth[mask]) ** 2)))
+
+        row = {"scene": name, "resolution": a.resolution}
+        for device in ("CPU", "GPU"):
+            path = os.path.join(images, f"{name}_{device}.exr")
+            rec = render(scene, path, "ADAPTIVE_SSM", timeout=a.gpu_budget if device == "GPU" else None,
+                         method=a.method, device=device, resolution=res, warm=True)
+            if rec is None:
+                row[device] = None
+                continue
+            vis = imaging.read_layers(path)["Visibility"][..., 0]
+            row[device] = {"seconds": rec["seconds"], "vis_rmse": vis_rmse(vis),
+                           "backend": rec.get("stats", {}).get("backend"),
+                           "stage_ms": rec.get("stats", {}).get("stage_ms", {})}
+        for n in spp:
+            path = os.path.join(images, f"{name}_cycles{n}.exr")
+            rec = render(scene, path, "CYCLES", samples=n, resolution=res, warm=True)
+            image = imaging.read_layers(path)["Combined"]
+            row[f"cycles{n}"] = {"seconds": rec["seconds"],
+                                 "vis_rmse": vis_rmse(imaging.visibility_ratio(image, refs["unshadowed"], mask))}
+        rows.append(row)
+
+        def sec(k):
+            return row[k]["seconds"] if row.get(k) else None
+
+        def fmt(v, unit=""):
+            return f"{v:9.2f}{unit}" if v is not None else f"{'> budget':>10s}"
+        c0 = sec(f"cycles{spp[0]}")
+        cells = [fmt(sec("CPU")), fmt(sec("GPU"))] + [fmt(sec(f"cycles{n}")) for n in spp]
+        cells += [fmt(sec("CPU") / c0, "x"), fmt(sec("GPU") / c0 if sec("GPU") else None, "x"),
+                  fmt(sec("CPU") / sec("GPU") if sec("GPU") else None, "x")]
+        cells += [f"{row[k]['vis_rmse']:10.4f}" if row.get(k) else f"{'-':>10s}"
+                  for k in ["CPU", "GPU"] + [f"cycles{n}" for n in spp]]
+        print(f"{name:16s}" + "".join(cells), flush=True)
+    with open(os.path.join(a.out, "metrics.json"), "w") as f:
+        json.dump(rows, f, indent=2)
+    print(f"wrote {os.path.join(a.out, 'metrics.json')}")
+
+
+if __name__ == "__main__":
+    main()
