@@ -13,6 +13,21 @@
 #include <numbers>
 
 namespace assm::cpu {
+namespace {
+
+// f(i, x, y) for every pixel, tile by tile.
+template <class F>
+void for_each_pixel(const GBuffer& g, const TileRunner& run, const FrameToken& token, F&& f) {
+  run.for_each_tile(
+      g.width, g.height,
+      [&](int x0, int y0, int x1, int y1) {
+        for (int y = y0; y < y1; ++y)
+          for (int x = x0; x < x1; ++x) f(size_t(y) * size_t(g.width) + size_t(x));
+      },
+      token);
+}
+
+}  // namespace
 
 void VBuffer::clear(size_t pixels, bool debug_too) {
   v.assign(pixels, 1.0f);
@@ -73,67 +88,53 @@ std::vector<uint8_t> discontinuity(const GBuffer& g, const glm::mat4& view, int 
 void hard_visibility(const GBuffer& g, const gpu::LightParams& light, const ShadowMapData* map,
                      std::vector<float>& v, const TileRunner& run, const FrameToken& token) {
   const bool ortho = light.shadow.y > 0.0f;
-  run.for_each_tile(
-      g.width, g.height,
-      [&](int x0, int y0, int x1, int y1) {
-        for (int y = y0; y < y1; ++y)
-          for (int x = x0; x < x1; ++x) {
-            const size_t i = size_t(y) * size_t(g.width) + size_t(x);
-            const glm::vec4 pos4 = g.position[i];
-            const glm::vec3 pos(pos4);
-            if (pos4.w > 0.0f && !render::map_owns(light, pos)) continue;  // another cube face's receiver
-            float vis = 1.0f;
-            if (pos4.w > 0.0f && map && light.shadow.x > 0.0f) {
-              const glm::vec3 n(g.normal[i]);
-              const glm::vec3 to_light = ortho ? -glm::vec3(light.direction_shape)
-                                               : glm::normalize(glm::vec3(light.position_type) - pos);
-              const float cos_t = std::clamp(std::abs(glm::dot(n, to_light)), 0.05f, 1.0f);
-              const float sin_t = std::sqrt(1.0f - cos_t * cos_t), tan_t = sin_t / cos_t;
-              const float z_p0 = -(light.shadow_view * glm::vec4(pos, 1.0f)).z;
-              const float texel = ortho ? light.shadow.z : light.shadow.z * z_p0;
-              // Normal offset plus a slope-scaled depth bias (hard_visibility.comp).
-              const glm::vec3 q = pos + n * (light.shadow.w * texel * sin_t);
-              const glm::vec4 clip = light.shadow_view_proj * glm::vec4(q, 1.0f);
-              const glm::vec3 ndc = glm::vec3(clip) / clip.w;
-              const float z_p = -(light.shadow_view * glm::vec4(q, 1.0f)).z;
-              if (clip.w > 0.0f && std::abs(ndc.x) <= 1.0f && std::abs(ndc.y) <= 1.0f) {
-                const int size = map->resolution;
-                const int ti = std::clamp(int((ndc.x * 0.5f + 0.5f) * float(size)), 0, size - 1);
-                const int tj = std::clamp(int((ndc.y * 0.5f + 0.5f) * float(size)), 0, size - 1);
-                const float z_s = map->at(ti, tj);
-                const float bias = light.shadow.w * texel * (1.0f + std::min(tan_t, 10.0f));
-                vis = z_s < z_p - bias ? 0.0f : 1.0f;
-              }
-            }
-            v[i] = vis;
-          }
-      },
-      token);
+  for_each_pixel(g, run, token, [&](size_t i) {
+    const glm::vec4 pos4 = g.position[i];
+    const glm::vec3 pos(pos4);
+    if (pos4.w > 0.0f && !render::map_owns(light, pos)) return;  // another cube face's receiver
+    float vis = 1.0f;
+    if (pos4.w > 0.0f && map && light.shadow.x > 0.0f) {
+      const glm::vec3 n(g.normal[i]);
+      const glm::vec3 to_light = ortho ? -glm::vec3(light.direction_shape)
+                                       : glm::normalize(glm::vec3(light.position_type) - pos);
+      const float cos_t = std::clamp(std::abs(glm::dot(n, to_light)), 0.05f, 1.0f);
+      const float sin_t = std::sqrt(1.0f - cos_t * cos_t), tan_t = sin_t / cos_t;
+      const float z_p0 = -(light.shadow_view * glm::vec4(pos, 1.0f)).z;
+      const float texel = ortho ? light.shadow.z : light.shadow.z * z_p0;
+      // Normal offset plus a slope-scaled depth bias (hard_visibility.comp).
+      const glm::vec3 q = pos + n * (light.shadow.w * texel * sin_t);
+      const glm::vec4 clip = light.shadow_view_proj * glm::vec4(q, 1.0f);
+      const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+      const float z_p = -(light.shadow_view * glm::vec4(q, 1.0f)).z;
+      if (clip.w > 0.0f && std::abs(ndc.x) <= 1.0f && std::abs(ndc.y) <= 1.0f) {
+        const int size = map->resolution;
+        const int ti = std::clamp(int((ndc.x * 0.5f + 0.5f) * float(size)), 0, size - 1);
+        const int tj = std::clamp(int((ndc.y * 0.5f + 0.5f) * float(size)), 0, size - 1);
+        const float z_s = map->at(ti, tj);
+        const float bias = light.shadow.w * texel * (1.0f + std::min(tan_t, 10.0f));
+        vis = z_s < z_p - bias ? 0.0f : 1.0f;
+      }
+    }
+    v[i] = vis;
+  });
 }
 
 void shade(const GBuffer& g, const gpu::LightParams& light, const std::vector<float>& v, ShadeBuffers& out,
            ShadeBuffers* also, const TileRunner& run, const FrameToken& token) {
   constexpr float kPi = std::numbers::pi_v<float>;
-  run.for_each_tile(
-      g.width, g.height,
-      [&](int x0, int y0, int x1, int y1) {
-        for (int y = y0; y < y1; ++y)
-          for (int x = x0; x < x1; ++x) {
-            const size_t i = size_t(y) * size_t(g.width) + size_t(x);
-            const glm::vec4 pos = g.position[i];
-            if (pos.w <= 0.0f) continue;
-            const glm::vec3 e = unshadowed_irradiance(light, glm::vec3(pos), glm::vec3(g.normal[i]));
-            const glm::vec3 albedo(g.albedo[i]);
-            const glm::vec3 c = albedo / kPi * e * v[i];
-            const float lum = luminance(e);
-            for (ShadeBuffers* b : {&out, also}) {
-              if (!b) continue;
-              b->radiance[i] = glm::vec4(glm::vec3(b->radiance[i]) + c, 1.0f);
-              b->weights[i] += glm::vec2(v[i] * lum, lum);
-            }
-          }
-      },
-      token);
+  for_each_pixel(g, run, token, [&](size_t i) {
+    const glm::vec4 pos = g.position[i];
+    if (pos.w <= 0.0f) return;
+    const glm::vec3 e = unshadowed_irradiance(light, glm::vec3(pos), glm::vec3(g.normal[i]));
+    const glm::vec3 albedo(g.albedo[i]);
+    const glm::vec3 c = albedo / kPi * e * v[i];
+    const float lum = luminance(e);
+    for (ShadeBuffers* b : {&out, also}) {
+      if (!b) continue;
+      b->radiance[i] = glm::vec4(glm::vec3(b->radiance[i]) + c, 1.0f);
+      b->weights[i] += glm::vec2(v[i] * lum, lum);
+    }
+  });
 }
 
 }  // namespace assm::cpu

@@ -159,6 +159,35 @@ std::vector<ShadowFrustum> Renderer::part_views(Frame& f, const Light& light, bo
   return views;
 }
 
+gpu::LightParams Renderer::part_params(const Frame& f, const Light& light, const ShadowFrustum& view) {
+  const RenderSettings& s = f.s;
+  const PartPlan plan = plan_part(s, f.soft, light);
+  gpu::LightParams lp = make_light_params(light, view, plan.shadowed, plan.soft ? f.map_size : s.shadow_map_size,
+                                          s.bias_scale, s.contour_t, int(s.integral));
+  lp.adaptive = glm::vec4(s.light_adaptive ? s.kernel_threshold : 0.0f, s.blend_width,
+                          f.screen_adaptive ? s.s_min : 0.0f, float(s.pattern_size));
+  glNamedBufferSubData(light_ubo_.id(), 0, sizeof(lp), &lp);
+  return lp;
+}
+
+gpu::LightParams Renderer::reference_part(Frame& f, const Light& light, const ShadowFrustum& centre) {
+  // Per sample one rasterised map and one depth test per pixel: llvmpipe
+  // does that as fast as the CPU would, so REFERENCE stays on GL.
+  const RenderSettings& s = f.s;
+  part_params(f, light, centre);
+  if (!reference_) reference_ = std::make_unique<ReferencePass>();
+  {
+    TimedStage t(timers_, "visibility");
+    reference_->execute(f.scene, gpu_scene_, light, f.bounds, gbuffer_.position(), gbuffer_.normal(),
+                        light_ubo_.id(),
+                        {s.light_samples, s.shadow_map_size, s.bias_scale, int(s.integral), s.fit_to_view}, f.token);
+    if (f.cpu) read_texture(reference_->v_buffer(), GL_RED, 1, v_cpu_.v);
+  }
+  v_gl_ = &reference_->v_buffer();
+  f.shadow_maps += uint32_t(s.light_samples);
+  return part_params(f, light, centre);  // the centre's again, for shading
+}
+
 void Renderer::read_gbuffer(const Frame& f) {
   TimedStage t(timers_, "readback_gbuffer");
   g_.width = f.w;

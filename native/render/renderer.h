@@ -127,6 +127,12 @@ class Renderer {
   gpu::LightParams gpu_part(Frame& f, const Light& light, size_t li);
   gpu::LightParams cpu_part(Frame& f, const Light& light, size_t li);
   std::vector<ShadowFrustum> part_views(Frame& f, const Light& light, bool reference);
+  // The part's LightParams for one view, also written to the light UBO
+  // (the GL passes, the shadow-map pass included, read it there).
+  gpu::LightParams part_params(const Frame& f, const Light& light, const ShadowFrustum& view);
+  // REFERENCE's hard shadow maps over an area light (GL on both backends);
+  // returns the centre's parameters, for shading.
+  gpu::LightParams reference_part(Frame& f, const Light& light, const ShadowFrustum& centre);
   ReceiverWindow receiver_window(const Frame& f, const ShadowFrustum& view);
   void read_gbuffer(const Frame& f);
   void compose(Frame& f, const gpu::LightParams& shading, bool split);

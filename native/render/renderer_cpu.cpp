@@ -17,36 +17,13 @@ gpu::LightParams Renderer::cpu_part(Frame& f, const Light& light, size_t li) {
   const size_t n = g_.pixels();
   const PartPlan plan = plan_part(s, f.soft, light);
   const std::vector<ShadowFrustum> views = part_views(f, light, plan.reference);
-  const auto params = [&](const ShadowFrustum& fr) {
-    gpu::LightParams lp = make_light_params(light, fr, plan.shadowed, plan.soft ? f.map_size : s.shadow_map_size,
-                                            s.bias_scale, s.contour_t, int(s.integral));
-    lp.adaptive = glm::vec4(s.light_adaptive ? s.kernel_threshold : 0.0f, s.blend_width,
-                            f.screen_adaptive ? s.s_min : 0.0f, float(s.pattern_size));
-    glNamedBufferSubData(light_ubo_.id(), 0, sizeof(lp), &lp);  // the shadow-map pass reads it
-    return lp;
-  };
   gpu::LightParams lp{};
   v_cpu_.clear(n, plan.soft && s.want_debug && r.debug.empty());
-  if (views.empty()) return params(ShadowFrustum{});  // unshadowed: visibility 1
-  if (plan.reference) {
-    // REFERENCE stays on GL: per sample it is one rasterised map and one
-    // depth test per pixel, which llvmpipe does as fast as the CPU would.
-    params(views[0]);
-    if (!reference_) reference_ = std::make_unique<ReferencePass>();
-    {
-      TimedStage t(timers_, "visibility");
-      reference_->execute(f.scene, gpu_scene_, light, f.bounds, gbuffer_.position(), gbuffer_.normal(),
-                          light_ubo_.id(),
-                          {s.light_samples, s.shadow_map_size, s.bias_scale, int(s.integral), s.fit_to_view},
-                          f.token);
-      read_texture(reference_->v_buffer(), GL_RED, 1, v_cpu_.v);
-    }
-    f.shadow_maps += uint32_t(s.light_samples);
-    return params(views[0]);  // the centre's, for shading
-  }
+  if (views.empty()) return part_params(f, light, ShadowFrustum{});  // unshadowed: visibility 1
+  if (plan.reference) return reference_part(f, light, views[0]);
   uint64_t gaps = 0;
   for (size_t vi = 0; vi < views.size(); ++vi) {
-    lp = params(views[vi]);
+    lp = part_params(f, light, views[vi]);
     const int size = plan.soft ? f.map_size : s.shadow_map_size;
     {
       TimedStage t(timers_, "shadow_map");

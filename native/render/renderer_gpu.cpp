@@ -11,45 +11,23 @@ gpu::LightParams Renderer::gpu_part(Frame& f, const Light& light, size_t li) {
   RenderResult& r = f.r;
   const PartPlan plan = plan_part(s, f.soft, light);
   const std::vector<ShadowFrustum> views = part_views(f, light, plan.reference);
-  const auto params = [&](const ShadowFrustum& fr) {
-    gpu::LightParams lp = make_light_params(light, fr, plan.shadowed, plan.soft ? f.map_size : s.shadow_map_size,
-                                            s.bias_scale, s.contour_t, int(s.integral));
-    lp.adaptive = glm::vec4(s.light_adaptive ? s.kernel_threshold : 0.0f, s.blend_width,
-                            f.screen_adaptive ? s.s_min : 0.0f, float(s.pattern_size));
-    glNamedBufferSubData(light_ubo_.id(), 0, sizeof(lp), &lp);
-    return lp;
-  };
   gpu::LightParams lp{};
   if (views.empty()) {
-    lp = params(ShadowFrustum{});  // unshadowed: the pass writes 1 everywhere
+    lp = part_params(f, light, ShadowFrustum{});  // unshadowed: the pass writes 1 everywhere
     TimedStage t(timers_, "visibility");
     hard_visibility_.clear(f.w, f.h);
     hard_visibility_.execute(gbuffer_.position(), gbuffer_.normal(), no_shadow_map_);
     v_gl_ = &hard_visibility_.v_buffer();
     return lp;
   }
-  if (plan.reference) {
-    params(views[0]);
-    if (!reference_) reference_ = std::make_unique<ReferencePass>();
-    {
-      TimedStage t(timers_, "visibility");
-      reference_->execute(f.scene, gpu_scene_, light, f.bounds, gbuffer_.position(), gbuffer_.normal(),
-                          light_ubo_.id(),
-                          {s.light_samples, s.shadow_map_size, s.bias_scale, int(s.integral), s.fit_to_view},
-                          f.token);
-    }
-    lp = params(views[0]);  // the centre's again, for shading
-    v_gl_ = &reference_->v_buffer();
-    f.shadow_maps += uint32_t(s.light_samples);
-    return lp;
-  }
+  if (plan.reference) return reference_part(f, light, views[0]);
   if (plan.soft) soft_buffers_.clear(f.w, f.h);
   else hard_visibility_.clear(f.w, f.h);
   uint32_t gaps = 0;
   // One view per shadow map (six cube faces for a point light), each
   // shading the receivers it owns.
   for (size_t vi = 0; vi < views.size(); ++vi) {
-    lp = params(views[vi]);
+    lp = part_params(f, light, views[vi]);
     {
       TimedStage t(timers_, "shadow_map");
       shadow_map_.execute(f.scene, gpu_scene_, plan.soft ? f.map_size : s.shadow_map_size);
