@@ -41,11 +41,48 @@ void ShadeBuffers::clear(size_t pixels) {
 }
 
 void build_hierarchy(ShadowMapHierarchy& h, bool levels, const TileRunner& run, const FrameToken& token) {
-  h.hsm = allocate_hsm(h.map);
-  for (int l = 1; l <= h.hsm.top(); ++l)
-    run.for_each(h.hsm.size[size_t(l)], [&](int j0, int j1) { reduce_hsm_rows(h.hsm, l, j0, j1); }, token);
-  h.levels.clear();
-  if (levels) h.levels = hsm_level_maps(h.map, h.hsm);
+  // The buffers live on from map to map (a 2048^2 HSM is 43 MB): sized
+  // once, then filled in place, row bands in parallel.
+  const int r = h.map.resolution;
+  Hsm& hsm = h.hsm;
+  if (hsm.size.empty() || hsm.size[0] != r) {
+    hsm = Hsm{};
+    for (int n = r;; n = (n + 1) / 2) {
+      hsm.size.push_back(n);
+      hsm.level.emplace_back(size_t(n) * size_t(n));
+      if (n == 1) break;
+    }
+  }
+  run.for_each(
+      r,
+      [&](int j0, int j1) {
+        for (size_t k = size_t(j0) * size_t(r); k < size_t(j1) * size_t(r); ++k)
+          hsm.level[0][k] = glm::vec2(h.map.depth[k]);
+      },
+      token);
+  for (int l = 1; l <= hsm.top(); ++l)
+    run.for_each(hsm.size[size_t(l)], [&](int j0, int j1) { reduce_hsm_rows(hsm, l, j0, j1); }, token);
+  if (!levels) return;
+  // Section 5.1 reads coarse levels as maps of their min depths.
+  h.levels.resize(hsm.size.size());
+  h.levels[0].resolution = r;
+  h.levels[0].tan_half = h.map.tan_half;
+  h.levels[0].orthographic = h.map.orthographic;
+  h.levels[0].depth = h.map.depth;  // level 0 is the map itself (a copy into a kept buffer)
+  for (int l = 1; l <= hsm.top(); ++l) {
+    ShadowMapData& m = h.levels[size_t(l)];
+    const int n = hsm.size[size_t(l)];
+    m.resolution = n;
+    m.tan_half = h.map.tan_half;
+    m.orthographic = h.map.orthographic;
+    m.depth.resize(size_t(n) * size_t(n));
+    run.for_each(
+        n,
+        [&](int j0, int j1) {
+          for (size_t k = size_t(j0) * size_t(n); k < size_t(j1) * size_t(n); ++k) m.depth[k] = hsm.level[size_t(l)][k].x;
+        },
+        token);
+  }
 }
 
 ReceiverWindow receiver_window(const GBuffer& g, const ShadowFrustum& view, const TileRunner& run,
