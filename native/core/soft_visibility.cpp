@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -61,6 +62,36 @@ glm::vec2 level_bounds(const Hsm& hsm, int l, const KernelBox& k) {
     }
   return b;
 }
+
+// Receiver::occluded_by for one receiver and map with the receiver's terms
+// hoisted out of the kernel walk (the CPU backend's hot loop): the sample of
+// depth z at texel (i, j), s = (x tan z', y tan z', -z) with z' = z (1 for
+// an orthographic map), occludes p when z < z_p - bias and n.(s - p) > bias,
+// that is (n_x tan x + n_y tan y) z' - n_z z > bias + n.p.
+class OcclusionTest {
+ public:
+  OcclusionTest(const ShadowMapData& sm, const Receiver& r)
+      : depth_(sm.depth.data()), res_(sm.resolution), ortho_(sm.orthographic), z_limit_(-r.p.z - r.bias),
+        kx_(r.n.x * sm.tan_half), ky_(r.n.y * sm.tan_half), nz_(r.n.z), plane_(r.bias + glm::dot(r.n, r.p)) {}
+  bool operator()(int i, int j) const {
+    if (unsigned(i) >= unsigned(res_) || unsigned(j) >= unsigned(res_)) return false;  // +inf outside
+    const double z = depth_[size_t(j) * size_t(res_) + size_t(i)];
+    if (!(z < z_limit_)) return false;
+    return above(i, j, z);
+  }
+  // Whether the sample of texel (i, j) at depth z is above p's tangent plane.
+  bool above(int i, int j, double z) const {
+    const double x = (i + 0.5) / res_ * 2.0 - 1.0, y = (j + 0.5) / res_ * 2.0 - 1.0;
+    return (kx_ * x + ky_ * y) * (ortho_ ? 1.0 : z) - nz_ * z > plane_;
+  }
+  double z_limit() const { return z_limit_; }
+
+ private:
+  const float* depth_;
+  int res_;
+  bool ortho_;
+  double z_limit_, kx_, ky_, nz_, plane_;
+};
 
 unsigned block_mask(const ShadowMapData& sm, const Receiver& r, int i, int j) {
   return unsigned(r.occluded_by(sm, i, j)) | unsigned(r.occluded_by(sm, i + 1, j)) << 1 |
@@ -198,27 +229,37 @@ SsmResult ssm_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightSha
   return res;
 }
 
-bool HsmTiles::uniform(const Receiver& r, glm::ivec2 t0) const {
-  const int top = hsm->top(), l = std::min(level + 3, top), d = l - level;
-  const glm::ivec2 lo = t0 >> d, hi = (t0 + 8) >> d;
-  glm::vec2 b(kInf, -kInf);
+namespace {
+
+// True when every block of the size x size tile (a power of two) whose
+// lower-left block is t0 has mask 0, or every one mask 15: HSM level
+// `level` + log2(size) holds the tile's size + 1 samples per side in 2x2
+// texels (more where the HSM's top clamps it: still a bound).
+bool uniform_tile(const HsmTiles& tiles, const OcclusionTest& occludes, glm::ivec2 t0, int size) {
+  const Hsm& hsm = *tiles.hsm;
+  const int top = hsm.top(), l = std::min(tiles.level + std::countr_zero(unsigned(size)), top);
+  const int d = l - tiles.level, n = hsm.size[size_t(l)];
+  const glm::ivec2 lo = glm::max(t0 >> d, glm::ivec2(0)), hi = glm::min((t0 + size) >> d, glm::ivec2(n - 1));
+  const std::vector<glm::vec2>& level = hsm.level[size_t(l)];
+  float lo_z = kInf, hi_z = -kInf;
+  // Texels outside the map are +inf: never occluding.
+  if ((t0 >> d) != lo || ((t0 + size) >> d) != hi) hi_z = kInf;
   for (int j = lo.y; j <= hi.y; ++j)
     for (int i = lo.x; i <= hi.x; ++i) {
-      const glm::vec2 v = hsm->at(l, i, j);
-      b = {std::min(b.x, v.x), std::max(b.y, v.y)};
+      const glm::vec2 v = level[size_t(j) * size_t(n) + size_t(i)];
+      lo_z = std::min(lo_z, v.x);
+      hi_z = std::max(hi_z, v.y);
     }
-  const double zp = -r.p.z;
-  if (!(b.x < zp - r.bias)) return true;   // no sample occludes: every mask 0
-  if (!(b.y < zp - r.bias)) return false;  // some sample is not closer
+  if (!(lo_z < occludes.z_limit())) return true;   // no sample occludes: every mask 0
+  if (!(hi_z < occludes.z_limit())) return false;  // some sample is not closer
   // Every sample above p's tangent plane too (every mask 15): n.(s - p) is
   // multilinear in x, y and depth, so the box's 8 corners bound it.
-  for (int k = 0; k < 8; ++k) {
-    const int ci = t0.x + (k & 1) * 8, cj = t0.y + ((k >> 1) & 1) * 8;
-    const double z = (k & 4) ? b.y : b.x;
-    if (!(glm::dot(r.n, map->sample_position(ci, cj, z) - r.p) > r.bias)) return false;
-  }
+  for (int k = 0; k < 8; ++k)
+    if (!occludes.above(t0.x + (k & 1) * size, t0.y + ((k >> 1) & 1) * size, (k & 4) ? hi_z : lo_z)) return false;
   return true;
 }
+
+}  // namespace
 
 double contour_visibility(const ShadowMapData& sm, const LightShape& light, const Receiver& r,
                           const glm::dvec2& kernel_half, float t, Integral integral, int* edge_count,
@@ -248,30 +289,33 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
     const double s = sm.orthographic ? 1.0 : z;
     return back_project(r, {x * sm.tan_half * s, y * sm.tan_half * s, -z});
   };
-  // The kernel's blocks in tiles of 8x8, as the GLSL walks them: a tile
+  // The kernel's blocks as a quadtree of tiles from 8x8 blocks down: a tile
   // whose samples all pass or all fail the occlusion test has no contour
-  // edge (tile_state), and along a row the blocks share a column of samples.
-  const int ti0 = bi0 & ~7, tj0 = bj0 & ~7;
-  for (int tj = tj0; tj <= bj1; tj += 8)
-    for (int ti = ti0; ti <= bi1; ti += 8) {
-      if (tiles && tiles->uniform(r, {ti, tj})) continue;
-      for (int j = std::max(tj, bj0); j <= std::min(tj + 7, bj1); ++j) {
-        const int i_lo = std::max(ti, bi0), i_hi = std::min(ti + 7, bi1);
-        unsigned left = unsigned(r.occluded_by(sm, i_lo, j)) | unsigned(r.occluded_by(sm, i_lo, j + 1)) << 3;
-        for (int i = i_lo; i <= i_hi; ++i) {
-          const unsigned mask =
-              left | unsigned(r.occluded_by(sm, i + 1, j)) << 1 | unsigned(r.occluded_by(sm, i + 1, j + 1)) << 2;
-          left = (mask >> 1 & 1u) | (mask >> 2 & 1u) << 3;
-          if (mask == 0u || mask == 15u) continue;
-          const int n = contour_edges(mask, t, edges);
-          for (int e = 0; e < n; ++e) {
-            const ContourEdge& ce = edges[size_t(e)];
-            visible += edge_measure(lift(i, j, ce.a, ce.holder_a), lift(i, j, ce.b, ce.holder_b), light, measure);
-            ++count;
-          }
-        }
-      }
+  // edge (HsmTiles::uniform, the GLSL's tile_is_empty/_full at 8x8).
+  const OcclusionTest occludes(sm, r);
+  const auto block = [&](int i, int j) {
+    const unsigned mask = unsigned(occludes(i, j)) | unsigned(occludes(i + 1, j)) << 1 |
+                          unsigned(occludes(i + 1, j + 1)) << 2 | unsigned(occludes(i, j + 1)) << 3;
+    if (mask == 0u || mask == 15u) return;
+    const int n = contour_edges(mask, t, edges);
+    for (int e = 0; e < n; ++e) {
+      const ContourEdge& ce = edges[size_t(e)];
+      visible += edge_measure(lift(i, j, ce.a, ce.holder_a), lift(i, j, ce.b, ce.holder_b), light, measure);
+      ++count;
     }
+  };
+  const auto tile = [&](auto&& self, glm::ivec2 t0, int size) -> void {
+    if (t0.x > bi1 || t0.y > bj1 || t0.x + size <= bi0 || t0.y + size <= bj0) return;  // outside the kernel
+    if (tiles && uniform_tile(*tiles, occludes, t0, size)) return;
+    if (size > 4) {
+      for (int k = 0; k < 4; ++k) self(self, t0 + glm::ivec2((k & 1) * size / 2, (k >> 1) * size / 2), size / 2);
+      return;
+    }
+    for (int j = std::max(t0.y, bj0); j <= std::min(t0.y + size - 1, bj1); ++j)
+      for (int i = std::max(t0.x, bi0); i <= std::min(t0.x + size - 1, bi1); ++i) block(i, j);
+  };
+  for (int tj = bj0 & ~7; tj <= bj1; tj += 8)
+    for (int ti = bi0 & ~7; ti <= bi1; ti += 8) tile(tile, {ti, tj}, 8);
   if (edge_count) *edge_count = count;
   // The centre test works in the image, the integration on the light plane;
   // where an edge near p' joins samples of different depths they can

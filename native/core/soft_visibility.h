@@ -106,16 +106,14 @@ SsmResult classify(const ShadowMapData& sm, const Hsm& hsm, const LightShape& li
 SsmResult ssm_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light,
                          const Receiver& r, float t, Integral integral);
 
-// HSM level `level` + 3 as bounds of 8x8 tiles of blocks of the map that
-// holds level `level`'s texels: a tile whose samples are all unoccluded, or
-// all occluding, adds no contour edge (the GLSL's tile_is_empty/_full).
+// HSM levels above `level` as bounds of square tiles of blocks of the map
+// that holds level `level`'s texels: a tile whose samples are all
+// unoccluded, or all occluding, adds no contour edge (the GLSL's
+// tile_is_empty/_full, for 8x8 tiles; the CPU also tests 4x4 ones).
 struct HsmTiles {
   const Hsm* hsm = nullptr;
   const ShadowMapData* map = nullptr;  // the level's texels
   int level = 0;
-  // True when every block of the tile whose lower-left block is t0 has
-  // mask 0 or every one mask 15 for receiver r.
-  bool uniform(const Receiver& r, glm::ivec2 t0) const;
 };
 
 // The contour and radial integration of section 4 on any map (a level of
