@@ -37,6 +37,9 @@ class ViewportSession:
     def __init__(self, engine, native):
         self.native = native
         self.ctx = native.Context()
+        # Previews render on a context of their own: alternating sizes on one
+        # would reallocate its G-buffer, shadow map and HSM every frame.
+        self.preview_ctx = None
         self.exporter = export.Exporter(native)
         self.engine_ref = weakref.ref(engine)
         self.scene_version = 0
@@ -103,7 +106,9 @@ class ViewportSession:
         if divisor > 1:  # the cheap frame: smaller maps too
             settings = dict(settings, shadow_map_size=min(settings["shadow_map_size"], 512))
         try:
-            self.ctx.submit(self.exporter.scene, camera, **settings)
+            if divisor > 1 and self.preview_ctx is None:
+                self.preview_ctx = self.native.Context()
+            self.context_for(divisor).submit(self.exporter.scene, camera, **settings)
         except Exception as e:  # shown in the viewport, never a crash
             self.error = str(e)
             log("error", message=self.error)
@@ -111,11 +116,14 @@ class ViewportSession:
         self.in_flight = (key, divisor, time.perf_counter())
         log("submit", divisor=divisor, width=w, height=h)
 
+    def context_for(self, divisor):
+        return self.ctx if divisor == 1 else self.preview_ctx
+
     def collect(self):
         if self.in_flight is None:
             return
         try:
-            out = self.ctx.poll()
+            out = self.context_for(self.in_flight[1]).poll()
         except Exception as e:
             self.error = str(e)
             self.in_flight = None
@@ -129,7 +137,7 @@ class ViewportSession:
         self.upload(out["combined"])
         self.shown = (key, divisor)
         log("frame", divisor=divisor, ms=self.frame_ms, width=out["combined"].shape[1],
-            height=out["combined"].shape[0])
+            height=out["combined"].shape[0], backend=out["stats"]["backend"], stage_ms=out["stats"]["stage_ms"])
 
     def upload(self, combined):
         import gpu
@@ -177,10 +185,13 @@ class ViewportSession:
             if s is None or s.closed:
                 return None
             engine = s.engine_ref()
-            try:
-                engine.tag_redraw()
-            except (ReferenceError, AttributeError):
-                return None
+            # Redraw only when there is something new to show: on a software
+            # GL a viewport redraw costs the render threads their cores.
+            if s.in_flight is None or s.context_for(s.in_flight[1]).ready:
+                try:
+                    engine.tag_redraw()
+                except (ReferenceError, AttributeError):
+                    return None
             if s.in_flight is None and s.shown is not None and s.shown[1] == 1:
                 s._timer = None
                 return None
@@ -201,5 +212,7 @@ class ViewportSession:
                 bpy.app.timers.unregister(self._timer)
             self._timer = None
         self.ctx.close()
+        if self.preview_ctx is not None:
+            self.preview_ctx.close()
         self.texture = None
         log("closed")

@@ -99,6 +99,10 @@ class Context {
   }
 
   bool busy() const { return pending_.valid(); }
+  // Whether the submitted frame has finished (poll() would return it).
+  bool ready() const {
+    return pending_.valid() && pending_.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+  }
 
   // From any Python thread: the frame in flight (render() on another
   // thread, or the submitted one) stops and raises Cancelled.
@@ -201,6 +205,8 @@ void bind_context(py::module_& m) {
            "The submitted frame as render() returns it once finished (waiting up to timeout seconds), "
            "else None; rethrows its error.")
       .def_property_readonly("busy", &Context::busy, "Whether a submitted frame has not been polled yet.")
+      .def_property_readonly("ready", &Context::ready,
+                             "Whether the submitted frame has finished, so that poll() returns it at once.")
       .def("cancel", &Context::cancel,
            "Stops the frame in flight (render() from another thread, or the submitted frame) between tiles "
            "or dispatches: it raises Cancelled. Frames started later are not affected.")

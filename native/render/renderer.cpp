@@ -352,20 +352,20 @@ void Renderer::finish(Frame& f) {
   const RenderSettings& s = f.s;
   const auto t1 = std::chrono::steady_clock::now();
   const size_t n = size_t(f.w) * size_t(f.h);
-  std::vector<glm::vec4> position, radiance, normal;
-  std::vector<glm::vec2> weights;
-  if (f.cpu) {
-    position = g_.position;
-    radiance = shade_cpu_.radiance;
-    weights = shade_cpu_.weights;
-    normal = g_.normal;
-  } else {
-    read_texture(shade_.radiance(), GL_RGBA, 4, radiance);
-    read_texture(shade_.weights(), GL_RG, 2, weights);
-    read_texture(gbuffer_.position(), GL_RGBA, 4, position);
-    if (s.want_normal) read_texture(gbuffer_.normal(), GL_RGBA, 4, normal);
+  // The CPU backend's buffers are read in place; the GPU's are read back.
+  std::vector<glm::vec4> gpu_position, gpu_radiance, gpu_normal;
+  std::vector<glm::vec2> gpu_weights;
+  if (!f.cpu) {
+    read_texture(shade_.radiance(), GL_RGBA, 4, gpu_radiance);
+    read_texture(shade_.weights(), GL_RG, 2, gpu_weights);
+    read_texture(gbuffer_.position(), GL_RGBA, 4, gpu_position);
+    if (s.want_normal) read_texture(gbuffer_.normal(), GL_RGBA, 4, gpu_normal);
     check_gl("read-back");
   }
+  const std::vector<glm::vec4>& position = f.cpu ? g_.position : gpu_position;
+  const std::vector<glm::vec4>& radiance = f.cpu ? shade_cpu_.radiance : gpu_radiance;
+  const std::vector<glm::vec4>& normal = f.cpu ? g_.normal : gpu_normal;
+  const std::vector<glm::vec2>& weights = f.cpu ? shade_cpu_.weights : gpu_weights;
   r.gpu_ms = timers_.collect();
   r.stage_ms = timers_.take_stage_ms();
 

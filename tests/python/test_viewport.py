@@ -42,6 +42,8 @@ def test_viewport_matches_f12_and_follows_edits(tmp_path):
     print(f"first full frame {r['first_full_frame_s']:.2f} s; after moving {r['move']['object']}: first frame "
           f"{r['move']['first_frame_s']:.2f} s, full {r['move']['full_frame_s']:.2f} s; after a view change: "
           f"full {r['view']['full_frame_s']:.2f} s")
+    print(f"after the move, frames (s after it, divisor, ms from submit): {r['move']['frames']}, "
+          f"submitted at {r['move']['submits']}")
 
     # The viewport's camera frame against F12 at the same size (display-referred PNGs).
     shot, f12 = read_png(r["viewport_shot"]), read_png(r["f12"])

@@ -103,7 +103,10 @@ def steps():
     syncs = [e for e in viewport_log() if e[0] > t_move and e[1] == "sync"]
     frames = [e for e in viewport_log() if e[0] > t_move and e[1] == "frame"]
     result["move"] = {"object": obj.name, "syncs": [e[2] for e in syncs],
-                      "first_frame_s": frames[0][0] - t_move, "full_frame_s": full_frames_since(t_move)[0][0] - t_move}
+                      "first_frame_s": frames[0][0] - t_move, "full_frame_s": full_frames_since(t_move)[0][0] - t_move,
+                      "frames": [(round(e[0] - t_move, 3), e[2]["divisor"], round(e[2]["ms"]), e[2]["backend"],
+                                  {k: round(v) for k, v in e[2]["stage_ms"].items()}) for e in frames],
+                      "submits": [round(e[0] - t_move, 3) for e in viewport_log() if e[0] > t_move and e[1] == "submit"]}
     result["moved_shot"] = screenshot("moved.png")
 
     # Change the view only (leave the camera, zoom out): a new frame, no export.
