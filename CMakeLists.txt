@@ -105,6 +105,7 @@ add_library(assm_gl STATIC
   native/render/renderer_gpu.cpp
   native/render/renderer_cpu.cpp
   native/render/device.cpp
+  native/render/driver_workarounds.cpp
   ${ASSM_EMBEDDED})
 target_include_directories(assm_gl PUBLIC ${CMAKE_SOURCE_DIR}/native)
 target_link_libraries(assm_gl PUBLIC assm_cpu assm_core PkgConfig::EPOXY Threads::Threads)

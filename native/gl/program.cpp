@@ -43,8 +43,11 @@ std::string expand(const std::string& name, int depth) {
   return out;
 }
 
+thread_local Defines t_thread_defines;
+
 Shader compile(GLenum stage, const std::string& file, const Defines& defines) {
   std::string src = "#version 450 core\n";
+  for (const auto& [key, value] : t_thread_defines) src += "#define " + key + " " + value + "\n";
   for (const auto& [key, value] : defines) src += "#define " + key + " " + value + "\n";
   src += "#line 1\n" + shader_source(file);
   Shader shader(glCreateShader(stage));
@@ -83,6 +86,8 @@ Program link(std::initializer_list<const Shader*> shaders, const std::string& wh
 }  // namespace
 
 std::string shader_source(const std::string& name) { return expand(name, 0); }
+
+void set_thread_defines(const Defines& defines) { t_thread_defines = defines; }
 
 Program make_compute_program(const std::string& file, const Defines& defines) {
   const Shader cs = compile(GL_COMPUTE_SHADER, file, defines);

@@ -14,6 +14,11 @@ namespace assm::gl {
 
 using Defines = std::vector<std::pair<std::string, std::string>>;
 
+// #defines prepended to every shader built on the calling thread (each
+// render thread owns one GL context): the driver workarounds of that
+// context (render/driver_workarounds.h). Set before building programs.
+void set_thread_defines(const Defines& defines);
+
 // The source of one shader file with includes expanded; throws if missing.
 std::string shader_source(const std::string& name);
 

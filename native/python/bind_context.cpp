@@ -220,6 +220,9 @@ void bind_context(py::module_& m) {
       .def_property_readonly("platform", [](Context& c) { return c.device().info().platform; })
       .def_property_readonly("gl_renderer", [](Context& c) { return c.device().info().renderer; })
       .def_property_readonly("gl_version", [](Context& c) { return c.device().info().version; })
+      .def_property_readonly("workarounds", [](Context& c) { return c.device().info().workarounds; },
+                             "The driver workarounds the GPU passes use here (ASSM_DISABLE_WORKAROUNDS=name,... "
+                             "turns them off).")
       .def_property_readonly("debug", [](Context& c) { return c.device().info().debug; });
 }
 

@@ -1,9 +1,19 @@
 #include "render/device.h"
 
+#include "gl/program.h"
+#include "render/driver_workarounds.h"
+
 namespace assm::render {
 
 Device::Device(const gl::ContextOptions& options) : thread_(options) {
-  renderer_ = thread_.run([] { return std::make_unique<Renderer>(); });
+  renderer_ = thread_.run([] {
+    // The driver's workarounds go into every shader this context builds.
+    const DriverWorkarounds w = driver_workarounds(reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
+    gl::set_thread_defines(w.defines());
+    auto r = std::make_unique<Renderer>();
+    r->set_workarounds(w);
+    return r;
+  });
 }
 
 Device::~Device() {
@@ -27,7 +37,7 @@ bool Device::software_gl() const { return renderer_->software_gl(); }
 
 DeviceInfo Device::info() const {
   const gl::EglContext& c = thread_.context();
-  return {c.platform_name(), c.renderer(), c.version(), c.debug()};
+  return {c.platform_name(), c.renderer(), c.version(), c.debug(), renderer_->workarounds().names()};
 }
 
 std::vector<std::string> Device::take_debug_messages() { return thread_.debug_log().take(); }

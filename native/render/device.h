@@ -15,6 +15,7 @@ namespace assm::render {
 struct DeviceInfo {
   std::string platform, renderer, version;
   bool debug = false;
+  std::vector<std::string> workarounds;  // the driver workarounds in use
 };
 
 class Device {

@@ -18,6 +18,7 @@
 #include "render/shadow_map_pass.h"
 #include "render/stage_timers.h"
 #include "core/frame_control.h"
+#include "render/driver_workarounds.h"
 #include "cpu/frame.h"
 #include "cpu/tiles.h"
 
@@ -118,6 +119,12 @@ class Renderer {
                       FrameToken token = FrameToken());
   // Whether GL is a software rasteriser (llvmpipe, softpipe, swrast).
   bool software_gl() const { return software_gl_; }
+  // The driver workarounds of the GPU passes (render/driver_workarounds.h).
+  void set_workarounds(const DriverWorkarounds& w) {
+    workarounds_ = w;
+    soft_visibility_.set_loop_budget(w.loop_budget);
+  }
+  const DriverWorkarounds& workarounds() const { return workarounds_; }
 
  private:
   struct Frame;
@@ -161,6 +168,7 @@ class Renderer {
   gl::Texture2D no_discontinuity_;  // bound when section 5.2 is off
   GLint max_texture_size_ = 0, max_fb_width_ = 0, max_fb_height_ = 0;
   bool software_gl_ = false;
+  DriverWorkarounds workarounds_;
   gpu::FrameParams frame_params_{};
   const gl::Texture2D* v_gl_ = nullptr;  // the GPU part's v-buffer
   // The CPU backend's frame: the read-back G-buffer, one map's hierarchy,

@@ -17,7 +17,7 @@ void SoftVisibilityPass::execute(int method, const gl::Texture2D& position, cons
   }
   const GLuint program = program_object.id();
   glUseProgram(program);
-  glProgramUniform1i(program, glGetUniformLocation(program, "u_budget"), kBudget);
+  glProgramUniform1i(program, glGetUniformLocation(program, "u_budget"), budget_);
   const GLint u_pass = glGetUniformLocation(program, "u_pass");
   const GLint u_mode = glGetUniformLocation(program, "u_mode");
   const GLint u_stage = glGetUniformLocation(program, "u_stage");

@@ -21,6 +21,10 @@ class SoftVisibilityPass {
                VisibilityBuffers& buffers, const FrameToken& token = FrameToken());
   // Dispatches the last execute() needed (see soft_visibility.comp).
   int passes() const { return passes_; }
+  // With the llvmpipe-loop-limit workaround (render/driver_workarounds.h)
+  // the kernel walks stop after kBudget iterations and resume; without it
+  // one dispatch runs them whole.
+  void set_loop_budget(bool on) { budget_ = on ? kBudget : 1 << 30; }
 
   // Loop iterations one invocation may spend per dispatch: Mesa llvmpipe
   // stops an invocation's loops after 65535 iterations in all, and its 8
@@ -28,6 +32,7 @@ class SoftVisibilityPass {
   // kept well below 65535 / 8.
   static constexpr int kBudget = 1500;
   static constexpr int kMaxPasses = 100000;
+  int budget_ = kBudget;
 
  private:
   gl::ComputeVariants programs_{"soft_visibility.comp", "ASSM_METHOD"};

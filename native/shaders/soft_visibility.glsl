@@ -50,10 +50,12 @@ void set_level(int level) {
   R_bias = level > 0 ? R_bias0 * 1.5 * exp2(float(level)) : R_bias0;
 }
 
-// texelFetch with a level that differs between neighbouring pixels (ADAPTIVE
-// picks one per pixel) reads wrong texels on Mesa llvmpipe: its SIMD lanes
-// seem to share one level. Each fetch below has a constant level instead.
+// The HSM's texel t at level l. With ASSM_WORKAROUND_CONSTANT_LEVEL_FETCH
+// (render/driver_workarounds.h, llvmpipe-texel-fetch-level) each fetch has
+// a constant level: llvmpipe reads wrong texels when the level differs
+// between neighbouring pixels (ADAPTIVE picks one per pixel).
 vec2 hsm_fetch(ivec2 t, int l) {
+#ifdef ASSM_WORKAROUND_CONSTANT_LEVEL_FETCH
   switch (l) {
     case 0: return texelFetch(hsm, t, 0).rg;
     case 1: return texelFetch(hsm, t, 1).rg;
@@ -71,6 +73,9 @@ vec2 hsm_fetch(ivec2 t, int l) {
     case 13: return texelFetch(hsm, t, 13).rg;
     default: return texelFetch(hsm, t, 14).rg;
   }
+#else
+  return texelFetch(hsm, t, l).rg;
+#endif
 }
 
 float depth_at(ivec2 t) {

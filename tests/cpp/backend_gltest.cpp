@@ -4,6 +4,7 @@
 // thread count, and a cancelled CPU frame stops at once.
 #include "gl_test_scene.h"
 #include "render/device.h"
+#include "render/driver_workarounds.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -50,10 +51,25 @@ Camera side_camera(uint32_t pixels) {
 
 class BackendGLTest : public test::DeviceTest {};
 
+// Needs no GL: the workarounds and the AUTO choice from renderer strings.
+TEST(DriverWorkaroundsTest, ChosenFromTheRendererString) {
+  const auto llvmpipe = render::driver_workarounds("llvmpipe (LLVM 15.0.6, 256 bits)");
+  EXPECT_TRUE(llvmpipe.constant_level_fetch && llvmpipe.loop_budget);
+  EXPECT_EQ(llvmpipe.defines().size(), 1u);
+  const auto nvidia = render::driver_workarounds("NVIDIA H100 PCIe/PCIe/SSE2");
+  EXPECT_FALSE(nvidia.constant_level_fetch || nvidia.loop_budget);
+  EXPECT_TRUE(nvidia.names().empty());
+  EXPECT_TRUE(render::is_software_rasteriser("llvmpipe (LLVM 15.0.6, 256 bits)"));
+  EXPECT_TRUE(render::is_software_rasteriser("softpipe"));
+  EXPECT_FALSE(render::is_software_rasteriser("NVIDIA H100 PCIe/PCIe/SSE2"));
+  EXPECT_FALSE(render::is_software_rasteriser(nullptr));
+}
+
 TEST_F(BackendGLTest, AutoPicksTheCpuOnASoftwareRasteriser) {
   const std::string gl = device.info().renderer;
   const bool software = gl.find("llvmpipe") != std::string::npos || gl.find("softpipe") != std::string::npos;
   EXPECT_EQ(device.software_gl(), software) << gl;
+  EXPECT_EQ(device.info().workarounds.size(), gl.find("llvmpipe") != std::string::npos ? 2u : 0u);
   const Scene s = test_scene(LightType::Area);
   const auto r = device.render(s, side_camera(24), {.method = render::Method::Hard});
   EXPECT_EQ(r.backend, software ? render::Backend::Cpu : render::Backend::Gpu);
