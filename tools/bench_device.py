@@ -58,7 +58,12 @@ def main():
     ap.add_argument("--reference-samples", type=int, default=256)
     ap.add_argument("--gpu-budget", type=float, default=120.0, help="seconds per GPU-backend render")
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "bench_device"))
+    ap.add_argument("--markdown", help="also write the table as Markdown to this file")
+    ap.add_argument("--from-json", help="format an earlier run's metrics.json (no rendering)")
     a = ap.parse_args()
+    if a.from_json:
+        write_markdown(json.load(open(a.from_json)), a.markdown, a.from_json)
+        return
     scenes_dir = os.path.join(ROOT, "blend_scenes")
     names = a.scenes.split(",") if a.scenes else sorted(f[:-6] for f in os.listdir(scenes_dir) if f.endswith(".blend"))
     res = (a.resolution, a.resolution)
@@ -124,6 +129,30 @@ def main():
     with open(os.path.join(a.out, "metrics.json"), "w") as f:
         json.dump(rows, f, indent=2)
     print(f"wrote {os.path.join(a.out, 'metrics.json')}")
+    if a.markdown:
+        write_markdown(rows, a.markdown, " ".join(sys.argv[1:]))
+
+
+def write_markdown(rows, path, origin):
+    """The table of one run: times as ratios to Cycles at 16 samples, RMSE."""
+    spp = sorted(int(k[6:]) for k in rows[0] if k.startswith("cycles"))
+    lines = [f"<!-- written by tools/bench_device.py ({origin}) -->",
+             "| scene | CPU / Cycles-" + str(spp[0]) + " | GPU / Cycles-" + str(spp[0]) + " | CPU / GPU | " +
+             " | ".join(f"Cycles-{n} s" for n in spp) + " | CPU vis RMSE | GPU vis RMSE | " +
+             " | ".join(f"Cycles-{n} vis RMSE" for n in spp) + " |",
+             "|" + "---|" * (4 + 2 * len(spp) + 2)]
+    for r in rows:
+        c0 = r[f"cycles{spp[0]}"]["seconds"]
+        cpu, gpu = r.get("CPU"), r.get("GPU")
+        lines.append(f"| {r['scene']} | {cpu['seconds'] / c0:.2f}x | " +
+                     (f"{gpu['seconds'] / c0:.2f}x | {cpu['seconds'] / gpu['seconds']:.3f}x | " if gpu else
+                      "over budget | | ") +
+                     " | ".join(f"{r[f'cycles{n}']['seconds']:.2f}" for n in spp) + " | " +
+                     f"{cpu['vis_rmse']:.4f} | " + (f"{gpu['vis_rmse']:.4f}" if gpu else "") + " | " +
+                     " | ".join(f"{r[f'cycles{n}']['vis_rmse']:.4f}" for n in spp) + " |")
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print(f"wrote {path}")
 
 
 if __name__ == "__main__":

@@ -45,7 +45,7 @@ class ViewportSession:
         self.scene_version = 0
         self.synced = False
         self.request = None      # what the viewport shows now: (key, camera args, size)
-        self.in_flight = None    # (key, divisor, submitted at)
+        self.in_flight = None    # (key, divisor, submitted at, cancelled)
         self.shown = None        # (key, divisor) of the frame on screen
         self.texture = None
         self.frame_ms = None
@@ -68,6 +68,7 @@ class ViewportSession:
                 elif isinstance(u.id, bpy.types.Mesh):
                     dirty.add(u.id.name)
         t0 = time.perf_counter()
+        self.error = None  # an edit retries after an error: the view never stays frozen
         self.exporter.sync(depsgraph, None if not self.synced else dirty)
         self.synced = True
         self.scene_version += 1
@@ -89,6 +90,11 @@ class ViewportSession:
                 self.size_changed_at = now
             self.last_size = (width, height)
         self.collect()
+        if self.in_flight is not None and self.in_flight[0] != key and not self.in_flight[3]:
+            # A newer view or edit supersedes the frame in flight: it stops
+            # between tiles (CPU backend) or dispatches, and the new one follows.
+            self.context_for(self.in_flight[1]).cancel()
+            self.in_flight = self.in_flight[:3] + (True,)
         if self.in_flight is None and self.error is None:
             if self.shown is None or self.shown[0] != key:
                 if now - self.size_changed_at >= RESIZE_SETTLE_S:
@@ -113,7 +119,7 @@ class ViewportSession:
             self.error = str(e)
             log("error", message=self.error)
             return
-        self.in_flight = (key, divisor, time.perf_counter())
+        self.in_flight = (key, divisor, time.perf_counter(), False)  # False: not cancelled
         log("submit", divisor=divisor, width=w, height=h)
 
     def context_for(self, divisor):
@@ -124,6 +130,10 @@ class ViewportSession:
             return
         try:
             out = self.context_for(self.in_flight[1]).poll()
+        except self.native.Cancelled:
+            self.in_flight = None  # superseded: the next draw submits the newer frame
+            log("superseded")
+            return
         except Exception as e:
             self.error = str(e)
             self.in_flight = None
@@ -131,7 +141,7 @@ class ViewportSession:
             return
         if out is None:
             return
-        key, divisor, started = self.in_flight
+        key, divisor, started, _ = self.in_flight
         self.in_flight = None
         self.frame_ms = 1e3 * (time.perf_counter() - started)
         self.upload(out["combined"])
