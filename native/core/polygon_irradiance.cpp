@@ -31,9 +31,9 @@ double polygon_projected_solid_angle(std::span<const glm::dvec3> vertices,
                                      const glm::dvec3& p, const glm::dvec3& n) {
   if (vertices.size() + 1 > static_cast<size_t>(kMaxPolygonVertices))
     throw std::invalid_argument("polygon has too many vertices");
-  std::array<glm::dvec3, kMaxPolygonVertices> rel{};
+  std::array<glm::dvec3, kMaxPolygonVertices> rel;  // written before read: no zeroing per call
   for (size_t i = 0; i < vertices.size(); ++i) rel[i] = vertices[i] - p;
-  std::array<glm::dvec3, kMaxPolygonVertices> clipped{};
+  std::array<glm::dvec3, kMaxPolygonVertices> clipped;
   const int m = clip_polygon_to_horizon(std::span(rel.data(), vertices.size()), n, clipped);
   if (m < 3) return 0.0;
   // Lambert: E/L = 1/2 * sum_i theta_i * (n . Gamma_i), Gamma_i the unit

@@ -46,7 +46,7 @@ double LightPlaneMeasure::operator()(std::span<const glm::dvec2> polygon) const 
   if (integral == Integral::Area) return signed_area(polygon);
   // Signed Lambert sum: positive for a counter-clockwise polygon above a
   // receiver that faces it; clipped to the receiver's horizon first.
-  std::array<glm::dvec3, 2 * kMaxRoundSegments> rel{}, clipped{};
+  std::array<glm::dvec3, 2 * kMaxRoundSegments> rel, clipped;  // written before read: no zeroing per call
   const size_t n = std::min(polygon.size(), rel.size() - 1);
   for (size_t i = 0; i < n; ++i) rel[i] = glm::dvec3(polygon[i], 0.0) - receiver;
   const int m = clip_polygon_to_horizon(std::span(rel.data(), n), normal, clipped);

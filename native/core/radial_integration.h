@@ -32,7 +32,7 @@ namespace assm {
 // of section 4.2 allocates nothing (the CPU backend runs it per pixel).
 template <size_t N>
 struct FixedPolygon {
-  std::array<glm::dvec2, N> v{};
+  std::array<glm::dvec2, N> v;  // the first n hold the polygon (not zeroed: this is per edge)
   size_t n = 0;
   void push(const glm::dvec2& p) {
     if (n < N) v[n++] = p;

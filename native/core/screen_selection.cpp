@@ -39,49 +39,70 @@ bool selected_by_pattern(double s_scr, double s_min, int i, int j, int h) {
 }
 
 std::vector<uint8_t> discontinuity_mask(const std::vector<float>& depth, const std::vector<float>& normal,
-                                        int w, int h, int radius) {
+                                        int w, int h, int radius, const RowBands& rows) {
+  DiscontinuityBuffers b;
+  discontinuity_mask(depth, normal, w, h, radius, b, rows);
+  return std::move(b.mask);
+}
+
+void discontinuity_mask(const std::vector<float>& depth, const std::vector<float>& normal, int w, int h, int radius,
+                        DiscontinuityBuffers& b, const RowBands& rows) {
+  const auto bands = [&](const std::function<void(int, int)>& f) {
+    if (rows) rows(h, f);
+    else f(0, h);
+  };
   const auto at = [&](int x, int y) { return size_t(std::clamp(y, 0, h - 1)) * size_t(w) + size_t(std::clamp(x, 0, w - 1)); };
   // Sobel weights of the 3x3 neighbours for d/dx; d/dy is its transpose.
   const int kx[3][3] = {{-1, 0, 1}, {-2, 0, 2}, {-1, 0, 1}};
-  std::vector<uint8_t> edge(size_t(w) * size_t(h), 0);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const size_t c = at(x, y);
-      const bool covered = depth[c] > 0.0f;
-      bool mixed = false;
-      double gz[2] = {0, 0}, gn[2][3] = {{0, 0, 0}, {0, 0, 0}};
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const size_t k = at(x + dx, y + dy);
-          mixed |= (depth[k] > 0.0f) != covered;
-          const double wx = kx[dy + 1][dx + 1], wy = kx[dx + 1][dy + 1];
-          gz[0] += wx * depth[k];
-          gz[1] += wy * depth[k];
-          for (int ch = 0; ch < 3; ++ch) {
-            gn[0][ch] += wx * normal[3 * k + size_t(ch)];
-            gn[1][ch] += wy * normal[3 * k + size_t(ch)];
+  std::vector<uint8_t>& edge = b.edge;
+  edge.resize(size_t(w) * size_t(h));
+  bands([&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y)
+      for (int x = 0; x < w; ++x) {
+        const size_t c = at(x, y);
+        const bool covered = depth[c] > 0.0f;
+        bool mixed = false;
+        double gz[2] = {0, 0}, gn[2][3] = {{0, 0, 0}, {0, 0, 0}};
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const size_t k = at(x + dx, y + dy);
+            mixed |= (depth[k] > 0.0f) != covered;
+            const double wx = kx[dy + 1][dx + 1], wy = kx[dx + 1][dy + 1];
+            gz[0] += wx * depth[k];
+            gz[1] += wy * depth[k];
+            for (int ch = 0; ch < 3; ++ch) {
+              gn[0][ch] += wx * normal[3 * k + size_t(ch)];
+              gn[1][ch] += wy * normal[3 * k + size_t(ch)];
+            }
           }
+        bool e = mixed;
+        if (covered && !mixed) {
+          const double dz = std::sqrt(gz[0] * gz[0] + gz[1] * gz[1]) / 8.0;
+          double dn2 = 0.0;
+          for (int ch = 0; ch < 3; ++ch) dn2 += gn[0][ch] * gn[0][ch] + gn[1][ch] * gn[1][ch];
+          e = dz > ASSM_SOBEL_DEPTH * depth[c] || std::sqrt(dn2) / 8.0 > ASSM_SOBEL_NORMAL;
         }
-      bool e = mixed;
-      if (covered && !mixed) {
-        const double dz = std::sqrt(gz[0] * gz[0] + gz[1] * gz[1]) / 8.0;
-        double dn2 = 0.0;
-        for (int ch = 0; ch < 3; ++ch) dn2 += gn[0][ch] * gn[0][ch] + gn[1][ch] * gn[1][ch];
-        e = dz > ASSM_SOBEL_DEPTH * depth[c] || std::sqrt(dn2) / 8.0 > ASSM_SOBEL_NORMAL;
+        edge[c] = e;
       }
-      edge[c] = e;
-    }
+  });
   // Widen: separable max over a square of half width `radius`.
-  std::vector<uint8_t> tmp(edge.size(), 0), out(edge.size(), 0);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      for (int d = -radius; d <= radius && !tmp[at(x, y)]; ++d)
-        if (x + d >= 0 && x + d < w) tmp[at(x, y)] = edge[at(x + d, y)];
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      for (int d = -radius; d <= radius && !out[at(x, y)]; ++d)
-        if (y + d >= 0 && y + d < h) out[at(x, y)] = tmp[at(x, y + d)];
-  return out;
+  std::vector<uint8_t>&tmp = b.tmp, &out = b.mask;
+  tmp.resize(edge.size());
+  out.resize(edge.size());
+  bands([&](int y0, int y1) {
+    std::fill(tmp.begin() + long(size_t(y0) * size_t(w)), tmp.begin() + long(size_t(y1) * size_t(w)), uint8_t(0));
+    std::fill(out.begin() + long(size_t(y0) * size_t(w)), out.begin() + long(size_t(y1) * size_t(w)), uint8_t(0));
+    for (int y = y0; y < y1; ++y)
+      for (int x = 0; x < w; ++x)
+        for (int d = -radius; d <= radius && !tmp[at(x, y)]; ++d)
+          if (x + d >= 0 && x + d < w) tmp[at(x, y)] = edge[at(x + d, y)];
+  });
+  bands([&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y)
+      for (int x = 0; x < w; ++x)
+        for (int d = -radius; d <= radius && !out[at(x, y)]; ++d)
+          if (y + d >= 0 && y + d < h) out[at(x, y)] = tmp[at(x, y + d)];
+  });
 }
 
 }  // namespace assm

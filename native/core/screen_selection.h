@@ -4,6 +4,7 @@
 // penumbra pixels compute their visibility and which are left to the
 // pull-push reconstruction (core/pull_push.h).
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace assm {
@@ -38,7 +39,17 @@ bool selected_by_pattern(double s_scr, double s_min, int i, int j, int h);
 // pixel > ASSM_SOBEL_NORMAL), coverage changes included, widened to a
 // square of `radius` pixels (the pattern width, the largest spacing).
 // Arrays are row-major, row 0 at the bottom; depth <= 0 means no surface.
+// `rows(n, f)` runs f(begin, end) over [0, n) (the default in one call;
+// the CPU backend spreads the bands over its threads).
+using RowBands = std::function<void(int n, const std::function<void(int, int)>& f)>;
 std::vector<uint8_t> discontinuity_mask(const std::vector<float>& depth, const std::vector<float>& normal,
-                                        int width, int height, int radius);
+                                        int width, int height, int radius, const RowBands& rows = {});
+// The same into `mask`, with `edge` and `tmp` as scratch: buffers a caller
+// keeps from frame to frame allocate nothing.
+struct DiscontinuityBuffers {
+  std::vector<uint8_t> edge, tmp, mask;
+};
+void discontinuity_mask(const std::vector<float>& depth, const std::vector<float>& normal, int width, int height,
+                        int radius, DiscontinuityBuffers& buffers, const RowBands& rows = {});
 
 }  // namespace assm

@@ -112,14 +112,20 @@ ReceiverWindow receiver_window(const GBuffer& g, const ShadowFrustum& view, cons
   return w;
 }
 
-std::vector<uint8_t> discontinuity(const GBuffer& g, const glm::mat4& view, int radius) {
-  std::vector<float> depth(g.pixels()), normal(3 * g.pixels());
-  for (size_t i = 0; i < g.pixels(); ++i) {
-    const glm::vec4 pos = g.position[i];
-    depth[i] = pos.w > 0.0f ? -(view * glm::vec4(glm::vec3(pos), 1.0f)).z : 0.0f;
-    for (int c = 0; c < 3; ++c) normal[3 * i + size_t(c)] = g.normal[i][c];
-  }
-  return discontinuity_mask(depth, normal, g.width, g.height, radius);
+const std::vector<uint8_t>& DiscontinuityPass::execute(const GBuffer& g, const glm::mat4& view, int radius,
+                                                       const TileRunner& run, const FrameToken& token) {
+  depth_.resize(g.pixels());
+  normal_.resize(3 * g.pixels());
+  const auto rows = [&](int n, const std::function<void(int, int)>& f) { run.for_each(n, f, token); };
+  rows(g.height, [&](int y0, int y1) {
+    for (size_t i = size_t(y0) * size_t(g.width); i < size_t(y1) * size_t(g.width); ++i) {
+      const glm::vec4 pos = g.position[i];
+      depth_[i] = pos.w > 0.0f ? -(view * glm::vec4(glm::vec3(pos), 1.0f)).z : 0.0f;
+      for (int c = 0; c < 3; ++c) normal_[3 * i + size_t(c)] = g.normal[i][c];
+    }
+  });
+  discontinuity_mask(depth_, normal_, g.width, g.height, radius, buffers_, rows);
+  return buffers_.mask;
 }
 
 void hard_visibility(const GBuffer& g, const gpu::LightParams& light, const ShadowMapData* map,

@@ -5,6 +5,7 @@
 // (core/soft_visibility.h, core/screen_selection.h, core/pull_push.h,
 // core/lighting.h); the GPU passes are in native/render/.
 #include "core/frame_control.h"
+#include "core/screen_selection.h"
 #include "core/shadow_fit.h"
 #include "cpu/frame.h"
 #include "cpu/tiles.h"
@@ -20,8 +21,16 @@ ReceiverWindow receiver_window(const GBuffer& g, const ShadowFrustum& view, cons
                                const FrameToken& token);
 
 // Section 5.2's discontinuity buffer (discontinuity.comp) for the camera
-// `view`, widened by `radius` pixels.
-std::vector<uint8_t> discontinuity(const GBuffer& g, const glm::mat4& view, int radius);
+// `view`, widened by `radius` pixels, in buffers kept from frame to frame.
+class DiscontinuityPass {
+ public:
+  const std::vector<uint8_t>& execute(const GBuffer& g, const glm::mat4& view, int radius, const TileRunner& run,
+                                      const FrameToken& token);
+
+ private:
+  std::vector<float> depth_, normal_;
+  DiscontinuityBuffers buffers_;
+};
 
 struct SoftInputs {
   int method = ASSM_METHOD_SSM;  // ASSM_METHOD_SSM, _GBP06, _PCSS or _ADAPTIVE

@@ -257,7 +257,7 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
     shade_cpu_.clear(n);
     if (f.screen_adaptive) {
       TimedStage t(timers_, "discontinuity");
-      f.discontinuity_cpu = cpu::discontinuity(g_, camera.view, s.pattern_size);
+      f.discontinuity_cpu = &discontinuity_cpu_.execute(g_, camera.view, s.pattern_size, *runner_, token);
     }
   } else {
     shade_.clear(f.w, f.h);

@@ -20,6 +20,7 @@
 #include "core/frame_control.h"
 #include "render/driver_workarounds.h"
 #include "cpu/frame.h"
+#include "cpu/passes.h"
 #include "cpu/tiles.h"
 
 #include <map>
@@ -178,6 +179,7 @@ class Renderer {
   cpu::ShadowMapHierarchy map_;
   cpu::VBuffer v_cpu_;
   cpu::ShadeBuffers shade_cpu_, light_shade_cpu_;
+  cpu::DiscontinuityPass discontinuity_cpu_;
 };
 
 }  // namespace assm::render

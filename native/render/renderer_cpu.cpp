@@ -46,7 +46,7 @@ gpu::LightParams Renderer::cpu_part(Frame& f, const Light& light, size_t li) {
       }
       TimedStage t(timers_, "visibility");
       const cpu::SoftInputs in{int(plan.method), &frame_params_, &lp, &map_,
-                               f.screen_adaptive ? &f.discontinuity_cpu : nullptr};
+                               f.discontinuity_cpu};
       const cpu::SoftCounts c = cpu::soft_visibility(g_, in, v_cpu_, run, f.token);
       r.counters["computed_pixels"] += double(c.computed);
       r.counters["skipped_pixels"] += double(c.gaps);

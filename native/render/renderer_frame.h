@@ -24,7 +24,7 @@ struct Renderer::Frame {
   int map_size = 0;              // soft maps: a power of two for the HSM
   Bounds bounds;
   const gl::Texture2D* discontinuity = nullptr;  // GPU: section 5.2's buffer, or the empty one
-  std::vector<uint8_t> discontinuity_cpu;        // CPU: section 5.2's buffer, empty when off
+  const std::vector<uint8_t>* discontinuity_cpu = nullptr;  // CPU: section 5.2's buffer, null when off
   uint32_t shadow_maps = 0, fitted_maps = 0;
   double fit_ratio_sum = 0.0;
 };
