@@ -60,6 +60,8 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "bench_device"))
     ap.add_argument("--markdown", help="also write the table as Markdown to this file")
     ap.add_argument("--from-json", help="format an earlier run's metrics.json (no rendering)")
+    ap.add_argument("--scaling", action="store_true",
+                    help="only the CPU backend's frame time with 1 thread against 2 (Blender's render threads)")
     a = ap.parse_args()
     if a.from_json:
         write_markdown(json.load(open(a.from_json)), a.markdown, a.from_json)
@@ -67,6 +69,9 @@ def main():
     scenes_dir = os.path.join(ROOT, "blend_scenes")
     names = a.scenes.split(",") if a.scenes else sorted(f[:-6] for f in os.listdir(scenes_dir) if f.endswith(".blend"))
     res = (a.resolution, a.resolution)
+    if a.scaling:
+        scaling(a, names, scenes_dir, res)
+        return
     cache = os.path.join(ROOT, "out", "cache", "bench_device")
     images = os.path.join(a.out, "images")
     os.makedirs(cache, exist_ok=True)
@@ -131,6 +136,21 @@ def main():
     print(f"wrote {os.path.join(a.out, 'metrics.json')}")
     if a.markdown:
         write_markdown(rows, a.markdown, " ".join(sys.argv[1:]))
+
+
+def scaling(a, names, scenes_dir, res):
+    """The CPU backend with 1 and with 2 render threads, each warm."""
+    images = os.path.join(a.out, "images")
+    os.makedirs(images, exist_ok=True)
+    print(f"CPU backend, {res[0]}x{res[1]}, engine defaults, {a.method}: frame time with 1 thread / with 2", flush=True)
+    for name in names:
+        scene = os.path.join(scenes_dir, name + ".blend")
+        t = {}
+        for n in (1, 2):
+            path = os.path.join(images, f"{name}_CPU_threads{n}.exr")
+            t[n] = render(scene, path, "ADAPTIVE_SSM", method=a.method, device="CPU", resolution=res, warm=True,
+                          threads=n)["seconds"]
+        print(f"{name:16s} {t[1] / t[2]:6.2f}x", flush=True)
 
 
 def write_markdown(rows, path, origin):

@@ -3,6 +3,7 @@
     blender -b SCENE.blend --python tools/render_one.py -- --engine CYCLES|EEVEE|ADAPTIVE_SSM \\
         --out OUT.exr [--samples N] [--method M] [--no-shadows] [--scale PERCENT] \\
         [--shadow-map-size N] [--light-samples N] [--device AUTO|GPU|CPU] [--resolution W H] [--warm]
+        [--threads N]
 
 Writes OUT.exr (multilayer for ADAPTIVE_SSM: Combined and Visibility) and
 OUT.json with the render's wall seconds (Blender's start-up excluded) and,
@@ -32,6 +33,7 @@ ap.add_argument("--light-samples", type=int)
 ap.add_argument("--device", choices=["AUTO", "GPU", "CPU"])
 ap.add_argument("--resolution", type=int, nargs=2)
 ap.add_argument("--warm", action="store_true")
+ap.add_argument("--threads", type=int, help="Blender's render threads (Performance > Threads, fixed)")
 a = ap.parse_args(sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else [])
 
 sc = bpy.context.scene
@@ -53,6 +55,9 @@ else:
         s.device = a.device
     s.stats_path = stats_path
 render_setup.exr_output(sc, a.out, multilayer=a.engine == "ADAPTIVE_SSM")
+if a.threads:
+    sc.render.threads_mode = "FIXED"
+    sc.render.threads = a.threads
 if a.warm:
     bpy.ops.render.render(write_still=False)
 start = time.perf_counter()
