@@ -78,10 +78,13 @@ class Context {
   py::dict render(const Scene& scene, const Camera& camera, const py::kwargs& kw) {
     Job job;
     job.settings = parse_settings(kw, job.method, job.integral, job.device);
+    // A snapshot taken under the GIL (meshes are shared, immutable): another
+    // Python thread may edit the scene while this frame renders.
+    const Scene snapshot = scene;
     render::RenderResult r;
     {
       py::gil_scoped_release release;  // the render thread works; we wait
-      r = device().render(scene, camera, job.settings);
+      r = device().render(snapshot, camera, job.settings);
     }
     return to_dict(std::move(r), job);
   }

@@ -99,3 +99,40 @@ def test_cancel_from_another_thread_stops_render(native, context):
                        device="CPU", threads=1)
     assert time.perf_counter() - start < 0.5 + 0.2 + 0.5  # the timer, the bound, scheduling slack
     timer.join()
+
+
+def test_editing_the_scene_from_another_thread_during_renders(native, context):
+    """render() renders a snapshot taken under the GIL: a second thread that
+    adds, updates and moves meshes in a loop never crashes it or mixes two
+    states into one frame (every frame equals one of the two states)."""
+    scene = wide_light_scene(native)
+    p, t = plane(size=1.0, z=0.8)
+    moving = scene.add_mesh(p, t)
+    inst = scene.add_instance(moving, translation(1.0, 0, 0))
+    cam = camera(native, 32)
+    kw = dict(method="HARD", shadow_map_size=256, device="CPU")
+    states = []
+    for x in (1.0, -1.0):
+        scene.set_instance_matrix(inst, translation(x, 0, 0))
+        states.append(context.render(scene, cam, **kw)["visibility"])
+    assert not np.array_equal(states[0], states[1])
+    stop = threading.Event()
+
+    def edit():
+        k = 0
+        while not stop.is_set():
+            k += 1
+            scene.set_instance_matrix(inst, translation(1.0 if k % 2 else -1.0, 0, 0))
+            scene.update_mesh(moving, p, t)
+            extra = scene.add_mesh(p, t)
+            scene.remove_mesh(extra)
+
+    editor = threading.Thread(target=edit)
+    editor.start()
+    try:
+        for _ in range(20):
+            v = context.render(scene, cam, **kw)["visibility"]
+            assert any(np.array_equal(v, s) for s in states)
+    finally:
+        stop.set()
+        editor.join()
