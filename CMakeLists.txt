@@ -66,6 +66,8 @@ add_library(assm_core STATIC
   native/core/contour.cpp
   native/core/radial_integration.cpp
   native/core/soft_visibility.cpp
+  native/core/adaptive_visibility.cpp
+  native/core/baselines.cpp
   native/core/primitives.cpp
   native/core/screen_selection.cpp
   native/core/pull_push.cpp

@@ -1,0 +1,120 @@
+// Section 5.1 on the CPU: the light-space multi-resolution (z_occ, the
+// continuous level lambda of eq. (3) and the blending of two HSM levels).
+// The GLSL twin is in native/shaders/soft_visibility.glsl.
+#include "core/soft_visibility.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace assm {
+
+std::vector<ShadowMapData> hsm_level_maps(const ShadowMapData& sm, const Hsm& hsm) {
+  std::vector<ShadowMapData> maps;
+  for (int l = 0; l <= hsm.top(); ++l) {
+    ShadowMapData m;
+    m.resolution = hsm.size[size_t(l)];
+    m.tan_half = sm.tan_half;
+    m.orthographic = sm.orthographic;
+    m.depth.reserve(hsm.level[size_t(l)].size());
+    for (const glm::vec2& b : hsm.level[size_t(l)]) m.depth.push_back(b.x);
+    maps.push_back(std::move(m));
+  }
+  return maps;
+}
+
+Receiver receiver_at_level(const Receiver& r, int level) {
+  Receiver rl = r;
+  if (level > 0) rl.bias = r.bias * std::ldexp(1.5, level);
+  return rl;
+}
+
+double occluder_depth(const ShadowMapData& sm, const Hsm& hsm, const Receiver& r, double kernel, double tk) {
+  const int top = hsm.top();
+  const double zp = -r.p.z;
+  // The level the conservative kernel selects (eq. 2 with the min-depth kernel).
+  const int l0 = std::clamp(int(std::floor(std::log2(std::max(kernel / tk, 1.0)))), 0, top);
+  // An occluder texel is one that occludes p at that level (occluded_by with
+  // the level's texels and bias, as the contour walk reads it): a coarse
+  // min depth also holds p's own surface across 2^l0 texels, nearer to the
+  // light than p wherever the surface slopes, and counting it would put
+  // z_occ at the receiver (eq. 4's penumbra near 0, lambda too fine).
+  ShadowMapData level;
+  level.resolution = hsm.size[size_t(l0)];
+  level.tan_half = sm.tan_half;
+  level.orthographic = sm.orthographic;
+  const Receiver rl = receiver_at_level(r, l0);
+  const glm::dvec2 c = level.image_coordinates(r.p) - 0.5;
+  const glm::dvec2 f = c - glm::floor(c);
+  double sum = 0.0, weight = 0.0;
+  for (int dj = 0; dj < 2; ++dj)
+    for (int di = 0; di < 2; ++di) {
+      const int i = int(std::floor(c.x)) + di, j = int(std::floor(c.y)) + dj;
+      const float z = hsm.at(l0, i, j).x;
+      const double w = (di ? f.x : 1.0 - f.x) * (dj ? f.y : 1.0 - f.y);
+      if (w > 0.0 && z < zp - rl.bias && glm::dot(rl.n, level.sample_position(i, j, z) - rl.p) > rl.bias) {
+        sum += w * z;
+        weight += w;
+      }
+    }
+  return weight > 0.0 ? sum / weight : 0.0;
+}
+
+AdaptiveResult adaptive_level(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light, const Receiver& r,
+                              const SsmResult& k, double tk) {
+  AdaptiveResult out;
+  out.cls = k.cls;
+  out.visibility = k.visibility;
+  out.kernel = 2.0 * std::max(k.kernel_half.x, k.kernel_half.y);
+  if (k.cls != PixelClass::Penumbra) return out;
+  const double zp = -r.p.z;
+  const double z_occ = occluder_depth(sm, hsm, r, out.kernel, tk);
+  out.z_occ = z_occ;
+  // w~k of eq. (1) with z_occ; lambda of eq. (3).
+  const double w_smooth = z_occ > 0.0
+                              ? r.kernel_scale * kernel_width(2.0 * std::max(light.half_extent.x, light.half_extent.y),
+                                                              z_occ, zp, sm.resolution, sm.tan_half, sm.orthographic)
+                              : out.kernel;  // no occluder texel near p': the conservative width
+  // Held at most ASSM_LEVEL_SLACK levels finer than eq. (2)'s level of the
+  // conservative kernel (see continuous_level in soft_visibility.glsl).
+  const double lambda = std::max(std::log2(std::max(w_smooth, 1e-9) / tk),
+                                 std::log2(std::max(out.kernel, 1e-9) / tk) - ASSM_LEVEL_SLACK);
+  out.lambda = std::clamp(lambda, 0.0, double(hsm.top()));
+  return out;
+}
+
+double adaptive_blend(const std::vector<ShadowMapData>& levels, const Hsm& hsm, const LightShape& light,
+                      const Receiver& r, const SsmResult& k, double lambda, const AdaptiveParams& a) {
+  const int top = hsm.top();
+  const auto vis = [&](int level) {
+    const Receiver rl = receiver_at_level(r, level);
+    const HsmTiles tiles{&hsm, &levels[size_t(level)], level};
+    return contour_visibility(levels[size_t(level)], light, rl, k.kernel_half / std::ldexp(1.0, level),
+                              level > 0 ? 1.0f : a.t, a.integral, nullptr, &tiles);
+  };
+  // The paper's pseudo-code; its second weight reads (d / beta) / 2, which
+  // exceeds 1 for d near 1: (1 - (1 - d) / beta) / 2 is the one that meets
+  // the next level's (1 - d' / beta) / 2 at 1/2, so the result is continuous.
+  const int lod = std::min(int(std::floor(lambda)), top);
+  const double d = lambda - lod;
+  double v = vis(lod);
+  if (d < a.beta && lod > 0) {
+    const double w = (1.0 - d / a.beta) / 2.0;
+    v = (1.0 - w) * v + w * vis(lod - 1);
+  } else if (1.0 - d < a.beta && lod < top) {
+    const double w = (1.0 - (1.0 - d) / a.beta) / 2.0;
+    v = (1.0 - w) * v + w * vis(lod + 1);
+  }
+  return v;
+}
+
+AdaptiveResult adaptive_visibility(const std::vector<ShadowMapData>& levels, const Hsm& hsm,
+                                   const LightShape& light, const Receiver& r, const AdaptiveParams& a) {
+  const SsmResult k = classify(levels[0], hsm, light, r);
+  AdaptiveResult out = adaptive_level(levels[0], hsm, light, r, k, a.tk);
+  if (k.cls == PixelClass::Penumbra) out.visibility = adaptive_blend(levels, hsm, light, r, k, out.lambda, a);
+  return out;
+}
+
+}  // namespace assm

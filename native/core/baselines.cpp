@@ -1,0 +1,112 @@
+// The baselines on the CPU: [GBP06] back-projection and PCSS (Fernando
+// 2005). The GLSL twin is native/shaders/baselines.glsl.
+#include "core/soft_visibility.h"
+#include "core/visibility_terms.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace assm {
+using namespace detail;
+
+double gbp06_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light,
+                        const Receiver& r, Integral integral) {
+  return gbp06_visibility(sm, light, r, integral, classify(sm, hsm, light, r));
+}
+
+double gbp06_visibility(const ShadowMapData& sm, const LightShape& light, const Receiver& r, Integral integral,
+                        const SsmResult& k) {
+  if (k.cls != PixelClass::Penumbra) return k.visibility;
+  const LightPlaneMeasure measure = make_measure(r, integral);
+  const double full = light_measure(light, measure);
+  if (!(std::abs(full) > 1e-12)) return 1.0;
+  const glm::dvec2 c = sm.image_coordinates(r.p);
+  const glm::dvec2 h = k.kernel_half;
+  const int i0 = int(std::floor(c.x - h.x)), i1 = int(std::floor(c.x + h.x));
+  const int j0 = int(std::floor(c.y - h.y)), j1 = int(std::floor(c.y + h.y));
+  // Back-projected border of texel column/row u at depth z (x or y) onto
+  // a light plane parallel to the map's (area and sun lights).
+  const glm::dvec3 pp = r.to_plane(r.p);
+  const auto border = [&](double u, double z, int axis) {
+    const double ndc = u / sm.resolution * 2.0 - 1.0;
+    const double w = ndc * sm.tan_half * (sm.orthographic ? 1.0 : z);
+    const double k2 = -pp.z / (-z - r.plane_origin.z - pp.z);
+    return pp[axis] + (w - r.plane_origin[axis] - pp[axis]) * k2;
+  };
+  double occluded = 0.0;
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      if (!r.occluded_by(sm, i, j)) continue;
+      const double z = sm.at(i, j);
+      double x0 = border(i, z, 0), x1 = border(i + 1, z, 0);
+      double y0 = border(j, z, 1), y1 = border(j + 1, z, 1);
+      // Gap filling: stretch each side to the neighbour's back-projection.
+      if (r.occluded_by(sm, i - 1, j)) x0 = std::min(x0, border(i, sm.at(i - 1, j), 0));
+      if (r.occluded_by(sm, i + 1, j)) x1 = std::max(x1, border(i + 1, sm.at(i + 1, j), 0));
+      if (r.occluded_by(sm, i, j - 1)) y0 = std::min(y0, border(j, sm.at(i, j - 1), 1));
+      if (r.occluded_by(sm, i, j + 1)) y1 = std::max(y1, border(j + 1, sm.at(i, j + 1), 1));
+      std::array<glm::dvec2, 4> quad = {glm::dvec2(x0, y0), {x1, y0}, {x1, y1}, {x0, y1}};
+      if (light.plane == ASSM_PLANE_SPHERE) {
+        // A tilted plane: the corners one by one, no gap filling (as in GLSL).
+        const auto corner = [&](double u, double v) {
+          const double x = u / sm.resolution * 2.0 - 1.0, y = v / sm.resolution * 2.0 - 1.0;
+          return back_project(r, {x * sm.tan_half * z, y * sm.tan_half * z, -z});
+        };
+        quad = {corner(i, j), corner(i + 1, j), corner(i + 1, j + 1), corner(i, j + 1)};
+      }
+      if (light.round()) {
+        // Inside the ellipse: the quad's edges plus the light if it holds the centre.
+        bool holds = true;
+        for (int e = 0; e < 4; ++e)
+          holds = holds && cross(quad[size_t((e + 1) % 4)] - quad[size_t(e)], -quad[size_t(e)]) >= 0.0;
+        double m = holds ? full : 0.0;
+        for (int e = 0; e < 4; ++e) m += round_edge_contribution(quad[size_t(e)], quad[size_t((e + 1) % 4)],
+                                                                 light.round_axes, measure);
+        occluded += m;
+        continue;
+      }
+      ClipPolygon clipped;
+      clip_to_convex(quad, light.polygon, clipped);
+      occluded += measure(clipped.span());
+    }
+  return std::clamp(1.0 - occluded / full, 0.0, 1.0);
+}
+
+double pcss_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light, const Receiver& r) {
+  const double zp = -r.p.z;
+  const double z_min = hsm.at(hsm.top(), 0, 0).x;
+  if (!(z_min < zp - r.bias)) return 1.0;
+  const glm::dvec2 c = sm.image_coordinates(r.p);
+  const auto grid = [&](const glm::dvec2& half, int cap, auto&& visit) {
+    const int nx = std::clamp(int(std::ceil(2.0 * half.x)) + 1, 1, cap);
+    const int ny = std::clamp(int(std::ceil(2.0 * half.y)) + 1, 1, cap);
+    for (int b = 0; b < ny; ++b)
+      for (int a = 0; a < nx; ++a) {
+        const double u = c.x + (nx > 1 ? (2.0 * a / (nx - 1) - 1.0) * half.x : 0.0);
+        const double v = c.y + (ny > 1 ? (2.0 * b / (ny - 1) - 1.0) * half.y : 0.0);
+        visit(int(std::floor(u)), int(std::floor(v)));
+      }
+  };
+  const KernelBox search = kernel_box(sm, light, r, z_min);
+  double sum = 0.0;
+  int blockers = 0;
+  grid(search.half, kPcssSearchSamples, [&](int i, int j) {
+    if (r.occluded_by(sm, i, j)) {
+      sum += sm.at(i, j);
+      ++blockers;
+    }
+  });
+  if (blockers == 0) return 1.0;
+  const KernelBox filter = kernel_box(sm, light, r, sum / blockers);  // the penumbra estimate
+  int lit = 0, total = 0;
+  grid(glm::max(filter.half, glm::dvec2(0.5)), kPcssFilterSamples, [&](int i, int j) {
+    lit += !r.occluded_by(sm, i, j);
+    ++total;
+  });
+  return double(lit) / total;
+}
+
+}  // namespace assm

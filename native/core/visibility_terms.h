@@ -1,0 +1,47 @@
+#pragma once
+// Terms shared by the CPU visibility of section 4 (soft_visibility.cpp), of
+// section 5.1 (adaptive_visibility.cpp) and of the baselines
+// (baselines.cpp); not part of the core's interface.
+#include "core/soft_visibility.h"
+
+#include <limits>
+
+namespace assm::detail {
+
+inline constexpr float kInf = std::numeric_limits<float>::infinity();
+
+inline double cross(const glm::dvec2& u, const glm::dvec2& v) { return u.x * v.y - u.y * v.x; }
+
+inline LightPlaneMeasure make_measure(const Receiver& r, Integral integral) {
+  return {integral, r.to_plane(r.p), r.plane_rot * r.n};
+}
+
+inline double light_measure(const LightShape& light, const LightPlaneMeasure& m) {
+  return light.round() ? round_light_measure(light.round_axes, m) : m(light.polygon);
+}
+
+inline double edge_measure(const glm::dvec2& a, const glm::dvec2& b, const LightShape& light, const LightPlaneMeasure& m) {
+  return light.round() ? round_edge_contribution(a, b, light.round_axes, m) : edge_contribution(a, b, light.polygon, m);
+}
+
+// Back-projects the light-space point x (closer to the light than p) from p
+// onto the light plane (z = 0 of the receiver's plane frame).
+inline glm::dvec2 back_project(const Receiver& r, const glm::dvec3& x_light) {
+  const glm::dvec3 p = r.to_plane(r.p), x = r.to_plane(x_light);
+  const double k = -p.z / (x.z - p.z);
+  return glm::dvec2(p) + (glm::dvec2(x) - glm::dvec2(p)) * k;
+}
+
+struct KernelBox {
+  glm::dvec2 centre, half;  // texel units
+};
+
+inline KernelBox kernel_box(const ShadowMapData& sm, const LightShape& light, const Receiver& r, double z_min) {
+  const double zp = -r.p.z;
+  const double s = r.kernel_scale;
+  return {sm.image_coordinates(r.p),
+          {0.5 * s * kernel_width(2.0 * light.half_extent.x, z_min, zp, sm.resolution, sm.tan_half, sm.orthographic),
+           0.5 * s * kernel_width(2.0 * light.half_extent.y, z_min, zp, sm.resolution, sm.tan_half, sm.orthographic)}};
+}
+
+}  // namespace assm::detail
