@@ -20,7 +20,7 @@ from .properties import render_kwargs
 
 PREVIEW_DIVISOR = 4
 RESIZE_SETTLE_S = 0.2
-POLL_INTERVAL_S = 0.05
+POLL_INTERVAL_S = 0.02  # a tick only checks whether the frame is ready
 HALF_MAX = 65504.0  # half floats overflow above this
 
 # Events of every session, newest last: (time.perf_counter(), what, details).
@@ -90,9 +90,11 @@ class ViewportSession:
                 self.size_changed_at = now
             self.last_size = (width, height)
         self.collect()
-        if self.in_flight is not None and self.in_flight[0] != key and not self.in_flight[3]:
-            # A newer view or edit supersedes the frame in flight: it stops
-            # between tiles (CPU backend) or dispatches, and the new one follows.
+        if self.in_flight is not None and self.in_flight[0] != key and self.in_flight[1] == 1 and not self.in_flight[3]:
+            # A newer view or edit supersedes the full frame in flight: it
+            # stops between tiles (CPU backend) or dispatches, and the new
+            # preview follows. Previews finish (they are short), so a drag
+            # keeps showing frames.
             self.context_for(self.in_flight[1]).cancel()
             self.in_flight = self.in_flight[:3] + (True,)
         if self.in_flight is None and self.error is None:
