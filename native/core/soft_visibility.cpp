@@ -38,7 +38,8 @@ class OcclusionTest {
  public:
   OcclusionTest(const ShadowMapData& sm, const Receiver& r)
       : depth_(sm.depth.data()), res_(sm.resolution), ortho_(sm.orthographic), z_limit_(-r.p.z - r.bias),
-        kx_(r.n.x * sm.tan_half), ky_(r.n.y * sm.tan_half), nz_(r.n.z), plane_(r.bias + glm::dot(r.n, r.p)) {}
+        kx_(r.n.x * sm.tan_half), ky_(r.n.y * sm.tan_half), nz_(r.n.z), plane_(r.bias + glm::dot(r.n, r.p)),
+        texel_(2.0 / sm.resolution) {}
   bool operator()(int i, int j) const {
     if (unsigned(i) >= unsigned(res_) || unsigned(j) >= unsigned(res_)) return false;  // +inf outside
     const double z = depth_[size_t(j) * size_t(res_) + size_t(i)];
@@ -47,7 +48,7 @@ class OcclusionTest {
   }
   // Whether the sample of texel (i, j) at depth z is above p's tangent plane.
   bool above(int i, int j, double z) const {
-    const double x = (i + 0.5) / res_ * 2.0 - 1.0, y = (j + 0.5) / res_ * 2.0 - 1.0;
+    const double x = (i + 0.5) * texel_ - 1.0, y = (j + 0.5) * texel_ - 1.0;  // NDC of the texel centre
     return (kx_ * x + ky_ * y) * (ortho_ ? 1.0 : z) - nz_ * z > plane_;
   }
   double z_limit() const { return z_limit_; }
@@ -56,7 +57,7 @@ class OcclusionTest {
   const float* depth_;
   int res_;
   bool ortho_;
-  double z_limit_, kx_, ky_, nz_, plane_;
+  double z_limit_, kx_, ky_, nz_, plane_, texel_;
 };
 
 unsigned block_mask(const ShadowMapData& sm, const Receiver& r, int i, int j) {
@@ -259,16 +260,20 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   // whose samples all pass or all fail the occlusion test has no contour
   // edge (HsmTiles::uniform, the GLSL's tile_is_empty/_full at 8x8).
   const OcclusionTest occludes(sm, r);
-  const auto block = [&](int i, int j) {
-    const unsigned mask = unsigned(occludes(i, j)) | unsigned(occludes(i + 1, j)) << 1 |
-                          unsigned(occludes(i + 1, j + 1)) << 2 | unsigned(occludes(i, j + 1)) << 3;
-    if (mask == 0u || mask == 15u) return;
+  // The block whose lower-left sample is (i, j), `left` its samples (i, j)
+  // and (i, j + 1) as mask bits 0 and 3; returns its right column's bits
+  // as the next block's left ones.
+  const auto block = [&](int i, int j, unsigned left) {
+    const unsigned mask = left | unsigned(occludes(i + 1, j)) << 1 | unsigned(occludes(i + 1, j + 1)) << 2;
+    const unsigned right = (mask >> 1 & 1u) | (mask >> 2 & 1u) << 3;
+    if (mask == 0u || mask == 15u) return right;
     const int n = contour_edges(mask, t, edges);
     for (int e = 0; e < n; ++e) {
       const ContourEdge& ce = edges[size_t(e)];
       visible += edge_measure(lift(i, j, ce.a, ce.holder_a), lift(i, j, ce.b, ce.holder_b), light, measure);
       ++count;
     }
+    return right;
   };
   const auto tile = [&](auto&& self, glm::ivec2 t0, int size) -> void {
     if (t0.x > bi1 || t0.y > bj1 || t0.x + size <= bi0 || t0.y + size <= bj0) return;  // outside the kernel
@@ -277,8 +282,11 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
       for (int k = 0; k < 4; ++k) self(self, t0 + glm::ivec2((k & 1) * size / 2, (k >> 1) * size / 2), size / 2);
       return;
     }
-    for (int j = std::max(t0.y, bj0); j <= std::min(t0.y + size - 1, bj1); ++j)
-      for (int i = std::max(t0.x, bi0); i <= std::min(t0.x + size - 1, bi1); ++i) block(i, j);
+    const int first = std::max(t0.x, bi0), last = std::min(t0.x + size - 1, bi1);
+    for (int j = std::max(t0.y, bj0); j <= std::min(t0.y + size - 1, bj1); ++j) {
+      unsigned left = unsigned(occludes(first, j)) | unsigned(occludes(first, j + 1)) << 3;
+      for (int i = first; i <= last; ++i) left = block(i, j, left);
+    }
   };
   for (int tj = bj0 & ~7; tj <= bj1; tj += 8)
     for (int ti = bi0 & ~7; ti <= bi1; ti += 8) tile(tile, {ti, tj}, 8);
