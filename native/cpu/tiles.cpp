@@ -19,8 +19,10 @@ struct TileRunner::Arena {
   }
 };
 
+int TileRunner::all_cores() { return tbb::this_task_arena::max_concurrency(); }
+
 TileRunner::TileRunner(int threads) {
-  threads_ = threads > 0 ? threads : tbb::this_task_arena::max_concurrency();
+  threads_ = threads > 0 ? threads : all_cores();
   arena_ = std::make_unique<Arena>(threads_);
 }
 

@@ -20,6 +20,7 @@ class TileRunner {
   TileRunner(const TileRunner&) = delete;
   TileRunner& operator=(const TileRunner&) = delete;
   int threads() const { return threads_; }
+  static int all_cores();  // the threads of TileRunner(0)
 
   // f(x0, y0, x1, y1) on each tile [x0, x1) x [y0, y1) of a width x height
   // image. Checks `token` between tiles and throws Cancelled once it is

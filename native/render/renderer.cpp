@@ -132,9 +132,8 @@ void Renderer::check_limits(const Camera& camera, const RenderSettings& s) const
 }
 
 const cpu::TileRunner& Renderer::runner(int threads) {
-  if (!runner_ || (threads > 0 && runner_->threads() != threads) ||
-      (threads == 0 && runner_->threads() != cpu::TileRunner(0).threads()))
-    runner_ = std::make_unique<cpu::TileRunner>(threads);
+  const int wanted = threads > 0 ? threads : cpu::TileRunner::all_cores();
+  if (!runner_ || runner_->threads() != wanted) runner_ = std::make_unique<cpu::TileRunner>(wanted);
   return *runner_;
 }
 
