@@ -188,7 +188,7 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
                 "frame": scene.frame_current,
                 "method": settings.method,
                 "backend": stats["backend"],
-                "settings": dict(render_kwargs(settings), width=width, height=height),
+                "settings": dict(render_kwargs(settings), threads=render_threads(scene), width=width, height=height),
                 "lights": light_names,
                 "gpu_ms": stats["gpu_ms"],
                 "stage_ms": stats["stage_ms"],

@@ -38,3 +38,26 @@ def test_cpu_and_gpu_backends_render_the_same_visibility(tmp_path, name):
     # fall either way), and the mean within 1e-3.
     assert (d > 1e-4).mean() <= 0.005
     assert abs(float(np.mean(gpu_v - cpu_v))) < 1e-3
+
+
+def test_threads_follow_blenders_render_threads(tmp_path):
+    """Performance > Threads: a fixed count is the CPU backend's, Auto-detect
+    every core; AUTO (the default device) picks the CPU backend on a software
+    rasteriser."""
+    import os
+    open_scene("contact")
+    sc = bpy.context.scene
+    assert sc.adaptive_ssm.device == "AUTO"
+    stats = str(tmp_path / "stats.json")
+    sc.render.threads_mode = "FIXED"
+    sc.render.threads = 1
+    render_engine(tmp_path, "ADAPTIVE", stats=stats)
+    fixed = json.load(open(stats))
+    assert fixed["counters"]["threads"] == 1 and fixed["settings"]["threads"] == 1
+    sc.render.threads_mode = "AUTO"
+    render_engine(tmp_path, "ADAPTIVE", stats=stats)
+    auto = json.load(open(stats))
+    assert auto["settings"]["threads"] == 0 and auto["counters"]["threads"] == len(os.sched_getaffinity(0))
+    from adaptive_ssm import engine
+    expected = "CPU" if engine.shared_context().software_gl else "GPU"
+    assert auto["backend"] == fixed["backend"] == expected
