@@ -19,7 +19,6 @@ the first sample count, and writes OUT/metrics.json.
 import argparse
 import json
 import os
-import subprocess
 import sys
 
 import numpy as np
@@ -31,22 +30,7 @@ import compare  # noqa: E402
 import imaging  # noqa: E402
 
 
-def render(scene, out, engine, timeout=None, **kw):
-    """compare.render with a time limit: None when the render ran past it."""
-    cmd = compare.blender_command(engine) + ["-b", scene, "--python", os.path.join(HERE, "render_one.py"), "--",
-                                             "--engine", engine, "--out", out]
-    for k, v in kw.items():
-        if v is None or v is False:
-            continue
-        flag = "--" + k.replace("_", "-")
-        cmd += [flag] if v is True else [flag] + ([str(x) for x in v] if isinstance(v, (list, tuple)) else [str(v)])
-    try:
-        p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
-    except subprocess.TimeoutExpired:
-        return None
-    if p.returncode != 0 or not os.path.exists(out + ".json"):
-        raise RuntimeError(f"{engine} failed: {(p.stderr or p.stdout)[-800:]}")
-    return json.load(open(out + ".json"))
+render = compare.render
 
 
 def main():

@@ -43,16 +43,22 @@ def blender_command(engine):
     return cmd
 
 
-def render(scene, out, engine, **kw):
-    """Runs tools/render_one.py; returns its JSON record or raises RuntimeError."""
+def render(scene, out, engine, timeout=None, **kw):
+    """Runs tools/render_one.py; returns its JSON record, None when it ran
+    past `timeout` seconds, or raises RuntimeError."""
     args = ["--engine", engine, "--out", out]
     for k, v in kw.items():
         if v is True:
             args.append("--" + k.replace("_", "-"))
+        elif isinstance(v, (list, tuple)):
+            args += ["--" + k.replace("_", "-")] + [str(x) for x in v]
         elif v not in (None, False):
             args += ["--" + k.replace("_", "-"), str(v)]
     cmd = blender_command(engine) + ["-b", scene, "--python", os.path.join(HERE, "render_one.py"), "--"] + args
-    p = subprocess.run(cmd, capture_output=True, text=True)
+    try:
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return None
     if p.returncode != 0 or not os.path.exists(out + ".json"):
         tail = "\n".join((p.stdout + p.stderr).strip().splitlines()[-6:])
         raise RuntimeError(f"{engine} could not render ({' '.join(cmd[:3])}...):\n{tail}")

@@ -312,9 +312,9 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
     std::vector<float>& v = r.light_visibility.emplace_back();
     if (split) {
       // The parts' shadowed over unshadowed irradiance, as the Visibility pass.
-      std::vector<glm::vec2> weights;
-      if (f.cpu) weights = light_shade_cpu_.weights;
-      else read_texture(light_shade_.weights(), GL_RG, 2, weights);
+      std::vector<glm::vec2> gpu_weights;
+      if (!f.cpu) read_texture(light_shade_.weights(), GL_RG, 2, gpu_weights);
+      const std::vector<glm::vec2>& weights = f.cpu ? light_shade_cpu_.weights : gpu_weights;
       v.resize(weights.size());
       for (size_t i = 0; i < v.size(); ++i)
         v[i] = weights[i].y > 0.0f ? std::min(weights[i].x / weights[i].y, 1.0f) : 1.0f;
