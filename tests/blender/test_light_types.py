@@ -2,7 +2,7 @@
 type (point with a radius, spot, sun with an angle, disk area) and one with
 several lights, against the Cycles references in tests/references (160x120,
 512 spp, direct light only); Blender's factory startup scene (cube and point
-light) too. The README has the numbers this prints."""
+light) too. docs/results.md has the numbers this prints."""
 import bpy
 import numpy as np
 import pytest

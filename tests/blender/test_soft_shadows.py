@@ -3,7 +3,7 @@ the Cycles visibility ratio (Cycles with shadows over Cycles without, over lit
 pixels away from edges) and against this engine's REFERENCE.
 
 Sizes: 160x120, 512^2 shadow maps, 256 light samples, so the suite stays
-fast on llvmpipe; the README has the numbers this prints.
+fast on llvmpipe; docs/results.md has the numbers this prints.
 """
 import numpy as np
 import pytest
@@ -44,7 +44,7 @@ def test_soft_shadow_quality(tmp_path, name):
     # The in-engine ground truth agrees with Cycles.
     assert vs_cycles["REFERENCE"][0] < 0.02 and abs(vs_cycles["REFERENCE"][1]) < 0.005
     # The paper's visibility beats hard shadows by far and is at least about
-    # as close as the better baseline (strictly better on most scenes: README).
+    # as close as the better baseline (strictly better on most scenes: docs/results.md).
     for against in (vs_cycles, vs_ref):
         assert against["SSM"][0] < 0.5 * against["HARD"][0]
         assert against["SSM"][0] < 1.1 * min(against["GBP06"][0], against["PCSS"][0])
@@ -63,7 +63,7 @@ def test_soft_shadow_quality(tmp_path, name):
 
 def test_ssm_beats_the_baselines_on_thin_occluders_at_1024(tmp_path):
     """On `thin` at 512^2 the wireframe's 0.02 m wires are about a texel wide
-    and SSM and GBP06 alias alike (a tie, README); with 1024^2 maps SSM is
+    and SSM and GBP06 alias alike (a tie, docs/results.md); with 1024^2 maps SSM is
     strictly closer to Cycles than both baselines."""
     unshadowed, shadowed = reference("thin", False), reference("thin", True)
     mask = imaging.lit_mask(unshadowed)
