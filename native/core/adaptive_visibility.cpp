@@ -89,9 +89,8 @@ double adaptive_blend(const std::vector<ShadowMapData>& levels, const Hsm& hsm, 
   const int top = hsm.top();
   const auto vis = [&](int level) {
     const Receiver rl = receiver_at_level(r, level);
-    const HsmTiles tiles{&hsm, &levels[size_t(level)], level};
     return contour_visibility(levels[size_t(level)], light, rl, k.kernel_half / std::ldexp(1.0, level),
-                              level > 0 ? 1.0f : a.t, a.integral, nullptr, &tiles);
+                              level > 0 ? 1.0f : a.t, a.integral);
   };
   // The paper's pseudo-code; its second weight reads (d / beta) / 2, which
   // exceeds 1 for d near 1: (1 - (1 - d) / beta) / 2 is the one that meets

@@ -50,16 +50,26 @@ double LightPlaneMeasure::operator()(std::span<const glm::dvec2> polygon) const 
   const size_t n = std::min(polygon.size(), rel.size() - 1);
   for (size_t i = 0; i < n; ++i) rel[i] = glm::dvec3(polygon[i], 0.0) - receiver;
   const int m = clip_polygon_to_horizon(std::span(rel.data(), n), normal, clipped);
+  for (int i = 0; i < m; ++i) clipped[size_t(i)] = glm::normalize(clipped[size_t(i)]);  // once per vertex
   double sum = 0.0;
   for (int i = 0; i < m; ++i) {
-    const glm::dvec3 a = glm::normalize(clipped[size_t(i)]);
-    const glm::dvec3 b = glm::normalize(clipped[size_t((i + 1) % m)]);
+    const glm::dvec3 a = clipped[size_t(i)], b = clipped[size_t(i + 1 < m ? i + 1 : 0)];
     const glm::dvec3 c = glm::cross(a, b);
     const double len = glm::length(c);
     if (len < 1e-300) continue;
     sum += std::atan2(len, glm::dot(a, b)) * glm::dot(normal, c / len);
   }
   return 0.5 * sum;
+}
+
+void clip_half_plane(const ClipPolygon& in, const glm::dvec2& p, const glm::dvec2& e, ClipPolygon& out) {
+  out.n = 0;
+  for (size_t k = 0; k < in.n; ++k) {
+    const glm::dvec2 a = in.v[k], b = in.v[(k + 1) % in.n];
+    const double da = cross2(e, a - p), db = cross2(e, b - p);  // >= 0: inside
+    if (da >= 0.0) out.push(a);
+    if ((da >= 0.0) != (db >= 0.0)) out.push(a + (da / (da - db)) * (b - a));
+  }
 }
 
 void clip_to_convex(std::span<const glm::dvec2> polygon, std::span<const glm::dvec2> clip, ClipPolygon& out) {
@@ -142,14 +152,23 @@ bool segment_misses_light(const glm::dvec2& a, const glm::dvec2& b, std::span<co
 
 double edge_contribution(const glm::dvec2& a, const glm::dvec2& b,
                          std::span<const glm::dvec2> light, const LightPlaneMeasure& measure) {
-  if (std::abs(cross2(a, b)) < 1e-300) return 0.0;  // the edge points at the centre
+  const double sweep = cross2(a, b);
+  if (std::abs(sweep) < 1e-300) return 0.0;  // the edge points at the centre
   // A segment outside the light leaves T = W: it adds exactly nothing.
   if (segment_misses_light(a, b, light)) return 0.0;
-  const std::array<glm::dvec2, 3> tri = {glm::dvec2(0.0), a, b};
-  ClipPolygon t, w;
-  clip_to_convex(tri, light, t);
-  light_wedge(a, b, light, w);
-  return measure(t.span()) - measure(w.span());
+  // T lies in W, and W \ T is the light clipped to the wedge's two rays and
+  // to the far side of the edge's line: convex, so one clip of the light by
+  // three half-planes and one measure (half the Lambert terms of measuring
+  // T and W apart). Half-planes keep cross(e, x - p) >= 0.
+  const double s = sweep > 0.0 ? 1.0 : -1.0;
+  ClipPolygon r, tmp;
+  r.n = 0;
+  for (const glm::dvec2& v : light) r.push(v);
+  clip_half_plane(r, glm::dvec2(0.0), s * a, tmp);
+  clip_half_plane(tmp, glm::dvec2(0.0), -s * b, r);
+  clip_half_plane(r, a, s * (a - b), tmp);
+  // W \ T is counter-clockwise; T - W with W's orientation (that of a -> b).
+  return -s * measure(tmp.span());
 }
 
 std::vector<glm::dvec2> ellipse_polygon(const glm::dvec2& axes, int segments) {

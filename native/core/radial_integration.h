@@ -63,6 +63,9 @@ std::vector<glm::dvec2> clip_to_convex(std::span<const glm::dvec2> polygon,
 // The same into `out`, without allocating (at most kMaxClipVertices kept).
 void clip_to_convex(std::span<const glm::dvec2> polygon, std::span<const glm::dvec2> clip, ClipPolygon& out);
 
+// Clips the convex `in` to the half-plane cross(e, x - p) >= 0 into `out`.
+void clip_half_plane(const ClipPolygon& in, const glm::dvec2& p, const glm::dvec2& e, ClipPolygon& out);
+
 // The light's wedge between the rays from the origin through a and b (the
 // shorter way round), as a polygon: origin, border points, corners between.
 std::vector<glm::dvec2> light_wedge(const glm::dvec2& a, const glm::dvec2& b,

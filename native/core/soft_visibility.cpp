@@ -9,6 +9,8 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 namespace assm {
@@ -29,6 +31,30 @@ glm::vec2 level_bounds(const Hsm& hsm, int l, const KernelBox& k) {
   return b;
 }
 
+// One row of OcclusionTest in float over 64 samples z (a fixed count: no
+// scalar tail):
+// bit[k] = the test for the sample at x_lo + k texels, unsure[k] = whether
+// float's rounding could have decided it (OcclusionTest::row_bits tests those
+// again in double). Cloned for AVX2 where the CPU has it: the same IEEE
+// operations (no FMA), so the same bits on every machine.
+struct RowTerms {
+  float kx, a, nz, plane, texel, x_lo, z_limit;
+  bool ortho;
+};
+inline constexpr int kRowSamples = 64;
+[[gnu::target_clones("avx2", "default")]] void row_test(const RowTerms& t, const float* z, std::uint8_t* bit,
+                                                         std::uint8_t* unsure) {
+  const float kx = t.kx, a = t.a, nz = t.nz, plane = t.plane, texel = t.texel, x_lo = t.x_lo, zl = t.z_limit;
+  const float ortho = t.ortho ? 1.0f : 0.0f;
+  for (int k = 0; k < kRowSamples; ++k) {
+    const float x = x_lo + float(k) * texel, s = ortho + (1.0f - ortho) * z[k];
+    const float u = (kx * x + a) * s, w = nz * z[k], v = u - w - plane;
+    const bool closer = z[k] < zl;
+    bit[k] = std::uint8_t(closer & (v > 0.0f));
+    unsure[k] = std::uint8_t(closer & (std::fabs(v) <= 1e-4f * (std::fabs(u) + std::fabs(w) + std::fabs(plane))));
+  }
+}
+
 // Receiver::occluded_by for one receiver and map with the receiver's terms
 // hoisted out of the kernel walk (the CPU backend's hot loop): the sample of
 // depth z at texel (i, j), s = (x tan z', y tan z', -z) with z' = z (1 for
@@ -39,7 +65,7 @@ class OcclusionTest {
   OcclusionTest(const ShadowMapData& sm, const Receiver& r)
       : depth_(sm.depth.data()), res_(sm.resolution), ortho_(sm.orthographic), z_limit_(-r.p.z - r.bias),
         kx_(r.n.x * sm.tan_half), ky_(r.n.y * sm.tan_half), nz_(r.n.z), plane_(r.bias + glm::dot(r.n, r.p)),
-        texel_(2.0 / sm.resolution) {}
+        texel_(2.0 / sm.resolution), z_limit_f_(float_above(z_limit_)) {}
   bool operator()(int i, int j) const {
     if (unsigned(i) >= unsigned(res_) || unsigned(j) >= unsigned(res_)) return false;  // +inf outside
     const double z = depth_[size_t(j) * size_t(res_) + size_t(i)];
@@ -52,12 +78,57 @@ class OcclusionTest {
     return (kx_ * x + ky_ * y) * (ortho_ ? 1.0 : z) - nz_ * z > plane_;
   }
   double z_limit() const { return z_limit_; }
+  // The test's bits for samples (x0 + k, j), k < count <= 64, as bit k.
+  // The row is tested in float, which the compiler vectorises; the samples
+  // whose tangent-plane term is within float's rounding of zero are tested
+  // again in double, so the bits are exactly operator()'s.
+  std::uint64_t row_bits(int x0, int count, int j) const {
+    if (unsigned(j) >= unsigned(res_)) return 0u;
+    const int lo = std::max(x0, 0), hi = std::min(x0 + count, res_), n = hi - lo;
+    if (n <= 0) return 0u;
+    const float* row = depth_ + size_t(j) * size_t(res_) + lo;
+    const RowTerms terms{float(kx_), float(ky_ * ((j + 0.5) * texel_ - 1.0)), float(nz_), float(plane_),
+                         float(texel_), float((lo + 0.5) * texel_ - 1.0), z_limit_f_, ortho_};
+    alignas(64) std::uint8_t bit[kRowSamples], unsure[kRowSamples];
+    if (lo + kRowSamples <= res_) {
+      row_test(terms, row, bit, unsure);  // samples past n are the row's own: masked off below
+    } else {
+      alignas(64) float padded[kRowSamples];
+      std::copy(row, row + n, padded);
+      std::fill(padded + n, padded + kRowSamples, kInf);
+      row_test(terms, padded, bit, unsure);
+    }
+    const std::uint64_t first_n = n == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << n) - 1u;
+    std::uint64_t bits = pack_bytes(bit) & first_n, recheck = pack_bytes(unsure) & first_n;
+    for (; recheck != 0u; recheck &= recheck - 1u) {
+      const int k = std::countr_zero(recheck);
+      const std::uint64_t one = std::uint64_t(1) << k;
+      bits = above(lo + k, j, row[k]) ? bits | one : bits & ~one;
+    }
+    return bits << (lo - x0);
+  }
 
  private:
   const float* depth_;
   int res_;
   bool ortho_;
   double z_limit_, kx_, ky_, nz_, plane_, texel_;
+  float z_limit_f_;  // the least float >= z_limit_: z < it exactly when z < z_limit_
+
+  static float float_above(double v) {
+    const float f = float(v);
+    return double(f) < v ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+  }
+  // 64 bytes of 0 or 1 to bits (byte k to bit k), eight per multiply.
+  static std::uint64_t pack_bytes(const std::uint8_t* b) {
+    std::uint64_t bits = 0u;
+    for (int w = 0; w < kRowSamples / 8; ++w) {
+      std::uint64_t b8;
+      std::memcpy(&b8, b + 8 * w, 8);
+      bits |= ((b8 * 0x0102040810204080ull) >> 56) << (8 * w);
+    }
+    return bits;
+  }
 };
 
 unsigned block_mask(const ShadowMapData& sm, const Receiver& r, int i, int j) {
@@ -191,46 +262,16 @@ SsmResult ssm_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightSha
                          const Receiver& r, float t, Integral integral) {
   SsmResult res = classify(sm, hsm, light, r);
   if (res.cls != PixelClass::Penumbra) return res;
-  const HsmTiles tiles{&hsm, &sm, 0};
-  res.visibility = contour_visibility(sm, light, r, res.kernel_half, t, integral, &res.edges, &tiles);
+  res.visibility = contour_visibility(sm, light, r, res.kernel_half, t, integral, &res.edges);
   return res;
 }
 
 namespace {
 
-// True when every block of the size x size tile (a power of two) whose
-// lower-left block is t0 has mask 0, or every one mask 15: HSM level
-// `level` + log2(size) holds the tile's size + 1 samples per side in 2x2
-// texels (more where the HSM's top clamps it: still a bound).
-bool uniform_tile(const HsmTiles& tiles, const OcclusionTest& occludes, glm::ivec2 t0, int size) {
-  const Hsm& hsm = *tiles.hsm;
-  const int top = hsm.top(), l = std::min(tiles.level + std::countr_zero(unsigned(size)), top);
-  const int d = l - tiles.level, n = hsm.size[size_t(l)];
-  const glm::ivec2 lo = glm::max(t0 >> d, glm::ivec2(0)), hi = glm::min((t0 + size) >> d, glm::ivec2(n - 1));
-  const std::vector<glm::vec2>& level = hsm.level[size_t(l)];
-  float lo_z = kInf, hi_z = -kInf;
-  // Texels outside the map are +inf: never occluding.
-  if ((t0 >> d) != lo || ((t0 + size) >> d) != hi) hi_z = kInf;
-  for (int j = lo.y; j <= hi.y; ++j)
-    for (int i = lo.x; i <= hi.x; ++i) {
-      const glm::vec2 v = level[size_t(j) * size_t(n) + size_t(i)];
-      lo_z = std::min(lo_z, v.x);
-      hi_z = std::max(hi_z, v.y);
-    }
-  if (!(lo_z < occludes.z_limit())) return true;   // no sample occludes: every mask 0
-  if (!(hi_z < occludes.z_limit())) return false;  // some sample is not closer
-  // Every sample above p's tangent plane too (every mask 15): n.(s - p) is
-  // multilinear in x, y and depth, so the box's 8 corners bound it.
-  for (int k = 0; k < 8; ++k)
-    if (!occludes.above(t0.x + (k & 1) * size, t0.y + ((k >> 1) & 1) * size, (k & 4) ? hi_z : lo_z)) return false;
-  return true;
-}
-
 }  // namespace
 
 double contour_visibility(const ShadowMapData& sm, const LightShape& light, const Receiver& r,
-                          const glm::dvec2& kernel_half, float t, Integral integral, int* edge_count,
-                          const HsmTiles* tiles) {
+                          const glm::dvec2& kernel_half, float t, Integral integral, int* edge_count) {
   const LightPlaneMeasure measure = make_measure(r, integral);
   const double full = light_measure(light, measure);
   if (!(std::abs(full) > 1e-12)) return 1.0;  // the light is below the horizon: nothing to shadow
@@ -256,40 +297,36 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
     const double s = sm.orthographic ? 1.0 : z;
     return back_project(r, {x * sm.tan_half * s, y * sm.tan_half * s, -z});
   };
-  // The kernel's blocks as a quadtree of tiles from 8x8 blocks down: a tile
-  // whose samples all pass or all fail the occlusion test has no contour
-  // edge (HsmTiles::uniform, the GLSL's tile_is_empty/_full at 8x8).
+  // The kernel's blocks in strips of up to 63 blocks: the occlusion bits of
+  // a strip's sample rows, then only the blocks whose four samples disagree
+  // (the others have no contour edge, figure 4).
   const OcclusionTest occludes(sm, r);
-  // The block whose lower-left sample is (i, j), `left` its samples (i, j)
-  // and (i, j + 1) as mask bits 0 and 3; returns its right column's bits
-  // as the next block's left ones.
-  const auto block = [&](int i, int j, unsigned left) {
-    const unsigned mask = left | unsigned(occludes(i + 1, j)) << 1 | unsigned(occludes(i + 1, j + 1)) << 2;
-    const unsigned right = (mask >> 1 & 1u) | (mask >> 2 & 1u) << 3;
-    if (mask == 0u || mask == 15u) return right;
+  const auto block = [&](int i, int j, unsigned mask) {
     const int n = contour_edges(mask, t, edges);
     for (int e = 0; e < n; ++e) {
       const ContourEdge& ce = edges[size_t(e)];
       visible += edge_measure(lift(i, j, ce.a, ce.holder_a), lift(i, j, ce.b, ce.holder_b), light, measure);
       ++count;
     }
-    return right;
   };
-  const auto tile = [&](auto&& self, glm::ivec2 t0, int size) -> void {
-    if (t0.x > bi1 || t0.y > bj1 || t0.x + size <= bi0 || t0.y + size <= bj0) return;  // outside the kernel
-    if (tiles && uniform_tile(*tiles, occludes, t0, size)) return;
-    if (size > 4) {
-      for (int k = 0; k < 4; ++k) self(self, t0 + glm::ivec2((k & 1) * size / 2, (k >> 1) * size / 2), size / 2);
-      return;
+  for (int x0 = bi0; x0 <= bi1; x0 += 63) {
+    const int blocks = std::min(63, bi1 - x0 + 1);
+    const std::uint64_t valid = (std::uint64_t(1) << blocks) - 1u;
+    std::uint64_t lower = occludes.row_bits(x0, blocks + 1, bj0);
+    for (int j = bj0; j <= bj1; ++j) {
+      const std::uint64_t upper = occludes.row_bits(x0, blocks + 1, j + 1);
+      // Block b's samples are bits b, b + 1 of the lower and upper rows.
+      std::uint64_t mixed = ((lower ^ (lower >> 1)) | (upper ^ (upper >> 1)) | (lower ^ upper)) & valid;
+      while (mixed != 0u) {
+        const int b = std::countr_zero(mixed);
+        mixed &= mixed - 1u;
+        const unsigned mask = unsigned(lower >> b & 1u) | unsigned(lower >> (b + 1) & 1u) << 1 |
+                              unsigned(upper >> (b + 1) & 1u) << 2 | unsigned(upper >> b & 1u) << 3;
+        block(x0 + b, j, mask);
+      }
+      lower = upper;
     }
-    const int first = std::max(t0.x, bi0), last = std::min(t0.x + size - 1, bi1);
-    for (int j = std::max(t0.y, bj0); j <= std::min(t0.y + size - 1, bj1); ++j) {
-      unsigned left = unsigned(occludes(first, j)) | unsigned(occludes(first, j + 1)) << 3;
-      for (int i = first; i <= last; ++i) left = block(i, j, left);
-    }
-  };
-  for (int tj = bj0 & ~7; tj <= bj1; tj += 8)
-    for (int ti = bi0 & ~7; ti <= bi1; ti += 8) tile(tile, {ti, tj}, 8);
+  }
   if (edge_count) *edge_count = count;
   // The centre test works in the image, the integration on the light plane;
   // where an edge near p' joins samples of different depths they can

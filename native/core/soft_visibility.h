@@ -106,23 +106,13 @@ SsmResult classify(const ShadowMapData& sm, const Hsm& hsm, const LightShape& li
 SsmResult ssm_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light,
                          const Receiver& r, float t, Integral integral);
 
-// HSM levels above `level` as bounds of square tiles of blocks of the map
-// that holds level `level`'s texels: a tile whose samples are all
-// unoccluded, or all occluding, adds no contour edge (the GLSL's
-// tile_is_empty/_full, for 8x8 tiles; the CPU also tests 4x4 ones).
-struct HsmTiles {
-  const Hsm* hsm = nullptr;
-  const ShadowMapData* map = nullptr;  // the level's texels
-  int level = 0;
-};
-
 // The contour and radial integration of section 4 on any map (a level of
 // the HSM included), for the kernel half size `kernel_half` in that map's
-// texels; the classification is the caller's. `tiles` (optional) skips
-// tiles of blocks without contour edges; the result is the same.
+// texels; the classification is the caller's. The walk tests the kernel's
+// samples a row at a time and visits only the blocks whose samples disagree
+// (the GLSL skips 8x8 tiles by the HSM instead: tile_is_empty/_full).
 double contour_visibility(const ShadowMapData& map, const LightShape& light, const Receiver& r,
-                          const glm::dvec2& kernel_half, float t, Integral integral, int* edges = nullptr,
-                          const HsmTiles* tiles = nullptr);
+                          const glm::dvec2& kernel_half, float t, Integral integral, int* edges = nullptr);
 
 // The HSM's levels as maps of their minimum depth (section 5.1: coarse
 // levels use the min depth), level 0 being the shadow map itself.

@@ -76,8 +76,7 @@ class SoftPixel {
     } else if (in_.method == ASSM_METHOD_GBP06) {
       v = gbp06_visibility(sm_, shape_, r, integral, k);
     } else {
-      const HsmTiles tiles{&hsm_, &sm_, 0};
-      v = contour_visibility(sm_, shape_, r, k.kernel_half, params_.t, integral, nullptr, &tiles);
+      v = contour_visibility(sm_, shape_, r, k.kernel_half, params_.t, integral);
     }
     px.v = float(v);
     return px;
