@@ -65,6 +65,7 @@ add_library(assm_core STATIC
   native/core/scene.cpp
   native/core/contour.cpp
   native/core/radial_integration.cpp
+  native/core/chain_integral.cpp
   native/core/soft_visibility.cpp
   native/core/adaptive_visibility.cpp
   native/core/baselines.cpp
@@ -137,6 +138,7 @@ if(ASSM_BUILD_TESTS)
     tests/cpp/scene_test.cpp
     tests/cpp/contour_test.cpp
     tests/cpp/radial_integration_test.cpp
+    tests/cpp/chain_integral_test.cpp
     tests/cpp/soft_visibility_test.cpp
     tests/cpp/screen_selection_test.cpp)
   target_link_libraries(assm_core_tests PRIVATE assm_core GTest::gtest_main)

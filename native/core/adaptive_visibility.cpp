@@ -90,7 +90,7 @@ double adaptive_blend(const std::vector<ShadowMapData>& levels, const Hsm& hsm, 
   const auto vis = [&](int level) {
     const Receiver rl = receiver_at_level(r, level);
     return contour_visibility(levels[size_t(level)], light, rl, k.kernel_half / std::ldexp(1.0, level),
-                              level > 0 ? 1.0f : a.t, a.integral);
+                              level > 0 ? 1.0f : a.t, a.integral, nullptr, &hsm, level);
   };
   // The paper's pseudo-code; its second weight reads (d / beta) / 2, which
   // exceeds 1 for d near 1: (1 - (1 - d) / beta) / 2 is the one that meets

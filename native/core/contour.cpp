@@ -12,6 +12,9 @@ constexpr int kRules[16][ASSM_RULE_SIZE] = {ASSM_CONTOUR_RULES};
 
 float cross2(const glm::vec2& u, const glm::vec2& v) { return u.x * v.y - u.y * v.x; }
 
+// The side of the end point (x0 + xt t, y0 + yt t): x is fixed on a vertical side.
+int side_of(int x0, int xt, int y0) { return xt == 0 ? (x0 > 0 ? kRight : kLeft) : (y0 > 0 ? kTop : kBottom); }
+
 }  // namespace
 
 glm::vec2 block_sample_centre(int k) {
@@ -25,8 +28,11 @@ int contour_edges(unsigned mask, float t, std::array<ContourEdge, 2>& out) {
   out[0] = {{float(r[1]) + float(r[2]) * t, float(r[3]) + float(r[4]) * t},
             {float(r[6]) + float(r[7]) * t, float(r[8]) + float(r[9]) * t},
             r[5],
-            r[10]};
-  if (n == 2) out[1] = {-out[0].a, -out[0].b, (r[5] + 2) % 4, (r[10] + 2) % 4};
+            r[10],
+            side_of(r[1], r[2], r[3]),
+            side_of(r[6], r[7], r[8])};
+  if (n == 2)
+    out[1] = {-out[0].a, -out[0].b, (r[5] + 2) % 4, (r[10] + 2) % 4, (out[0].side_a + 2) % 4, (out[0].side_b + 2) % 4};
   return n;
 }
 

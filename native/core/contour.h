@@ -7,10 +7,15 @@
 
 namespace assm {
 
+// The block's sides, counter-clockwise from the bottom (y = -1).
+enum BlockSide : int { kBottom = 0, kRight = 1, kTop = 2, kLeft = 3 };
+
 struct ContourEdge {
   glm::vec2 a, b;    // block-local end points, occluder on the right of a -> b
   int holder_a = 0;  // sample (0..3) whose depth lifts a to 3D
   int holder_b = 0;
+  int side_a = 0;    // the BlockSide each end point lies on (with t = 1 it is
+  int side_b = 0;    // also a corner, so the side is not read from a and b)
 };
 
 // Local centre of sample k (0 (-1,-1), 1 (1,-1), 2 (1,1), 3 (-1,1)).

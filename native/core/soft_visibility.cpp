@@ -1,5 +1,6 @@
 #include "core/soft_visibility.h"
 
+#include "core/chain_integral.h"
 #include "core/contour.h"
 #include "core/visibility_terms.h"
 
@@ -136,6 +137,34 @@ unsigned block_mask(const ShadowMapData& sm, const Receiver& r, int i, int j) {
          unsigned(r.occluded_by(sm, i + 1, j + 1)) << 2 | unsigned(r.occluded_by(sm, i, j + 1)) << 3;
 }
 
+// Block rows per band that the walk skips by the HSM at once.
+inline constexpr int kBand = 8;
+
+// True when the samples [lo, hi] (inclusive, texels of HSM level `level`)
+// all fail OcclusionTest or all pass it, from the bounds of HSM level
+// level + 3 (8x8 texels each) that cover them.
+bool uniform_samples(const Hsm& hsm, int level, const OcclusionTest& occludes, glm::ivec2 lo, glm::ivec2 hi) {
+  const int l = std::min(level + 3, hsm.top()), d = l - level, n = hsm.size[size_t(l)];
+  const glm::ivec2 a = glm::max(lo >> d, glm::ivec2(0)), b = glm::min(hi >> d, glm::ivec2(n - 1));
+  float lo_z = kInf, hi_z = -kInf;
+  // Samples outside the map are +inf: never occluding.
+  if ((lo >> d) != a || (hi >> d) != b) hi_z = kInf;
+  const std::vector<glm::vec2>& texels = hsm.level[size_t(l)];
+  for (int j = a.y; j <= b.y; ++j)
+    for (int i = a.x; i <= b.x; ++i) {
+      const glm::vec2 v = texels[size_t(j) * size_t(n) + size_t(i)];
+      lo_z = std::min(lo_z, v.x);
+      hi_z = std::max(hi_z, v.y);
+    }
+  if (!(lo_z < occludes.z_limit())) return true;   // no sample closer than p: every bit 0
+  if (!(hi_z < occludes.z_limit())) return false;  // some sample is not closer
+  // Every sample above p's tangent plane too (every bit 1): n.(s - p) is
+  // multilinear in x, y and depth, so the box's 8 corners bound it.
+  for (int k = 0; k < 8; ++k)
+    if (!occludes.above((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi_z : lo_z)) return false;
+  return true;
+}
+
 // Texel of sample k of the block whose lower-left sample is (i, j).
 glm::ivec2 block_texel(int i, int j, int k) { return {i + ((k == 1 || k == 2) ? 1 : 0), j + (k >= 2 ? 1 : 0)}; }
 
@@ -262,7 +291,7 @@ SsmResult ssm_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightSha
                          const Receiver& r, float t, Integral integral) {
   SsmResult res = classify(sm, hsm, light, r);
   if (res.cls != PixelClass::Penumbra) return res;
-  res.visibility = contour_visibility(sm, light, r, res.kernel_half, t, integral, &res.edges);
+  res.visibility = contour_visibility(sm, light, r, res.kernel_half, t, integral, &res.edges, &hsm, 0);
   return res;
 }
 
@@ -271,7 +300,8 @@ namespace {
 }  // namespace
 
 double contour_visibility(const ShadowMapData& sm, const LightShape& light, const Receiver& r,
-                          const glm::dvec2& kernel_half, float t, Integral integral, int* edge_count) {
+                          const glm::dvec2& kernel_half, float t, Integral integral, int* edge_count,
+                          const Hsm* hsm, int level) {
   const LightPlaneMeasure measure = make_measure(r, integral);
   const double full = light_measure(light, measure);
   if (!(std::abs(full) > 1e-12)) return 1.0;  // the light is below the horizon: nothing to shadow
@@ -288,6 +318,7 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   const int bj0 = int(std::ceil(c.y - h.y - 1.5)), bj1 = int(std::floor(c.y + h.y - 0.5));
   std::array<ContourEdge, 2> edges;
   int count = 0;
+  const glm::dvec3 p_plane = r.to_plane(r.p);
   const auto lift = [&](int i, int j, const glm::vec2& local, int holder) {
     const glm::ivec2 tx = block_texel(i, j, holder);
     const double z = sm.at(tx.x, tx.y);
@@ -295,36 +326,52 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
     const double u = i + 1 + 0.5 * local.x, v = j + 1 + 0.5 * local.y;
     const double x = u / sm.resolution * 2.0 - 1.0, y = v / sm.resolution * 2.0 - 1.0;
     const double s = sm.orthographic ? 1.0 : z;
-    return back_project(r, {x * sm.tan_half * s, y * sm.tan_half * s, -z});
+    return back_project(r, p_plane, {x * sm.tan_half * s, y * sm.tan_half * s, -z});
   };
   // The kernel's blocks in strips of up to 63 blocks: the occlusion bits of
   // a strip's sample rows, then only the blocks whose four samples disagree
   // (the others have no contour edge, figure 4).
   const OcclusionTest occludes(sm, r);
+  // Polygon lights above the receiver's horizon sum the edges along their
+  // chains (core/chain_integral.h): a vertex on a side inside the kernel is
+  // shared by two edges, so only those on the kernel's border are ends.
+  const ChainIntegral chain(light.round() ? std::span<const glm::dvec2>() : std::span(light.polygon), measure);
+  const auto chain_end = [&](int i, int j, int side) {
+    return (side == kLeft && i == bi0) || (side == kRight && i == bi1) || (side == kBottom && j == bj0) ||
+           (side == kTop && j == bj1);
+  };
   const auto block = [&](int i, int j, unsigned mask) {
     const int n = contour_edges(mask, t, edges);
     for (int e = 0; e < n; ++e) {
       const ContourEdge& ce = edges[size_t(e)];
-      visible += edge_measure(lift(i, j, ce.a, ce.holder_a), lift(i, j, ce.b, ce.holder_b), light, measure);
+      const glm::dvec2 a = lift(i, j, ce.a, ce.holder_a), b = lift(i, j, ce.b, ce.holder_b);
+      visible += chain.usable() ? chain.edge(a, b, chain_end(i, j, ce.side_a), chain_end(i, j, ce.side_b))
+                                : edge_measure(a, b, light, measure);
       ++count;
     }
   };
   for (int x0 = bi0; x0 <= bi1; x0 += 63) {
     const int blocks = std::min(63, bi1 - x0 + 1);
     const std::uint64_t valid = (std::uint64_t(1) << blocks) - 1u;
-    std::uint64_t lower = occludes.row_bits(x0, blocks + 1, bj0);
-    for (int j = bj0; j <= bj1; ++j) {
-      const std::uint64_t upper = occludes.row_bits(x0, blocks + 1, j + 1);
-      // Block b's samples are bits b, b + 1 of the lower and upper rows.
-      std::uint64_t mixed = ((lower ^ (lower >> 1)) | (upper ^ (upper >> 1)) | (lower ^ upper)) & valid;
-      while (mixed != 0u) {
-        const int b = std::countr_zero(mixed);
-        mixed &= mixed - 1u;
-        const unsigned mask = unsigned(lower >> b & 1u) | unsigned(lower >> (b + 1) & 1u) << 1 |
-                              unsigned(upper >> (b + 1) & 1u) << 2 | unsigned(upper >> b & 1u) << 3;
-        block(x0 + b, j, mask);
+    // Bands of kBand block rows whose samples the HSM shows all unoccluded
+    // or all occluding have no mixed block: their rows are not tested.
+    for (int jb = bj0; jb <= bj1; jb += kBand) {
+      const int je = std::min(jb + kBand - 1, bj1);
+      if (hsm && uniform_samples(*hsm, level, occludes, {x0, jb}, {x0 + blocks, je + 1})) continue;
+      std::uint64_t lower = occludes.row_bits(x0, blocks + 1, jb);
+      for (int j = jb; j <= je; ++j) {
+        const std::uint64_t upper = occludes.row_bits(x0, blocks + 1, j + 1);
+        // Block b's samples are bits b, b + 1 of the lower and upper rows.
+        std::uint64_t mixed = ((lower ^ (lower >> 1)) | (upper ^ (upper >> 1)) | (lower ^ upper)) & valid;
+        while (mixed != 0u) {
+          const int b = std::countr_zero(mixed);
+          mixed &= mixed - 1u;
+          const unsigned mask = unsigned(lower >> b & 1u) | unsigned(lower >> (b + 1) & 1u) << 1 |
+                                unsigned(upper >> (b + 1) & 1u) << 2 | unsigned(upper >> b & 1u) << 3;
+          block(x0 + b, j, mask);
+        }
+        lower = upper;
       }
-      lower = upper;
     }
   }
   if (edge_count) *edge_count = count;

@@ -109,10 +109,13 @@ SsmResult ssm_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightSha
 // The contour and radial integration of section 4 on any map (a level of
 // the HSM included), for the kernel half size `kernel_half` in that map's
 // texels; the classification is the caller's. The walk tests the kernel's
-// samples a row at a time and visits only the blocks whose samples disagree
-// (the GLSL skips 8x8 tiles by the HSM instead: tile_is_empty/_full).
+// samples a row at a time and visits only the blocks whose samples disagree.
+// With `hsm` (whose level `level` holds the map's texels), it skips bands of
+// 8 block rows that the HSM's bounds show have no contour edge, as the GLSL
+// skips 8x8 tiles (tile_is_empty/_full); the result is the same.
 double contour_visibility(const ShadowMapData& map, const LightShape& light, const Receiver& r,
-                          const glm::dvec2& kernel_half, float t, Integral integral, int* edges = nullptr);
+                          const glm::dvec2& kernel_half, float t, Integral integral, int* edges = nullptr,
+                          const Hsm* hsm = nullptr, int level = 0);
 
 // The HSM's levels as maps of their minimum depth (section 5.1: coarse
 // levels use the min depth), level 0 being the shadow map itself.

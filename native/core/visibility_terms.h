@@ -26,10 +26,14 @@ inline double edge_measure(const glm::dvec2& a, const glm::dvec2& b, const Light
 
 // Back-projects the light-space point x (closer to the light than p) from p
 // onto the light plane (z = 0 of the receiver's plane frame).
+// `p_plane` is r.to_plane(r.p), hoisted out of the caller's loop.
+inline glm::dvec2 back_project(const Receiver& r, const glm::dvec3& p_plane, const glm::dvec3& x_light) {
+  const glm::dvec3 x = r.to_plane(x_light);
+  const double k = -p_plane.z / (x.z - p_plane.z);
+  return glm::dvec2(p_plane) + (glm::dvec2(x) - glm::dvec2(p_plane)) * k;
+}
 inline glm::dvec2 back_project(const Receiver& r, const glm::dvec3& x_light) {
-  const glm::dvec3 p = r.to_plane(r.p), x = r.to_plane(x_light);
-  const double k = -p.z / (x.z - p.z);
-  return glm::dvec2(p) + (glm::dvec2(x) - glm::dvec2(p)) * k;
+  return back_project(r, r.to_plane(r.p), x_light);
 }
 
 struct KernelBox {

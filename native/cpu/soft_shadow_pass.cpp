@@ -76,7 +76,7 @@ class SoftPixel {
     } else if (in_.method == ASSM_METHOD_GBP06) {
       v = gbp06_visibility(sm_, shape_, r, integral, k);
     } else {
-      v = contour_visibility(sm_, shape_, r, k.kernel_half, params_.t, integral);
+      v = contour_visibility(sm_, shape_, r, k.kernel_half, params_.t, integral, nullptr, &hsm_, 0);
     }
     px.v = float(v);
     return px;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <tuple>
 #include <vector>
 
 namespace {
@@ -52,6 +53,28 @@ TEST(ContourTest, EveryMaskForEveryT) {
       }
     }
   }
+}
+
+// Each end point's side is the one between its holder and a background
+// sample, so that the two blocks sharing a side meet at the same point (the
+// CPU walk's chains rely on it).
+TEST(ContourTest, EndPointsNameTheSideTheyLieOn) {
+  // Samples at the ends of side s: bottom 0-1, right 1-2, top 2-3, left 3-0.
+  for (unsigned m = 0; m < 16; ++m)
+    for (float t : {-1.0f, -0.3f, 0.0f, 0.5f, 1.0f}) {
+      std::array<ContourEdge, 2> e;
+      const int n = assm::contour_edges(m, t, e);
+      for (int i = 0; i < n; ++i) {
+        const ContourEdge& ce = e[size_t(i)];
+        for (auto [pt, h, side] : {std::tuple{ce.a, ce.holder_a, ce.side_a}, std::tuple{ce.b, ce.holder_b, ce.side_b}}) {
+          const int s0 = side, s1 = (side + 1) % 4;
+          EXPECT_TRUE(h == s0 || h == s1) << "mask " << m;
+          EXPECT_NE(occ(m, s0), occ(m, s1)) << "mask " << m << " side " << side;
+          const float fixed = (side == assm::kBottom || side == assm::kLeft) ? -1.0f : 1.0f;
+          EXPECT_EQ((side == assm::kLeft || side == assm::kRight) ? pt.x : pt.y, fixed) << "mask " << m;
+        }
+      }
+    }
 }
 
 TEST(ContourTest, PaperFigure3Rule) {
