@@ -14,7 +14,7 @@ packages=(
   libepoxy-dev libegl-dev libgl1-mesa-dri libegl-mesa0
   libgtest-dev libtbb-dev
   python3-numpy python3-pytest python3-matplotlib python3-skimage
-  xvfb xauth
+  xvfb xauth xdotool
 )
 
 missing=()
@@ -33,6 +33,9 @@ fi
 [ "${1:-}" = "--no-build" ] && exit 0
 
 build="$root/build"
+# Builds before the add-on was staged under build/ wrote the module into the
+# source tree; remove that stale copy so nothing can import it.
+rm -f "$root"/addon/adaptive_ssm/_native*.so
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DASSM_WERROR=ON \
       -DPython_EXECUTABLE=/usr/bin/python3 >/dev/null
 cmake --build "$build" -j"$(nproc)"

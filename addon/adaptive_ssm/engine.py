@@ -11,6 +11,7 @@ from . import export, viewport
 from .properties import render_kwargs, render_threads
 
 PASS_VISIBILITY = "Visibility"  # all lights; "Visibility <light>" per light
+PROGRESS_INTERVAL_S = 0.25  # the progress bar moves at most this often (see wait_for_frame)
 # Debug passes (scene.adaptive_ssm.debug_passes): channel of the native
 # debug image each one shows, for the first soft-shadowed light.
 DEBUG_PASSES = (("Shadow Class", 0), ("Shadow Level", 1), ("Shadow Kernel", 2), ("Shadow Computed", 3))
@@ -44,7 +45,6 @@ def final_exporter(native, scene):
     """The Exporter that F12 and animation renders of this file's scene share,
     so that frame after frame only changed meshes upload (the native scene and
     its GPU copy live on with the shared context)."""
-    import bpy
     key = (bpy.data.filepath, scene.name)
     if key not in _final:
         _final.clear()  # another file or scene: let the old one go
@@ -135,7 +135,8 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
             with warnings.catch_warnings(record=True) as caught:
                 warnings.simplefilter("always")
                 out = self.wait_for_frame(native, native_scene, camera,
-                                          dict(render_kwargs(settings), threads=render_threads(scene)))
+                                          dict(render_kwargs(settings), threads=render_threads(scene),
+                                               stage_times=bool(settings.stats_path)))
             notes += [str(w.message) for w in caught]
             if out is None:  # cancelled: nothing is written
                 return
@@ -210,19 +211,28 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
     def wait_for_frame(self, native, native_scene, camera, kwargs):
         """Renders on the native thread while Blender's stays responsive: the
         progress bar follows the frame, and Esc (test_break) cancels it
-        within a tile. Returns the frame, or None when cancelled."""
+        within a tile. Returns the frame, or None when cancelled.
+
+        Each progress update redraws Blender's status bar, and Blender reads
+        keys only between redraws, which are slow where its interface is
+        drawn in software: so the bar moves at most every PROGRESS_INTERVAL_S
+        and only by whole percents."""
         ctx = shared_context()
         ctx.submit(native_scene, camera, **kwargs)
+        shown, shown_at = -1.0, 0.0
         while True:
             try:
-                out = ctx.poll(timeout=0.05)
+                out = ctx.poll(timeout=0.02)
             except native.Cancelled:
                 return None
             if out is not None:
                 return out
             if self.test_break():
                 ctx.cancel()
-            self.update_progress(0.2 + 0.75 * ctx.progress)
+            progress, now = round(0.2 + 0.75 * ctx.progress, 2), time.perf_counter()
+            if progress != shown and now - shown_at >= PROGRESS_INTERVAL_S:
+                self.update_progress(progress)
+                shown, shown_at = progress, now
 
 
 class AdaptiveSSMPanel:

@@ -128,6 +128,9 @@ SoftCounts soft_visibility(const GBuffer& g, const SoftInputs& in, VBuffer& out,
         uint64_t c = 0, gp = 0;
         for (int y = y0; y < y1; ++y)
           for (int x = x0; x < x1; ++x) {
+            // A wide kernel takes milliseconds: a cancel stops within the
+            // tile (for_each_tile then throws; the tile is discarded).
+            if (token.cancelled()) return;
             const size_t i = size_t(y) * size_t(g.width) + size_t(x);
             const glm::vec4 pos = g.position[i];
             if (pos.w > 0.0f && !render::map_owns(*in.light, glm::vec3(pos))) continue;  // another face's

@@ -70,12 +70,48 @@ using Program = Handle<ProgramTraits>;
 using Shader = Handle<ShaderTraits>;
 using TimerQuery = Handle<QueryTraits>;
 
+// A fence sync (glFenceSync): GLsync is a pointer, not a name, so it has its
+// own move-only handle. wait() blocks until the GL commands before it ran.
+class Fence {
+ public:
+  Fence() = default;
+  static Fence insert() {
+    Fence f;
+    f.sync_ = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+    return f;
+  }
+  ~Fence() { reset(); }
+  Fence(const Fence&) = delete;
+  Fence& operator=(const Fence&) = delete;
+  Fence(Fence&& o) noexcept : sync_(std::exchange(o.sync_, nullptr)) {}
+  Fence& operator=(Fence&& o) noexcept {
+    if (this != &o) {
+      reset();
+      sync_ = std::exchange(o.sync_, nullptr);
+    }
+    return *this;
+  }
+  void wait() const {
+    if (!sync_) return;
+    while (glClientWaitSync(sync_, GL_SYNC_FLUSH_COMMANDS_BIT, 1000000000u) == GL_TIMEOUT_EXPIRED) {
+    }
+  }
+  explicit operator bool() const noexcept { return sync_ != nullptr; }
+  void reset() noexcept {
+    if (sync_) glDeleteSync(sync_);
+    sync_ = nullptr;
+  }
+
+ private:
+  GLsync sync_ = nullptr;
+};
+
 // Immutable-storage 2D texture (glTextureStorage2D), the only kind we use.
 class Texture2D {
  public:
   Texture2D() = default;
   Texture2D(GLenum internal_format, int width, int height, int levels = 1)
-      : width_(width), height_(height), format_(internal_format) {
+      : width_(width), height_(height) {
     GLuint id = 0;
     glCreateTextures(GL_TEXTURE_2D, 1, &id);
     handle_ = Handle<TextureTraits>(id);
@@ -88,13 +124,11 @@ class Texture2D {
   GLuint id() const noexcept { return handle_.id(); }
   int width() const noexcept { return width_; }
   int height() const noexcept { return height_; }
-  GLenum format() const noexcept { return format_; }
   explicit operator bool() const noexcept { return bool(handle_); }
 
  private:
   Handle<TextureTraits> handle_;
   int width_ = 0, height_ = 0;
-  GLenum format_ = 0;
 };
 
 }  // namespace assm::gl

@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -54,13 +55,15 @@ void ReferencePass::execute(const Scene& scene, const GpuScene& gpu, const Light
   const glm::vec3 ax = glm::normalize(glm::vec3(light.world[0]));
   const glm::vec3 ay = glm::normalize(glm::vec3(light.world[1]));
   const std::vector<glm::vec2> samples = light_sample_points(light, s.samples);
+  // At most two sample maps queued: before each map, wait for the one two
+  // back (a fence, not glFinish, so the GL never drains), then check the
+  // cancel flag. A cancel then waits for at most two maps.
+  std::array<gl::Fence, 2> in_flight;
   for (size_t k = 0; k < samples.size(); ++k) {
     const glm::vec2 q = samples[k];
-    if (k % 8 == 7) {  // every few maps: wait for them, so that a cancel stops here
-      glFinish();
-      token.check();
-      token.report(double(k) / double(samples.size()));
-    }
+    in_flight[k % 2].wait();
+    token.check();
+    token.report(double(k) / double(samples.size()));
     Light at = light;  // the same light plane and orientation, moved to the sample
     at.world[3] = glm::vec4(glm::vec3(light.world[3]) + q.x * ax + q.y * ay, 1.0f);
     ShadowFrustum f = fit_shadow_frustum(at, bounds);
@@ -77,6 +80,7 @@ void ReferencePass::execute(const Scene& scene, const GpuScene& gpu, const Light
     glBindImageTexture(1, accum_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RG32F);
     dispatch_pixels(w, h);
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
+    in_flight[k % 2] = gl::Fence::insert();
   }
   glUseProgram(resolve_.id());
   glBindImageTexture(1, accum_.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RG32F);
