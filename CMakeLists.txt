@@ -69,7 +69,6 @@ add_library(assm_core STATIC
   native/core/soft_visibility.cpp
   native/core/adaptive_visibility.cpp
   native/core/baselines.cpp
-  native/core/primitives.cpp
   native/core/screen_selection.cpp
   native/core/pull_push.cpp
   native/core/lighting.cpp
@@ -77,6 +76,11 @@ add_library(assm_core STATIC
 target_include_directories(assm_core PUBLIC ${CMAKE_SOURCE_DIR}/native)
 target_link_libraries(assm_core PUBLIC glm::glm)
 target_compile_options(assm_core PRIVATE ${ASSM_WARNINGS})
+
+# Test and benchmark scenes (meshes built in code): not part of the module.
+add_library(assm_primitives STATIC native/core/primitives.cpp)
+target_link_libraries(assm_primitives PUBLIC assm_core)
+target_compile_options(assm_primitives PRIVATE ${ASSM_WARNINGS})
 
 # --- CPU backend: the per-pixel stages on every core (oneTBB) ---------------
 add_library(assm_cpu STATIC
@@ -114,15 +118,24 @@ target_include_directories(assm_gl PUBLIC ${CMAKE_SOURCE_DIR}/native)
 target_link_libraries(assm_gl PUBLIC assm_cpu assm_core PkgConfig::EPOXY Threads::Threads)
 target_compile_options(assm_gl PRIVATE ${ASSM_WARNINGS})
 
-# --- Python module: adaptive_ssm._native, placed inside the addon -------------
+# --- Python module: adaptive_ssm._native, in the add-on staged in the build ---
+# The build writes nothing into the source tree: BUILD/addon/adaptive_ssm
+# holds the module beside links to the add-on's Python files, and that is
+# the folder tools/blender, the tests and tools/package.sh use.
+set(ASSM_STAGED_ADDON ${CMAKE_BINARY_DIR}/addon/adaptive_ssm)
+file(GLOB ASSM_ADDON_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/addon/adaptive_ssm/*.py)
+file(MAKE_DIRECTORY ${ASSM_STAGED_ADDON})
+foreach(_file IN LISTS ASSM_ADDON_FILES)
+  get_filename_component(_name ${_file} NAME)
+  file(CREATE_LINK ${_file} ${ASSM_STAGED_ADDON}/${_name} SYMBOLIC)
+endforeach()
 pybind11_add_module(_native
   native/python/module.cpp
   native/python/bind_scene.cpp
   native/python/bind_context.cpp)
 target_link_libraries(_native PRIVATE assm_gl)
 target_compile_options(_native PRIVATE ${ASSM_WARNINGS})
-set_target_properties(_native PROPERTIES
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_SOURCE_DIR}/addon/adaptive_ssm)
+set_target_properties(_native PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ASSM_STAGED_ADDON})
 
 if(ASSM_BUILD_TESTS)
   enable_testing()
@@ -141,7 +154,7 @@ if(ASSM_BUILD_TESTS)
     tests/cpp/chain_integral_test.cpp
     tests/cpp/soft_visibility_test.cpp
     tests/cpp/screen_selection_test.cpp)
-  target_link_libraries(assm_core_tests PRIVATE assm_core GTest::gtest_main)
+  target_link_libraries(assm_core_tests PRIVATE assm_core assm_primitives GTest::gtest_main)
   target_compile_options(assm_core_tests PRIVATE ${ASSM_WARNINGS})
   gtest_discover_tests(assm_core_tests)
 
@@ -152,12 +165,12 @@ if(ASSM_BUILD_TESTS)
     tests/cpp/screen_adaptive_gltest.cpp
     tests/cpp/shadow_fit_gltest.cpp
     tests/cpp/backend_gltest.cpp)
-  target_link_libraries(assm_gl_tests PRIVATE assm_gl OpenImageIO::OpenImageIO GTest::gtest_main)
+  target_link_libraries(assm_gl_tests PRIVATE assm_gl assm_primitives OpenImageIO::OpenImageIO GTest::gtest_main)
   target_compile_options(assm_gl_tests PRIVATE ${ASSM_WARNINGS})
   gtest_discover_tests(assm_gl_tests DISCOVERY_TIMEOUT 60)
 endif()
 
 # Benchmarks (not tests): print ratios measured side by side in one run.
 add_executable(assm_bench_visibility native/bench/bench_visibility.cpp)
-target_link_libraries(assm_bench_visibility PRIVATE assm_gl)
+target_link_libraries(assm_bench_visibility PRIVATE assm_gl assm_primitives)
 target_compile_options(assm_bench_visibility PRIVATE ${ASSM_WARNINGS})

@@ -13,7 +13,7 @@ import time
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(os.path.dirname(HERE), "addon"))
+sys.path.insert(0, os.path.join(os.path.dirname(HERE), "build", "addon"))  # staged by the build
 from adaptive_ssm import _native  # noqa: E402
 
 METHODS = ["HARD", "PCSS", "GBP06", "SSM", "ADAPTIVE"]

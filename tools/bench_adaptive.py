@@ -58,7 +58,7 @@ def measure(ctx, scene, camera, kw, repeats, warm_camera=None, out=None):
     frames, shadows = [], []
     for _ in range(repeats):
         t0 = time.perf_counter()
-        result = ctx.render(scene, camera, **kw)
+        result = ctx.render(scene, camera, stage_times=True, **kw)
         frames.append(time.perf_counter() - t0)
         stage = result["stats"]["stage_ms"]
         shadows.append(sum(stage.get(k, 0.0) for k in SHADOW_STAGES) / 1e3)

@@ -26,7 +26,7 @@ for name in sorted(f[:-6] for f in os.listdir(scenes) if f.endswith(".blend")):
     ms = {}
     for method in ("HARD", "GBP06", "SSM"):
         ctx.render(scene, camera, method=method, shadow_map_size=size)  # warm-up
-        st = ctx.render(scene, camera, method=method, shadow_map_size=size)["stats"]["stage_ms"]
+        st = ctx.render(scene, camera, method=method, shadow_map_size=size, stage_times=True)["stats"]["stage_ms"]
         ms[method] = st.get("visibility", 0.0) + st.get("hsm", 0.0)
     print(f"{name:16s} {ms['HARD']:9.2f} {ms['GBP06']:10.2f} {ms['SSM']:10.2f} "
           f"{ms['GBP06'] / ms['SSM']:9.2f}x {ms['SSM'] / ms['HARD']:9.1f}x")

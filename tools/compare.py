@@ -23,7 +23,6 @@ ENGINE_METHODS = ["HARD", "PCSS", "GBP06", "SSM", "ADAPTIVE", "REFERENCE"]
 
 def engine_methods():
     """The methods the installed engine offers, in ENGINE_METHODS' order."""
-    sys.path.insert(0, os.path.join(ROOT, "addon"))
     props = open(os.path.join(ROOT, "addon", "adaptive_ssm", "properties.py")).read()
     return [m for m in ENGINE_METHODS if f'("{m}",' in props]
 

@@ -17,6 +17,7 @@ import zipfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ADDON = os.path.join(ROOT, "addon", "adaptive_ssm")
+STAGED = os.path.join(ROOT, "build", "addon", "adaptive_ssm")  # the build's module beside links to ADDON's files
 
 
 def version():
@@ -28,10 +29,10 @@ def version():
 
 
 def files():
-    for path in sorted(glob.glob(os.path.join(ADDON, "*"))):
-        name = os.path.basename(path)
-        if name.endswith(".py") or (name.startswith("_native") and name.endswith(".so")):
-            yield path, name
+    for path in sorted(glob.glob(os.path.join(ADDON, "*.py"))):
+        yield path, os.path.basename(path)
+    for path in sorted(glob.glob(os.path.join(STAGED, "_native*.so"))):
+        yield path, os.path.basename(path)
 
 
 def main():

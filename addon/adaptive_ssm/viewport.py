@@ -13,6 +13,7 @@ the user to stop dragging.
 import time
 import weakref
 
+import bpy
 import numpy as np
 
 from . import export
@@ -59,7 +60,6 @@ class ViewportSession:
     def update(self, depsgraph):
         dirty = set()
         if self.synced:
-            import bpy
             for u in depsgraph.updates:
                 if isinstance(u.id, bpy.types.Object) and u.is_updated_geometry:
                     dirty.add(u.id.name)
@@ -189,7 +189,6 @@ class ViewportSession:
         one shows without waiting for the user (a timer, not a busy loop)."""
         if self._timer is not None:
             return
-        import bpy
         session = weakref.ref(self)
 
         def tick():
@@ -219,7 +218,6 @@ class ViewportSession:
             return
         self.closed = True
         if self._timer is not None:
-            import bpy
             if bpy.app.timers.is_registered(self._timer):
                 bpy.app.timers.unregister(self._timer)
             self._timer = None

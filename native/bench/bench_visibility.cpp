@@ -54,6 +54,7 @@ int main() {
     render::RenderResult captured;
     for (int m = 0; m < 3; ++m) {
       rs.method = methods[m];
+      rs.stage_times = true;
       rs.want_position = rs.want_normal = methods[m] == render::Method::Ssm;
       rs.capture_light = methods[m] == render::Method::Ssm ? 0 : -1;
       device.render(s, cam, rs);  // warm-up: shader compilation

@@ -191,12 +191,6 @@ uint32_t Scene::add_light(const Light& light) {
   return static_cast<uint32_t>(lights_.size() - 1);
 }
 
-void Scene::set_light(uint32_t id, const Light& light) {
-  if (id >= lights_.size()) throw bad("no light with id " + std::to_string(id));
-  validate(light);
-  lights_[id] = light;
-}
-
 Bounds Scene::bounds() const {
   Bounds b;
   for (const Instance& inst : instances_) {

@@ -107,7 +107,6 @@ class Scene {
   const std::vector<Material>& materials() const { return materials_; }
 
   uint32_t add_light(const Light& light);
-  void set_light(uint32_t id, const Light& light);
   void clear_lights() { lights_.clear(); }
   const std::vector<Light>& lights() const { return lights_; }
 

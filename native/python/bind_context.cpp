@@ -63,6 +63,7 @@ class Context {
         else if (key == "light_split") s.light_split = py::cast<int>(value);
         else if (key == "device") device = py::cast<std::string>(value);
         else if (key == "threads") s.threads = py::cast<int>(value);
+        else if (key == "stage_times") s.stage_times = py::cast<bool>(value);
         else throw py::type_error("render() got an unknown setting '" + key + "'");
       } catch (const py::cast_error&) {
         throw py::type_error("render(): setting '" + key + "' has the wrong type (" +
@@ -198,8 +199,8 @@ void bind_context(py::module_& m) {
            "'combined' (H, W, 4) float32, 'visibility' (H, W), on request 'depth' (H, W), 'normal' (H, W, 3) "
            "'position' (H, W, 3, world) and 'debug' (H, W, 4: class, lambda, kernel width, computed); "
            "'light_visibility', one (H, W) array per light in 'light_names' order; and 'stats': 'backend' (GPU or CPU, "
-           "the one that ran), per-stage milliseconds "
-           "from GPU timer queries ('gpu_ms') and as wall time up to glFinish ('stage_ms'; the one to read on "
+           "the one that ran), per-stage milliseconds from GPU timer queries ('gpu_ms') and, with "
+           "stage_times=True, as wall time up to glFinish ('stage_ms', which serialises GL; the one to read on "
            "llvmpipe), counters, warnings and settings.")
       .def("submit", &Context::submit, py::arg("scene"), py::arg("camera"),
            "submit(scene, camera, **settings): renders a snapshot of the scene on the render thread "

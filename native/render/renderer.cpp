@@ -203,6 +203,7 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
   scene.check_references();
   glGetError();  // start clean: a stale error must not be blamed on this frame
   token.check();
+  timers_.set_wall_times(s.stage_times);
 
   RenderResult r;
   r.width = camera.width;

@@ -70,6 +70,7 @@ struct RenderSettings {
   int light_split = 0;             // SSM, ADAPTIVE: area light parts per axis, 0 automatic (core/light_split.h)
   Backend device = Backend::Auto;  // where the per-pixel stages run
   int threads = 0;                 // CPU backend threads, 0 every core
+  bool stage_times = false;    // stage_ms: wall time per stage, each closed by glFinish (serialises GL)
   bool want_debug = false;     // per-pixel class, lambda, kernel width, computed
   bool want_depth = false;
   bool want_normal = false;
@@ -106,7 +107,7 @@ struct RenderResult {
   std::vector<uint32_t> packed_pixels, dense_blocks;
   CapturedLight captured;
   std::map<std::string, double> gpu_ms;    // per stage, from timer queries
-  std::map<std::string, double> stage_ms;  // per stage, wall time up to glFinish
+  std::map<std::string, double> stage_ms;  // per stage, wall time up to glFinish (with stage_times)
   std::map<std::string, double> counters;  // pixels, triangles, uploads, ...
   std::vector<std::string> warnings;
   Backend backend = Backend::Gpu;  // the one that ran (AUTO resolved)

@@ -3,8 +3,10 @@
 // own measure on hardware drivers. stage_ms: wall time of each stage closed by
 // glFinish, which is what a stage costs on Mesa llvmpipe, whose timer queries
 // do not measure compute dispatches (seen: 1e-6 ms for a full-screen compute
-// pass, and a first query spanning the process lifetime). Stages of the same
-// name (one per light) add up. Queries do not nest: begin/end pairs only.
+// pass, and a first query spanning the process lifetime). The glFinish
+// serialises the GPU, so wall times are taken only when asked for
+// (set_wall_times). Stages of the same name (one per light) add up. Queries
+// do not nest: begin/end pairs only.
 #include "gl/handles.h"
 
 #include <chrono>
@@ -27,11 +29,15 @@ class StageTimers {
   }
   void end() {
     glEndQuery(GL_TIME_ELAPSED);
-    glFinish();
-    stage_ms_[names_.back()] +=
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+    if (wall_) {
+      glFinish();
+      stage_ms_[names_.back()] +=
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+    }
     ++used_;
   }
+  // Whether end() waits for GL (glFinish) and records the stage's wall time.
+  void set_wall_times(bool on) { wall_ = on; }
   // Wall milliseconds per stage since the last call, and resets.
   std::map<std::string, double> take_stage_ms() { return std::exchange(stage_ms_, {}); }
   // Waits for the results, returns milliseconds per stage and resets.
@@ -51,6 +57,7 @@ class StageTimers {
   std::vector<gl::TimerQuery> pool_;
   std::vector<std::string> names_;
   size_t used_ = 0;
+  bool wall_ = false;
   std::map<std::string, double> stage_ms_;
   std::chrono::steady_clock::time_point start_;
 };

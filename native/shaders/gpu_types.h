@@ -35,7 +35,7 @@ using mat4 = glm::mat4;
 
 // Point lights: six shadow-map faces (a cube map) with this tan of the half
 // angle, wider than the cube's 1 so that kernels near a face border still
-// lie inside the face that owns the receiver (no seam; see light_views.h).
+// lie inside the face that owns the receiver (no seam; see core/light_frustum.h).
 #define ASSM_CUBE_FACE_TAN 1.25
 
 // Point and spot lights with a radius: points of the disk that the

@@ -1,8 +1,10 @@
-"""Makes the addon folder importable so `adaptive_ssm._native` loads without Blender."""
+"""Makes the add-on staged by the build (build/addon: the module beside links
+to the add-on's files) importable, so `adaptive_ssm._native` loads without
+Blender."""
 import os
 import sys
 
-ADDON_ROOT = os.path.join(os.path.dirname(__file__), "..", "..", "addon")
+ADDON_ROOT = os.path.join(os.path.dirname(__file__), "..", "..", "build", "addon")
 sys.path.insert(0, os.path.abspath(ADDON_ROOT))
 
 import numpy as np

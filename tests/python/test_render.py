@@ -29,7 +29,7 @@ def test_context_reports_its_platform(context):
 def test_render_returns_arrays_and_stage_times(native, context):
     view, proj = look_down(pixels=32)
     out = context.render(simple_scene(native), native.Camera(view, proj, 32, 24),
-                         depth=True, normal=True)
+                         depth=True, normal=True, stage_times=True)
     assert out["combined"].shape == (24, 32, 4) and out["combined"].dtype == np.float32
     assert out["visibility"].shape == (24, 32)
     assert out["depth"].shape == (24, 32)
@@ -41,6 +41,9 @@ def test_render_returns_arrays_and_stage_times(native, context):
         assert stats["gpu_ms"][stage] >= 0.0  # timer queries: unreliable on llvmpipe
         assert stats["stage_ms"][stage] > 0.0
     assert stats["counters"]["covered_pixels"] == 24 * 32
+    # Wall times close each stage with glFinish, which serialises GL: only on request.
+    plain = context.render(simple_scene(native), native.Camera(view, proj, 32, 24))["stats"]
+    assert plain["stage_ms"] == {} and plain["gpu_ms"]["shade"] >= 0.0
     # The occluder's hard shadow is in the middle, the corners are lit.
     assert out["visibility"][12, 16] == 0.0 and out["visibility"][0, 0] == 1.0
 
