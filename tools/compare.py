@@ -169,8 +169,20 @@ def main():
               f"ssim {row['ssim']:.4f}  vis_rmse {row['vis_rmse']:.4f}  vis_bias {row['vis_bias']:+.4f}")
     with open(os.path.join(out, "metrics.json"), "w") as f:
         json.dump(rows, f, indent=2)
+    with open(os.path.join(out, "table.md"), "w") as f:
+        f.write(markdown_table(rows, a.reference_samples, " ".join(sys.argv[1:])))
     report.write(out, rows, ref, results["reference"][2], a.reference_samples, scene)
-    print(f"wrote {os.path.join(out, 'metrics.json')} and {os.path.join(out, 'report.html')}")
+    print(f"wrote {os.path.join(out, 'metrics.json')}, table.md and {os.path.join(out, 'report.html')}")
+
+
+def markdown_table(rows, reference_samples, args):
+    """The metrics as a Markdown table, with the command that made it."""
+    lines = [f"`tools/compare.sh {args}`; errors against Cycles at {reference_samples} samples.", "",
+             "| method | seconds | RMSE | SSIM | visibility RMSE | visibility bias |", "|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['method']} | {r['seconds']:.2f} | {r['rmse']:.4f} | {r['ssim']:.4f} | "
+                     f"{r['vis_rmse']:.4f} | {r['vis_bias']:+.4f} |")
+    return "\n".join(lines) + "\n"
 
 
 if __name__ == "__main__":

@@ -36,6 +36,11 @@ def main():
 
     imaging.write_png(os.path.join(a.out, f"{a.name}.png"), ours)
     imaging.write_png(os.path.join(a.out, "cycles.png"), cycles)
+    # Half size, this engine on the left and Cycles on the right (docs/images/default.png).
+    half = [img[: img.shape[0] // 2 * 2, : img.shape[1] // 2 * 2].reshape(
+        img.shape[0] // 2, 2, img.shape[1] // 2, 2, -1).mean((1, 3)) for img in (ours, cycles)]
+    gap = np.ones((half[0].shape[0], 4, half[0].shape[2]), np.float32)
+    imaging.write_png(os.path.join(a.out, f"{a.name}_beside_cycles.png"), np.concatenate([half[0], gap, half[1]], 1))
     diff = np.abs(imaging.luminance(ours) - imaging.luminance(cycles))
     scale = float(np.percentile(imaging.luminance(cycles)[mask], 99))
     imaging.write_heatmap(os.path.join(a.out, f"{a.name}_difference.png"), diff / scale, 0.5,
@@ -51,7 +56,7 @@ def main():
           f"(cached after the first run)")
     print(f"error against Cycles over lit pixels away from edges ({mask.mean():.0%} of the image): "
           f"relative RMSE {rel:.4f}; visibility RMSE {vis_rmse:.4f}, mean signed {vis_bias:+.4f}")
-    print(f"images: {a.out}/{a.name}.png, cycles.png, {a.name}_difference.png")
+    print(f"images: {a.out}/{a.name}.png, cycles.png, {a.name}_difference.png, {a.name}_beside_cycles.png")
 
 
 if __name__ == "__main__":

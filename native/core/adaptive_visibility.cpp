@@ -26,7 +26,7 @@ std::vector<ShadowMapData> hsm_level_maps(const ShadowMapData& sm, const Hsm& hs
 
 Receiver receiver_at_level(const Receiver& r, int level) {
   Receiver rl = r;
-  if (level > 0) rl.bias = r.bias * std::ldexp(1.5, level);
+  if (level > 0) rl.bias = r.bias * std::ldexp(ASSM_LEVEL_BIAS, level);
   return rl;
 }
 

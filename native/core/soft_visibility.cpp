@@ -244,7 +244,7 @@ void Receiver::set_light_plane(int plane) {
     const glm::dvec3 d = -glm::normalize(p);
     const glm::dvec3 e1 = glm::normalize(glm::cross(glm::dvec3(0, 1, 0), d)), e2 = glm::cross(d, e1);
     plane_rot = glm::transpose(glm::dmat3(e1, e2, d));
-    kernel_scale = 1.0 / std::max(d.z, 0.2);
+    kernel_scale = 1.0 / std::max(d.z, ASSM_SPHERE_TILT_MIN_COS);
   } else if (plane == ASSM_PLANE_SUN) {
     plane_origin = p + glm::dvec3(0, 0, 1);
   }
@@ -262,7 +262,7 @@ SsmResult classify(const ShadowMapData& sm, const Hsm& hsm, const LightShape& li
   double z_min = hsm.at(hsm.top(), 0, 0).x;
   if (!(z_min < zp - r.bias)) return res;  // nothing closer to the light: lit
   glm::vec2 bounds(float(z_min), kInf);
-  for (int it = 0; it < 16; ++it) {
+  for (int it = 0; it < ASSM_KERNEL_REFINEMENTS; ++it) {
     const KernelBox k = kernel_box(sm, light, r, z_min);
     res.kernel_half = k.half;
     const double w = 2.0 * std::max(k.half.x, k.half.y);
@@ -381,7 +381,7 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   // edges add -occluded when the centre is visible and +visible when it is
   // not, so there the other start is the consistent one (as in GLSL).
   double v = visible / full;
-  constexpr double kSlack = 0.05;
+  constexpr double kSlack = ASSM_CENTRE_SLACK;
   if (!centre_occluded && v > 1.0 + kSlack) v -= 1.0;
   if (centre_occluded && v < -kSlack) v += 1.0;
   return std::clamp(v, 0.0, 1.0);

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <future>
+#include <limits>
 #include <memory>
 
 namespace assm::python {
@@ -33,6 +34,16 @@ class Context {
     device_.reset();
   }
 
+  // An integer setting: a Python int too large for C++'s int is out of
+  // range (ValueError), not of the wrong type.
+  static int int_setting(const std::string& key, const py::handle& value) {
+    if (!py::isinstance<py::int_>(value)) throw py::cast_error("not an int");
+    const py::int_ v = py::reinterpret_borrow<py::int_>(value);
+    if (v > py::int_(std::numeric_limits<int>::max()) || v < py::int_(std::numeric_limits<int>::min()))
+      throw py::value_error("render(): setting '" + key + "' is out of range (" + std::string(py::str(py::handle(v))) + ")");
+    return v.cast<int>();
+  }
+
   // Keyword settings of render(): each one a RenderSettings field.
   static render::RenderSettings parse_settings(const py::kwargs& kw, std::string& method, std::string& integral,
                                                std::string& device) {
@@ -45,24 +56,24 @@ class Context {
       try {
         if (key == "method") method = py::cast<std::string>(value);
         else if (key == "integral") integral = py::cast<std::string>(value);
-        else if (key == "shadow_map_size") s.shadow_map_size = py::cast<int>(value);
+        else if (key == "shadow_map_size") s.shadow_map_size = int_setting(key, value);
         else if (key == "bias") s.bias_scale = py::cast<float>(value);
         else if (key == "depth") s.want_depth = py::cast<bool>(value);
         else if (key == "normal") s.want_normal = py::cast<bool>(value);
         else if (key == "debug") s.want_debug = py::cast<bool>(value);
         else if (key == "position") s.want_position = py::cast<bool>(value);
         else if (key == "contour_t") s.contour_t = py::cast<float>(value);
-        else if (key == "light_samples") s.light_samples = py::cast<int>(value);
+        else if (key == "light_samples") s.light_samples = int_setting(key, value);
         else if (key == "kernel_threshold") s.kernel_threshold = py::cast<float>(value);
         else if (key == "blend_width") s.blend_width = py::cast<float>(value);
         else if (key == "light_adaptive") s.light_adaptive = py::cast<bool>(value);
         else if (key == "screen_adaptive") s.screen_adaptive = py::cast<bool>(value);
         else if (key == "s_min") s.s_min = py::cast<float>(value);
-        else if (key == "pattern_size") s.pattern_size = py::cast<int>(value);
+        else if (key == "pattern_size") s.pattern_size = int_setting(key, value);
         else if (key == "fit_to_view") s.fit_to_view = py::cast<bool>(value);
-        else if (key == "light_split") s.light_split = py::cast<int>(value);
+        else if (key == "light_split") s.light_split = int_setting(key, value);
         else if (key == "device") device = py::cast<std::string>(value);
-        else if (key == "threads") s.threads = py::cast<int>(value);
+        else if (key == "threads") s.threads = int_setting(key, value);
         else if (key == "stage_times") s.stage_times = py::cast<bool>(value);
         else throw py::type_error("render() got an unknown setting '" + key + "'");
       } catch (const py::cast_error&) {

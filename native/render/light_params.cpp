@@ -107,10 +107,12 @@ double soft_light_radius(const Light& light) {
     case LightType::Area: return 0.5 * std::max(light.size, light.size_y);
     case LightType::Point:
     case LightType::Spot: return light.radius;
-    case LightType::Sun: return std::tan(0.5 * double(light.angle));
+    case LightType::Sun: return std::tan(0.5 * double(shadow_sun_angle(light)));
   }
   return 0.0;
 }
+
+float shadow_sun_angle(const Light& light) { return std::min(light.angle, kMaxSunAngle); }
 
 glm::vec2 occluder_extent(const Light& light) {
   if (light.type == LightType::Area) return 0.5f * area_light_extent(light);

@@ -17,6 +17,12 @@ gpu::LightParams make_light_params(const Light& light, const ShadowFrustum& frus
 // The radius of a round light's disk: point and spot radius, tan of half
 // the sun's angular diameter; half the larger side of an area light.
 double soft_light_radius(const Light& light);
+// The widest sun a shadow map can represent: its disk of directions lies on
+// the plane at unit distance (ASSM_PLANE_SUN), where a direction theta off
+// the axis lands tan(theta) away, so a 180 degree sun would need an
+// infinite plane. Wider suns shadow as this one (with a warning).
+inline constexpr float kMaxSunAngle = 1.5707964f;  // 90 degrees
+float shadow_sun_angle(const Light& light);
 // The light's half-extent in its shadow map's image units per unit of
 // 1/depth (area: half its sides; point and spot: the radius) or per unit of
 // depth (sun: tan of the half angle): the e of core/shadow_fit.h.

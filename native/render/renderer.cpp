@@ -23,7 +23,10 @@ namespace {
 // Frame memory the renderer allocates per camera pixel (G-buffer, v-buffer,
 // accumulators), used to refuse absurd sizes before the driver does.
 constexpr double kBytesPerPixel = 16 + 8 + 8 + 4 + 4 + 16 + 8;
-constexpr double kMaxFrameBytes = 6.0 * (1ull << 30);
+// Frame buffers of at most 2 GiB: 2^25 pixels, which 8K UHD (7680x4320)
+// fits; a larger frame would take minutes on a software rasteriser and
+// tens of GiB of process memory with its read-backs.
+constexpr double kMaxFrameBytes = 2.0 * (1ull << 30);
 
 const std::pair<const char*, Method> kMethods[] = {
     {"NONE", Method::None}, {"HARD", Method::Hard},   {"SSM", Method::Ssm},
@@ -112,13 +115,13 @@ void Renderer::check_limits(const Camera& camera, const RenderSettings& s) const
                                 std::to_string(max_texture_size_) + "], got " +
                                 std::to_string(s.shadow_map_size));
   if (!(s.bias_scale >= 0.0f && s.bias_scale < 1e3f))
-    throw std::invalid_argument("bias must be in [0, 1000)");
+    throw std::invalid_argument("bias must be in [0, 1000) texels");
   if (!(s.contour_t >= -1.0f && s.contour_t <= 1.0f))
-    throw std::invalid_argument("contour t must be in [-1, 1]");
+    throw std::invalid_argument("contour_t (section 4.1's t) must be in [-1, 1]");
   if (!(s.kernel_threshold >= 1.0f && s.kernel_threshold <= 4096.0f))
-    throw std::invalid_argument("kernel threshold tk must be in [1, 4096] texels");
+    throw std::invalid_argument("kernel_threshold (tk) must be in [1, 4096] texels");
   if (!(s.blend_width >= 0.0f && s.blend_width <= 0.5f))
-    throw std::invalid_argument("blend width beta must be in [0, 0.5]");
+    throw std::invalid_argument("blend_width (beta) must be in [0, 0.5]");
   if (!(s.s_min > 0.0f && s.s_min <= 1e4f)) throw std::invalid_argument("s_min must be in (0, 10000] pixels");
   if (s.pattern_size != 2 && s.pattern_size != 4 && s.pattern_size != 8 && s.pattern_size != 16)
     throw std::invalid_argument("pattern_size must be 2, 4, 8 or 16, got " + std::to_string(s.pattern_size));
@@ -155,6 +158,11 @@ std::vector<ShadowFrustum> Renderer::part_views(Frame& f, const Light& light, bo
   }
   if (f.s.method == Method::Reference && has_soft_shadows(light) && !p.reference)
     f.r.warnings.push_back("light '" + light.name + "': REFERENCE renders area lights only; ADAPTIVE used");
+  if (p.shadowed && light.type == LightType::Sun && light.angle > kMaxSunAngle)
+    f.r.warnings.push_back("sun '" + light.name + "': its angle of " +
+                           std::to_string(int(std::lround(light.angle * 180.0 / M_PI))) +
+                           " degrees is wider than a shadow map can represent; its shadows are those of a " +
+                           std::to_string(int(std::lround(kMaxSunAngle * 180.0 / M_PI))) + " degree sun");
   return views;
 }
 

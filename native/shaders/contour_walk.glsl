@@ -37,7 +37,7 @@ bool light_centre_occluded(float t) {
 // -occluded when the centre is visible and +visible when it is not, so the
 // other start is the consistent one there. `v` is (start + sum) / full.
 float reconcile_centre(float v, bool centre_occluded) {
-  const float slack = 0.05;
+  const float slack = ASSM_CENTRE_SLACK;
   if (!centre_occluded && v > 1.0 + slack) return v - 1.0;
   if (centre_occluded && v < -slack) return v + 1.0;
   return v;

@@ -71,6 +71,17 @@ using mat4 = glm::mat4;
 // Section 5.1: lambda is at most this many levels finer than eq. (2)'s
 // level of the conservative kernel (soft_visibility.glsl continuous_level).
 #define ASSM_LEVEL_SLACK 1.0
+// Section 5.1: the depth bias at HSM level l > 0 is this times 2^l times
+// level 0's (a coarse min-depth texel spans 2^l texels of a sloped surface).
+#define ASSM_LEVEL_BIAS 1.5
+// Section 3: refinements of eq. (1)'s kernel with the local minimum depth at most.
+#define ASSM_KERNEL_REFINEMENTS 16
+// Section 4.2, point and spot lights: the back-projection disk leans from
+// the map's plane by acos(d.z), so its image grows by 1 / max(d.z, this).
+#define ASSM_SPHERE_TILT_MIN_COS 0.2
+// Section 4.2: a visibility further than this outside [0, 1] means the
+// centre test and the edges disagree (reconcile_centre).
+#define ASSM_CENTRE_SLACK 0.05
 #define ASSM_DENSE_BLOCK_PIXELS 52  // 80% of 64, the paper's example ratio
 #define ASSM_LIST_GROUP 64          // invocations per group over the packed list
 

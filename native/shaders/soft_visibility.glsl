@@ -47,7 +47,7 @@ float R_bias0 = 0.0;
 void set_level(int level) {
   R_level = level;
   R_res = R_res0 / exp2(float(level));
-  R_bias = level > 0 ? R_bias0 * 1.5 * exp2(float(level)) : R_bias0;
+  R_bias = level > 0 ? R_bias0 * ASSM_LEVEL_BIAS * exp2(float(level)) : R_bias0;
 }
 
 // The HSM's texel t at level l. With ASSM_WORKAROUND_CONSTANT_LEVEL_FETCH
@@ -309,7 +309,7 @@ int classify(out vec2 h, out int level) {
   if (!(z_min < zp - R_bias)) return 0;
   vec2 c = image_coords(R_p);
   vec2 b = vec2(z_min, INF);
-  for (int it = 0; it < 16; ++it) {
+  for (int it = 0; it < ASSM_KERNEL_REFINEMENTS; ++it) {
     h = kernel_half(z_min);
     float w = 2.0 * max(h.x, h.y);
     level = clamp(int(floor(log2(max(w, 1.0)))), 0, hsm_top());
@@ -383,7 +383,7 @@ bool set_receiver(vec3 world, vec3 normal) {
     R_M = transpose(mat3(e1, e2, d));
     // The disk leans from the map's plane by acos(d.z): its image in the
     // map grows by up to 1 / cos.
-    R_kscale = 1.0 / max(d.z, 0.2);
+    R_kscale = 1.0 / max(d.z, ASSM_SPHERE_TILT_MIN_COS);
   } else if (kind == ASSM_PLANE_SUN) {
     // Directions through the plane at unit distance towards the sun.
     R_o = R_p + vec3(0.0, 0.0, 1.0);
