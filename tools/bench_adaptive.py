@@ -2,7 +2,7 @@
 
     tools/bench_adaptive.sh [--resolution 320] [--shadow-map-size 1024] [--repeats 2] [--quick]
                             [--only scenes|sweep|split] [--sweep-resolution W] [--sweep-shadow-map-size N]
-                            [--budget SECONDS]
+                            [--budget SECONDS] [--scenes a,b]
 
 Runs inside Blender (tools/blender -b) so that the bundled .blend scenes go
 through the addon's own export. For each bundled scene it prints the
@@ -101,6 +101,7 @@ def main():
     ap.add_argument("--repeats", type=int, default=2)
     ap.add_argument("--quick", action="store_true", help="tiny sizes, one scene (the smoke test)")
     ap.add_argument("--only", choices=("scenes", "sweep", "split"), help="run one part (default: all three)")
+    ap.add_argument("--scenes", help="the per-scene table's scenes, comma separated (default: every bundled one)")
     ap.add_argument("--sweep-resolution", type=int, help="image width of the light-size sweep (default --resolution)")
     ap.add_argument("--sweep-shadow-map-size", type=int, help="shadow maps of the sweep (default --shadow-map-size)")
     ap.add_argument("--budget", type=float, default=60.0,
@@ -126,6 +127,8 @@ def main():
 
 def per_scene(ctx, a, w, h, gpu):
     names = ["large_penumbra"] if a.quick else sorted(f[:-6] for f in os.listdir(SCENES) if f.endswith(".blend"))
+    if a.scenes:
+        names = [n for n in a.scenes.split(",") if n in names]
     print(f"\nper scene ({w}x{h}, shadow maps {a.shadow_map_size}^2): shadow-visibility time and whole-frame "
           "time, ratios")
     cols = ["vis A/SSM", "vis A/HARD", "frame A/SSM", "frame A/HARD", "frame 5.1/SSM", "frame 5.2/SSM"]
