@@ -14,6 +14,13 @@ endif()
 
 option(ASSM_WERROR "Treat warnings as errors" OFF)
 option(ASSM_BUILD_TESTS "Build the GoogleTest suite" ON)
+# AddressSanitizer and UndefinedBehaviorSanitizer over the native code
+# (tools/sanitize.sh builds the GL-free tests with it into build-sanitize/).
+option(ASSM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(ASSM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(glm CONFIG REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
