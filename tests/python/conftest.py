@@ -49,6 +49,18 @@ def look_down(extent=4.0, pixels=32, height=1.0):
     return view, proj
 
 
+def occluder_scene(native, occluder_size=1.0, occluder_z=0.8, light_type="AREA", light_at=(0.0, 0.0, 3.0), **light):
+    """A 20 m floor, a square occluder above it and one light (keywords of add_light)."""
+    s = native.Scene()
+    p, t = plane()
+    s.add_instance(s.add_mesh(p, t), np.eye(4))
+    q, u = plane(size=occluder_size, z=occluder_z)
+    s.add_instance(s.add_mesh(q, u), np.eye(4))
+    s.set_materials(np.array([[0.8, 0.8, 0.8]], np.float32))
+    s.add_light(light_type, translation(*light_at), **light)
+    return s
+
+
 def translation(x, y, z):
     m = np.eye(4, dtype=np.float32)
     m[:3, 3] = (x, y, z)

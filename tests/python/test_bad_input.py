@@ -8,18 +8,11 @@ import warnings
 import numpy as np
 import pytest
 
-from conftest import plane, look_down, translation
+from conftest import occluder_scene, plane, look_down, translation
 
 
 def scene_with_light(native, light_type="AREA", **light):
-    s = native.Scene()
-    p, t = plane()
-    s.add_instance(s.add_mesh(p, t), np.eye(4))
-    q, u = plane(size=0.5, z=0.5)
-    s.add_instance(s.add_mesh(q, u), np.eye(4))
-    s.set_materials(np.array([[0.8, 0.8, 0.8]], np.float32))
-    s.add_light(light_type, translation(0, 0, 3), **dict(dict(power=100.0, size=1.0), **light))
-    return s
+    return occluder_scene(native, 0.5, 0.5, light_type, (0.0, 0.0, 3.0), **dict(dict(power=100.0, size=1.0), **light))
 
 
 def camera(native, w=16, h=12):

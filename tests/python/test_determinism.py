@@ -9,7 +9,7 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import plane, look_down, translation
+from conftest import look_down, occluder_scene
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 METHODS = ["HARD", "PCSS", "GBP06", "SSM", "ADAPTIVE", "REFERENCE"]
@@ -17,14 +17,7 @@ CASES = [(m, d) for m in METHODS for d in ("CPU", "GPU") if not (m == "REFERENCE
 
 
 def scene(native):
-    s = native.Scene()
-    p, t = plane()
-    s.add_instance(s.add_mesh(p, t), np.eye(4))
-    q, u = plane(size=0.6, z=0.4)
-    s.add_instance(s.add_mesh(q, u), translation(0.2, 0.1, 0.0))
-    s.set_materials(np.array([[0.8, 0.8, 0.8]], np.float32))
-    s.add_light("AREA", translation(0, 0, 2), power=150.0, size=1.2)
-    return s
+    return occluder_scene(native, 0.6, 0.4, "AREA", (0.2, 0.1, 2.0), power=150.0, size=1.2)
 
 
 def frame_digest(native, context, method, device):

@@ -7,18 +7,11 @@ import time
 import numpy as np
 import pytest
 
-from conftest import look_down, plane, translation
+from conftest import look_down, occluder_scene, plane, translation
 
 
 def wide_light_scene(native, size=1.5):
-    s = native.Scene()
-    p, t = plane()
-    s.add_instance(s.add_mesh(p, t), np.eye(4))
-    p2, t2 = plane(size=1.0, z=0.8)
-    s.add_instance(s.add_mesh(p2, t2), np.eye(4))
-    s.set_materials(np.array([[0.8, 0.8, 0.8]], np.float32))
-    s.add_light("AREA", translation(0.2, 0.1, 2.6), power=250.0, size=size, name="Key")
-    return s
+    return occluder_scene(native, 1.0, 0.8, "AREA", (0.2, 0.1, 2.6), power=250.0, size=size, name="Key")
 
 
 def camera(native, pixels=48):
