@@ -18,12 +18,14 @@ bl_info = {
 
 
 def register():
-    from . import engine, properties
+    from . import engine, properties, ui
     properties.register()
     engine.register()
+    ui.register()
 
 
 def unregister():
-    from . import engine, properties
+    from . import engine, properties, ui
+    ui.unregister()
     engine.unregister()
     properties.unregister()

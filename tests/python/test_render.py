@@ -223,7 +223,7 @@ def test_soft_settings_are_validated(native, context):
     s = soft_scene(native)
     with pytest.raises(ValueError, match="integral"):
         context.render(s, cam, method="SSM", integral="VOLUME")
-    with pytest.raises(ValueError, match="contour t"):
+    with pytest.raises(ValueError, match="contour_t"):
         context.render(s, cam, method="SSM", contour_t=1.5)
     with pytest.raises(ValueError, match="light_samples"):
         context.render(s, cam, method="REFERENCE", light_samples=0)
@@ -278,7 +278,7 @@ def test_adaptive_matches_ssm_closely_and_validates_its_settings(native, context
     assert out["debug"][..., 1].max() >= 1.0  # coarser HSM levels were used
     pen = (ssm > 0.02) & (ssm < 0.98)
     assert np.sqrt(np.mean((out["visibility"][pen] - ssm[pen]) ** 2)) < 0.05
-    with pytest.raises(ValueError, match="kernel threshold"):
+    with pytest.raises(ValueError, match="kernel_threshold"):
         context.render(soft_scene(native), cam, method="ADAPTIVE", kernel_threshold=0.0)
     with pytest.raises(ValueError, match="beta"):
         context.render(soft_scene(native), cam, method="ADAPTIVE", blend_width=0.9)
