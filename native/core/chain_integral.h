@@ -40,6 +40,8 @@ class ChainIntegral {
   double edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end, bool b_end) const;
   // term(u -> v) of the measure.
   double term(const glm::dvec2& u, const glm::dvec2& v) const;
+  // The whole light's measure (its border's terms), where usable().
+  double light_measure() const { return border_[light_.size()]; }
 
  private:
   static constexpr size_t kMaxCorners = kMaxClipVertices;

@@ -303,7 +303,12 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
                           const glm::dvec2& kernel_half, float t, Integral integral, int* edge_count,
                           const Hsm* hsm, int level) {
   const LightPlaneMeasure measure = make_measure(r, integral);
-  const double full = light_measure(light, measure);
+  // Polygon lights above the receiver's horizon sum the edges along their
+  // chains (core/chain_integral.h): a vertex on a side inside the kernel is
+  // shared by two edges, so only those on the kernel's border are ends.
+  // The chain's border terms are then the light's measure too.
+  const ChainIntegral chain(light.round() ? std::span<const glm::dvec2>() : std::span(light.polygon), measure);
+  const double full = chain.usable() ? chain.light_measure() : light_measure(light, measure);
   if (!(std::abs(full) > 1e-12)) return 1.0;  // the light is below the horizon: nothing to shadow
   const glm::dvec2 c = sm.image_coordinates(r.p);
   // Figure 5b: is the light centre visible? The contour of the block around
@@ -332,10 +337,6 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   // a strip's sample rows, then only the blocks whose four samples disagree
   // (the others have no contour edge, figure 4).
   const OcclusionTest occludes(sm, r);
-  // Polygon lights above the receiver's horizon sum the edges along their
-  // chains (core/chain_integral.h): a vertex on a side inside the kernel is
-  // shared by two edges, so only those on the kernel's border are ends.
-  const ChainIntegral chain(light.round() ? std::span<const glm::dvec2>() : std::span(light.polygon), measure);
   const auto chain_end = [&](int i, int j, int side) {
     return (side == kLeft && i == bi0) || (side == kRight && i == bi1) || (side == kBottom && j == bj0) ||
            (side == kTop && j == bj1);
