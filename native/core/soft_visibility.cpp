@@ -32,12 +32,12 @@ glm::vec2 level_bounds(const Hsm& hsm, int l, const KernelBox& k) {
   return b;
 }
 
-// One row of OcclusionTest in float over 64 samples z (a fixed count: no
-// scalar tail):
-// bit[k] = the test for the sample at x_lo + k texels, unsure[k] = whether
-// float's rounding could have decided it (OcclusionTest::row_bits tests those
-// again in double). Cloned for AVX2 where the CPU has it: the same IEEE
-// operations (no FMA), so the same bits on every machine.
+// One row of OcclusionTest in float over 64 samples z (a fixed count, so no
+// scalar tail): bit[k] is the test for the sample at x_lo + k texels,
+// unsure[k] whether float's rounding could have decided it
+// (OcclusionTest::row_bits tests those again in double). Cloned for AVX2
+// where the CPU has it: the same IEEE operations (no FMA), so the same bits
+// on every machine.
 struct RowTerms {
   float kx, a, nz, plane, texel, x_lo, z_limit;
   bool ortho;
