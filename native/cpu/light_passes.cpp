@@ -180,4 +180,21 @@ void shade(const GBuffer& g, const gpu::LightParams& light, const std::vector<fl
   });
 }
 
+void shade_occlusion(const GBuffer& g, const gpu::LightParams& part, const std::vector<float>& v,
+                     ShadeBuffers& out, ShadeBuffers& light_out, const TileRunner& run, const FrameToken& token) {
+  constexpr float kPi = std::numbers::pi_v<float>;
+  for_each_pixel(g, run, token, [&](size_t i) {
+    const glm::vec4 pos = g.position[i];
+    if (pos.w <= 0.0f || v[i] >= 1.0f) return;  // lit by the whole part: nothing to take away
+    const glm::vec3 e = unshadowed_irradiance(part, glm::vec3(pos), glm::vec3(g.normal[i]));
+    const float occluded = 1.0f - v[i];
+    const glm::vec3 c = glm::vec3(g.albedo[i]) / kPi * e * occluded;
+    const float lum = luminance(e) * occluded;
+    for (ShadeBuffers* b : {&out, &light_out}) {
+      b->radiance[i] = glm::vec4(glm::max(glm::vec3(b->radiance[i]) - c, glm::vec3(0.0f)), 1.0f);
+      b->weights[i].x = std::max(b->weights[i].x - lum, 0.0f);
+    }
+  });
+}
+
 }  // namespace assm::cpu

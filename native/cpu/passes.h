@@ -62,4 +62,14 @@ void hard_visibility(const GBuffer& g, const gpu::LightParams& light, const Shad
 void shade(const GBuffer& g, const gpu::LightParams& light, const std::vector<float>& v, ShadeBuffers& out,
            ShadeBuffers* also, const TileRunner& run, const FrameToken& token);
 
+// A split light (section 8) on the CPU: its whole unshadowed shading is
+// added once (shade with visibility 1), then each part takes away what its
+// occluders hide, E_k (1 - V_k), from `out` and from the light's own
+// `light_out`. The parts' irradiances E_k add up to the light's (the Lambert
+// integral of section 4.2 is additive over a partition of the light), so
+// this is the sum of the parts' E_k V_k, but lit pixels (V_k = 1, most of a
+// frame) cost nothing per part.
+void shade_occlusion(const GBuffer& g, const gpu::LightParams& part, const std::vector<float>& v,
+                     ShadeBuffers& out, ShadeBuffers& light_out, const TileRunner& run, const FrameToken& token);
+
 }  // namespace assm::cpu

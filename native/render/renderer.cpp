@@ -305,9 +305,16 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
       parts = split_area_light(light, parts_n.x, parts_n.y);
     }
     const bool split = parts.size() > 1;
-    if (split) {
-      if (f.cpu) light_shade_cpu_.clear(n);
-      else light_shade_.clear(f.w, f.h);
+    if (split && f.cpu) {
+      // The whole light unshadowed; each part then takes its occlusion away
+      // (cpu::shade_occlusion).
+      light_shade_cpu_.clear(n);
+      TimedStage t(timers_, "shade");
+      v_cpu_.clear(n, false);
+      cpu::shade(g_, make_light_params(light, ShadowFrustum{}, false, f.map_size, s.bias_scale), v_cpu_.v,
+                 shade_cpu_, &light_shade_cpu_, *runner_, token);
+    } else if (split) {
+      light_shade_.clear(f.w, f.h);
     }
     for (size_t pi = 0; pi < parts.size(); ++pi) {
       token.set_step((double(li) + double(pi) / double(parts.size())) / double(lights),
@@ -348,7 +355,8 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
 void Renderer::compose(Frame& f, const gpu::LightParams& shading, bool split) {
   TimedStage t(timers_, "shade");
   if (f.cpu) {
-    cpu::shade(g_, shading, v_cpu_.v, shade_cpu_, split ? &light_shade_cpu_ : nullptr, *runner_, f.token);
+    if (split) cpu::shade_occlusion(g_, shading, v_cpu_.v, shade_cpu_, light_shade_cpu_, *runner_, f.token);
+    else cpu::shade(g_, shading, v_cpu_.v, shade_cpu_, nullptr, *runner_, f.token);
     return;
   }
   shade_.accumulate(gbuffer_.position(), gbuffer_.normal(), gbuffer_.albedo(), *v_gl_);

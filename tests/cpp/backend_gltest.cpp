@@ -83,13 +83,16 @@ TEST_F(BackendGLTest, AutoPicksTheCpuOnASoftwareRasteriser) {
 struct BackendCase {
   render::Method method;
   LightType type;
+  int light_split = 0;  // RenderSettings::light_split
 };
 
 class BackendMatchGLTest : public ::testing::TestWithParam<BackendCase> {};
 
 std::string match_name(const ::testing::TestParamInfo<BackendCase>& info) {
   const char* types[] = {"Point", "Spot", "Sun", "Area"};
-  return render::to_string(info.param.method) + "_" + types[int(info.param.type)];
+  const int split = info.param.light_split;
+  return render::to_string(info.param.method) + "_" + types[int(info.param.type)] +
+         (split ? "_Split" + std::to_string(split) : "");
 }
 
 // Default settings (ADAPTIVE with both of section 5's strategies and its
@@ -103,11 +106,15 @@ TEST_P(BackendMatchGLTest, CpuMatchesGpu) {
   const BackendCase c = GetParam();
   const Scene s = test_scene(c.type);
   render::RenderSettings rs{.method = c.method, .shadow_map_size = 512, .light_samples = 64};
+  rs.light_split = c.light_split;
   rs.device = render::Backend::Gpu;
   const auto g = device.render(s, side_camera(64), rs);
   rs.device = render::Backend::Cpu;
   const auto k = device.render(s, side_camera(64), rs);
   ASSERT_EQ(g.visibility.size(), k.visibility.size());
+  if (c.light_split) {
+    EXPECT_EQ(k.counters.at("light_parts"), double(c.light_split * c.light_split));
+  }
   int off = 0;
   double worst = 0.0, mean = 0.0, shadowed = 0.0;
   for (size_t i = 0; i < g.visibility.size(); ++i) {
@@ -143,6 +150,9 @@ INSTANTIATE_TEST_SUITE_P(
                       BackendCase{render::Method::Hard, LightType::Point}, BackendCase{render::Method::Ssm, LightType::Area},
                       BackendCase{render::Method::Gbp06, LightType::Area}, BackendCase{render::Method::Pcss, LightType::Area},
                       BackendCase{render::Method::Adaptive, LightType::Area},
+                      // The CPU shades a split light as the whole light less
+                      // each part's occlusion; the GPU adds up the parts.
+                      BackendCase{render::Method::Adaptive, LightType::Area, 3},
                       BackendCase{render::Method::Adaptive, LightType::Point},
                       BackendCase{render::Method::Adaptive, LightType::Spot},
                       BackendCase{render::Method::Adaptive, LightType::Sun},
