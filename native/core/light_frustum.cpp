@@ -9,9 +9,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace assm {
 namespace {
+
+// The widest spot cone a map is fitted to (radians; its tan is then 8).
+constexpr float kWidestSpot = 2.9f;
 
 // Orthonormal light frame from the light's matrix: -Z is where it shines.
 glm::mat4 light_frame(const glm::mat4& world) {
@@ -90,7 +94,7 @@ ShadowFrustum fit_shadow_frustum(const Light& light, const Bounds& b, const Came
     case LightType::Area:
       return perspective(glm::inverse(light_frame(light.world)), b, kMaxShadowTan);
     case LightType::Spot: {
-      const float t = std::tan(0.5f * std::min(light.spot_size, 2.9f));
+      const float t = std::tan(0.5f * std::min(light.spot_size, kWidestSpot));
       return perspective(glm::inverse(light_frame(light.world)), b, std::min(t, kMaxShadowTan));
     }
     case LightType::Point: {
@@ -160,6 +164,41 @@ std::vector<ShadowFrustum> shadow_views(const Light& light, const Bounds& b, con
     views.push_back(f);
   }
   return views;
+}
+
+void add_rim_view(std::vector<ShadowFrustum>& views, const ShadowFrustum& scene_fit, const Light& light,
+                  float receivers_tan) {
+  if (views.size() != 1 || views[0].cube_face >= 0 || views[0].orthographic || !views[0].valid) return;
+  if (light.type != LightType::Area && light.type != LightType::Spot) return;
+  // A spot lights nothing outside its cone.
+  if (light.type == LightType::Spot) receivers_tan = std::min(receivers_tan, std::tan(0.5f * std::min(light.spot_size, kWidestSpot)));
+  ShadowFrustum& centre = views[0];
+  if (!(receivers_tan > centre.half_extent)) return;
+  const float seam = centre.half_extent / float(ASSM_CUBE_FACE_TAN);
+  ShadowFrustum rim = scene_fit;
+  rim.view = centre.view;
+  // Its full width, whatever the receivers need: an occluder near the light
+  // plane projects far (eq. (1)'s kernel grows as 1 / z_min), so a kernel
+  // near the receivers' edge reaches well past it.
+  const float t = float(ASSM_RIM_SHADOW_TAN);
+  rim.half_extent = t;
+  rim.projection = glm::frustum(-t * rim.z_near, t * rim.z_near, -t * rim.z_near, t * rim.z_near, rim.z_near, rim.z_far);
+  centre.owns_to = seam;
+  rim.owns_from = seam;
+  views.push_back(rim);
+}
+
+float bounds_tan(const ShadowFrustum& f, const Bounds& b) {
+  if (b.empty()) return 0.0f;
+  glm::vec3 c[8];
+  corners(b, c);
+  float t = 0.0f;
+  for (const glm::vec3& w : c) {
+    const glm::vec3 l(f.view * glm::vec4(w, 1));
+    if (!(-l.z > f.z_near)) return std::numeric_limits<float>::infinity();
+    t = std::max({t, std::abs(l.x) / -l.z, std::abs(l.y) / -l.z});
+  }
+  return t;
 }
 
 float shadow_texel_size(const ShadowFrustum& f, int resolution, float z) {

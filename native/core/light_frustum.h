@@ -3,6 +3,7 @@
 // light's centre, near plane and borders parallel to the light, so that a
 // shadow-map depth is the distance to the light plane, the z of eq. (1).
 #include "core/scene.h"
+#include "shaders/gpu_types.h"
 
 #include <glm/mat4x4.hpp>
 
@@ -21,6 +22,10 @@ struct ShadowFrustum {
   // angle) or the half-width in metres (orthographic). w_n = 2 z_n tan.
   float half_extent = 0.0f;
   int cube_face = -1;         // point lights: the face 0..5 (+X -X +Y -Y +Z -Z), else -1
+  // The receivers this map shades, by their image coordinate m =
+  // max(|x|, |y|) / d: owns_from <= m < owns_to (a centre map and its rim,
+  // add_rim_view); every receiver by default.
+  float owns_from = 0.0f, owns_to = float(ASSM_COVERAGE_ALL);
 };
 
 // Widest perspective shadow frustum (tan of the half angle): beyond it a
@@ -45,6 +50,26 @@ Bounds visible_bounds(const Camera& camera, const Bounds& scene_bounds);
 // nothing of the scene are left out.
 std::vector<ShadowFrustum> shadow_views(const Light& light, const Bounds& scene_bounds,
                                         const Camera* camera = nullptr);
+
+// An area light shines over its whole hemisphere and a spot light over its
+// cone, wider than one map can hold (kMaxShadowTan). Where their receivers
+// reach further (`receivers_tan`: the largest image coordinate
+// max(|x|, |y|) / d of a receiver in `views[0]`), this adds a rim map with
+// the same view, so its near plane is still parallel to the light as
+// section 3 needs, and the tan ASSM_RIM_SHADOW_TAN, over the depths of
+// `scene_fit` (the centre's frustum before any fit to the receivers). The
+// centre then shades the receivers within its tan / ASSM_CUBE_FACE_TAN (a
+// margin for kernels near the seam, as cube faces have), the rim the
+// others. A receiver beyond the rim is in no map, and the passes leave it
+// unlit rather than count it lit (render/light_params.h map_covers). Does
+// nothing for other lights and when the centre holds every receiver.
+void add_rim_view(std::vector<ShadowFrustum>& views, const ShadowFrustum& scene_fit, const Light& light,
+                  float receivers_tan);
+
+// The largest image coordinate max(|x|, |y|) / d of the corners of `b` in
+// the perspective view `f`: what its receivers may need without a fit to
+// the camera's (a corner at or behind the near plane counts as infinite).
+float bounds_tan(const ShadowFrustum& f, const Bounds& b);
 
 // World-space width of one shadow-map texel at light-space depth z.
 float shadow_texel_size(const ShadowFrustum& f, int resolution, float z);

@@ -13,6 +13,8 @@
 
 #include <glm/vec2.hpp>
 
+#include <algorithm>
+
 namespace assm {
 
 // The receivers' extent in a light view's image coordinates and their
@@ -21,6 +23,10 @@ struct ReceiverWindow {
   glm::vec2 lo{1e30f}, hi{-1e30f};
   float depth_max = 0.0f;
   bool empty() const { return !(lo.x <= hi.x && lo.y <= hi.y); }
+  // The largest image coordinate max(|x|, |y|) of a receiver (0 if none).
+  float widest() const {
+    return empty() ? 0.0f : std::max(std::max(-lo.x, -lo.y), std::max(hi.x, hi.y));
+  }
 };
 
 // A lower bound of the depth of the points of the box `mesh_box`, moved into

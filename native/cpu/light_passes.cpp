@@ -149,7 +149,9 @@ void hard_visibility(const GBuffer& g, const gpu::LightParams& light, const Shad
       const glm::vec4 clip = light.shadow_view_proj * glm::vec4(q, 1.0f);
       const glm::vec3 ndc = glm::vec3(clip) / clip.w;
       const float z_p = -(light.shadow_view * glm::vec4(q, 1.0f)).z;
-      if (clip.w > 0.0f && std::abs(ndc.x) <= 1.0f && std::abs(ndc.y) <= 1.0f) {
+      if (!render::map_covers(light, pos)) {
+        vis = render::uncovered_visibility(light, pos, n);
+      } else if (clip.w > 0.0f) {  // the offset point may leave the map by a texel: clamped
         const int size = map->resolution;
         const int ti = std::clamp(int((ndc.x * 0.5f + 0.5f) * float(size)), 0, size - 1);
         const int tj = std::clamp(int((ndc.y * 0.5f + 0.5f) * float(size)), 0, size - 1);

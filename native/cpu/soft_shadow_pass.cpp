@@ -40,6 +40,10 @@ class SoftPixel {
   Pixel run(int x, int y, const glm::vec4& pos, const glm::vec3& nw) const {
     Pixel px;
     if (!(pos.w > 0.0f && light_.shadow.x > 0.0f)) return px;
+    if (!render::map_covers(light_, glm::vec3(pos))) {
+      px.v = render::uncovered_visibility(light_, glm::vec3(pos), nw);
+      return px;
+    }
     const Receiver r = render::light_space_receiver(light_, glm::vec3(pos), nw);
     if (!(-r.p.z > 0.0)) return px;
     if (in_.method == ASSM_METHOD_PCSS) {  // no classification: every receiver runs

@@ -1,9 +1,11 @@
 #include "render/light_params.h"
 
 #include "core/light_units.h"
+#include "core/lighting.h"
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -99,6 +101,7 @@ gpu::LightParams make_light_params(const Light& light, const ShadowFrustum& frus
                                                    : ASSM_PLANE_SPHERE;
   p.plane = glm::vec4(float(plane), float(frustum.cube_face), round ? half.x : 0.0f, round ? half.y : 0.0f);
   p.soft_params = glm::vec4(contour_t, float(integral), float(shadow_map_size), bias_scale);
+  p.coverage = glm::vec4(frustum.owns_from, frustum.owns_to, 0.0f, 0.0f);
   return p;
 }
 
@@ -152,12 +155,29 @@ Receiver light_space_receiver(const gpu::LightParams& p, const glm::vec3& world,
 
 bool map_owns(const gpu::LightParams& p, const glm::vec3& x) {
   const int face = int(p.plane.y);
-  if (face < 0) return true;
+  if (face < 0) {
+    if (!(p.coverage.y < float(ASSM_COVERAGE_ALL))) return true;
+    // A centre map or its rim: by the image coordinate (a receiver behind
+    // the light plane, unlit, to the centre).
+    const glm::vec3 q(p.shadow_view * glm::vec4(x, 1.0f));
+    const float m = -q.z > 0.0f ? std::max(std::abs(q.x), std::abs(q.y)) / -q.z : 0.0f;
+    return m >= p.coverage.x && m < p.coverage.y;
+  }
   const glm::vec3 d = x - glm::vec3(p.position_type), a = glm::abs(d);
   const int owner = a.x >= a.y && a.x >= a.z ? (d.x >= 0.0f ? 0 : 1)
                     : a.y >= a.z             ? (d.y >= 0.0f ? 2 : 3)
                                              : (d.z >= 0.0f ? 4 : 5);
   return owner == face;
+}
+
+bool map_covers(const gpu::LightParams& p, const glm::vec3& x) {
+  const glm::vec4 c = p.shadow_view_proj * glm::vec4(x, 1.0f);
+  return c.w > 0.0f && std::abs(c.x) <= c.w && std::abs(c.y) <= c.w && std::abs(c.z) <= c.w;
+}
+
+float uncovered_visibility(const gpu::LightParams& p, const glm::vec3& x, const glm::vec3& n) {
+  const glm::vec3 e = unshadowed_irradiance(p, x, n);
+  return e.x + e.y + e.z > 0.0f ? 0.0f : 1.0f;
 }
 
 }  // namespace assm::render

@@ -39,7 +39,18 @@ LightShape light_shape(const gpu::LightParams& p);
 Receiver light_space_receiver(const gpu::LightParams& p, const glm::vec3& world, const glm::vec3& normal);
 
 // Whether `p`'s map shades the receiver at world point x: every receiver,
-// or those of its cube face for point lights (common.glsl map_owns).
+// those of its cube face for point lights, those of its share of a centre
+// map and its rim (core/light_frustum.h add_rim_view; common.glsl map_owns).
 bool map_owns(const gpu::LightParams& p, const glm::vec3& x);
+
+// Whether `p`'s map holds the receiver at world point x: inside its frustum,
+// so its depth test means something (common.glsl map_covers).
+bool map_covers(const gpu::LightParams& p, const glm::vec3& x);
+
+// The visibility of a receiver (x, n) that the map owns but does not hold:
+// nothing is known of its occluders, so it is never counted lit. 0 where
+// the light reaches it, 1 where the light does not (unlit: the Visibility
+// pass's convention) (lighting.glsl uncovered_visibility).
+float uncovered_visibility(const gpu::LightParams& p, const glm::vec3& x, const glm::vec3& n);
 
 }  // namespace assm::render

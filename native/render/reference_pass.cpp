@@ -66,20 +66,30 @@ void ReferencePass::execute(const Scene& scene, const GpuScene& gpu, const Light
     token.report(double(k) / double(samples.size()));
     Light at = light;  // the same light plane and orientation, moved to the sample
     at.world[3] = glm::vec4(glm::vec3(light.world[3]) + q.x * ax + q.y * ay, 1.0f);
-    ShadowFrustum f = fit_shadow_frustum(at, bounds);
-    // A hard shadow map per sample: the receivers alone need to be in it.
-    if (s.fit_to_view && f.valid) f = fit_to_receivers(f, receiver_window_.execute(position, f), scene, glm::vec2(0.0f));
-    const gpu::LightParams lp = make_light_params(at, f, true, s.shadow_map_size, s.bias_scale, 0.0f, s.integral);
-    glNamedBufferSubData(light_ubo, 0, sizeof(lp), &lp);
-    if (!f.valid) continue;
-    shadow_map_.execute(scene, gpu, s.shadow_map_size);
-    glUseProgram(accumulate_.id());
-    glBindTextureUnit(0, position.id());
-    glBindTextureUnit(1, normal.id());
-    glBindTextureUnit(2, shadow_map_.shadow_map().id());
-    glBindImageTexture(1, accum_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RG32F);
-    dispatch_pixels(w, h);
-    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
+    const ShadowFrustum scene_fit = fit_shadow_frustum(at, bounds);
+    if (!scene_fit.valid) continue;
+    // A hard shadow map per sample: the receivers alone need to be in it,
+    // with a rim map where they lie beyond one map (add_rim_view).
+    std::vector<ShadowFrustum> views{scene_fit};
+    float receivers_tan = bounds_tan(scene_fit, bounds);
+    if (s.fit_to_view) {
+      const ReceiverWindow window = receiver_window_.execute(position, scene_fit);
+      receivers_tan = window.widest();
+      views[0] = fit_to_receivers(scene_fit, window, scene, glm::vec2(0.0f));
+    }
+    add_rim_view(views, scene_fit, at, receivers_tan);
+    for (const ShadowFrustum& f : views) {
+      const gpu::LightParams lp = make_light_params(at, f, true, s.shadow_map_size, s.bias_scale, 0.0f, s.integral);
+      glNamedBufferSubData(light_ubo, 0, sizeof(lp), &lp);
+      shadow_map_.execute(scene, gpu, s.shadow_map_size);
+      glUseProgram(accumulate_.id());
+      glBindTextureUnit(0, position.id());
+      glBindTextureUnit(1, normal.id());
+      glBindTextureUnit(2, shadow_map_.shadow_map().id());
+      glBindImageTexture(1, accum_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RG32F);
+      dispatch_pixels(w, h);
+      glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
+    }
     in_flight[k % 2] = gl::Fence::insert();
   }
   glUseProgram(resolve_.id());

@@ -148,14 +148,6 @@ ReceiverWindow Renderer::receiver_window(const Frame& f, const ShadowFrustum& vi
 std::vector<ShadowFrustum> Renderer::part_views(Frame& f, const Light& light, bool reference) {
   const PartPlan p = plan_part(f.s, f.soft, light);
   std::vector<ShadowFrustum> views = p.shadowed ? shadow_views(light, f.bounds, &f.camera) : std::vector<ShadowFrustum>{};
-  if (f.s.fit_to_view && !reference && views.size() == 1 && views[0].cube_face < 0) {
-    TimedStage t(timers_, "fit");
-    const ReceiverWindow window = receiver_window(f, views[0]);
-    const float before = views[0].half_extent;
-    views[0] = fit_to_receivers(views[0], window, f.scene, p.soft ? occluder_extent(light) : glm::vec2(0.0f));
-    f.fit_ratio_sum += double(views[0].half_extent / before);
-    ++f.fitted_maps;
-  }
   if (f.s.method == Method::Reference && has_soft_shadows(light) && !p.reference)
     f.r.warnings.push_back("light '" + light.name + "': REFERENCE renders area lights only; ADAPTIVE used");
   if (p.shadowed && light.type == LightType::Sun && light.angle > kMaxSunAngle)
@@ -163,6 +155,19 @@ std::vector<ShadowFrustum> Renderer::part_views(Frame& f, const Light& light, bo
                            std::to_string(int(std::lround(light.angle * 180.0 / M_PI))) +
                            " degrees is wider than a shadow map can represent; its shadows are those of a " +
                            std::to_string(int(std::lround(kMaxSunAngle * 180.0 / M_PI))) + " degree sun");
+  if (reference || views.size() != 1 || views[0].cube_face >= 0) return views;  // REFERENCE: per sample
+  const ShadowFrustum scene_fit = views[0];
+  float receivers_tan = views[0].orthographic ? 0.0f : bounds_tan(views[0], f.bounds);
+  if (f.s.fit_to_view) {
+    TimedStage t(timers_, "fit");
+    const ReceiverWindow window = receiver_window(f, views[0]);
+    receivers_tan = window.widest();
+    const float before = views[0].half_extent;
+    views[0] = fit_to_receivers(views[0], window, f.scene, p.soft ? occluder_extent(light) : glm::vec2(0.0f));
+    f.fit_ratio_sum += double(views[0].half_extent / before);
+    ++f.fitted_maps;
+  }
+  add_rim_view(views, scene_fit, light, receivers_tan);
   return views;
 }
 

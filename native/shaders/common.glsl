@@ -14,8 +14,21 @@ int cube_face(vec3 d) {
 }
 
 // Whether this shadow map shades the receiver at world point x: every
-// receiver, or those of its cube face for point lights.
+// receiver, those of its cube face for point lights, or its share of a
+// centre map and its rim (core/light_frustum.h add_rim_view) by the image
+// coordinate (a receiver behind the light plane, unlit, to the centre).
 bool map_owns(vec3 x) {
   int face = int(light.plane.y);
-  return face < 0 || cube_face(x - light.position_type.xyz) == face;
+  if (face >= 0) return cube_face(x - light.position_type.xyz) == face;
+  if (!(light.coverage.y < ASSM_COVERAGE_ALL)) return true;
+  vec3 q = (light.shadow_view * vec4(x, 1.0)).xyz;
+  float m = -q.z > 0.0 ? max(abs(q.x), abs(q.y)) / -q.z : 0.0;
+  return m >= light.coverage.x && m < light.coverage.y;
+}
+
+// Whether this shadow map holds the receiver at world point x: inside its
+// frustum, so its depth test means something.
+bool map_covers(vec3 x) {
+  vec4 c = light.shadow_view_proj * vec4(x, 1.0);
+  return c.w > 0.0 && all(lessThanEqual(abs(c.xyz), vec3(c.w)));
 }

@@ -37,6 +37,13 @@ using mat4 = glm::mat4;
 // angle, wider than the cube's 1 so that kernels near a face border still
 // lie inside the face that owns the receiver (no seam; see core/light_frustum.h).
 #define ASSM_CUBE_FACE_TAN 1.25
+// Area and spot lights whose receivers lie beyond one map's widest frustum
+// (kMaxShadowTan, core/light_frustum.h) get a rim map of this tan of the
+// half angle (86 degrees) beside their centre map; the centre keeps the
+// receivers within kMaxShadowTan / ASSM_CUBE_FACE_TAN, the rim the others.
+#define ASSM_RIM_SHADOW_TAN 16.0
+// LightParams::coverage.y of a map that shades every receiver it holds.
+#define ASSM_COVERAGE_ALL 1.0e30
 
 // Point and spot lights with a radius: points of the disk that the
 // unshadowed irradiance integrates (lighting.glsl).
@@ -123,10 +130,13 @@ struct LightParams {
   vec4 adaptive;         // section 5: x kernel threshold tk in texels (eq. 2; 0 = light-space
                          // multi-resolution off), y blending width beta (5.1), z s_min of eq. (6)
                          // (0 = screen-space selection off), w dithering pattern width h
+  vec4 coverage;         // x, y: this map shades the receivers whose image coordinate
+                         // max(|x|, |y|) / d lies in [x, y) (a centre map and its rim;
+                         // y = ASSM_COVERAGE_ALL for every receiver); zw unused
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(FrameParams) == 2 * 64 + 4 * 16);
-static_assert(sizeof(LightParams) == 6 * 16 + 2 * 64 + 16 + 8 * 16 + 4 * 16);
+static_assert(sizeof(LightParams) == 6 * 16 + 2 * 64 + 16 + 8 * 16 + 5 * 16);
 }  // namespace assm::gpu
 #endif

@@ -2,6 +2,7 @@
 // before any soft-shadow computation) with a slope-scaled bias and a
 // normal offset.
 #include "common.glsl"
+#include "lighting.glsl"
 
 layout(local_size_x = ASSM_COMPUTE_GROUP, local_size_y = ASSM_COMPUTE_GROUP) in;
 layout(binding = 0) uniform sampler2D g_position;
@@ -30,7 +31,9 @@ void main() {
     vec4 clip = light.shadow_view_proj * vec4(q, 1.0);
     vec3 ndc = clip.xyz / clip.w;
     float z_p = -(light.shadow_view * vec4(q, 1.0)).z;
-    if (clip.w > 0.0 && all(lessThanEqual(abs(ndc.xy), vec2(1.0)))) {
+    if (!map_covers(pos.xyz)) {
+      v = uncovered_visibility(pos.xyz, n);
+    } else if (clip.w > 0.0) {  // the offset point may leave the map by a texel: clamped
       vec2 uv = ndc.xy * 0.5 + 0.5;
       ivec2 size = textureSize(shadow_map, 0);
       float z_s = texelFetch(shadow_map, clamp(ivec2(uv * vec2(size)), ivec2(0), size - 1), 0).r;

@@ -102,3 +102,12 @@ vec3 unshadowed_irradiance(LightParams L, vec3 p, vec3 n) {
   }
   return e * f;
 }
+
+// The visibility of a receiver (p, n) that this map owns but does not hold
+// (map_covers): nothing is known of its occluders, so it is never counted
+// lit. 0 where the light reaches it, 1 where it does not (unlit: the
+// Visibility pass's convention).
+float uncovered_visibility(vec3 p, vec3 n) {
+  vec3 e = unshadowed_irradiance(light, p, n);
+  return e.x + e.y + e.z > 0.0 ? 0.0 : 1.0;
+}

@@ -11,6 +11,7 @@
 // the pull-push), state (w 1 when selected for soft_visibility.comp) and
 // debug (class, lambda, kernel width, computed).
 #include "common.glsl"
+#include "lighting.glsl"
 #include "soft_visibility.glsl"
 #include "screen_selection.glsl"
 #include "penumbra_list.glsl"
@@ -45,6 +46,10 @@ int select_pixel(ivec2 px, out float v, out vec4 dbg) {
   vec4 pos = texelFetch(g_position, px, 0);
   vec3 nw = texelFetch(g_normal, px, 0).xyz;
   if (pos.w > 0.0 && !map_owns(pos.xyz)) return 3;  // another cube face's receiver
+  if (pos.w > 0.0 && light.shadow.x > 0.0 && !map_covers(pos.xyz)) {
+    v = uncovered_visibility(pos.xyz, nw);
+    return 0;
+  }
   if (!(pos.w > 0.0 && light.shadow.x > 0.0 && set_receiver(pos.xyz, nw))) return 0;
 #if ASSM_METHOD == ASSM_METHOD_PCSS
   dbg = vec4(2.0, 0.0, 0.0, 1.0);

@@ -4,6 +4,7 @@
 // sample's irradiance term cos_r cos_l / d^2 for the weighted integral and 1
 // for the plain one. With ASSM_RESOLVE it writes num / den to the v-buffer.
 #include "common.glsl"
+#include "lighting.glsl"
 #include "soft_visibility.glsl"
 
 layout(local_size_x = ASSM_COMPUTE_GROUP, local_size_y = ASSM_COMPUTE_GROUP) in;
@@ -20,7 +21,7 @@ void main() {
   imageStore(v_buffer, px, vec4(a.y > 0.0 ? clamp(a.x / a.y, 0.0, 1.0) : 1.0));
 #else
   vec4 pos = texelFetch(g_position, px, 0);
-  if (pos.w <= 0.0) return;
+  if (pos.w <= 0.0 || !map_owns(pos.xyz)) return;  // the other map of a centre and its rim
   vec3 n = texelFetch(g_normal, px, 0).xyz;
   // The sample point is this light's centre (its shadow map's origin).
   vec3 to_light = light.position_type.xyz - pos.xyz;
@@ -30,7 +31,9 @@ void main() {
   if (int(light.soft_params.y) == ASSM_INTEGRAL_WEIGHTED)
     w = max(dot(n, l), 0.0) * max(dot(-l, light.direction_shape.xyz), 0.0) / max(d2, 1e-20);
   float visible = 1.0;
-  if (set_receiver(pos.xyz, n)) {
+  if (!map_covers(pos.xyz)) {
+    visible = 0.0;  // never counted lit unseen (lighting.glsl uncovered_visibility)
+  } else if (set_receiver(pos.xyz, n)) {
     vec2 uv = image_coords(R_p);
     if (all(greaterThanEqual(uv, vec2(0.0))) && all(lessThan(uv, vec2(R_res))))
       visible = occluded(ivec2(floor(uv))) ? 0.0 : 1.0;

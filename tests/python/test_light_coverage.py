@@ -1,0 +1,77 @@
+"""An area light shines over its whole hemisphere, wider than one shadow
+map (76 degrees off its axis): receivers beyond it get a rim map, and a
+receiver that no map holds is never counted lit (needs a GL context)."""
+import numpy as np
+import pytest
+
+from conftest import look_down, plane, translation
+
+METHODS = ["HARD", "SSM", "ADAPTIVE", "PCSS", "GBP06", "REFERENCE"]
+DEVICES = ["CPU", "GPU"]
+
+
+def box(lo, hi):
+    """A closed axis-aligned box: 8 corners, 12 triangles."""
+    c = np.array([[(hi if k & 1 else lo)[0], (hi if k & 2 else lo)[1], (hi if k & 4 else lo)[2]] for k in range(8)],
+                 np.float32)
+    quads = [(0, 2, 3, 1), (4, 5, 7, 6), (0, 1, 5, 4), (2, 6, 7, 3), (0, 4, 6, 2), (1, 3, 7, 5)]
+    t = np.array([tri for a, b, c_, d in quads for tri in ((a, b, c_), (a, c_, d))], np.uint32)
+    return c, t
+
+
+def scene_with(native, meshes, light_z, size=0.3):
+    s = native.Scene()
+    for p, t in meshes:
+        s.add_instance(s.add_mesh(p, t), np.eye(4))
+    s.set_materials(np.array([[0.8, 0.8, 0.8]], np.float32))
+    s.add_light("AREA", translation(0.0, 0.0, light_z), power=200.0, size=size, name="Inside")
+    return s
+
+
+def floor_x(pixels, extent):
+    """World x of each image column of look_down(extent, pixels)."""
+    return -extent / 2 + (np.arange(pixels) + 0.5) * extent / pixels
+
+
+@pytest.mark.parametrize("light_z", [0.9, 0.5])
+@pytest.mark.parametrize("device", DEVICES)
+@pytest.mark.parametrize("method", METHODS)
+def test_a_light_inside_a_closed_box_leaves_the_outside_dark(native, context, method, device, light_z):
+    """A light inside a closed 2 m x 2 m x 1 m room on a 20 m floor: the
+    floor outside reaches 76 degrees off the light's axis 4 light heights
+    out, and the rim map's 86 degrees 16 out (light_z 0.5: the image's
+    corners). Away from the walls' feet, where a shadow map's depth bias
+    lets some light under a thin wall."""
+    s = scene_with(native, [plane(), box((-1.0, -1.0, 0.0), (1.0, 1.0, 1.0))], light_z)
+    extent, pixels = 12.0, 48
+    view, proj = look_down(extent=extent, pixels=pixels, height=5.0)
+    r = context.render(s, native.Camera(view, proj, pixels, pixels), method=method, device=device,
+                       shadow_map_size=1024, light_samples=16, light_split=1)
+    x = floor_x(pixels, extent)
+    outside = (np.abs(x)[None, :] > 1.5) | (np.abs(x)[:, None] > 1.5)
+    assert r["combined"][..., :3][outside].max() == 0.0, r["stats"]["warnings"]
+    lit = r["visibility"][outside] > 0.0
+    assert not lit.any(), f"{lit.sum()} outside pixels counted lit"
+
+
+@pytest.mark.parametrize("device", DEVICES)
+@pytest.mark.parametrize("method", ["HARD", "ADAPTIVE", "REFERENCE"])
+def test_a_rim_map_shadows_receivers_beyond_76_degrees(native, context, method, device):
+    """A light 0.5 m above the floor and a 0.45 m wall 2.5 m from its axis
+    (76 degrees is 2 m away): the wall's shadow, from 2.6 m out to the
+    floor's edge, is in the rim map; the other side of the light is lit as
+    far out."""
+    wall = box((2.5, -2.0, 0.0), (2.6, 2.0, 0.45))
+    s = scene_with(native, [plane(), wall], 0.5, size=0.02)
+    extent, pixels = 12.0, 96
+    view, proj = look_down(extent=extent, pixels=pixels, height=5.0)
+    r = context.render(s, native.Camera(view, proj, pixels, pixels), method=method, device=device,
+                       shadow_map_size=2048, light_samples=16, light_split=1)
+    x = floor_x(pixels, extent)
+    row = r["visibility"][pixels // 2]
+    shadow = (x > 3.0) & (x < 5.8)
+    across = (x < -3.0) & (x > -5.8)
+    assert row[shadow].max() < 0.1, row[shadow]
+    assert row[across].min() > 0.9, row[across]
+    if method != "REFERENCE":
+        assert r["stats"]["counters"]["shadow_maps"] == 2  # the centre and its rim
