@@ -19,22 +19,36 @@ double area_light_projected_solid_angle(const gpu::LightParams& L, const glm::ve
   // One-sided emitter: nothing behind the light's plane receives light.
   if (glm::dot(p - centre, glm::vec3(L.direction_shape)) <= 0.0f) return 0.0;
   const glm::vec3 u = glm::vec3(L.axis_u) * L.axis_u.w, v = glm::vec3(L.axis_v) * L.axis_v.w;
+  const bool ellipse = int(L.direction_shape.w) == ASSM_SHAPE_ELLIPSE;
+  const glm::dvec3 d = glm::dvec3(centre) - glm::dvec3(p);
+  const double dist = glm::length(d);
+  if (double(std::max(L.axis_u.w, L.axis_v.w)) < ASSM_SMALL_LIGHT_RATIO * dist) {
+    // The point limit (ASSM_SMALL_LIGHT_RATIO), as lighting.glsl.
+    const double area = double(L.axis_u.w) * double(L.axis_v.w) * (ellipse ? std::numbers::pi : 4.0);
+    const glm::dvec3 l = d / dist;
+    const double cos_r = std::max(glm::dot(glm::dvec3(n), l), 0.0);
+    const double cos_l = std::max(-glm::dot(glm::dvec3(L.direction_shape), l), 0.0);
+    return area * cos_l * cos_r / (dist * dist);
+  }
   std::array<glm::dvec3, ASSM_ELLIPSE_VERTICES> poly;
   size_t count = 4;
-  if (int(L.direction_shape.w) == ASSM_SHAPE_ELLIPSE) {
+  if (ellipse) {
     // A regular polygon of the ellipse's area (as lighting.glsl).
     const float N = float(ASSM_ELLIPSE_VERTICES);
     const float k = std::sqrt(2.0f * kPi / (N * std::sin(2.0f * kPi / N)));
     for (int i = 0; i < ASSM_ELLIPSE_VERTICES; ++i) {
       const float a = 2.0f * kPi * float(i) / N;
-      poly[size_t(i)] = glm::dvec3(centre + k * (std::cos(a) * u + std::sin(a) * v) - p);
+      poly[size_t(i)] = d + glm::dvec3(k * (std::cos(a) * u + std::sin(a) * v));
     }
     count = ASSM_ELLIPSE_VERTICES;
   } else {
-    poly[0] = glm::dvec3(centre - u - v - p);
-    poly[1] = glm::dvec3(centre + u - v - p);
-    poly[2] = glm::dvec3(centre + u + v - p);
-    poly[3] = glm::dvec3(centre - u + v - p);
+    // Corners relative to p in double: in float, centre + u - p loses the
+    // light's size to the distance's rounding.
+    const glm::dvec3 du(u), dv(v);
+    poly[0] = d - du - dv;
+    poly[1] = d + du - dv;
+    poly[2] = d + du + dv;
+    poly[3] = d - du + dv;
   }
   return polygon_projected_solid_angle(std::span(poly.data(), count), glm::dvec3(0.0), glm::dvec3(n));
 }

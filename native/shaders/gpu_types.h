@@ -42,6 +42,11 @@ using mat4 = glm::mat4;
 // half angle (86 degrees) beside their centre map; the centre keeps the
 // receivers within kMaxShadowTan / ASSM_CUBE_FACE_TAN, the rim the others.
 #define ASSM_RIM_SHADOW_TAN 16.0
+// An area light whose half-size over its distance to the receiver is below
+// this shades as its point limit, radiance x area x cos_l cos_r / d^2 (off
+// by about this squared, 1e-5): the polygon formula's float vectors to the
+// corners lose every digit to cancellation as the light shrinks.
+#define ASSM_SMALL_LIGHT_RATIO 4.0e-3
 // LightParams::coverage.y of a map that shades every receiver it holds.
 #define ASSM_COVERAGE_ALL 1.0e30
 

@@ -34,9 +34,18 @@ float area_light_projected_solid_angle(LightParams L, vec3 p, vec3 n) {
   if (dot(p - centre, L.direction_shape.xyz) <= 0.0) return 0.0;
   vec3 u = L.axis_u.xyz * L.axis_u.w;
   vec3 v = L.axis_v.xyz * L.axis_v.w;
+  bool ellipse = int(L.direction_shape.w) == ASSM_SHAPE_ELLIPSE;
+  vec3 d = centre - p;
+  float dist = length(d);
+  if (max(L.axis_u.w, L.axis_v.w) < ASSM_SMALL_LIGHT_RATIO * dist) {
+    // The point limit (ASSM_SMALL_LIGHT_RATIO).
+    float area = L.axis_u.w * L.axis_v.w * (ellipse ? PI : 4.0);
+    vec3 l = d / dist;
+    return area * max(-dot(L.direction_shape.xyz, l), 0.0) * max(dot(n, l), 0.0) / (dist * dist);
+  }
   vec3 poly[ASSM_MAX_POLY];
   int count;
-  if (int(L.direction_shape.w) == ASSM_SHAPE_ELLIPSE) {
+  if (ellipse) {
     // Regular polygon of the ellipse's area: circumradius scaled by
     // sqrt(2 pi / (N sin(2 pi / N))).
     const float N = float(ASSM_ELLIPSE_VERTICES);

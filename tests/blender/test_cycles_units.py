@@ -72,3 +72,52 @@ def test_light_units_match_cycles(tmp_path, light_type):
     print(f"{light_type}: relative RMSE {err:.4f} over {mask.sum()} pixels")
     assert mask.sum() > 1000
     assert err < 0.02
+
+
+
+def cycles_plane(tmp_path):
+    diffuse_for_cycles()
+    sc = bpy.context.scene
+    sc.cycles.samples = 128
+    sc.cycles.max_bounces = 0
+    sc.cycles.use_denoising = False
+    sc.cycles.light_sampling_threshold = 0.0
+    sc.cycles.filter_width = 0.01
+    return render_engine(tmp_path, resolution=(48, 48), engine="CYCLES")["Combined"]
+
+
+def compare(ours, cycles, label):
+    mask = imaging.lit_mask(cycles, edges=False, floor=0.05)
+    err = imaging.relative_rmse(ours, cycles, mask)
+    ratio = float(ours[..., :3][mask].mean() / cycles[..., :3][mask].mean())
+    print(f"{label}: relative RMSE {err:.4f}, mean ratio {ratio:.4f} over {mask.sum()} pixels")
+    assert mask.sum() > 1000
+    assert err < 0.02 and abs(ratio - 1.0) < 0.01
+
+
+def sized_light(size, scale=1.0):
+    plane_scene("AREA")
+    light = bpy.data.objects["L"]
+    light.data.size = light.data.size_y = size
+    light.scale = (scale, scale, scale)
+
+
+@pytest.mark.parametrize("size", [0.1, 1.0, 10.0])
+def test_area_light_sizes_match_cycles(tmp_path, size):
+    """Square lights from 0.1 m to 10 m, 2 m over the plane, soft shadows
+    on: the same irradiance as Cycles."""
+    sized_light(size)
+    ours = render_engine(tmp_path, "ADAPTIVE", resolution=(48, 48))["Combined"]
+    compare(ours, cycles_plane(tmp_path), f"{size} m")
+
+
+@pytest.mark.parametrize("size,scale", [(1e-6, 1.0), (1e-4, 1.0), (0.1, 1e-3)])
+def test_tiny_area_lights_converge_to_the_point_limit(tmp_path, size, scale):
+    """Down to 1e-6 m, and a 10 cm light in an object scaled by 0.001: the
+    irradiance of the point limit, here Cycles' 0.1 m light (0.1 m over
+    2 m is 0.1% from the limit). Cycles 3.4 itself is no reference below
+    about 1 cm: its own float precision brightens a 0.1 mm light tenfold."""
+    sized_light(size, scale)
+    ours = render_engine(tmp_path, "ADAPTIVE", resolution=(48, 48))["Combined"]
+    sized_light(0.1)
+    compare(ours, cycles_plane(tmp_path), f"{size} m x {scale}")

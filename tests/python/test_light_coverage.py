@@ -1,6 +1,8 @@
-"""An area light shines over its whole hemisphere, wider than one shadow
-map (76 degrees off its axis): receivers beyond it get a rim map, and a
-receiver that no map holds is never counted lit (needs a GL context)."""
+"""Area lights of every reach and size (needs a GL context): a light shines
+over its whole hemisphere, wider than one shadow map (76 degrees off its
+axis), so receivers beyond it get a rim map and a receiver that no map holds
+is never counted lit; and a light shrunk to a point converges to the point
+limit instead of losing its irradiance to float rounding."""
 import numpy as np
 import pytest
 
@@ -75,3 +77,30 @@ def test_a_rim_map_shadows_receivers_beyond_76_degrees(native, context, method, 
     assert row[across].min() > 0.9, row[across]
     if method != "REFERENCE":
         assert r["stats"]["counters"]["shadow_maps"] == 2  # the centre and its rim
+
+
+@pytest.mark.parametrize("device", DEVICES)
+def test_a_shrinking_area_light_converges_to_its_point_limit(native, context, device):
+    """The same power from 1 cm down to 1e-6 m, 4 m over a floor with an
+    occluder: the image stops changing (the point limit), and the shadow
+    is the hard one."""
+    images = {}
+    for size in [1e-2, 1e-4, 1e-6]:
+        s = native.Scene()
+        p, t = plane()
+        s.add_instance(s.add_mesh(p, t), np.eye(4))
+        q, u = plane(size=0.3, z=3.0)  # above the camera: its shadow is in view
+        s.add_instance(s.add_mesh(q, u), np.eye(4))
+        s.set_materials(np.array([[0.8, 0.8, 0.8]], np.float32))
+        s.add_light("AREA", translation(0.3, 0.2, 4.0), power=100.0, size=size)
+        view, proj = look_down(extent=3.0, pixels=32, height=2.0)
+        cam = native.Camera(view, proj, 32, 32)
+        images[size] = context.render(s, cam, method="ADAPTIVE", device=device, shadow_map_size=1024)
+    hard = context.render(s, cam, method="HARD", device=device, shadow_map_size=1024)
+    lit = images[1e-2]["visibility"] == 1.0
+    assert 100 < lit.sum() < lit.size - 100, "the occluder's shadow must be in view"
+    for size in [1e-4, 1e-6]:
+        np.testing.assert_allclose(images[size]["combined"][lit], images[1e-2]["combined"][lit], rtol=1e-4)
+        v = images[size]["visibility"]
+        assert np.isfinite(v).all() and v.min() >= 0.0 and v.max() <= 1.0
+        assert (np.abs(v - hard["visibility"]) > 0.5).mean() < 0.01, size
