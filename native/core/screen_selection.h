@@ -3,19 +3,15 @@
 // native/shaders/penumbra_selection.comp and discontinuity.comp: which
 // penumbra pixels compute their visibility and which are left to the
 // pull-push reconstruction (core/pull_push.h).
+#include "shaders/gpu_types.h"
+
+#include <glm/vec3.hpp>
+
 #include <cstdint>
 #include <functional>
 #include <vector>
 
 namespace assm {
-
-// The dithering pattern of figure 9 generalised to h = 2, 4, 8, 16: a pixel
-// of value v is computed while s_scr < s_min sqrt(v). Values 2^m mark nested
-// lattices of density 2^-m (1 everywhere, 2 a checkerboard, 4 the 2x2 grid,
-// 8 its checkerboard, ...), so the density falls as (s_min / s_scr)^2; the
-// origin of each h x h tile is +inf (always computed), which bounds the
-// spacing of computed pixels by h.
-double dither_pattern(int i, int j, int h);
 
 // Eq. (4): conservative object-space penumbra width from the smooth
 // occluder depth z_occ (light-space depths of the occluder and receiver).
@@ -31,8 +27,25 @@ double kernel_penumbra_size(double kernel_width, double z_p, double tan_half, in
 // camera-space depth (1 for orthographic cameras), n_dot_v = |n . v|.
 double penumbra_screen_size(double s_obj, double eta, double z_pe, double n_dot_v);
 
-// Eq. (6) for pixel (i, j) (GL window coordinates, row 0 at the bottom).
-bool selected_by_pattern(double s_scr, double s_min, int i, int j, int h);
+// Eq. (6), its pattern anchored to the surface rather than to the screen.
+// Figure 9's pattern computes a pixel of value v while s_scr < s_min sqrt(v),
+// and its values 2^m mark nested lattices of density 2^-m (all, a
+// checkerboard, the 2x2 grid, its checkerboard, ...): the computed pixels
+// lie on the lattice of spacing about s = s_scr / s_min pixels, at most h.
+// A lattice of screen pixels moves over the surface as the camera moves, so
+// a receiver is computed in one frame and interpolated by the pull-push in
+// the next. Here the same lattice lies on the surface: spacing s pixels at
+// the receiver is s_obj |n . v| / s_min in world units (eq. (5) times the
+// pixel's size, z_pe / eta), which does not depend on the camera's distance
+// or zoom. It is rounded to a power of sqrt(2) (even powers: square cells
+// of 2^k; odd: their checkerboard) in the world coordinates across the
+// normal's dominant axis, and the pixel computed for a cell is the one
+// that the cell's centre, on the receiver's tangent plane, projects into.
+// Every pixel is computed where the spacing is a pixel or less, as the
+// screen pattern does. x, n: the receiver (world); (i, j): its pixel (GL
+// window coordinates, row 0 at the bottom). Float, as the GLSL twin.
+bool selected_on_surface(float s_scr, float s_min, int h, const glm::vec3& x, const glm::vec3& n,
+                         const gpu::FrameParams& frame, int i, int j);
 
 // The discontinuity buffer: a thresholded Sobel filter on the camera depth
 // (relative change per pixel > ASSM_SOBEL_DEPTH) and normals (change per

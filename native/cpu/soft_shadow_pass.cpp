@@ -107,7 +107,8 @@ class SoftPixel {
     // The sun's penumbra grows as tan * (z_p - z_occ); its map is orthographic.
     if (sm_.orthographic) s_obj = z_occ > 0.0 ? lw * (zp - z_occ) : kw * (2.0 * tan / res);
     const double s_scr = double(in_.frame->screen.x) * s_obj * view_factor(*in_.frame, glm::vec3(pos), glm::normalize(nw));
-    return selected_by_pattern(s_scr, s_min, x, y, int(light_.adaptive.w));
+    return selected_on_surface(float(s_scr), s_min, int(light_.adaptive.w), glm::vec3(pos), glm::normalize(nw),
+                               *in_.frame, x, y);
   }
 
   const SoftInputs& in_;

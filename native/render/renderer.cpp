@@ -145,6 +145,21 @@ ReceiverWindow Renderer::receiver_window(const Frame& f, const ShadowFrustum& vi
   return receiver_window_.execute(gbuffer_.position(), view);
 }
 
+gpu::FrameParams frame_params(const Camera& camera) {
+  gpu::FrameParams frame{};
+  frame.view = camera.view;
+  frame.view_proj = camera.projection * camera.view;
+  const glm::mat4 inv_view = glm::inverse(camera.view);
+  const bool ortho = std::abs(camera.projection[3][3] - 1.0f) < 1e-6f;
+  frame.camera_pos = glm::vec4(glm::vec3(inv_view[3]), ortho ? 0.0f : 1.0f);
+  frame.camera_dir = glm::vec4(-glm::normalize(glm::vec3(inv_view[2])), 0.0f);
+  frame.size = glm::uvec4(camera.width, camera.height, 0, 0);
+  // eta of eq. (5): pixels per unit length at unit depth (per unit length
+  // for orthographic cameras).
+  frame.screen = glm::vec4(0.5f * float(camera.height) * camera.projection[1][1], 0.0f, 0.0f, 0.0f);
+  return frame;
+}
+
 std::vector<ShadowFrustum> Renderer::part_views(Frame& f, const Light& light, bool reference) {
   const PartPlan p = plan_part(f.s, f.soft, light);
   std::vector<ShadowFrustum> views = p.shadowed ? shadow_views(light, f.bounds, &f.camera) : std::vector<ShadowFrustum>{};
@@ -242,17 +257,9 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
   if (sync.degenerate_skipped)
     r.warnings.push_back(std::to_string(sync.degenerate_skipped) + " degenerate triangles skipped");
 
-  gpu::FrameParams frame{};
-  frame.view = camera.view;
-  frame.view_proj = camera.projection * camera.view;
-  const glm::mat4 inv_view = glm::inverse(camera.view);
-  const bool ortho = std::abs(camera.projection[3][3] - 1.0f) < 1e-6f;
-  frame.camera_pos = glm::vec4(glm::vec3(inv_view[3]), ortho ? 0.0f : 1.0f);
-  frame.camera_dir = glm::vec4(-glm::normalize(glm::vec3(inv_view[2])), 0.0f);
-  frame.size = glm::uvec4(camera.width, camera.height, scene.lights().size(), uint32_t(s.method));
-  // eta of eq. (5): pixels per unit length at unit depth (per unit length
-  // for orthographic cameras).
-  frame.screen = glm::vec4(0.5f * float(camera.height) * camera.projection[1][1], 0.0f, 0.0f, 0.0f);
+  gpu::FrameParams frame = frame_params(camera);
+  frame.size.z = uint32_t(scene.lights().size());
+  frame.size.w = uint32_t(s.method);
   glNamedBufferSubData(frame_ubo_.id(), 0, sizeof(frame), &frame);
   glBindBufferBase(GL_UNIFORM_BUFFER, ASSM_UBO_FRAME, frame_ubo_.id());
   glBindBufferBase(GL_UNIFORM_BUFFER, ASSM_UBO_LIGHT, light_ubo_.id());

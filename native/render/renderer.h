@@ -92,6 +92,10 @@ struct CapturedLight {
   Receiver receiver(const glm::vec3& p, const glm::vec3& n) const;
 };
 
+// The frame's uniforms for `camera` (size.zw, the light count and method,
+// left 0).
+gpu::FrameParams frame_params(const Camera& camera);
+
 // Arrays are row-major with row 0 at the top of the image.
 struct RenderResult {
   uint32_t width = 0, height = 0;

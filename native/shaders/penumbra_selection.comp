@@ -80,7 +80,7 @@ int select_pixel(ivec2 px, out float v, out vec4 dbg) {
     // The sun's penumbra grows as tan * (z_p - z_occ); the map is orthographic.
     if (R_ortho) s_obj = z_occ > 0.0 ? 2.0 * min(light.soft.y, light.soft.z) * (zp - z_occ) : 2.0 * min(h.x, h.y) * texel;
     float s_scr = frame.screen.x * s_obj * view_factor(pos.xyz, normalize(nw));
-    if (!selected_by_pattern(s_scr, s_min, px, int(light.adaptive.w))) {
+    if (!selected_on_surface(s_scr, s_min, int(light.adaptive.w), pos.xyz, normalize(nw), px)) {
       dbg.w = 0.0;
       return 2;
     }

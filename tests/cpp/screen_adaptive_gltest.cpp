@@ -101,6 +101,7 @@ TEST_P(ScreenAdaptiveGLTest, SelectionMatchesEquation6AndThePackedListHoldsExact
   const Hsm hsm = build_hsm(sm);
   const LightShape light = render::light_shape(r.captured.params);
   const double eta = 0.5 * H * sc.cam.projection[1][1];
+  const gpu::FrameParams frame = render::frame_params(sc.cam);
   const double light_width = 2.0 * std::min(light.half_extent.x, light.half_extent.y);
   int penumbra = 0, selected = 0, mismatched = 0, near_edges = 0;
   std::vector<uint8_t> gpu_selected(size_t(W * H), 0);
@@ -126,7 +127,8 @@ TEST_P(ScreenAdaptiveGLTest, SelectionMatchesEquation6AndThePackedListHoldsExact
                                          : kernel_penumbra_size(2.0 * std::min(k.kernel_half.x, k.kernel_half.y),
                                                                 -rc.p.z, sm.tan_half, sm.resolution);
         const double n_dot_v = std::abs(glm::normalize(nw).z);  // the camera looks down -Z
-        cpu = selected_by_pattern(penumbra_screen_size(s_obj, eta, 1.0, n_dot_v), s.s_min, x, y, s.pattern_size);
+        cpu = selected_on_surface(float(penumbra_screen_size(s_obj, eta, 1.0, n_dot_v)), s.s_min, s.pattern_size, pw,
+                                  glm::normalize(nw), frame, x, y);
       }
       mismatched += cpu != gpu;
     }

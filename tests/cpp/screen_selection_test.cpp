@@ -1,11 +1,14 @@
-// Section 5.2 on the CPU: the dithering pattern, eq. (4)-(6), the
+// Section 5.2 on the CPU: eq. (4)-(6) with the surface-anchored pattern, the
 // discontinuity buffer and the pull-push reconstruction against their
 // definitions (no GL).
 #include "core/pull_push.h"
 #include "core/screen_selection.h"
 #include "shaders/gpu_types.h"
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include <cmath>
 #include <random>
@@ -14,28 +17,77 @@ namespace {
 
 using namespace assm;
 
-TEST(DitherPatternTest, MatchesFigure9) {
-  // Figure 9's 4x4 pattern (rows top to bottom), its +inf at (2, 2); ours
-  // has the +inf at the tile origin, i.e. the same pattern shifted by (2, 2).
-  const double I = INFINITY;
-  const double fig[4][4] = {{8, 1, 4, 1}, {1, 2, 1, 2}, {4, 1, I, 1}, {1, 2, 1, 2}};
-  for (int j = 0; j < 4; ++j)
-    for (int i = 0; i < 4; ++i) EXPECT_EQ(dither_pattern(i + 2, j + 2, 4), fig[j][i]) << i << "," << j;
+// An orthographic camera looking down -Z at the plane z = 0: `pixels`^2
+// pixels over `width` metres, its left edge at x0.
+gpu::FrameParams top_view(int pixels, float width, float x0 = 0.0f) {
+  gpu::FrameParams f{};
+  const float h = 0.5f * width;
+  f.view = glm::translate(glm::mat4(1.0f), glm::vec3(-(x0 + h), -h, -5.0f));
+  const glm::mat4 proj = glm::ortho(-h, h, -h, h, 0.1f, 10.0f);
+  f.view_proj = proj * f.view;
+  f.camera_pos = glm::vec4(x0 + h, h, 5.0f, 0.0f);
+  f.camera_dir = glm::vec4(0, 0, -1, 0);
+  f.size = glm::uvec4(uint32_t(pixels), uint32_t(pixels), 0, 0);
+  f.screen = glm::vec4(0.5f * float(pixels) * proj[1][1], 0, 0, 0);
+  return f;
 }
 
-TEST(DitherPatternTest, DensityFallsAsTheSquareOfTheSpacing) {
-  for (int h : {2, 4, 8, 16}) {
-    // Pixels with value >= 2^m: a fraction 2^-m of the tile (the origin's
-    // +inf counted in every one).
-    for (int m = 0; (1 << m) < h * h; ++m) {
-      int n = 0;
-      for (int j = 0; j < h; ++j)
-        for (int i = 0; i < h; ++i) n += dither_pattern(i, j, h) >= double(1 << m);
-      EXPECT_EQ(n, h * h >> m) << "h " << h << " m " << m;
+// The pixels of the plane that selected_on_surface computes for s_scr.
+std::vector<uint8_t> selection(const gpu::FrameParams& f, float s_scr, float x0 = 0.0f) {
+  const int n = int(f.size.x);
+  const float pixel = 1.0f / f.screen.x;
+  std::vector<uint8_t> sel(size_t(n * n));
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const glm::vec3 x(x0 + (float(i) + 0.5f) * pixel, (float(j) + 0.5f) * pixel, 0.0f);
+      sel[size_t(j * n + i)] = selected_on_surface(s_scr, 16.0f, 4, x, glm::vec3(0, 0, 1), f, i, j);
     }
-    EXPECT_TRUE(std::isinf(dither_pattern(0, 0, h)));
-    EXPECT_TRUE(std::isinf(dither_pattern(3 * h, 5 * h, h)));  // tiles repeat
+  return sel;
+}
+
+int count(const std::vector<uint8_t>& v) { return int(std::count(v.begin(), v.end(), uint8_t(1))); }
+
+TEST(SurfacePatternTest, DensityFallsAsTheSquareOfTheSpacing) {
+  // 128 pixels over 4 m: a pixel is 1/32 m, a power of two, so cells and
+  // pixels line up and each cell's centre lands in exactly one pixel.
+  const gpu::FrameParams f = top_view(128, 4.0f);
+  const int all = 128 * 128;
+  EXPECT_EQ(count(selection(f, 15.9f)), all);                  // below s_min: every pixel
+  EXPECT_EQ(count(selection(f, 16.0f * std::sqrt(2.0f))), all / 2);  // the checkerboard
+  EXPECT_EQ(count(selection(f, 32.0f)), all / 4);              // every second pixel each way
+  EXPECT_EQ(count(selection(f, 64.0f)), all / 16);             // every fourth
+  EXPECT_EQ(count(selection(f, 1000.0f)), all / 16);           // at most the pattern width h = 4
+}
+
+TEST(SurfacePatternTest, ACameraPanLeavesTheComputedReceiversWhereTheyAre) {
+  // Moved right by 3 whole pixels, the camera computes the same receivers:
+  // its pixel i is the first view's i + 3 (the screen pattern would move
+  // with the screen, and a receiver computed in one frame would be
+  // interpolated in the next).
+  const float pixel = 4.0f / 128.0f;
+  for (float s_scr : {20.0f, 32.0f, 45.0f, 64.0f}) {
+    const auto a = selection(top_view(128, 4.0f), s_scr);
+    const auto b = selection(top_view(128, 4.0f, 3.0f * pixel), s_scr, 3.0f * pixel);
+    int moved = 0;
+    for (int j = 0; j < 128; ++j)
+      for (int i = 0; i + 3 < 128; ++i) moved += a[size_t(j * 128 + i + 3)] != b[size_t(j * 128 + i)];
+    EXPECT_EQ(moved, 0) << s_scr;
   }
+}
+
+TEST(SurfacePatternTest, ASpacingInWorldUnitsDoesNotChangeWithTheZoom) {
+  // The same penumbra (s_obj |n . v|: s_scr / eta) seen with pixels twice
+  // as large: half the screen size, the same cells, so the same number of
+  // computed receivers over the same 4 m.
+  const gpu::FrameParams near_view = top_view(128, 4.0f), far_view = top_view(128, 8.0f);
+  const float s_obj = 64.0f / near_view.screen.x;
+  const auto a = selection(near_view, s_obj * near_view.screen.x);
+  const auto b = selection(far_view, s_obj * far_view.screen.x);
+  int b_in = 0;
+  for (int j = 0; j < 64; ++j)
+    for (int i = 0; i < 64; ++i) b_in += b[size_t(j * 128 + i)];
+  EXPECT_EQ(count(a), 128 * 128 / 16);
+  EXPECT_EQ(b_in, count(a));
 }
 
 TEST(ScreenSelectionTest, Equations4To6) {
@@ -48,19 +100,6 @@ TEST(ScreenSelectionTest, Equations4To6) {
   // at 60 degrees from the view direction half of it.
   EXPECT_DOUBLE_EQ(penumbra_screen_size(0.5, 600.0, 5.0, 1.0), 60.0);
   EXPECT_NEAR(penumbra_screen_size(0.5, 600.0, 5.0, std::cos(M_PI / 3)), 30.0, 1e-9);
-  // Eq. (6) with s_min 16 and figure 9's pattern: below s_min every pixel;
-  // between s_min and sqrt(2) s_min those of value >= 2; beyond 2 sqrt(2)
-  // s_min the +inf pixel only.
-  int all = 0, half = 0, one = 0;
-  for (int j = 0; j < 4; ++j)
-    for (int i = 0; i < 4; ++i) {
-      all += selected_by_pattern(15.9, 16.0, i, j, 4);
-      half += selected_by_pattern(20.0, 16.0, i, j, 4);
-      one += selected_by_pattern(100.0, 16.0, i, j, 4);
-    }
-  EXPECT_EQ(all, 16);
-  EXPECT_EQ(half, 8);
-  EXPECT_EQ(one, 1);
 }
 
 TEST(DiscontinuityTest, MarksDepthNormalAndCoverageEdgesWidened) {

@@ -1,0 +1,208 @@
+"""Temporal stability of the Visibility pass (a benchmark, not a test):
+
+    tools/stability.sh SCENE [OUTDIR] [--frames 5] [--resolution 256] [--engines ADAPTIVE,HARD,C16,C1024,E16]
+                       [--modes pan,light] [--set NAME=VALUE ...]
+
+SCENE is a bundled scene's name or a .blend path. Each engine renders two
+short sequences in its own Blender process (tools/stability_render.py):
+- pan: an orthographic camera moved by exactly one pixel a frame, so the
+  image of every static receiver shifts by one whole pixel. The measure is
+  the absolute change of visibility at the same receiver from frame to
+  frame: mean, 99th percentile and maximum, over the receivers the lights
+  reach, away from geometric edges.
+- light: the camera still, the first light moving slowly and growing. The
+  right answer changes smoothly, so the measure is the second difference in
+  time |v(f+1) - 2 v(f) + v(f-1)|: its mean per frame, and the largest
+  frame's over the median frame's (popping shows up as spikes).
+Cycles' and EEVEE's visibility is their image over this engine's
+unshadowed one (method NONE: the same receivers, noise-free, and equal to
+Cycles' unshadowed light to 1%, tests/blender/test_cycles_units.py).
+Cycles uses a new seed each frame, as an animation does: Cycles-1024's
+frame-to-frame change is its noise floor.
+
+Writes OUTDIR/metrics.json, OUTDIR/stability.png (the measure over frames
+per engine) and OUTDIR/worst_pair.png (the frame pair of ADAPTIVE's largest
+pan change: both frames and their difference x10).
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+import compare  # noqa: E402
+import imaging  # noqa: E402
+
+# label: (engine, method or samples)
+ENGINES = {"ADAPTIVE": ("ADAPTIVE_SSM", "ADAPTIVE"), "HARD": ("ADAPTIVE_SSM", "HARD"),
+           "SSM": ("ADAPTIVE_SSM", "SSM"), "NONE": ("ADAPTIVE_SSM", "NONE"),
+           "C16": ("CYCLES", 16), "C1024": ("CYCLES", 1024), "E16": ("EEVEE", 16)}
+
+
+def render_sequence(scene, label, mode, a, out):
+    engine, arg = ENGINES[label]
+    args = ["--engine", engine, "--mode", mode, "--frames", str(a.frames), "--out", out,
+            "--resolution", str(a.resolution), str(a.resolution)]
+    args += ["--method", arg] if engine == "ADAPTIVE_SSM" else ["--samples", str(arg)]
+    if engine == "ADAPTIVE_SSM":
+        for item in a.set:
+            args += ["--set", item]
+    cmd = compare.blender_command(engine) + ["-b", scene, "--python", os.path.join(HERE, "stability_render.py"),
+                                             "--"] + args
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    if p.returncode != 0 or not os.path.exists(os.path.join(out, "sequence.json")):
+        tail = "\n".join((p.stdout + p.stderr).strip().splitlines()[-8:])
+        raise RuntimeError(f"{label} could not render the {mode} sequence:\n{tail}")
+
+
+def frames(out, n):
+    return [imaging.read_layers(os.path.join(out, f"frame_{f:03d}.exr")) for f in range(n)]
+
+
+def visibilities(label, layers, unshadowed):
+    """Per frame: (visibility, mask of lit receivers away from edges)."""
+    vs = []
+    for f, (img, none) in enumerate(zip(layers, unshadowed)):
+        mask = imaging.lit_mask(none["Combined"])
+        if ENGINES[label][0] == "ADAPTIVE_SSM":
+            v = img["Visibility"][..., 0]
+        else:
+            v = imaging.visibility_ratio(img["Combined"], none["Combined"], mask)
+        vs.append((v, mask))
+    return vs
+
+
+def pan_metrics(vs, step=1):
+    """Frame f's column j is frame f+1's column j - step (the camera moved
+    right by `step` pixels)."""
+    per_pair, pooled = [], []
+    for (a, ma), (b, mb) in zip(vs, vs[1:]):
+        m = ma[:, step:] & mb[:, :-step]
+        d = np.abs(a[:, step:] - b[:, :-step])[m]
+        per_pair.append(float(d.mean()) if d.size else 0.0)
+        pooled.append(d)
+    d = np.concatenate(pooled) if pooled else np.zeros(1)
+    return {"pairs": len(per_pair), "mean": float(d.mean()), "p99": float(np.percentile(d, 99)),
+            "max": float(d.max()), "per_pair_mean": per_pair}
+
+
+def light_metrics(vs):
+    series, pooled = [], []
+    for (a, ma), (b, mb), (c, mc) in zip(vs, vs[1:], vs[2:]):
+        m = ma & mb & mc
+        d = np.abs(c - 2.0 * b + a)[m]
+        series.append(float(d.mean()) if d.size else 0.0)
+        pooled.append(d)
+    d = np.concatenate(pooled) if pooled else np.zeros(1)
+    median = float(np.median(series)) if series else 0.0
+    return {"triples": len(series), "mean": float(d.mean()), "p99": float(np.percentile(d, 99)),
+            "per_frame_mean": series, "spike_over_median": float(max(series) / median) if median > 0 else None}
+
+
+def computed_share(out, n):
+    shares = []
+    for f in range(n):
+        path = os.path.join(out, f"frame_{f:03d}.json")
+        if os.path.exists(path):
+            c = json.load(open(path)).get("counters", {})
+            if c.get("pixels"):
+                shares.append(c.get("computed_pixels", 0.0) / c["pixels"])
+    return float(np.mean(shares)) if shares else None
+
+
+def plot(metrics, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    modes = [m for m in ("pan", "light") if m in metrics]
+    fig, axes = plt.subplots(1, len(modes), figsize=(5 * len(modes), 3.2), squeeze=False)
+    for ax, mode in zip(axes[0], modes):
+        key = "per_pair_mean" if mode == "pan" else "per_frame_mean"
+        for label, m in metrics[mode].items():
+            ax.plot(range(1, len(m[key]) + 1), m[key], marker="o", label=label)
+        ax.set_yscale("log")
+        ax.set_xlabel("frame pair" if mode == "pan" else "frame triple")
+        ax.set_title("pan: mean |change|" if mode == "pan" else "light: mean |second difference|", fontsize=9)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def worst_pair(vs, path, step=1):
+    worst, pair = -1.0, 0
+    for k, ((a, ma), (b, mb)) in enumerate(zip(vs, vs[1:])):
+        m = ma[:, step:] & mb[:, :-step]
+        d = np.abs(a[:, step:] - b[:, :-step]) * m
+        if d.max() > worst:
+            worst, pair = float(d.max()), k
+    a, b = vs[pair][0][:, step:], vs[pair + 1][0][:, :-step]
+    diff = np.clip(np.abs(a - b) * 10.0, 0.0, 1.0)
+    strip = np.concatenate([a, b, diff], axis=1)
+    imaging.write_png(path, np.repeat(strip[..., None], 3, axis=2))
+    return {"pair": pair, "max": worst}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("scene")
+    ap.add_argument("out", nargs="?")
+    ap.add_argument("--frames", type=int, default=5)
+    ap.add_argument("--resolution", type=int, default=256)
+    ap.add_argument("--engines", default="ADAPTIVE,HARD,C16,C1024,E16")
+    ap.add_argument("--modes", default="pan,light")
+    ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                    help="an add-on setting for this engine's renders (scene.adaptive_ssm.NAME = VALUE)")
+    a = ap.parse_args()
+    scene = a.scene if a.scene.endswith(".blend") else os.path.join(ROOT, "blend_scenes", a.scene + ".blend")
+    if not os.path.exists(scene):
+        sys.exit(f"no scene {scene}")
+    name = os.path.splitext(os.path.basename(scene))[0]
+    out = a.out or os.path.join(ROOT, "out", "stability", name)
+    labels = [x for x in a.engines.split(",") if x]
+    unknown = [x for x in labels if x not in ENGINES]
+    if unknown or a.frames < 3:
+        sys.exit(f"unknown engines {unknown} (known: {', '.join(ENGINES)})" if unknown else "--frames: at least 3")
+    metrics = {"scene": name, "frames": a.frames, "resolution": a.resolution,
+               "command": "tools/stability.sh " + " ".join(sys.argv[1:])}
+    for mode in a.modes.split(","):
+        dirs = {}
+        for label in ["NONE"] + [x for x in labels if x != "NONE"]:
+            dirs[label] = os.path.join(out, mode, label)
+            print(f"{mode}: {label} ...", flush=True)
+            render_sequence(scene, label, mode, a, dirs[label])
+        unshadowed = frames(dirs["NONE"], a.frames)
+        metrics[mode] = {}
+        for label in labels:
+            vs = visibilities(label, frames(dirs[label], a.frames), unshadowed)
+            m = pan_metrics(vs) if mode == "pan" else light_metrics(vs)
+            share = computed_share(dirs[label], a.frames) if label == "ADAPTIVE" else None
+            if share is not None:
+                m["computed_share"] = share
+            if mode == "pan" and label == "ADAPTIVE":
+                m["worst_pair"] = worst_pair(vs, os.path.join(out, "worst_pair.png"))
+            metrics[mode][label] = m
+    json.dump(metrics, open(os.path.join(out, "metrics.json"), "w"), indent=2)
+    plot({k: v for k, v in metrics.items() if k in ("pan", "light")}, os.path.join(out, "stability.png"))
+    print(f"{name}, {a.resolution}^2, {a.frames} frames")
+    if "pan" in metrics:
+        print(f"pan by 1 px/frame ({a.frames - 1} pairs): |change| of visibility at the same receivers")
+        for label, m in metrics["pan"].items():
+            extra = f"  computed {m['computed_share']:.1%}" if "computed_share" in m else ""
+            print(f"  {label:9s} mean {m['mean']:.5f}  p99 {m['p99']:.4f}  max {m['max']:.3f}{extra}")
+    if "light" in metrics:
+        print(f"light move ({a.frames - 2} triples): |second difference| in time")
+        for label, m in metrics["light"].items():
+            spike = m["spike_over_median"]
+            print(f"  {label:9s} mean {m['mean']:.5f}  p99 {m['p99']:.4f}  largest/median frame "
+                  f"{spike:.2f}" if spike is not None else f"  {label:9s} mean {m['mean']:.5f}")
+    print(f"wrote {out}/metrics.json, stability.png, worst_pair.png")
+
+
+if __name__ == "__main__":
+    main()
