@@ -6,6 +6,13 @@
 namespace assm {
 namespace {
 
+// The pull's tent over the fine texels 2i - 1 .. 2i + 2 of coarse texel i:
+// the transpose of the push's bilinear up-sampling. A box over 2i, 2i + 1
+// moves a lone sample half a fine texel to the coarse texel's centre, so
+// the reconstruction would depend on where the samples fall on the 2x2
+// grid; the tent reconstructs a linear ramp exactly wherever they fall.
+constexpr float kTent[4] = {0.25f, 0.75f, 0.75f, 0.25f};
+
 struct Level {
   int w = 0, h = 0;
   std::vector<float> v, wt;
@@ -26,11 +33,13 @@ std::vector<float> pull_push(const std::vector<float>& value, const std::vector<
     for (int y = 0; y < c.h; ++y)
       for (int x = 0; x < c.w; ++x) {
         float sw = 0.0f, sv = 0.0f;
-        for (int k = 0; k < 4; ++k) {
-          const int fx = 2 * x + (k & 1), fy = 2 * y + (k >> 1);
-          if (fx >= f.w || fy >= f.h) continue;
-          sw += f.wt[f.at(fx, fy)];
-          sv += f.wt[f.at(fx, fy)] * f.v[f.at(fx, fy)];
+        for (int k = 0; k < 16; ++k) {
+          const int dx = (k & 3) - 1, dy = (k >> 2) - 1;
+          const int fx = 2 * x + dx, fy = 2 * y + dy;
+          if (fx < 0 || fy < 0 || fx >= f.w || fy >= f.h) continue;
+          const float h = kTent[dx + 1] * kTent[dy + 1] * f.wt[f.at(fx, fy)];
+          sw += h;
+          sv += h * f.v[f.at(fx, fy)];
         }
         c.v[c.at(x, y)] = sw > 0.0f ? sv / sw : 0.0f;
         c.wt[c.at(x, y)] = std::min(sw, 1.0f);

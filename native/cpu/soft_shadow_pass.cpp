@@ -7,6 +7,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 
@@ -30,8 +31,8 @@ struct Pixel {
 
 class SoftPixel {
  public:
-  explicit SoftPixel(const SoftInputs& in)
-      : in_(in), light_(*in.light), sm_(in.map->map), hsm_(in.map->hsm), shape_(render::light_shape(light_)) {
+  SoftPixel(const SoftInputs& in, const GBuffer& g)
+      : in_(in), g_(g), light_(*in.light), sm_(in.map->map), hsm_(in.map->hsm), shape_(render::light_shape(light_)) {
     tk_ = light_.adaptive.x > 0.0f ? light_.adaptive.x : 1e30;  // 0: section 5.1 off
     params_ = {tk_, light_.adaptive.y, light_.soft_params.x, Integral(int(light_.soft_params.y))};
   }
@@ -98,6 +99,7 @@ class SoftPixel {
     const float s_min = light_.adaptive.z;
     if (!(s_min > 0.0f) || !in_.discontinuity) return true;
     if ((*in_.discontinuity)[size_t(y) * size_t(in_.frame->size.x) + size_t(x)]) return true;
+    if (near_another_map(x, y, int(light_.adaptive.w))) return true;
     // Eq. (4) with the light's smaller width (an underestimate only adds
     // samples); without an occluder texel near p' the kernel's z_min.
     const double zp = -r.p.z, res = sm_.resolution, tan = sm_.tan_half;
@@ -111,7 +113,20 @@ class SoftPixel {
                                *in_.frame, x, y);
   }
 
+  // penumbra_selection.comp's near_another_map.
+  bool near_another_map(int x, int y, int h) const {
+    if (!render::map_shares_receivers(light_)) return false;
+    for (int k = 0; k < 4; ++k) {
+      const int qx = std::clamp(x + ((k & 1) ? h : -h), 0, g_.width - 1);
+      const int qy = std::clamp(y + ((k & 2) ? h : -h), 0, g_.height - 1);
+      const glm::vec4 p = g_.position[size_t(qy) * size_t(g_.width) + size_t(qx)];
+      if (p.w > 0.0f && !render::map_owns(light_, glm::vec3(p))) return true;
+    }
+    return false;
+  }
+
   const SoftInputs& in_;
+  const GBuffer& g_;
   const gpu::LightParams& light_;
   const ShadowMapData& sm_;
   const Hsm& hsm_;
@@ -124,7 +139,7 @@ class SoftPixel {
 
 SoftCounts soft_visibility(const GBuffer& g, const SoftInputs& in, VBuffer& out, const TileRunner& run,
                            const FrameToken& token) {
-  const SoftPixel pixel(in);
+  const SoftPixel pixel(in, g);
   std::atomic<uint64_t> computed{0}, gaps{0};
   const bool debug = !out.debug.empty();
   run.for_each_tile(

@@ -170,6 +170,10 @@ bool map_owns(const gpu::LightParams& p, const glm::vec3& x) {
   return owner == face;
 }
 
+bool map_shares_receivers(const gpu::LightParams& p) {
+  return int(p.plane.y) >= 0 || p.coverage.x > 0.0f || p.coverage.y < float(ASSM_COVERAGE_ALL);
+}
+
 bool map_covers(const gpu::LightParams& p, const glm::vec3& x) {
   const glm::vec4 c = p.shadow_view_proj * glm::vec4(x, 1.0f);
   return c.w > 0.0f && std::abs(c.x) <= c.w && std::abs(c.y) <= c.w && std::abs(c.z) <= c.w;

@@ -43,6 +43,10 @@ Receiver light_space_receiver(const gpu::LightParams& p, const glm::vec3& world,
 // map and its rim (core/light_frustum.h add_rim_view; common.glsl map_owns).
 bool map_owns(const gpu::LightParams& p, const glm::vec3& x);
 
+// Whether `p`'s map shares the light's receivers with other maps (a cube
+// face, a centre map or its rim).
+bool map_shares_receivers(const gpu::LightParams& p);
+
 // Whether `p`'s map holds the receiver at world point x: inside its frustum,
 // so its depth test means something (common.glsl map_covers).
 bool map_covers(const gpu::LightParams& p, const glm::vec3& x);

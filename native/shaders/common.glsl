@@ -26,6 +26,12 @@ bool map_owns(vec3 x) {
   return m >= light.coverage.x && m < light.coverage.y;
 }
 
+// Whether this map shares the light's receivers with other maps (a cube
+// face, a centre map or its rim).
+bool map_shares_receivers() {
+  return int(light.plane.y) >= 0 || light.coverage.x > 0.0 || light.coverage.y < ASSM_COVERAGE_ALL;
+}
+
 // Whether this shadow map holds the receiver at world point x: inside its
 // frustum, so its depth test means something.
 bool map_covers(vec3 x) {

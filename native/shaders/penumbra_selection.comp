@@ -38,6 +38,23 @@ float view_factor(vec3 x, vec3 n) {
   return abs(dot(n, v)) / z_pe;
 }
 
+// Whether a receiver of another map of this light lies within the pattern
+// width h of pixel px: where two maps meet their estimates differ a little,
+// and a sparse sampling on one side would show it, so it is a potential
+// discontinuity of section 5.2 and fully sampled. A straight border that
+// separates px from a point of the square of half-width h separates it
+// from one of its corners, so the corners tell.
+bool near_another_map(ivec2 px, int h) {
+  if (!map_shares_receivers()) return false;
+  ivec2 size = ivec2(frame.size.xy);
+  for (int k = 0; k < 4; ++k) {
+    ivec2 q = clamp(px + h * ivec2((k & 1) != 0 ? 1 : -1, (k & 2) != 0 ? 1 : -1), ivec2(0), size - 1);
+    vec4 p = texelFetch(g_position, q, 0);
+    if (p.w > 0.0 && !map_owns(p.xyz)) return true;
+  }
+  return false;
+}
+
 // Returns 0 for an exact pixel (v set), 1 for a selected one, 2 for a gap,
 // 3 for a pixel another map of this light shades (its buffers untouched).
 int select_pixel(ivec2 px, out float v, out vec4 dbg) {
@@ -70,7 +87,7 @@ int select_pixel(ivec2 px, out float v, out vec4 dbg) {
   float z_occ = occluder_depth(w, kernel_threshold());
   dbg.y = continuous_level(w, kernel_threshold(), z_occ);
   float s_min = light.adaptive.z;
-  if (s_min > 0.0 && texelFetch(discontinuity, px, 0).r == 0.0) {
+  if (s_min > 0.0 && texelFetch(discontinuity, px, 0).r == 0.0 && !near_another_map(px, int(light.adaptive.w))) {
     // Eq. (4) with the light's smaller width (an underestimate only adds
     // samples); where no occluder texel is near p' the kernel's z_min of
     // eq. (1) stands for z_occ, the closest occluder as in the paper.

@@ -1,7 +1,7 @@
 // Pull-push reconstruction of the sparse v-buffer (section 5.2, after
 // Gortler et al. 1996); CPU reference and definition: core/pull_push.h.
 //   u_mode 0: pack   fine <- (v-buffer, weight)                  (level 0)
-//   u_mode 1: pull   coarse <- weighted mean of fine's 2x2, weight min(1, sum)
+//   u_mode 1: pull   coarse <- tent-weighted mean of fine's 4x4, weight min(1, sum)
 //   u_mode 2: push   fine.v <- w v + (1 - w) bilinear(coarse.v)
 //   u_mode 3: push into the v-buffer itself (level 0)
 #include "common.glsl"
@@ -21,13 +21,17 @@ void main() {
     imageStore(fine, p, vec4(imageLoad(v_buffer, p).r, imageLoad(weight, p).r, 0.0, 0.0));
   } else if (u_mode == 1) {
     ivec2 fs = imageSize(fine);
+    // The tent (1, 3, 3, 1) / 4 per axis over fine texels 2p - 1 .. 2p + 2.
+    const float tent[4] = float[](0.25, 0.75, 0.75, 0.25);
     float sw = 0.0, sv = 0.0;
-    for (int k = 0; k < 4; ++k) {
-      ivec2 q = 2 * p + ivec2(k & 1, k >> 1);
-      if (any(greaterThanEqual(q, fs))) continue;
+    for (int k = 0; k < 16; ++k) {
+      ivec2 d = ivec2(k & 3, k >> 2) - 1;
+      ivec2 q = 2 * p + d;
+      if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, fs))) continue;
       vec2 c = imageLoad(fine, q).rg;
-      sw += c.y;
-      sv += c.y * c.x;
+      float h = tent[d.x + 1] * tent[d.y + 1] * c.y;
+      sw += h;
+      sv += h * c.x;
     }
     imageStore(coarse, p, vec4(sw > 0.0 ? sv / sw : 0.0, min(sw, 1.0), 0.0, 0.0));
   } else {

@@ -129,15 +129,37 @@ TEST(DiscontinuityTest, MarksDepthNormalAndCoverageEdgesWidened) {
 }
 
 TEST(PullPushTest, HandComputedRow) {
-  // 4 x 1 with the ends known: level 1 is (1, 0) of weight 1 each, level 2
-  // 0.5; pushing back, the gaps get level 1's bilinear values at x = 0.25
-  // and 0.75 of the way.
+  // 4 x 1 with the ends known. Each end is under a tent weight of 3/4 x
+  // 3/4 (the row's only y tap is the 3/4 one): level 1 is (1, 0) of weight
+  // 9/16 each, level 2 the mean 1/2. Pushing back, level 1 becomes
+  // (9/16 + 7/32, 7/32) = (25/32, 7/32), and the gaps its bilinear values
+  // a quarter and three quarters of the way: 41/64 and 23/64, near the
+  // ramp's 2/3 and 1/3.
   const std::vector<float> v = pull_push({1, 7, 7, 0}, {1, 0, 0, 1}, 4, 1);
   ASSERT_EQ(v.size(), 4u);
   EXPECT_FLOAT_EQ(v[0], 1.0f);
-  EXPECT_FLOAT_EQ(v[1], 0.75f);
-  EXPECT_FLOAT_EQ(v[2], 0.25f);
+  EXPECT_FLOAT_EQ(v[1], 41.0f / 64.0f);
+  EXPECT_FLOAT_EQ(v[2], 23.0f / 64.0f);
   EXPECT_FLOAT_EQ(v[3], 0.0f);
+}
+
+TEST(PullPushTest, ARampIsRebuiltWhereverTheSamplesFall) {
+  // Samples every other pixel each way of a linear ramp, on the even or on
+  // the odd pixels: away from the borders the gaps get the ramp back (to
+  // float rounding) either way, so the reconstruction does not depend on
+  // how the samples sit on the pyramid's 2x2 grid.
+  const int w = 32, h = 32;
+  for (int offset : {0, 1}) {
+    std::vector<float> v(size_t(w * h)), wt(v.size(), 0.0f);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        v[size_t(y * w + x)] = 0.01f * float(x) + 0.02f * float(y);
+        if (x % 2 == offset && y % 2 == offset) wt[size_t(y * w + x)] = 1.0f;
+      }
+    const std::vector<float> out = pull_push(v, wt, w, h);
+    for (int y = 4; y < h - 4; ++y)
+      for (int x = 4; x < w - 4; ++x) EXPECT_NEAR(out[size_t(y * w + x)], v[size_t(y * w + x)], 1e-5f) << x << "," << y;
+  }
 }
 
 TEST(PullPushTest, KeepsKnownPixelsAndFillsGapsWithinTheirRange) {
