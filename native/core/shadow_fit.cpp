@@ -188,4 +188,39 @@ ShadowFrustum fit_to_receivers(const ShadowFrustum& scene_fit, const ReceiverWin
   return f;
 }
 
+namespace {
+
+// The smallest step top x 2^(-k/4) (k >= 0) that is at least `half`.
+float ladder(float half, float top) {
+  if (!(half < top)) return top;
+  const float k = std::floor(-4.0f * std::log2(half / top));
+  const float step = top * std::exp2(-0.25f * k);
+  return step < half ? top * std::exp2(-0.25f * (k - 1.0f)) : step;
+}
+
+}  // namespace
+
+ShadowFrustum stabilise(const ShadowFrustum& f, const ShadowFrustum& anchor, int resolution) {
+  if (!f.valid || !anchor.valid || f.cube_face >= 0 || f.orthographic != anchor.orthographic) return f;
+  ShadowFrustum s = f;
+  const float r = float(std::max(resolution, 2));
+  if (!f.orthographic) {
+    s.half_extent = ladder(f.half_extent, std::max(anchor.half_extent, f.half_extent));
+    const float n = s.z_near, t = s.half_extent;
+    s.projection = glm::frustum(-t * n, t * n, -t * n, t * n, n, s.z_far);
+    return s;
+  }
+  // f.view = translate(-centre) anchor.view: the centre in the anchor's frame.
+  const glm::vec2 centre = -glm::vec2((f.view * glm::inverse(anchor.view))[3]);
+  // Snapping moves the centre by at most half a texel, 1 / r of the half-width.
+  const float half = ladder(f.half_extent / (1.0f - 1.0f / r), std::max(anchor.half_extent, f.half_extent));
+  const float texel = 2.0f * half / r;
+  const glm::vec2 snapped = glm::round(centre / texel) * texel;
+  s.half_extent = half;
+  s.view = glm::translate(glm::mat4(1.0f), glm::vec3(-snapped, 0.0f)) * anchor.view;
+  s.projection[0][0] = 1.0f / half;
+  s.projection[1][1] = 1.0f / half;
+  return s;
+}
+
 }  // namespace assm

@@ -54,4 +54,15 @@ glm::vec2 occluder_reach(glm::vec2 light_half_extent, float z, float depth_max, 
 ShadowFrustum fit_to_receivers(const ShadowFrustum& scene_fit, const ReceiverWindow& w, const Scene& scene,
                                glm::vec2 light_half_extent);
 
+// The fitted window `f` made to stand still as the camera moves (texel
+// snapping: Valient's stable cascaded shadow maps, as in MJP's and Unity's
+// write-ups). Its half-width is rounded up to the ladder anchor.half_extent
+// x 2^(-k/4), k = 0, 1, ...; an orthographic window's centre is moved, from
+// `anchor`'s (the light's map without a camera, which does not move), by
+// whole texels of `resolution`, and the window widened to still hold f's.
+// A camera move that changes neither the ladder step nor the snapped
+// centre then leaves every texel of the map as it was, and a zoom changes
+// it only at a step. Cube faces come back unchanged.
+ShadowFrustum stabilise(const ShadowFrustum& f, const ShadowFrustum& anchor, int resolution);
+
 }  // namespace assm

@@ -182,6 +182,9 @@ std::vector<ShadowFrustum> Renderer::part_views(Frame& f, const Light& light, bo
     f.fit_ratio_sum += double(views[0].half_extent / before);
     ++f.fitted_maps;
   }
+  // Maps that follow the camera (fitted ones, the sun's) snapped to a
+  // ladder and to whole texels, so they hold still as it moves.
+  views[0] = stabilise(views[0], fit_shadow_frustum(light, f.bounds), p.soft ? f.map_size : f.s.shadow_map_size);
   add_rim_view(views, scene_fit, light, receivers_tan);
   return views;
 }

@@ -123,4 +123,58 @@ TEST_F(FitRenderGLTest, KeepsOccludersOutsideTheReceiversWindow) {
   }
 }
 
+// Texel snapping (core/shadow_fit.h stabilise): a camera move of 1 mm, far
+// less than a texel, leaves the fitted map bit for bit as it was; a pan of
+// 0.3 m moves a sun's map by whole texels, which sample the same points.
+TEST_F(FitRenderGLTest, ACameraMoveLeavesTheMapsTexelsWhereTheyWere) {
+  Scene s;
+  s.add_instance({.mesh = s.add_mesh(test::square(20.0f, 0.0f))});
+  s.add_instance({.mesh = s.add_mesh(test::square(0.5f, 0.6f, 0.3f, -0.2f))});
+  Light sun;
+  sun.type = LightType::Sun;
+  sun.power = 3.0f;
+  sun.angle = 0.05f;
+  sun.world = glm::rotate(glm::mat4(1.0f), 0.4f, glm::vec3(1, 0.3f, 0));
+  for (const Light& light : {test::area_light(2.0f, 4.0f, 100.0f), sun}) {
+    Scene scene = s;
+    scene.add_light(light);
+    const auto render = [&](glm::vec3 move) {
+      Camera cam = test::top_camera(3.0f, 48);
+      cam.view = glm::translate(cam.view, -move);
+      render::RenderSettings rs{.method = render::Method::Adaptive, .shadow_map_size = 256};
+      rs.light_split = 1;
+      rs.capture_light = 0;
+      return device.render(scene, cam, rs);
+    };
+    const auto a = render({0, 0, 0}), b = render({1e-3f, 0, 0});
+    ASSERT_EQ(a.captured.resolution, 256);
+    EXPECT_EQ(a.counters.at("fitted_maps"), 1.0);
+    EXPECT_EQ(a.captured.params.shadow_view_proj, b.captured.params.shadow_view_proj) << light.name;
+    EXPECT_EQ(a.captured.shadow_map, b.captured.shadow_map) << light.name;
+    if (light.type != LightType::Sun) continue;
+    // A pan of 0.3 m: the window's centre moves by a whole number of texels.
+    const auto c = render({0.3f, 0, 0});
+    ASSERT_EQ(a.captured.params.shadow.z, c.captured.params.shadow.z) << "the same ladder step";
+    const glm::vec2 shift = glm::vec2((c.captured.params.shadow_view * glm::inverse(a.captured.params.shadow_view))[3]);
+    const glm::vec2 texels = -shift / a.captured.params.shadow.z;
+    EXPECT_NEAR(texels.x, std::round(texels.x), 1e-2f);
+    EXPECT_NEAR(texels.y, std::round(texels.y), 1e-2f);
+    EXPECT_GT(std::abs(texels.x) + std::abs(texels.y), 0.5f) << "the pan should move the window";
+    // The texels both maps hold: the same depths, shifted (up to the
+    // rasteriser's rounding of the depth plane at other window coordinates).
+    const int n = 256, dx = int(std::round(texels.x)), dy = int(std::round(texels.y));
+    int same = 0, compared = 0;
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const int ci = i - dx, cj = j - dy;
+        if (ci < 0 || cj < 0 || ci >= n || cj >= n) continue;
+        ++compared;
+        const float za = a.captured.shadow_map[size_t(j * n + i)], zc = c.captured.shadow_map[size_t(cj * n + ci)];
+        same += za == zc || std::abs(za - zc) <= 1e-5f * std::abs(za);
+      }
+    EXPECT_GT(compared, n * n / 2);
+    EXPECT_GE(same, compared - compared / 1000) << same << " of " << compared;
+  }
+}
+
 }  // namespace

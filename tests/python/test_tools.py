@@ -58,3 +58,24 @@ def test_bench_adaptive_prints_the_light_size_sweep_and_section5_work():
     assert len(work) == 2
     for pen, done, kernel in work:
         assert 0 < int(done) <= int(pen) and float(kernel) > 0
+
+
+def test_stability_measures_a_pan_and_a_light_move(tmp_path):
+    out = tmp_path / "stab"
+    p = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "tools", "stability.py"), "contact", str(out),
+                        "--frames", "3", "--resolution", "48", "--engines", "ADAPTIVE,HARD,C16"],
+                       capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stdout + p.stderr
+    m = json.loads((out / "metrics.json").read_text())
+    assert m["frames"] == 3 and m["command"].startswith("tools/stability.sh")
+    for mode, count in (("pan", "pairs"), ("light", "triples")):
+        for label in ("ADAPTIVE", "HARD", "C16"):
+            r = m[mode][label]
+            assert r[count] == (2 if mode == "pan" else 1)
+            assert 0.0 <= r["mean"] < 0.5 and 0.0 <= r["p99"] <= 1.0
+    # A one-pixel pan moves no receiver's hard shadow; Cycles' 16 samples
+    # change from frame to frame.
+    assert m["pan"]["HARD"]["max"] < 1e-6 and m["pan"]["ADAPTIVE"]["mean"] <= m["pan"]["ADAPTIVE"]["max"]
+    assert m["pan"]["C16"]["mean"] > m["pan"]["ADAPTIVE"]["mean"]
+    assert 0.0 < m["pan"]["ADAPTIVE"]["computed_share"] <= 1.0
+    assert (out / "stability.png").stat().st_size > 0 and (out / "worst_pair.png").stat().st_size > 0
