@@ -1,15 +1,21 @@
 """Temporal stability of the Visibility pass (a benchmark, not a test):
 
     tools/stability.sh SCENE [OUTDIR] [--frames 5] [--resolution 256] [--engines ADAPTIVE,HARD,C16,C1024,E16]
-                       [--modes pan,light] [--set NAME=VALUE ...]
+                       [--modes pan,orbit,light] [--set NAME=VALUE ...]
 
-SCENE is a bundled scene's name or a .blend path. Each engine renders two
+SCENE is a bundled scene's name or a .blend path. Each engine renders
 short sequences in its own Blender process (tools/stability_render.py):
 - pan: an orthographic camera moved by exactly one pixel a frame, so the
   image of every static receiver shifts by one whole pixel. The measure is
   the absolute change of visibility at the same receiver from frame to
   frame: mean, 99th percentile and maximum, over the receivers the lights
   reach, away from geometric edges.
+- orbit: the perspective scene camera turned about the vertical through the
+  scene's centre by 0.25 degrees a frame. Each receiver of frame f+1 is
+  found in frame f through this engine's Depth pass and the cameras, and
+  frame f's visibility read there bilinearly (where its four pixels hold
+  the same surface): the same measures, with the resampling's own error
+  (HARD's column shows it).
 - light: the camera still, the first light moving slowly and growing. The
   right answer changes smoothly, so the measure is the second difference in
   time |v(f+1) - 2 v(f) + v(f-1)|: its mean per frame, and the largest
@@ -91,6 +97,49 @@ def pan_metrics(vs, step=1):
             "max": float(d.max()), "per_pair_mean": per_pair}
 
 
+def reproject(depth, cam_to, cam_from, w, h):
+    """Where each pixel of the frame seen by `cam_to` (its Depth pass
+    `depth`) was in the frame of `cam_from`: fractional pixel coordinates
+    (x, y, top row 0) and that frame's depth of the point."""
+    j, i = np.mgrid[0:h, 0:w]
+    p_to = np.array(cam_to["projection"])
+    ndc_x, ndc_y = (i + 0.5) / w * 2 - 1, 1 - (j + 0.5) / h * 2
+    view = np.stack([ndc_x * depth / p_to[0, 0], ndc_y * depth / p_to[1, 1], -depth, np.ones_like(depth)], -1)
+    world = view @ np.array(cam_to["world"]).T
+    back = world @ np.linalg.inv(np.array(cam_from["world"])).T
+    clip = back @ np.array(cam_from["projection"]).T
+    z = -back[..., 2]
+    x = (clip[..., 0] / clip[..., 3] + 1) / 2 * w - 0.5
+    y = (1 - clip[..., 1] / clip[..., 3]) / 2 * h - 0.5
+    return x, y, z
+
+
+def orbit_metrics(vs, depths, cameras):
+    """Frame f+1's receivers back in frame f: bilinear visibility there,
+    where all four neighbours hold the same surface (depths within 1%)."""
+    per_pair, pooled = [], []
+    for f in range(len(vs) - 1):
+        (a, ma), (b, mb) = vs[f], vs[f + 1]
+        h, w = a.shape
+        x, y, z = reproject(depths[f + 1], cameras[f + 1], cameras[f], w, h)
+        x0, y0 = np.floor(x).astype(int), np.floor(y).astype(int)
+        ok = mb & (depths[f + 1] < 1e9) & (x0 >= 0) & (y0 >= 0) & (x0 < w - 1) & (y0 < h - 1)
+        x0c, y0c = np.clip(x0, 0, w - 2), np.clip(y0, 0, h - 2)
+        fx, fy = x - x0c, y - y0c
+        va = np.zeros_like(a)
+        for dy in (0, 1):
+            for dx in (0, 1):
+                yy, xx = y0c + dy, x0c + dx
+                ok &= ma[yy, xx] & (np.abs(depths[f][yy, xx] - z) < 0.01 * z)
+                va += (fx if dx else 1 - fx) * (fy if dy else 1 - fy) * a[yy, xx]
+        d = np.abs(b - va)[ok]
+        per_pair.append(float(d.mean()) if d.size else 0.0)
+        pooled.append(d)
+    d = np.concatenate(pooled) if pooled else np.zeros(1)
+    return {"pairs": len(per_pair), "mean": float(d.mean()), "p99": float(np.percentile(d, 99)),
+            "max": float(d.max()), "per_pair_mean": per_pair, "compared": int(d.size)}
+
+
 def light_metrics(vs):
     series, pooled = [], []
     for (a, ma), (b, mb), (c, mc) in zip(vs, vs[1:], vs[2:]):
@@ -119,15 +168,15 @@ def plot(metrics, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    modes = [m for m in ("pan", "light") if m in metrics]
+    modes = [m for m in ("pan", "orbit", "light") if m in metrics]
     fig, axes = plt.subplots(1, len(modes), figsize=(5 * len(modes), 3.2), squeeze=False)
     for ax, mode in zip(axes[0], modes):
-        key = "per_pair_mean" if mode == "pan" else "per_frame_mean"
+        key = "per_frame_mean" if mode == "light" else "per_pair_mean"
         for label, m in metrics[mode].items():
             ax.plot(range(1, len(m[key]) + 1), m[key], marker="o", label=label)
         ax.set_yscale("log")
-        ax.set_xlabel("frame pair" if mode == "pan" else "frame triple")
-        ax.set_title("pan: mean |change|" if mode == "pan" else "light: mean |second difference|", fontsize=9)
+        ax.set_xlabel("frame triple" if mode == "light" else "frame pair")
+        ax.set_title(f"{mode}: mean |change|" if mode != "light" else "light: mean |second difference|", fontsize=9)
         ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path)
@@ -155,7 +204,7 @@ def main():
     ap.add_argument("--frames", type=int, default=5)
     ap.add_argument("--resolution", type=int, default=256)
     ap.add_argument("--engines", default="ADAPTIVE,HARD,C16,C1024,E16")
-    ap.add_argument("--modes", default="pan,light")
+    ap.add_argument("--modes", default="pan,orbit,light")
     ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                     help="an add-on setting for this engine's renders (scene.adaptive_ssm.NAME = VALUE)")
     a = ap.parse_args()
@@ -180,7 +229,14 @@ def main():
         metrics[mode] = {}
         for label in labels:
             vs = visibilities(label, frames(dirs[label], a.frames), unshadowed)
-            m = pan_metrics(vs) if mode == "pan" else light_metrics(vs)
+            if mode == "pan":
+                m = pan_metrics(vs)
+            elif mode == "orbit":
+                depths = [layers["Depth"][..., 0] for layers in unshadowed]
+                cameras = json.load(open(os.path.join(dirs["NONE"], "sequence.json")))["cameras"]
+                m = orbit_metrics(vs, depths, cameras)
+            else:
+                m = light_metrics(vs)
             share = computed_share(dirs[label], a.frames) if label == "ADAPTIVE" else None
             if share is not None:
                 m["computed_share"] = share
@@ -188,13 +244,17 @@ def main():
                 m["worst_pair"] = worst_pair(vs, os.path.join(out, "worst_pair.png"))
             metrics[mode][label] = m
     json.dump(metrics, open(os.path.join(out, "metrics.json"), "w"), indent=2)
-    plot({k: v for k, v in metrics.items() if k in ("pan", "light")}, os.path.join(out, "stability.png"))
+    plot({k: v for k, v in metrics.items() if k in ("pan", "orbit", "light")}, os.path.join(out, "stability.png"))
     print(f"{name}, {a.resolution}^2, {a.frames} frames")
     if "pan" in metrics:
         print(f"pan by 1 px/frame ({a.frames - 1} pairs): |change| of visibility at the same receivers")
         for label, m in metrics["pan"].items():
             extra = f"  computed {m['computed_share']:.1%}" if "computed_share" in m else ""
             print(f"  {label:9s} mean {m['mean']:.5f}  p99 {m['p99']:.4f}  max {m['max']:.3f}{extra}")
+    if "orbit" in metrics:
+        print(f"orbit by 0.25 degrees/frame ({a.frames - 1} pairs): |change| at the same receivers, reprojected")
+        for label, m in metrics["orbit"].items():
+            print(f"  {label:9s} mean {m['mean']:.5f}  p99 {m['p99']:.4f}  max {m['max']:.3f}")
     if "light" in metrics:
         print(f"light move ({a.frames - 2} triples): |second difference| in time")
         for label, m in metrics["light"].items():

@@ -2,12 +2,14 @@
 tools/stability.py (inside Blender):
 
     blender -b SCENE.blend --python tools/stability_render.py -- --engine CYCLES|EEVEE|ADAPTIVE_SSM \\
-        --mode pan|light --frames N --resolution W H --out DIR [--samples N] [--method M] [--pixels-per-frame K]
+        --mode pan|orbit|light --frames N --resolution W H --out DIR [--samples N] [--method M] [--pixels-per-frame K]
         [--set NAME=VALUE ...]
 
 pan: the scene camera made orthographic (the same view width at the scene's
 centre) and moved along its X axis by exactly K pixels a frame, so the image
-shifts by whole pixels over static receivers. light: the scene camera holds
+shifts by whole pixels over static receivers. orbit: the scene camera turned
+about the vertical axis through the scene's centre by 0.25 degrees a frame
+(this engine writes its Depth pass, for the reprojection). light: the scene camera holds
 still and the first light moves slowly along its X axis (0.2% of the
 scene's radius a frame) while its size grows by 1% a frame.
 
@@ -22,14 +24,14 @@ import os
 import sys
 
 import bpy
-from mathutils import Vector
+from mathutils import Matrix, Vector
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import render_setup  # noqa: E402
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--engine", required=True, choices=["CYCLES", "EEVEE", "ADAPTIVE_SSM"])
-ap.add_argument("--mode", required=True, choices=["pan", "light"])
+ap.add_argument("--mode", required=True, choices=["pan", "orbit", "light"])
 ap.add_argument("--frames", type=int, default=5)
 ap.add_argument("--resolution", type=int, nargs=2, default=(256, 256))
 ap.add_argument("--out", required=True)
@@ -50,6 +52,7 @@ elif a.engine == "EEVEE":
 else:
     sc.render.engine = "ADAPTIVE_SSM"
     sc.adaptive_ssm.method = a.method
+    bpy.context.view_layer.use_pass_z = True  # the orbit's reprojection
     for item in a.set:
         key, value = item.split("=", 1)
         setattr(sc.adaptive_ssm, key, ast.literal_eval(value))
@@ -92,10 +95,15 @@ if light:
         if hasattr(d, name):
             sizes[name] = getattr(d, name)
 
+cameras = []
 for f in range(a.frames):
     if a.mode == "pan":
         cam.matrix_world = base.copy()
         cam.location = base.translation + right * (step * f)
+    elif a.mode == "orbit":
+        turn = Matrix.Translation(centre) @ Matrix.Rotation(math.radians(0.25 * f), 4, "Z") @ \
+            Matrix.Translation(-centre)
+        cam.matrix_world = turn @ base
     elif light:
         axis = light_base.to_3x3() @ Vector((1, 0, 0))
         light.matrix_world = light_base.copy()
@@ -108,8 +116,11 @@ for f in range(a.frames):
     render_setup.exr_output(sc, out, multilayer=a.engine == "ADAPTIVE_SSM")
     if a.engine == "ADAPTIVE_SSM":
         sc.adaptive_ssm.stats_path = out[:-4] + ".json"
+    bpy.context.view_layer.update()
+    projection = cam.calc_matrix_camera(bpy.context.evaluated_depsgraph_get(), x=a.resolution[0], y=a.resolution[1])
+    cameras.append({"world": [list(r) for r in cam.matrix_world], "projection": [list(r) for r in projection]})
     bpy.ops.render.render(write_still=True)
     if not os.path.exists(out):
         sys.exit(f"{a.engine} wrote no image for frame {f}")
-json.dump({"mode": a.mode, "frames": a.frames, "step_pixels": a.pixels_per_frame},
+json.dump({"mode": a.mode, "frames": a.frames, "step_pixels": a.pixels_per_frame, "cameras": cameras},
           open(os.path.join(a.out, "sequence.json"), "w"))

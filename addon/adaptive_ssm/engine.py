@@ -105,6 +105,8 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
     def update_render_passes(self, scene=None, renderlayer=None):
         self.register_pass(scene, renderlayer, "Combined", 4, "RGBA", "COLOR")
         self.register_pass(scene, renderlayer, PASS_VISIBILITY, 1, "X", "VALUE")
+        if renderlayer is not None and renderlayer.use_pass_z:
+            self.register_pass(scene, renderlayer, "Depth", 1, "Z", "VALUE")
         if scene is None:
             return
         # One Visibility pass per light, named after it (for the compositor).
@@ -134,9 +136,10 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
                                   f"{len(light_names)} lights")
             with warnings.catch_warnings(record=True) as caught:
                 warnings.simplefilter("always")
+                want_depth = depsgraph.view_layer.use_pass_z  # Blender's Z pass
                 out = self.wait_for_frame(native, native_scene, camera,
                                           dict(render_kwargs(settings), threads=render_threads(scene),
-                                               stage_times=bool(settings.stats_path)))
+                                               stage_times=bool(settings.stats_path), depth=want_depth))
             notes += [str(w.message) for w in caught]
             if out is None:  # cancelled: nothing is written
                 return
@@ -156,6 +159,9 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
         if debug is not None:
             for name, _ in DEBUG_PASSES:
                 self.add_pass(name, 1, "X")
+        depth = out.get("depth")
+        if depth is not None:
+            self.add_pass("Depth", 1, "Z")
         result = self.begin_result(0, 0, width, height)
         try:
             layer = result.layers[0]
@@ -168,6 +174,10 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
                 p = layer.passes.find_by_name(name, "")
                 if p is not None:
                     write_pass(p, v)
+            if depth is not None:  # camera-space depth, 1e10 where nothing is seen (as Cycles)
+                p = layer.passes.find_by_name("Depth", "")
+                if p is not None:
+                    write_pass(p, depth)
             if debug is not None:
                 for name, channel in DEBUG_PASSES:
                     p = layer.passes.find_by_name(name, "")

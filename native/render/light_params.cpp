@@ -180,6 +180,11 @@ bool map_covers(const gpu::LightParams& p, const glm::vec3& x) {
 }
 
 float uncovered_visibility(const gpu::LightParams& p, const glm::vec3& x, const glm::vec3& n) {
+  // Outside a spot's cone only the blur of its edge by the light's disk
+  // reaches (as Cycles samples it): no map covers that, nor hides it.
+  if (int(p.position_type.w) == ASSM_LIGHT_SPOT &&
+      glm::dot(glm::normalize(x - glm::vec3(p.position_type)), glm::vec3(p.direction_shape)) <= p.spot.x)
+    return 1.0f;
   const glm::vec3 e = unshadowed_irradiance(p, x, n);
   return e.x + e.y + e.z > 0.0f ? 0.0f : 1.0f;
 }

@@ -117,6 +117,11 @@ vec3 unshadowed_irradiance(LightParams L, vec3 p, vec3 n) {
 // lit. 0 where the light reaches it, 1 where it does not (unlit: the
 // Visibility pass's convention).
 float uncovered_visibility(vec3 p, vec3 n) {
+  // Outside a spot's cone only the blur of its edge by the light's disk
+  // reaches (as Cycles samples it): no map covers that, nor hides it.
+  if (int(light.position_type.w) == ASSM_LIGHT_SPOT &&
+      dot(normalize(p - light.position_type.xyz), light.direction_shape.xyz) <= light.spot.x)
+    return 1.0;
   vec3 e = unshadowed_irradiance(light, p, n);
   return e.x + e.y + e.z > 0.0 ? 0.0 : 1.0;
 }

@@ -147,3 +147,19 @@ def test_debug_passes_show_classification_level_and_kernel(tmp_path):
     assert kernel[cls == 2].min() > 0.0 and level.min() >= 0.0
     v = layers["Visibility"][..., 0]
     assert np.all(v[cls == 0] == 1.0)
+
+
+def test_the_z_pass_holds_camera_depth(tmp_path):
+    """View Layer > Passes > Z: Blender's Depth pass, the distance along the
+    camera's axis, 1e10 where nothing is seen (as Cycles writes it)."""
+    open_scene("default")
+    sc = bpy.context.scene
+    bpy.context.view_layer.use_pass_z = True
+    layers = render_engine(tmp_path, "HARD", resolution=(64, 48))
+    depth = layers["Depth"][..., 0]
+    seen = depth < 1e9
+    assert depth.shape == (48, 64) and seen.mean() > 0.5
+    assert ((depth == 1e10) | seen).all()
+    cam = sc.camera.matrix_world.translation
+    nearest = min((o.matrix_world.translation - cam).length for o in sc.objects if o.type == "MESH")
+    assert 0.1 * nearest < depth[seen].min() < nearest

@@ -116,9 +116,11 @@ TEST_F(FitRenderGLTest, KeepsOccludersOutsideTheReceiversWindow) {
     err_fit /= double(n * n);
     err_whole /= double(n * n);
     // The penumbra is there, and at least as right as with the whole
-    // scene's map (whose texels are 2.5 times as wide).
+    // scene's map (whose texels are 2.5 times as wide; the fitted window is
+    // rounded up to its ladder step, up to 19% wider than the receivers'
+    // need).
     EXPECT_LT(darkest, 0.9);
-    EXPECT_LT(err_fit, 0.006) << render::to_string(method);
+    EXPECT_LT(err_fit, 0.0075) << render::to_string(method);
     EXPECT_LT(err_fit, err_whole + 0.001) << render::to_string(method);
   }
 }
