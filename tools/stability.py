@@ -197,6 +197,33 @@ def worst_pair(vs, path, step=1):
     return {"pair": pair, "max": worst}
 
 
+def write_markdown(m, path):
+    """The tables of metrics.json `m` as Markdown, with the command."""
+    lines = [f"`{m['command']}`: `{m['scene']}` at {m['resolution']}x{m['resolution']}, {m['frames']} frames.", ""]
+    titles = {"pan": "Orthographic pan by one pixel a frame: |change| of visibility at the same receivers",
+              "orbit": "Perspective orbit by 0.25 degrees a frame, reprojected: |change| at the same receivers",
+              "light": "Light moving and growing: |second difference| of visibility in time"}
+    for mode in ("pan", "orbit", "light"):
+        if mode not in m:
+            continue
+        lines += [f"**{titles[mode]}**", ""]
+        if mode == "light":
+            lines += ["| engine | frame triples | mean | 99th percentile | largest frame / median frame |",
+                      "|---|---|---|---|---|"]
+            for label, r in m[mode].items():
+                spike = f"{r['spike_over_median']:.2f}" if r["spike_over_median"] is not None else "-"
+                lines.append(f"| {label} | {r['triples']} | {r['mean']:.5f} | {r['p99']:.4f} | {spike} |")
+        else:
+            lines += ["| engine | frame pairs | mean | 99th percentile | max | computed pixels |",
+                      "|---|---|---|---|---|---|"]
+            for label, r in m[mode].items():
+                share = f"{r['computed_share']:.1%}" if "computed_share" in r else "-"
+                lines.append(f"| {label} | {r['pairs']} | {r['mean']:.5f} | {r['p99']:.4f} | {r['max']:.3f} | {share} |")
+        lines.append("")
+    with open(path, "w") as f:
+        f.write("\n".join(lines))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("scene")
@@ -207,7 +234,12 @@ def main():
     ap.add_argument("--modes", default="pan,orbit,light")
     ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                     help="an add-on setting for this engine's renders (scene.adaptive_ssm.NAME = VALUE)")
+    ap.add_argument("--markdown", help="also write the tables as Markdown to this file")
+    ap.add_argument("--from-json", help="format an earlier run's metrics.json (no rendering)")
     a = ap.parse_args()
+    if a.from_json:
+        write_markdown(json.load(open(a.from_json)), a.markdown or "/dev/stdout")
+        return
     scene = a.scene if a.scene.endswith(".blend") else os.path.join(ROOT, "blend_scenes", a.scene + ".blend")
     if not os.path.exists(scene):
         sys.exit(f"no scene {scene}")
@@ -261,6 +293,8 @@ def main():
             spike = m["spike_over_median"]
             print(f"  {label:9s} mean {m['mean']:.5f}  p99 {m['p99']:.4f}  largest/median frame "
                   f"{spike:.2f}" if spike is not None else f"  {label:9s} mean {m['mean']:.5f}")
+    if a.markdown:
+        write_markdown(metrics, a.markdown)
     print(f"wrote {out}/metrics.json, stability.png, worst_pair.png")
 
 

@@ -128,6 +128,7 @@ class AdaptiveSSMEngine(bpy.types.RenderEngine):
             native_scene, light_names, notes = final_exporter(native, scene).sync(depsgraph)
             notes = list(notes)
             camera = export.export_camera(native, depsgraph, width, height)
+            notes += export.camera_warnings(depsgraph)
             exported = time.perf_counter()
             if self.test_break():
                 return

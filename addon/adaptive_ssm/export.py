@@ -25,6 +25,15 @@ def material_albedo(material):
     return tuple(material.diffuse_color[:3])
 
 
+def volume_only(material):
+    """Whether a material's active output has a Volume shader and no Surface:
+    Cycles renders it as a volume, which this engine cannot."""
+    if material is None or not material.use_nodes or not material.node_tree:
+        return False
+    out = next((n for n in material.node_tree.nodes if n.type == "OUTPUT_MATERIAL" and n.is_active_output), None)
+    return bool(out and not out.inputs["Surface"].is_linked and out.inputs["Volume"].is_linked)
+
+
 class Materials:
     """Global material table: one entry per Blender material used. Entries
     keep their index for the table's life (meshes store them), and every
@@ -151,6 +160,14 @@ class Exporter:
             cast_shadow = bool(getattr(obj, "visible_shadow", True))
             if not camera_visible and not cast_shadow:
                 continue
+            slots = [slot.material for slot in obj.material_slots]
+            if slots and all(volume_only(m) for m in slots):
+                self.warnings.append(f"object '{obj.name}' left out: its material is a volume "
+                                     "(no surface shader), and volumes are not rendered")
+                continue
+            if not np.isfinite(matrix).all():
+                self.warnings.append(f"object '{obj.name}' skipped: its transform is not finite")
+                continue
             key = mesh_key(obj)
             stale = dirty is None or key[0] in dirty or obj.name in dirty
             if key not in seen and (key not in self.meshes or stale):
@@ -203,6 +220,15 @@ def render_size(scene):
             max(1, int(r.resolution_y * r.resolution_percentage / 100)))
 
 
+def camera_warnings(depsgraph):
+    """What the render cannot do of the scene camera."""
+    cam = depsgraph.scene.camera
+    if cam is not None and getattr(cam.data, "type", "PERSP") == "PANO":
+        return [f"camera '{cam.name}' is panoramic, which a rasteriser cannot render: "
+                "rendered with its perspective lens"]
+    return []
+
+
 def export_camera(native, depsgraph, width, height):
     """native.Camera of the scene camera, with Blender's own projection
     (sensor fit, shift, clipping, orthographic scale)."""
@@ -210,6 +236,8 @@ def export_camera(native, depsgraph, width, height):
     if scene.camera is None:
         raise RuntimeError("the scene has no camera")
     cam = scene.camera.evaluated_get(depsgraph)
+    if not np.isfinite(np.array(cam.matrix_world)).all():
+        raise RuntimeError(f"the camera '{cam.name}' has a transform that is not finite")
     r = scene.render
     projection = cam.calc_matrix_camera(depsgraph, x=width, y=height,
                                         scale_x=r.pixel_aspect_x, scale_y=r.pixel_aspect_y)

@@ -163,3 +163,44 @@ def test_the_z_pass_holds_camera_depth(tmp_path):
     cam = sc.camera.matrix_world.translation
     nearest = min((o.matrix_world.translation - cam).length for o in sc.objects if o.type == "MESH")
     assert 0.1 * nearest < depth[seen].min() < nearest
+
+
+def warnings_of(tmp_path, method="HARD"):
+    path = tmp_path / "stats_#.json"
+    layers = render_engine(tmp_path, method, stats=str(path))
+    return layers, json.loads((tmp_path / "stats_1.json").read_text())["warnings"]
+
+
+def test_a_panoramic_camera_renders_with_its_lens_and_a_warning(tmp_path):
+    open_scene("default")
+    bpy.context.scene.camera.data.type = "PANO"
+    layers, notes = warnings_of(tmp_path)
+    assert any("panoramic" in n for n in notes), notes
+    assert np.isfinite(layers["Combined"]).all() and layers["Combined"][..., :3].max() > 0.0
+
+
+def test_a_volume_only_material_is_left_out_with_a_warning(tmp_path):
+    """Cycles renders a Volume-only material as a volume; this engine has
+    none, and an opaque stand-in would cast a solid shadow."""
+    open_scene("default")
+    volume = bpy.data.materials.new("Smoke")
+    volume.use_nodes = True
+    nt = volume.node_tree
+    nt.nodes.remove(nt.nodes["Principled BSDF"])
+    nt.links.new(nt.nodes.new("ShaderNodeVolumePrincipled").outputs[0], nt.nodes["Material Output"].inputs["Volume"])
+    casters = [o for o in bpy.context.scene.objects if o.type == "MESH" and o.name != "Plane"]
+    for obj in casters:
+        obj.data.materials.clear()
+        obj.data.materials.append(volume)
+    layers, notes = warnings_of(tmp_path)
+    assert sum("volume" in n for n in notes) == len(casters), notes
+    assert layers["Visibility"].min() > 0.99  # nothing left to cast a shadow
+
+
+def test_an_object_with_a_non_finite_transform_is_skipped_with_a_warning(tmp_path):
+    open_scene("default")
+    obj = next(o for o in bpy.context.scene.objects if o.type == "MESH" and o.name != "Plane")
+    obj.location.x = float("nan")
+    layers, notes = warnings_of(tmp_path)
+    assert any(obj.name in n and "not finite" in n for n in notes), notes
+    assert np.isfinite(layers["Combined"]).all()
