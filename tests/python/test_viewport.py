@@ -63,6 +63,14 @@ def test_viewport_matches_f12_and_follows_edits(tmp_path):
     # Leaving Rendered mode stopped the viewport's render thread; Blender quit cleanly.
     assert r["closed_after_leaving_rendered_s"] is not None
     assert p.returncode == 0, p.stderr[-2000:]
+    # Rendered shading left and entered again 20 times: a frame each time,
+    # then the render thread stopped; no thread and little memory stays.
+    reopen = r["reopen"]
+    print(f"20 times out of Rendered and back: threads {reopen['before'][0]} -> {reopen['after'][0]}, "
+          f"memory {reopen['before'][1]:.0f} -> {reopen['after'][1]:.0f} MB")
+    assert reopen["cycles"] == 20
+    assert reopen["after"][0] <= reopen["before"][0]
+    assert reopen["after"][1] - reopen["before"][1] < 60.0
     moved, view = read_png(r["moved_shot"]), read_png(r["view_shot"])
     assert float(np.abs(moved - shot).mean()) > 1e-3
     assert float(np.abs(view - moved).mean()) > 1e-3

@@ -6,7 +6,7 @@
 Puts the 3D viewport into Rendered shading through the scene camera, waits
 for this engine's full-quality frame, screenshots the viewport, renders F12
 at the same size, then moves an object and changes the view, waiting for a
-new frame each time. Writes OUT_DIR/viewport.json (events, timings, image
+new frame each time, and leaves and re-enters Rendered shading 20 times. Writes OUT_DIR/viewport.json (events, timings, image
 paths) and the PNGs; exits Blender. A step that waits too long fails.
 """
 import json
@@ -117,6 +117,38 @@ def steps():
     result["view"] = {"syncs": [e[2] for e in viewport_log() if e[0] > t_view and e[1] == "sync"],
                       "full_frame_s": full_frames_since(t_view)[0][0] - t_view}
     result["view_shot"] = screenshot("view.png")
+
+    # Leave Rendered shading and enter it again, 20 times: each time the
+    # render thread stops and a new frame comes; threads and memory stay flat.
+    import gc
+
+    def closed_since(t):
+        gc.collect()  # the engine instance goes when Python lets it go
+        return any(e[1] == "closed" and e[0] > t for e in viewport_log())
+
+    def usage():
+        with open("/proc/self/status") as f:
+            rss = next(int(line.split()[1]) / 1024.0 for line in f if line.startswith("VmRSS:"))
+        return len(os.listdir("/proc/self/task")), rss
+
+    reopen = {"cycles": 0}
+    for k in range(21):
+        t_close = time.perf_counter()
+        space.shading.type = "SOLID"
+        yield lambda: closed_since(t_close)
+        if k == 1:  # after one full cycle: the driver's one-time allocations are made
+            reopen["before"] = usage()
+        if k == 20:
+            break
+        t_open = time.perf_counter()
+        space.shading.type = "RENDERED"
+        yield lambda: full_frames_since(t_open)
+        reopen["cycles"] += 1
+    reopen["after"] = usage()
+    result["reopen"] = reopen
+    t_open = time.perf_counter()
+    space.shading.type = "RENDERED"  # for finish(), which leaves it once more
+    yield lambda: full_frames_since(t_open)
     result["ok"] = True
 
 
