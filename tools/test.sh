@@ -3,7 +3,8 @@
 #   1. C++ (GoogleTest via CTest): *Test need no GL, *GLTest need EGL
 #   2. Python (pytest) on the native module with Debian's /usr/bin/python3
 #   3. Inside Blender (blender -b): the addon, every bundled scene, Cycles
-#   4. The GL-free C++ tests again under ASan and UBSan (tools/sanitize.sh)
+#   4. Under ASan and UBSan (tools/sanitize.sh): the GL-free C++ tests, and
+#      the Python module on the bad-input and scene-API tests
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -19,6 +20,6 @@ echo "== Blender tests (blender -b) =="
 "$root/tools/blender" -b --factory-startup --python-exit-code 1 \
   --python "$root/tests/blender/run_tests.py" -- -s
 
-echo "== C++ core under AddressSanitizer and UndefinedBehaviorSanitizer =="
+echo "== Native code under AddressSanitizer and UndefinedBehaviorSanitizer =="
 "$root/tools/sanitize.sh"
 echo "== all tests passed =="

@@ -4,7 +4,8 @@ Blender."""
 import os
 import sys
 
-ADDON_ROOT = os.path.join(os.path.dirname(__file__), "..", "..", "build", "addon")
+# ASSM_ADDON_ROOT: another build's staged add-on (tools/sanitize.sh: build-sanitize/addon).
+ADDON_ROOT = os.environ.get("ASSM_ADDON_ROOT") or os.path.join(os.path.dirname(__file__), "..", "..", "build", "addon")
 sys.path.insert(0, os.path.abspath(ADDON_ROOT))
 
 import numpy as np
