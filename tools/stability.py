@@ -197,9 +197,31 @@ def worst_pair(vs, path, step=1):
     return {"pair": pair, "max": worst}
 
 
+INTRO = """# Temporal stability
+
+A benchmark, not a test: how much the Visibility pass changes from frame to
+frame where the right answer does not change (a camera move over static
+receivers) or changes smoothly (a light that moves and grows). Produced by
+`tools/stability.sh` (`tools/stability.py --help` describes the measures);
+this page by its `--markdown` (or `--from-json` with a run's metrics.json).
+
+- The pan moves an orthographic camera by exactly one pixel a frame, so
+  each static receiver is compared with itself.
+- The orbit reprojects each receiver through the Depth pass and bilinear
+  interpolation, whose own error (largest at hard shadow edges: see HARD)
+  is part of every row.
+- Cycles renders each frame with a new seed, so Cycles-1024's row is its
+  noise floor; EEVEE is deterministic from frame to frame.
+- "computed pixels": the share of pixels whose visibility section 5.2 lets
+  the visibility pass compute (the rest is pull-push), for ADAPTIVE.
+
+"""
+
+
 def write_markdown(m, path):
     """The tables of metrics.json `m` as Markdown, with the command."""
-    lines = [f"`{m['command']}`: `{m['scene']}` at {m['resolution']}x{m['resolution']}, {m['frames']} frames.", ""]
+    lines = INTRO.splitlines() + [f"`{m['command']}`: `{m['scene']}` at {m['resolution']}x{m['resolution']}, "
+                                  f"{m['frames']} frames.", ""]
     titles = {"pan": "Orthographic pan by one pixel a frame: |change| of visibility at the same receivers",
               "orbit": "Perspective orbit by 0.25 degrees a frame, reprojected: |change| at the same receivers",
               "light": "Light moving and growing: |second difference| of visibility in time"}
