@@ -39,6 +39,7 @@ DriverWorkarounds driver_workarounds(const char* gl_renderer) {
   const bool llvmpipe = lower(gl_renderer).find("llvmpipe") != std::string::npos;
   w.constant_level_fetch = llvmpipe && !disabled("llvmpipe-texel-fetch-level");
   w.loop_budget = llvmpipe && !disabled("llvmpipe-loop-limit");
+  w.no_timer_queries = llvmpipe && !disabled("llvmpipe-timer-query");
   return w;
 }
 
@@ -52,6 +53,7 @@ std::vector<std::string> DriverWorkarounds::names() const {
   std::vector<std::string> n;
   if (constant_level_fetch) n.push_back("llvmpipe-texel-fetch-level");
   if (loop_budget) n.push_back("llvmpipe-loop-limit");
+  if (no_timer_queries) n.push_back("llvmpipe-timer-query");
   return n;
 }
 

@@ -21,6 +21,11 @@ struct DriverWorkarounds {
   // walks stop after a budget and resume in the next dispatch
   // (soft_visibility.comp); elsewhere one dispatch runs them whole.
   bool loop_budget = false;
+  // llvmpipe-timer-query: llvmpipe's GL_TIME_ELAPSED queries do not time
+  // compute dispatches (1e-6 ms for a full-screen pass) and its first query
+  // spans the process's life, so the renderer issues none and reports no
+  // gpu_ms there (stage_ms, wall times, is what a stage costs on it).
+  bool no_timer_queries = false;
 
   // The GLSL #defines the workarounds need, prepended to every shader.
   gl::Defines defines() const;

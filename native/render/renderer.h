@@ -128,6 +128,7 @@ class Renderer {
   // The driver workarounds of the GPU passes (render/driver_workarounds.h).
   void set_workarounds(const DriverWorkarounds& w) {
     workarounds_ = w;
+    timers_.set_queries(!w.no_timer_queries);
     soft_visibility_.set_loop_budget(w.loop_budget);
   }
   const DriverWorkarounds& workarounds() const { return workarounds_; }

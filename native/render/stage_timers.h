@@ -22,13 +22,15 @@ namespace assm::render {
 class StageTimers {
  public:
   void begin(const std::string& stage) {
-    if (used_ == pool_.size()) pool_.push_back(gl::TimerQuery::create());
-    glBeginQuery(GL_TIME_ELAPSED, pool_[used_].id());
+    if (queries_) {
+      if (used_ == pool_.size()) pool_.push_back(gl::TimerQuery::create());
+      glBeginQuery(GL_TIME_ELAPSED, pool_[used_].id());
+    }
     names_.push_back(stage);
     start_ = std::chrono::steady_clock::now();
   }
   void end() {
-    glEndQuery(GL_TIME_ELAPSED);
+    if (queries_) glEndQuery(GL_TIME_ELAPSED);
     if (wall_) {
       glFinish();
       stage_ms_[names_.back()] +=
@@ -38,12 +40,15 @@ class StageTimers {
   }
   // Whether end() waits for GL (glFinish) and records the stage's wall time.
   void set_wall_times(bool on) { wall_ = on; }
+  // Whether timer queries are issued (not where the driver's mean nothing:
+  // DriverWorkarounds::no_timer_queries); without them collect() is empty.
+  void set_queries(bool on) { queries_ = on; }
   // Wall milliseconds per stage since the last call, and resets.
   std::map<std::string, double> take_stage_ms() { return std::exchange(stage_ms_, {}); }
   // Waits for the results, returns milliseconds per stage and resets.
   std::map<std::string, double> collect() {
     std::map<std::string, double> ms;
-    for (size_t i = 0; i < used_; ++i) {
+    for (size_t i = 0; queries_ && i < used_; ++i) {
       GLuint64 ns = 0;
       glGetQueryObjectui64v(pool_[i].id(), GL_QUERY_RESULT, &ns);
       ms[names_[i]] += double(ns) * 1e-6;
@@ -58,6 +63,7 @@ class StageTimers {
   std::vector<std::string> names_;
   size_t used_ = 0;
   bool wall_ = false;
+  bool queries_ = true;
   std::map<std::string, double> stage_ms_;
   std::chrono::steady_clock::time_point start_;
 };

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <numbers>
 
@@ -45,7 +47,13 @@ TEST_F(RenderGLTest, UnshadowedShadingMatchesTheClosedForm) {
   }
   EXPECT_FLOAT_EQ(r.combined[i + 3], 1.0f);
   EXPECT_FLOAT_EQ(r.visibility[32 * 64 + 32], 1.0f);
-  EXPECT_GT(r.gpu_ms.at("gbuffer"), 0.0);
+  // Timer queries mean nothing on llvmpipe (driver_workarounds.h): none there.
+  const auto& names = device.info().workarounds;
+  if (std::find(names.begin(), names.end(), "llvmpipe-timer-query") != names.end()) {
+    EXPECT_TRUE(r.gpu_ms.empty());
+  } else {
+    EXPECT_GT(r.gpu_ms.at("gbuffer"), 0.0);
+  }
 }
 
 TEST_F(RenderGLTest, HardShadowOfAnOccluderFallsUnderIt) {

@@ -37,13 +37,16 @@ def test_render_returns_arrays_and_stage_times(native, context):
     np.testing.assert_allclose(out["depth"], 1.0, atol=1e-5)  # the plane is 1 m below
     np.testing.assert_allclose(out["normal"][..., 2], 1.0, atol=1e-3)
     stats = out["stats"]
+    # Timer queries mean nothing on llvmpipe: none are issued there.
+    no_queries = "llvmpipe-timer-query" in context.workarounds
     for stage in ("gbuffer", "shadow_map", "visibility", "shade"):
-        assert stats["gpu_ms"][stage] >= 0.0  # timer queries: unreliable on llvmpipe
+        assert no_queries or stats["gpu_ms"][stage] >= 0.0
         assert stats["stage_ms"][stage] > 0.0
+    assert (stats["gpu_ms"] == {}) == no_queries
     assert stats["counters"]["covered_pixels"] == 24 * 32
     # Wall times close each stage with glFinish, which serialises GL: only on request.
     plain = context.render(simple_scene(native), native.Camera(view, proj, 32, 24))["stats"]
-    assert plain["stage_ms"] == {} and plain["gpu_ms"]["shade"] >= 0.0
+    assert plain["stage_ms"] == {} and (no_queries or plain["gpu_ms"]["shade"] >= 0.0)
     # The occluder's hard shadow is in the middle, the corners are lit.
     assert out["visibility"][12, 16] == 0.0 and out["visibility"][0, 0] == 1.0
 
