@@ -3,6 +3,7 @@
 #include <epoxy/gl.h>
 
 #include <cstdlib>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <utility>
@@ -10,18 +11,25 @@
 namespace assm::gl {
 namespace {
 
+// GL and EGL codes as their headers spell them: 0x followed by hex digits.
+std::string hex(unsigned v) {
+  char s[16];
+  std::snprintf(s, sizeof(s), "0x%04X", v);
+  return s;
+}
+
 void GLAPIENTRY on_debug_message(GLenum source, GLenum type, GLuint id, GLenum severity,
                                  GLsizei length, const GLchar* message, const void* user) {
   (void)source;
   (void)length;
   if (severity == GL_DEBUG_SEVERITY_NOTIFICATION) return;
   auto* log = static_cast<DebugLog*>(const_cast<void*>(user));
-  log->push("GL debug (type 0x" + std::to_string(type) + ", id " + std::to_string(id) +
+  log->push("GL debug (type " + hex(unsigned(type)) + ", id " + std::to_string(id) +
             "): " + message);
 }
 
 std::string egl_error_name() {
-  return "EGL error 0x" + std::to_string(eglGetError());
+  return "EGL error " + hex(unsigned(eglGetError()));
 }
 
 bool has_extension(const char* list, const char* name) {

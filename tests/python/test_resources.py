@@ -1,5 +1,5 @@
 """Nothing grows with use (needs a GL context): memory, threads and file
-descriptors stay flat over many renders in one Context and over many
+descriptors stay flat over many renders in one Context and over 100
 Contexts created and closed, each with its EGL context and render thread."""
 import os
 
@@ -53,11 +53,11 @@ def test_contexts_created_and_closed_leak_nothing(native):
     for _ in range(3):  # the driver's own one-time allocations
         one()
     before = rss_mb(), threads(), fds()
-    for _ in range(30):
+    for _ in range(100):
         one()
     after = rss_mb(), threads(), fds()
-    # 30 EGL contexts with their render threads, programs and buffers: a
+    # 100 EGL contexts with their render threads, programs and buffers: a
     # leak of any of them per Context would show as megabytes.
-    assert after[0] - before[0] < 30.0, f"memory {before[0]:.0f} -> {after[0]:.0f} MB over 30 Contexts"
+    assert after[0] - before[0] < 30.0, f"memory {before[0]:.0f} -> {after[0]:.0f} MB over 100 Contexts"
     assert after[1] == before[1], f"threads {before[1]} -> {after[1]}"
     assert after[2] == before[2], f"file descriptors {before[2]} -> {after[2]}"
