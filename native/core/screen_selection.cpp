@@ -35,7 +35,7 @@ bool selected_on_surface(float s_scr, float s_min, int h, const glm::vec3& x, co
   const float z_pe = perspective ? -(frame.view * glm::vec4(x, 1.0f)).z : 1.0f;
   const float pixel = z_pe / frame.screen.x;  // a pixel's width at x, facing the camera
   const float spacing = pixel * std::min(s, float(h));
-  const int k = int(std::round(2.0f * std::log2(spacing)));
+  const int k = int(std::ceil(2.0f * std::log2(spacing)));
   const bool checker = (k & 1) != 0;
   const float cell = std::exp2(std::floor(0.5f * float(k)));
   if (cell * (checker ? std::numbers::sqrt2_v<float> : 1.0f) <= pixel) return true;

@@ -30,7 +30,7 @@ bool selected_on_surface(float s_scr, float s_min, int h, vec3 x, vec3 n, ivec2 
   float z_pe = perspective ? -(frame.view * vec4(x, 1.0)).z : 1.0;
   float pixel = z_pe / frame.screen.x;
   float spacing = pixel * min(s, float(h));
-  int k = int(round(2.0 * log2(spacing)));
+  int k = int(ceil(2.0 * log2(spacing)));
   bool checker = (k & 1) != 0;
   float cell = exp2(floor(0.5 * float(k)));
   if (cell * (checker ? 1.41421356 : 1.0) <= pixel) return true;
