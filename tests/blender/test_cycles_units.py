@@ -55,26 +55,6 @@ def diffuse_for_cycles():
     nt.links.new(d.outputs[0], nt.nodes["Material Output"].inputs["Surface"])
 
 
-@pytest.mark.parametrize("light_type", ["AREA", "POINT", "SPOT", "SUN"])
-def test_light_units_match_cycles(tmp_path, light_type):
-    plane_scene(light_type)
-    ours = render_engine(tmp_path, "NONE", resolution=(48, 48))["Combined"]
-    diffuse_for_cycles()
-    sc = bpy.context.scene
-    sc.cycles.samples = 128
-    sc.cycles.max_bounces = 0
-    sc.cycles.use_denoising = False
-    sc.cycles.light_sampling_threshold = 0.0
-    sc.cycles.filter_width = 0.01
-    cycles = render_engine(tmp_path, resolution=(48, 48), engine="CYCLES")["Combined"]
-    mask = imaging.lit_mask(cycles, edges=False, floor=0.05)
-    err = imaging.relative_rmse(ours, cycles, mask)
-    print(f"{light_type}: relative RMSE {err:.4f} over {mask.sum()} pixels")
-    assert mask.sum() > 1000
-    assert err < 0.02
-
-
-
 def cycles_plane(tmp_path):
     diffuse_for_cycles()
     sc = bpy.context.scene
@@ -86,13 +66,23 @@ def cycles_plane(tmp_path):
     return render_engine(tmp_path, resolution=(48, 48), engine="CYCLES")["Combined"]
 
 
-def compare(ours, cycles, label):
+def compare(ours, cycles, label, mean_ratio=0.01):
+    """Relative RMSE under 2% where Cycles' plane is lit, and the mean within
+    `mean_ratio` of Cycles' (None: unchecked)."""
     mask = imaging.lit_mask(cycles, edges=False, floor=0.05)
     err = imaging.relative_rmse(ours, cycles, mask)
     ratio = float(ours[..., :3][mask].mean() / cycles[..., :3][mask].mean())
     print(f"{label}: relative RMSE {err:.4f}, mean ratio {ratio:.4f} over {mask.sum()} pixels")
     assert mask.sum() > 1000
-    assert err < 0.02 and abs(ratio - 1.0) < 0.01
+    assert err < 0.02
+    assert mean_ratio is None or abs(ratio - 1.0) < mean_ratio
+
+
+@pytest.mark.parametrize("light_type", ["AREA", "POINT", "SPOT", "SUN"])
+def test_light_units_match_cycles(tmp_path, light_type):
+    plane_scene(light_type)
+    ours = render_engine(tmp_path, "NONE", resolution=(48, 48))["Combined"]
+    compare(ours, cycles_plane(tmp_path), light_type, mean_ratio=None)
 
 
 def sized_light(size, scale=1.0):
