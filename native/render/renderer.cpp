@@ -186,6 +186,14 @@ std::vector<ShadowFrustum> Renderer::part_views(Frame& f, const Light& light, bo
   // ladder and to whole texels, so they hold still as it moves.
   views[0] = stabilise(views[0], fit_shadow_frustum(light, f.bounds), p.soft ? f.map_size : f.s.shadow_map_size);
   add_rim_view(views, scene_fit, light, receivers_tan);
+  const bool reaches_beyond = light.type == LightType::Area ||
+                              (light.type == LightType::Spot && std::tan(0.5f * light.spot_size) > ASSM_RIM_SHADOW_TAN);
+  if (reaches_beyond && receivers_tan > float(ASSM_RIM_SHADOW_TAN)) {
+    const std::string note = "light '" + light.name + "': receivers more than 86 degrees off its axis (or off a " +
+                             "part's) are beyond its shadow maps and left unlit; a smaller light or more parts " +
+                             "(light_split) reach them";
+    if (std::find(f.r.warnings.begin(), f.r.warnings.end(), note) == f.r.warnings.end()) f.r.warnings.push_back(note);
+  }
   return views;
 }
 

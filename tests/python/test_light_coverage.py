@@ -104,3 +104,18 @@ def test_a_shrinking_area_light_converges_to_its_point_limit(native, context, de
         v = images[size]["visibility"]
         assert np.isfinite(v).all() and v.min() >= 0.0 and v.max() <= 1.0
         assert (np.abs(v - hard["visibility"]) > 0.5).mean() < 0.01, size
+
+
+def test_receivers_beyond_every_map_are_named_in_a_warning(native, context):
+    """A 1000 m light 3 m over the floor: its parts' maps see the receivers
+    from at least 89 degrees off, beyond the rim; they are left unlit, and
+    the render says so."""
+    s = native.Scene()
+    p, t = plane()
+    s.add_instance(s.add_mesh(p, t), np.eye(4))
+    s.set_materials(np.array([[0.8, 0.8, 0.8]], np.float32))
+    s.add_light("AREA", translation(0.0, 0.0, 3.0), power=1e8, size=1000.0, name="Sky")
+    view, proj = look_down(extent=4.0, pixels=16, height=1.0)
+    with pytest.warns(UserWarning, match="'Sky': receivers more than 86 degrees"):
+        out = context.render(s, native.Camera(view, proj, 16, 16), method="ADAPTIVE")
+    assert out["visibility"].max() == 0.0
