@@ -118,4 +118,4 @@ def test_receivers_beyond_every_map_are_named_in_a_warning(native, context):
     view, proj = look_down(extent=4.0, pixels=16, height=1.0)
     with pytest.warns(UserWarning, match="'Sky': receivers more than 86 degrees"):
         out = context.render(s, native.Camera(view, proj, 16, 16), method="ADAPTIVE")
-    assert out["visibility"].max() == 0.0
+    assert out["visibility"].max() < 1e-5  # the parts' sum, to rounding
