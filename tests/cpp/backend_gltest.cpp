@@ -69,7 +69,7 @@ TEST_F(BackendGLTest, AutoPicksTheCpuOnASoftwareRasteriser) {
   const std::string gl = device.info().renderer;
   const bool software = gl.find("llvmpipe") != std::string::npos || gl.find("softpipe") != std::string::npos;
   EXPECT_EQ(device.software_gl(), software) << gl;
-  EXPECT_EQ(device.info().workarounds.size(), gl.find("llvmpipe") != std::string::npos ? 2u : 0u);
+  EXPECT_EQ(device.info().workarounds.size(), gl.find("llvmpipe") != std::string::npos ? 3u : 0u);
   const Scene s = test_scene(LightType::Area);
   const auto r = device.render(s, side_camera(24), {.method = render::Method::Hard});
   EXPECT_EQ(r.backend, software ? render::Backend::Cpu : render::Backend::Gpu);
