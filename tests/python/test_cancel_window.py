@@ -41,7 +41,11 @@ def test_escape_in_the_window_stops_an_f12_render(tmp_path, method, device):
           f"that; Blender's render job ended {ev['job_ended'] - ev['esc']:.3f} s after the key")
     assert "render_cancel" in ev and "render_complete" not in ev
     assert engine_wait <= 0.2
-    assert ev["render_returned"] - ev["esc"] <= 1.0
+    # Blender's own part, from the key to test_break(), is its interface's
+    # redraw in software: 2 to 400 ms here, more on a loaded machine. Loosely
+    # bounded: the frame itself would run for minutes (REFERENCE) or many
+    # seconds (SSM) without the cancel.
+    assert ev["render_returned"] - ev["esc"] <= 3.0
     assert not r["stats_written"]
     # Blender quits normally (its exit status is 1 after any Esc: it exits
     # with G.is_break, which the key set; xvfb-run may add its own).
