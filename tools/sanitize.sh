@@ -6,7 +6,11 @@
 #   2. the Python module on the bad-input and scene-API tests (every error
 #      path of the bindings and the scene's validation), through Debian's
 #      python3 with the sanitizer runtimes preloaded. Leak checking is off
-#      there: CPython and Mesa keep allocations until exit by design.
+#      there: CPython and Mesa keep allocations until exit by design, and
+#      no suppression can tell them from the module's, since Debian's
+#      python3.11 is stripped and every stack passes through its frames (a
+#      suppression of "python3" hides all). The module's leaks are checked
+#      by tests/python/test_resources.py instead.
 # Any report fails (halt_on_error, no recovery). The GL tests stay out:
 # Mesa's llvmpipe JIT would need suppressions of its own.
 set -euo pipefail
