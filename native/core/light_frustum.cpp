@@ -17,6 +17,9 @@ namespace {
 // The widest spot cone a map is fitted to (radians; its tan is then 8).
 constexpr float kWidestSpot = 2.9f;
 
+// The tan of the half angle of the cone a spot's map is fitted to.
+float spot_frustum_tan(const Light& spot) { return std::tan(0.5f * std::min(spot.spot_size, kWidestSpot)); }
+
 // Orthonormal light frame from the light's matrix: -Z is where it shines.
 glm::mat4 light_frame(const glm::mat4& world) {
   const glm::vec3 origin(world[3]);
@@ -94,7 +97,7 @@ ShadowFrustum fit_shadow_frustum(const Light& light, const Bounds& b, const Came
     case LightType::Area:
       return perspective(glm::inverse(light_frame(light.world)), b, kMaxShadowTan);
     case LightType::Spot: {
-      const float t = std::tan(0.5f * std::min(light.spot_size, kWidestSpot));
+      const float t = spot_frustum_tan(light);
       return perspective(glm::inverse(light_frame(light.world)), b, std::min(t, kMaxShadowTan));
     }
     case LightType::Point: {
@@ -171,7 +174,7 @@ void add_rim_view(std::vector<ShadowFrustum>& views, const ShadowFrustum& scene_
   if (views.size() != 1 || views[0].cube_face >= 0 || views[0].orthographic || !views[0].valid) return;
   if (light.type != LightType::Area && light.type != LightType::Spot) return;
   // A spot lights nothing outside its cone.
-  if (light.type == LightType::Spot) receivers_tan = std::min(receivers_tan, std::tan(0.5f * std::min(light.spot_size, kWidestSpot)));
+  if (light.type == LightType::Spot) receivers_tan = std::min(receivers_tan, spot_frustum_tan(light));
   ShadowFrustum& centre = views[0];
   if (!(receivers_tan > centre.half_extent)) return;
   const float seam = centre.half_extent / float(ASSM_CUBE_FACE_TAN);
