@@ -13,55 +13,75 @@ namespace {
 // grid; the tent reconstructs a linear ramp exactly wherever they fall.
 constexpr float kTent[4] = {0.25f, 0.75f, 0.75f, 0.25f};
 
-struct Level {
-  int w = 0, h = 0;
-  std::vector<float> v, wt;
-  size_t at(int x, int y) const { return size_t(y) * size_t(w) + size_t(x); }
-};
-
 }  // namespace
+
+void PullPush::pull_rows(size_t l, int y0, int y1) {
+  const Level& f = levels_[l - 1];
+  Level& c = levels_[l];
+  for (int y = y0; y < y1; ++y)
+    for (int x = 0; x < c.w; ++x) {
+      float sw = 0.0f, sv = 0.0f;
+      for (int k = 0; k < 16; ++k) {
+        const int dx = (k & 3) - 1, dy = (k >> 2) - 1;
+        const int fx = 2 * x + dx, fy = 2 * y + dy;
+        if (fx < 0 || fy < 0 || fx >= f.w || fy >= f.h) continue;
+        const size_t i = size_t(fy) * size_t(f.w) + size_t(fx);
+        const float h = kTent[dx + 1] * kTent[dy + 1] * f.wt[i];
+        sw += h;
+        sv += h * f.v[i];
+      }
+      const size_t o = size_t(y) * size_t(c.w) + size_t(x);
+      c.v[o] = sw > 0.0f ? sv / sw : 0.0f;
+      c.wt[o] = std::min(sw, 1.0f);
+    }
+}
+
+void PullPush::push_rows(size_t l, int y0, int y1) {
+  Level& f = levels_[l];
+  const Level& c = levels_[l + 1];
+  const auto cv = [&](int x, int y) {
+    return c.v[size_t(std::clamp(y, 0, c.h - 1)) * size_t(c.w) + size_t(std::clamp(x, 0, c.w - 1))];
+  };
+  for (int y = y0; y < y1; ++y)
+    for (int x = 0; x < f.w; ++x) {
+      const size_t i = size_t(y) * size_t(f.w) + size_t(x);
+      if (f.wt[i] >= 1.0f) continue;  // a sample keeps its value
+      const float cx = (float(x) + 0.5f) * 0.5f - 0.5f, cy = (float(y) + 0.5f) * 0.5f - 0.5f;
+      const int x0 = int(std::floor(cx)), yy = int(std::floor(cy));
+      const float fx = cx - float(x0), fy = cy - float(yy);
+      const float up = (1 - fy) * ((1 - fx) * cv(x0, yy) + fx * cv(x0 + 1, yy)) +
+                       fy * ((1 - fx) * cv(x0, yy + 1) + fx * cv(x0 + 1, yy + 1));
+      f.v[i] = f.wt[i] * f.v[i] + (1.0f - f.wt[i]) * up;
+    }
+}
+
+void PullPush::run(std::vector<float>& value, const std::vector<float>& weight, int width, int height,
+                   const RowRunner& rows) {
+  size_t n = 1;
+  for (int w = width, h = height; w > 1 || h > 1; w = (w + 1) / 2, h = (h + 1) / 2) ++n;
+  levels_.resize(n);
+  // Level 0 is the caller's buffer, swapped in and back out.
+  levels_[0].w = width;
+  levels_[0].h = height;
+  levels_[0].v.swap(value);
+  levels_[0].wt = weight;
+  for (size_t l = 1; l < n; ++l) {
+    Level& c = levels_[l];
+    c.w = (levels_[l - 1].w + 1) / 2;
+    c.h = (levels_[l - 1].h + 1) / 2;
+    c.v.resize(size_t(c.w) * size_t(c.h));
+    c.wt.resize(c.v.size());
+    rows(c.h, [&](int y0, int y1) { pull_rows(l, y0, y1); });
+  }
+  for (size_t l = n - 1; l-- > 0;) rows(levels_[l].h, [&](int y0, int y1) { push_rows(l, y0, y1); });
+  levels_[0].v.swap(value);
+}
 
 std::vector<float> pull_push(const std::vector<float>& value, const std::vector<float>& weight, int width,
                              int height) {
-  std::vector<Level> levels(1);
-  levels[0] = {width, height, value, weight};
-  while (levels.back().w > 1 || levels.back().h > 1) {
-    const Level& f = levels.back();
-    Level c{(f.w + 1) / 2, (f.h + 1) / 2, {}, {}};
-    c.v.assign(size_t(c.w) * size_t(c.h), 0.0f);
-    c.wt.assign(c.v.size(), 0.0f);
-    for (int y = 0; y < c.h; ++y)
-      for (int x = 0; x < c.w; ++x) {
-        float sw = 0.0f, sv = 0.0f;
-        for (int k = 0; k < 16; ++k) {
-          const int dx = (k & 3) - 1, dy = (k >> 2) - 1;
-          const int fx = 2 * x + dx, fy = 2 * y + dy;
-          if (fx < 0 || fy < 0 || fx >= f.w || fy >= f.h) continue;
-          const float h = kTent[dx + 1] * kTent[dy + 1] * f.wt[f.at(fx, fy)];
-          sw += h;
-          sv += h * f.v[f.at(fx, fy)];
-        }
-        c.v[c.at(x, y)] = sw > 0.0f ? sv / sw : 0.0f;
-        c.wt[c.at(x, y)] = std::min(sw, 1.0f);
-      }
-    levels.push_back(std::move(c));
-  }
-  for (size_t l = levels.size() - 1; l-- > 0;) {
-    Level& f = levels[l];
-    const Level& c = levels[l + 1];
-    for (int y = 0; y < f.h; ++y)
-      for (int x = 0; x < f.w; ++x) {
-        const float cx = (float(x) + 0.5f) * 0.5f - 0.5f, cy = (float(y) + 0.5f) * 0.5f - 0.5f;
-        const int x0 = int(std::floor(cx)), y0 = int(std::floor(cy));
-        const float fx = cx - float(x0), fy = cy - float(y0);
-        const auto cv = [&](int xx, int yy) { return c.v[c.at(std::clamp(xx, 0, c.w - 1), std::clamp(yy, 0, c.h - 1))]; };
-        const float up = (1 - fy) * ((1 - fx) * cv(x0, y0) + fx * cv(x0 + 1, y0)) +
-                         fy * ((1 - fx) * cv(x0, y0 + 1) + fx * cv(x0 + 1, y0 + 1));
-        const size_t i = f.at(x, y);
-        f.v[i] = f.wt[i] * f.v[i] + (1.0f - f.wt[i]) * up;
-      }
-  }
-  return levels[0].v;
+  std::vector<float> v = value;
+  PullPush().run(v, weight, width, height, [](int rows, const std::function<void(int, int)>& f) { f(0, rows); });
+  return v;
 }
 
 }  // namespace assm

@@ -9,11 +9,34 @@
 // Push: from the coarsest level up, v_k <- w_k v_k + (1 - w_k) B(v_{k+1}),
 //   B the bilinear up-sampling (texel centres, clamped at the borders).
 // Pixels of weight 1 keep their value; gaps (weight 0) are filled.
+#include <functional>
 #include <vector>
 
 namespace assm {
 
-// `value` and `weight`: width x height, row-major; returns the full buffer.
+// The pyramid of one reconstruction. Each level's rows depend only on the
+// level below (pull) or above (push), so a level's rows can run in
+// parallel: run(rows, f) calls f(y0, y1) over row ranges covering
+// [0, rows), in any order and on any thread.
+class PullPush {
+ public:
+  using RowRunner = std::function<void(int rows, const std::function<void(int, int)>& f)>;
+  // `value` and `weight`: width x height, row-major. The pyramid's buffers
+  // live on between calls of the same size.
+  void run(std::vector<float>& value, const std::vector<float>& weight, int width, int height,
+           const RowRunner& rows);
+
+ private:
+  struct Level {
+    int w = 0, h = 0;
+    std::vector<float> v, wt;
+  };
+  void pull_rows(size_t l, int y0, int y1);  // levels_[l] from levels_[l - 1]
+  void push_rows(size_t l, int y0, int y1);  // levels_[l] from levels_[l + 1]
+  std::vector<Level> levels_;
+};
+
+// The whole reconstruction on the calling thread; returns the full buffer.
 std::vector<float> pull_push(const std::vector<float>& value, const std::vector<float>& weight, int width,
                              int height);
 

@@ -40,6 +40,11 @@ void ShadeBuffers::clear(size_t pixels) {
   weights.assign(pixels, glm::vec2(0.0f));
 }
 
+void PullPushPass::execute(VBuffer& v, int width, int height, const TileRunner& run, const FrameToken& token) {
+  pyramid_.run(v.v, v.weight, width, height,
+               [&](int rows, const std::function<void(int, int)>& f) { run.for_each(rows, f, token); });
+}
+
 void build_hierarchy(ShadowMapHierarchy& h, bool levels, const TileRunner& run, const FrameToken& token) {
   // The buffers live on from map to map (a 2048^2 HSM is 43 MB): sized
   // once, then filled in place, row bands in parallel.

@@ -5,6 +5,7 @@
 // (core/soft_visibility.h, core/screen_selection.h, core/pull_push.h,
 // core/lighting.h); the GPU passes are in native/render/.
 #include "core/frame_control.h"
+#include "core/pull_push.h"
 #include "core/screen_selection.h"
 #include "core/shadow_fit.h"
 #include "cpu/frame.h"
@@ -30,6 +31,16 @@ class DiscontinuityPass {
  private:
   std::vector<float> depth_, normal_;
   DiscontinuityBuffers buffers_;
+};
+
+// Section 5.2's pull-push (pull_push.comp) of `v`'s gaps (weight 0), each
+// level's rows in parallel, in a pyramid kept from part to part.
+class PullPushPass {
+ public:
+  void execute(VBuffer& v, int width, int height, const TileRunner& run, const FrameToken& token);
+
+ private:
+  PullPush pyramid_;
 };
 
 struct SoftInputs {

@@ -203,7 +203,7 @@ gpu::LightParams Renderer::part_params(const Frame& f, const Light& light, const
   gpu::LightParams lp = make_light_params(light, view, plan.shadowed, plan.soft ? f.map_size : s.shadow_map_size,
                                           s.bias_scale, s.contour_t, int(s.integral));
   lp.adaptive = glm::vec4(s.light_adaptive ? s.kernel_threshold : 0.0f, s.blend_width,
-                          f.screen_adaptive ? s.s_min : 0.0f, float(s.pattern_size));
+                          f.screen_adaptive ? s.s_min / f.part_scale : 0.0f, float(s.pattern_size));
   glNamedBufferSubData(light_ubo_.id(), 0, sizeof(lp), &lp);
   return lp;
 }
@@ -315,6 +315,7 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
     // light, each with its own shadow map, for less of the single light
     // sample approximation (the baselines keep one map per light).
     std::vector<Light> parts{light};
+    f.part_scale = 1.0f;
     // The plain area integral measures the light as a whole, so only the
     // irradiance-weighted one (whose parts add up) splits.
     if (s.light_split != 1 && (s.method == Method::Ssm || s.method == Method::Adaptive) &&
@@ -326,6 +327,11 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
         parts_n = automatic_split(light, fr, scene);
       }
       parts = split_area_light(light, parts_n.x, parts_n.y);
+      // Section 5.2 samples each part at the whole light's spacing: the
+      // parts add up to the light's visibility, whose penumbra is the
+      // light's, n times a part's. A part's own s_obj would sample the sum
+      // n times more densely than it varies.
+      f.part_scale = float(std::max(parts_n.x, parts_n.y));
     }
     const bool split = parts.size() > 1;
     if (split && f.cpu) {

@@ -186,6 +186,7 @@ class Renderer {
   cpu::VBuffer v_cpu_;
   cpu::ShadeBuffers shade_cpu_, light_shade_cpu_;
   cpu::DiscontinuityPass discontinuity_cpu_;
+  cpu::PullPushPass pull_push_cpu_;
 };
 
 }  // namespace assm::render

@@ -1,7 +1,6 @@
 // One light part's visibility with the CPU backend: GL rasterises each
 // shadow map, which is read back once; every per-pixel stage runs on the
 // CPU's cores (native/cpu/passes.h).
-#include "core/pull_push.h"
 #include "core/shadow_fit.h"
 #include "cpu/passes.h"
 #include "render/light_params.h"
@@ -63,7 +62,7 @@ gpu::LightParams Renderer::cpu_part(Frame& f, const Light& light, size_t li) {
   }
   if (plan.soft && f.screen_adaptive && gaps > 0) {  // nothing skipped: nothing to fill
     TimedStage t(timers_, "pull_push");
-    v_cpu_.v = pull_push(v_cpu_.v, v_cpu_.weight, f.w, f.h);
+    pull_push_cpu_.execute(v_cpu_, f.w, f.h, run, f.token);
   }
   if (!v_cpu_.debug.empty()) {
     r.debug.resize(4 * n);

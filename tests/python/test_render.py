@@ -308,6 +308,34 @@ def uv_sphere(centre, radius, segments=32, rings=16):
     return np.array(pts, np.float32) + np.array(centre, np.float32), np.array(tris, np.uint32)
 
 
+def test_split_light_parts_are_sampled_at_the_whole_lights_spacing(native, context):
+    """Sections 5.2 and 8: a split light's parts add up to the light's
+    visibility, whose penumbra is the whole light's. Each part is sampled at
+    the whole light's screen spacing, so a 2x2 or 3x3 split computes about
+    the same share of its penumbra pixels as the unsplit light (a part's own,
+    n times smaller, penumbra would sample n^2 times more densely), and the
+    reconstruction stays close to computing every pixel."""
+    s = native.Scene()
+    p, t = plane(size=12.0)
+    s.add_instance(s.add_mesh(p, t), np.eye(4))
+    p2, t2 = uv_sphere((0.3, 0.0, 1.0), 0.5)
+    s.add_instance(s.add_mesh(p2, t2), np.eye(4), camera_visible=False)
+    s.add_light("AREA", translation(0, 0, 3.0), power=100.0, size=3.0, name="Big")
+    view, proj = look_down(extent=6.0, height=3.0)
+    cam = native.Camera(view, proj, 160, 160)
+    share = {}
+    for split in (1, 2, 3):
+        kw = dict(method="ADAPTIVE", shadow_map_size=512, light_split=split)
+        on, off = context.render(s, cam, **kw), context.render(s, cam, screen_adaptive=False, **kw)
+        assert on["stats"]["counters"]["light_parts"] == split * split
+        share[split] = on["stats"]["counters"]["computed_pixels"] / off["stats"]["counters"]["computed_pixels"]
+        d = on["visibility"] - off["visibility"]
+        assert float(np.sqrt(np.mean(d ** 2))) < 0.01, split
+    assert share[1] < 0.2, "the selection should thin this wide penumbra out"
+    for split in (2, 3):
+        assert share[split] < 1.5 * share[1], share
+
+
 def test_light_split_removes_the_single_sample_bias(native, context):
     """Paper section 8: a sphere close under a large light. One shadow map sees
     the silhouette from the light's centre only, so SSM is too light around
