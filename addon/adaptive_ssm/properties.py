@@ -56,7 +56,7 @@ class AdaptiveSSMSettings(bpy.types.PropertyGroup):
     light_split: bpy.props.EnumProperty(
         name="Light Split", default="0",
         items=[("0", "Automatic", "Split where a light is large against its distance to the nearest occluder "
-                "(each part at most 1 radian seen from it)"),
+                "(each part at most 1 radian seen from it, up to 3x3)"),
                ("1", "Off", "One shadow map per light"),
                ("2", "2x2", "Four parts per light"), ("3", "3x3", "Nine parts per light"),
                ("4", "4x4", "Sixteen parts per light")],

@@ -48,7 +48,7 @@ glm::ivec2 automatic_split(const Light& light, const ShadowFrustum& f, const Sce
   if (!(z < f.z_far)) return {1, 1};  // nothing in front of the light
   const glm::vec2 e = area_light_extent(light);
   const auto parts = [&](float side) {
-    return std::clamp(int(std::ceil(side / (kSplitAngle * std::max(z, f.z_near)) - 1e-4f)), 1, kMaxLightSplit);
+    return std::clamp(int(std::ceil(side / (kSplitAngle * std::max(z, f.z_near)) - 1e-4f)), 1, kMaxAutomaticSplit);
   };
   return {parts(e.x), parts(e.y)};
 }

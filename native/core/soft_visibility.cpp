@@ -170,11 +170,6 @@ glm::ivec2 block_texel(int i, int j, int k) { return {i + ((k == 1 || k == 2) ? 
 
 }  // namespace
 
-float ShadowMapData::at(int i, int j) const {
-  if (i < 0 || j < 0 || i >= resolution || j >= resolution) return kInf;
-  return depth[size_t(j) * size_t(resolution) + size_t(i)];
-}
-
 glm::dvec3 ShadowMapData::sample_position(int i, int j, double z) const {
   const double x = (i + 0.5) / resolution * 2.0 - 1.0, y = (j + 0.5) / resolution * 2.0 - 1.0;
   const double s = orthographic ? 1.0 : z;
@@ -184,12 +179,6 @@ glm::dvec3 ShadowMapData::sample_position(int i, int j, double z) const {
 glm::dvec2 ShadowMapData::image_coordinates(const glm::dvec3& p) const {
   const double z = orthographic ? 1.0 : -p.z;
   return {(p.x / (tan_half * z) + 1.0) * 0.5 * resolution, (p.y / (tan_half * z) + 1.0) * 0.5 * resolution};
-}
-
-glm::vec2 Hsm::at(int l, int i, int j) const {
-  const int n = size[size_t(l)];
-  if (i < 0 || j < 0 || i >= n || j >= n) return {kInf, kInf};
-  return level[size_t(l)][size_t(j) * size_t(n) + size_t(i)];
 }
 
 Hsm allocate_hsm(const ShadowMapData& sm) {

@@ -15,6 +15,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <limits>
 #include <vector>
 
 namespace assm {
@@ -24,7 +25,11 @@ struct ShadowMapData {
   float tan_half = 1.0f;     // perspective frustum: tan of its half angle; orthographic: half width
   bool orthographic = false; // a sun's map
   std::vector<float> depth;  // resolution^2, +inf where nothing was seen
-  float at(int i, int j) const;  // +inf outside the map
+  float at(int i, int j) const {  // +inf outside the map (inline: the visibility loops' read)
+    if (unsigned(i) >= unsigned(resolution) || unsigned(j) >= unsigned(resolution))
+      return std::numeric_limits<float>::infinity();
+    return depth[size_t(j) * size_t(resolution) + size_t(i)];
+  }
   glm::dvec3 sample_position(int i, int j, double z) const;  // light space
   glm::dvec2 image_coordinates(const glm::dvec3& p) const;   // texel units
 };
@@ -34,7 +39,11 @@ struct ShadowMapData {
 struct Hsm {
   std::vector<int> size;  // texels per side of each level
   std::vector<std::vector<glm::vec2>> level;  // (min, max)
-  glm::vec2 at(int l, int i, int j) const;    // (+inf, +inf) outside
+  glm::vec2 at(int l, int i, int j) const {  // (+inf, +inf) outside
+    const int n = size[size_t(l)];
+    if (unsigned(i) >= unsigned(n) || unsigned(j) >= unsigned(n)) return glm::vec2(std::numeric_limits<float>::infinity());
+    return level[size_t(l)][size_t(j) * size_t(n) + size_t(i)];
+  }
   int top() const { return int(size.size()) - 1; }
 };
 Hsm build_hsm(const ShadowMapData& sm);

@@ -76,10 +76,14 @@ TEST(LightSplitTest, AutomaticSplitFollowsTheNearestOccluder) {
   ShadowFrustum f = fit_shadow_frustum(l, s.bounds());
   // Only the floor, 2.8 m away: 3 / 2.8 rad, two parts per axis.
   EXPECT_EQ(automatic_split(l, f, s), glm::ivec2(2, 2));
-  // An occluder 0.9 m under the light: 3 / 0.9 = 3.3 rad, four parts.
+  // An occluder 1.2 m under the light: 3 / 1.2 = 2.5 rad, three parts.
+  s.add_instance({.mesh = s.add_mesh(square_mesh(0.5f, 1.6f))});
+  f = fit_shadow_frustum(l, s.bounds());
+  EXPECT_EQ(automatic_split(l, f, s), glm::ivec2(3, 3));
+  // One 0.9 m under it: 3 / 0.9 = 3.3 rad would take four, held at three.
   s.add_instance({.mesh = s.add_mesh(square_mesh(0.5f, 1.9f))});
   f = fit_shadow_frustum(l, s.bounds());
-  EXPECT_EQ(automatic_split(l, f, s), glm::ivec2(4, 4));
+  EXPECT_EQ(automatic_split(l, f, s), glm::ivec2(kMaxAutomaticSplit, kMaxAutomaticSplit));
   // A small light needs none.
   l.size = 0.5f;
   EXPECT_EQ(automatic_split(l, fit_shadow_frustum(l, s.bounds()), s), glm::ivec2(1, 1));
