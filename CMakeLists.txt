@@ -118,6 +118,7 @@ add_library(assm_gl STATIC
   native/render/renderer.cpp
   native/render/renderer_gpu.cpp
   native/render/renderer_cpu.cpp
+  native/render/renderer_light.cpp
   native/render/device.cpp
   native/render/driver_workarounds.cpp
   ${ASSM_EMBEDDED})

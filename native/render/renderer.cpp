@@ -160,72 +160,6 @@ gpu::FrameParams frame_params(const Camera& camera) {
   return frame;
 }
 
-std::vector<ShadowFrustum> Renderer::part_views(Frame& f, const Light& light, bool reference) {
-  const PartPlan p = plan_part(f.s, f.soft, light);
-  std::vector<ShadowFrustum> views = p.shadowed ? shadow_views(light, f.bounds, &f.camera) : std::vector<ShadowFrustum>{};
-  if (f.s.method == Method::Reference && has_soft_shadows(light) && !p.reference)
-    f.r.warnings.push_back("light '" + light.name + "': REFERENCE renders area lights only; ADAPTIVE used");
-  if (p.shadowed && light.type == LightType::Sun && light.angle > kMaxSunAngle)
-    f.r.warnings.push_back("sun '" + light.name + "': its angle of " +
-                           std::to_string(int(std::lround(light.angle * 180.0 / M_PI))) +
-                           " degrees is wider than a shadow map can represent; its shadows are those of a " +
-                           std::to_string(int(std::lround(kMaxSunAngle * 180.0 / M_PI))) + " degree sun");
-  if (reference || views.size() != 1 || views[0].cube_face >= 0) return views;  // REFERENCE: per sample
-  const ShadowFrustum scene_fit = views[0];
-  float receivers_tan = views[0].orthographic ? 0.0f : bounds_tan(views[0], f.bounds);
-  if (f.s.fit_to_view) {
-    TimedStage t(timers_, "fit");
-    const ReceiverWindow window = receiver_window(f, views[0]);
-    receivers_tan = window.widest();
-    const float before = views[0].half_extent;
-    views[0] = fit_to_receivers(views[0], window, f.scene, p.soft ? occluder_extent(light) : glm::vec2(0.0f));
-    f.fit_ratio_sum += double(views[0].half_extent / before);
-    ++f.fitted_maps;
-  }
-  // Maps that follow the camera (fitted ones, the sun's) snapped to a
-  // ladder and to whole texels, so they hold still as it moves.
-  views[0] = stabilise(views[0], fit_shadow_frustum(light, f.bounds), p.soft ? f.map_size : f.s.shadow_map_size);
-  add_rim_view(views, scene_fit, light, receivers_tan);
-  const bool reaches_beyond = light.type == LightType::Area ||
-                              (light.type == LightType::Spot && std::tan(0.5f * light.spot_size) > ASSM_RIM_SHADOW_TAN);
-  if (reaches_beyond && receivers_tan > float(ASSM_RIM_SHADOW_TAN)) {
-    const std::string note = "light '" + light.name + "': receivers more than 86 degrees off its axis (or off a " +
-                             "part's) are beyond its shadow maps and left unlit; a smaller light or more parts " +
-                             "(light_split) reach them";
-    if (std::find(f.r.warnings.begin(), f.r.warnings.end(), note) == f.r.warnings.end()) f.r.warnings.push_back(note);
-  }
-  return views;
-}
-
-gpu::LightParams Renderer::part_params(const Frame& f, const Light& light, const ShadowFrustum& view) {
-  const RenderSettings& s = f.s;
-  const PartPlan plan = plan_part(s, f.soft, light);
-  gpu::LightParams lp = make_light_params(light, view, plan.shadowed, plan.soft ? f.map_size : s.shadow_map_size,
-                                          s.bias_scale, s.contour_t, int(s.integral));
-  lp.adaptive = glm::vec4(s.light_adaptive ? s.kernel_threshold : 0.0f, s.blend_width,
-                          f.screen_adaptive ? s.s_min / f.part_scale : 0.0f, float(s.pattern_size));
-  glNamedBufferSubData(light_ubo_.id(), 0, sizeof(lp), &lp);
-  return lp;
-}
-
-gpu::LightParams Renderer::reference_part(Frame& f, const Light& light, const ShadowFrustum& centre) {
-  // Per sample one rasterised map and one depth test per pixel: llvmpipe
-  // does that as fast as the CPU would, so REFERENCE stays on GL.
-  const RenderSettings& s = f.s;
-  part_params(f, light, centre);
-  if (!reference_) reference_ = std::make_unique<ReferencePass>();
-  {
-    TimedStage t(timers_, "visibility");
-    reference_->execute(f.scene, gpu_scene_, light, f.bounds, gbuffer_.position(), gbuffer_.normal(),
-                        light_ubo_.id(),
-                        {s.light_samples, s.shadow_map_size, s.bias_scale, int(s.integral), s.fit_to_view}, f.token);
-    if (f.cpu) read_texture(reference_->v_buffer(), GL_RED, 1, v_cpu_.v);
-  }
-  v_gl_ = &reference_->v_buffer();
-  f.shadow_maps += uint32_t(s.light_samples);
-  return part_params(f, light, centre);  // the centre's again, for shading
-}
-
 void Renderer::read_gbuffer(const Frame& f) {
   TimedStage t(timers_, "readback_gbuffer");
   g_.width = f.w;
@@ -245,19 +179,43 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
   timers_.set_wall_times(s.stage_times);
 
   RenderResult r;
-  r.width = camera.width;
-  r.height = camera.height;
   Frame f(scene, camera, s, r, token);
-  f.w = int(camera.width);
-  f.h = int(camera.height);
+  begin_frame(f);
+  upload_scene(f);
+  gbuffer(f);
+  for (size_t li = 0; li < scene.lights().size(); ++li) light(f, li);
+  finish(f);
+  token.set_step(1.0, 1.0);
+  return r;
+}
+
+void Renderer::begin_frame(Frame& f) {
+  const RenderSettings& s = f.s;
+  RenderResult& r = f.r;
+  r.width = f.camera.width;
+  r.height = f.camera.height;
+  f.w = int(f.camera.width);
+  f.h = int(f.camera.height);
   f.cpu = s.device == Backend::Cpu || (s.device == Backend::Auto && software_gl_);
   r.backend = f.cpu ? Backend::Cpu : Backend::Gpu;
   if (f.cpu) r.counters["threads"] = runner(s.threads).threads();
-  if (scene.instances().empty()) r.warnings.push_back("the scene is empty: rendering black");
-  if (scene.lights().empty()) r.warnings.push_back("the scene has no lights: rendering black");
+  if (f.scene.instances().empty()) r.warnings.push_back("the scene is empty: rendering black");
+  if (f.scene.lights().empty()) r.warnings.push_back("the scene has no lights: rendering black");
+  f.bounds = f.scene.bounds();
+  f.soft = s.method == Method::Ssm || s.method == Method::Gbp06 || s.method == Method::Pcss ||
+           s.method == Method::Adaptive;
+  f.screen_adaptive = s.method == Method::Adaptive && s.screen_adaptive;
+  // Soft methods need a power-of-two map for the HSM's mip chain.
+  f.map_size = f.soft ? int(std::bit_ceil(unsigned(s.shadow_map_size))) : s.shadow_map_size;
+  if (f.map_size != s.shadow_map_size)
+    r.warnings.push_back("shadow map size rounded up to " + std::to_string(f.map_size) + " for the HSM");
+  if (f.map_size > max_texture_size_) throw std::invalid_argument("shadow map too large for this GL");
+}
 
+void Renderer::upload_scene(Frame& f) {
+  RenderResult& r = f.r;
   const auto t0 = std::chrono::steady_clock::now();
-  const SyncStats sync = gpu_scene_.sync(scene);
+  const SyncStats sync = gpu_scene_.sync(f.scene);
   check_gl("scene upload");
   r.counters["upload_ms"] =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -267,129 +225,37 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, const Re
   r.counters["triangles"] = double(gpu_scene_.triangle_count());
   if (sync.degenerate_skipped)
     r.warnings.push_back(std::to_string(sync.degenerate_skipped) + " degenerate triangles skipped");
+}
 
-  gpu::FrameParams frame = frame_params(camera);
-  frame.size.z = uint32_t(scene.lights().size());
-  frame.size.w = uint32_t(s.method);
+void Renderer::gbuffer(Frame& f) {
+  gpu::FrameParams frame = frame_params(f.camera);
+  frame.size.z = uint32_t(f.scene.lights().size());
+  frame.size.w = uint32_t(f.s.method);
   glNamedBufferSubData(frame_ubo_.id(), 0, sizeof(frame), &frame);
   glBindBufferBase(GL_UNIFORM_BUFFER, ASSM_UBO_FRAME, frame_ubo_.id());
   glBindBufferBase(GL_UNIFORM_BUFFER, ASSM_UBO_LIGHT, light_ubo_.id());
   frame_params_ = frame;
-
   {
     TimedStage t(timers_, "gbuffer");
-    gbuffer_.execute(scene, gpu_scene_, f.w, f.h);
+    gbuffer_.execute(f.scene, gpu_scene_, f.w, f.h);
   }
   check_gl("the G-buffer pass");
-  f.screen_adaptive = s.method == Method::Adaptive && s.screen_adaptive;
-  const size_t n = size_t(f.w) * size_t(f.h);
+  const int radius = f.s.pattern_size;
   if (f.cpu) {
     read_gbuffer(f);
-    shade_cpu_.clear(n);
+    shade_cpu_.clear(g_.pixels());
     if (f.screen_adaptive) {
       TimedStage t(timers_, "discontinuity");
-      f.discontinuity_cpu = &discontinuity_cpu_.execute(g_, camera.view, s.pattern_size, *runner_, token);
+      f.discontinuity_cpu = &discontinuity_cpu_.execute(g_, f.camera.view, radius, *runner_, f.token);
     }
   } else {
     shade_.clear(f.w, f.h);
     if (f.screen_adaptive) {
       TimedStage t(timers_, "discontinuity");
-      discontinuity_.execute(gbuffer_.position(), gbuffer_.normal(), s.pattern_size);
+      discontinuity_.execute(gbuffer_.position(), gbuffer_.normal(), radius);
     }
     f.discontinuity = f.screen_adaptive ? &discontinuity_.discontinuity() : &no_discontinuity_;
   }
-
-  f.bounds = scene.bounds();
-  f.soft = s.method == Method::Ssm || s.method == Method::Gbp06 || s.method == Method::Pcss ||
-           s.method == Method::Adaptive;
-  // Soft methods need a power-of-two map for the HSM's mip chain.
-  f.map_size = f.soft ? int(std::bit_ceil(unsigned(s.shadow_map_size))) : s.shadow_map_size;
-  if (f.map_size != s.shadow_map_size)
-    r.warnings.push_back("shadow map size rounded up to " + std::to_string(f.map_size) + " for the HSM");
-  if (f.map_size > max_texture_size_) throw std::invalid_argument("shadow map too large for this GL");
-
-  const size_t lights = scene.lights().size();
-  for (size_t li = 0; li < lights; ++li) {
-    const Light& light = scene.lights()[li];
-    // Section 8: the paper's visibility from several smaller parts of a large
-    // light, each with its own shadow map, for less of the single light
-    // sample approximation (the baselines keep one map per light).
-    std::vector<Light> parts{light};
-    f.part_scale = 1.0f;
-    // The plain area integral measures the light as a whole, so only the
-    // irradiance-weighted one (whose parts add up) splits.
-    if (s.light_split != 1 && (s.method == Method::Ssm || s.method == Method::Adaptive) &&
-        s.integral == Integral::Weighted && light.cast_shadow && can_split(light)) {
-      glm::ivec2 parts_n(s.light_split);
-      if (s.light_split == 0) {
-        ShadowFrustum fr = fit_shadow_frustum(light, f.bounds, &camera);
-        if (s.fit_to_view && fr.valid) fr = fit_to_receivers(fr, receiver_window(f, fr), scene, occluder_extent(light));
-        parts_n = automatic_split(light, fr, scene);
-      }
-      parts = split_area_light(light, parts_n.x, parts_n.y);
-      // Section 5.2 samples each part at the whole light's spacing: the
-      // parts add up to the light's visibility, whose penumbra is the
-      // light's, n times a part's. A part's own s_obj would sample the sum
-      // n times more densely than it varies.
-      f.part_scale = float(std::max(parts_n.x, parts_n.y));
-    }
-    const bool split = parts.size() > 1;
-    if (split && f.cpu) {
-      // The whole light unshadowed; each part then takes its occlusion away
-      // (cpu::shade_occlusion).
-      light_shade_cpu_.clear(n);
-      TimedStage t(timers_, "shade");
-      v_cpu_.clear(n, false);
-      cpu::shade(g_, make_light_params(light, ShadowFrustum{}, false, f.map_size, s.bias_scale), v_cpu_.v,
-                 shade_cpu_, &light_shade_cpu_, *runner_, token);
-    } else if (split) {
-      light_shade_.clear(f.w, f.h);
-    }
-    for (size_t pi = 0; pi < parts.size(); ++pi) {
-      token.set_step((double(li) + double(pi) / double(parts.size())) / double(lights),
-                     (double(li) + double(pi + 1) / double(parts.size())) / double(lights));
-      const gpu::LightParams shading = f.cpu ? cpu_part(f, parts[pi], li) : gpu_part(f, parts[pi], li);
-      token.check();
-      compose(f, shading, split);
-    }
-    r.counters["light_parts"] += double(parts.size());
-    r.light_names.push_back(light.name);
-    std::vector<float>& v = r.light_visibility.emplace_back();
-    if (split) {
-      // The parts' shadowed over unshadowed irradiance, as the Visibility pass.
-      std::vector<glm::vec2> gpu_weights;
-      if (!f.cpu) read_texture(light_shade_.weights(), GL_RG, 2, gpu_weights);
-      const std::vector<glm::vec2>& weights = f.cpu ? light_shade_cpu_.weights : gpu_weights;
-      v.resize(weights.size());
-      for (size_t i = 0; i < v.size(); ++i)
-        v[i] = weights[i].y > 0.0f ? std::min(weights[i].x / weights[i].y, 1.0f) : 1.0f;
-    } else if (f.cpu) {
-      v = v_cpu_.v;
-    } else {
-      read_texture(*v_gl_, GL_RED, 1, v);
-    }
-    flip_rows(v, size_t(f.w), size_t(f.h), 1);
-    check_gl("the light passes");
-  }
-  r.counters["shadow_maps"] = f.shadow_maps;
-  // How much of each fitted map's width the receivers kept (1: none cut).
-  r.counters["fitted_maps"] = f.fitted_maps;
-  if (f.fitted_maps) r.counters["fit_ratio"] = f.fit_ratio_sum / f.fitted_maps;
-  r.counters["lights"] = double(lights);
-  finish(f);
-  token.set_step(1.0, 1.0);
-  return r;
-}
-
-void Renderer::compose(Frame& f, const gpu::LightParams& shading, bool split) {
-  TimedStage t(timers_, "shade");
-  if (f.cpu) {
-    if (split) cpu::shade_occlusion(g_, shading, v_cpu_.v, shade_cpu_, light_shade_cpu_, *runner_, f.token);
-    else cpu::shade(g_, shading, v_cpu_.v, shade_cpu_, nullptr, *runner_, f.token);
-    return;
-  }
-  shade_.accumulate(gbuffer_.position(), gbuffer_.normal(), gbuffer_.albedo(), *v_gl_);
-  if (split) light_shade_.accumulate(gbuffer_.position(), gbuffer_.normal(), gbuffer_.albedo(), *v_gl_);
 }
 
 void Renderer::finish(Frame& f) {
@@ -439,6 +305,11 @@ void Renderer::finish(Frame& f) {
   if (s.want_normal) flip_rows(r.normal, size_t(f.w), size_t(f.h), 3);
   if (s.want_position) flip_rows(r.position, size_t(f.w), size_t(f.h), 3);
   if (s.want_debug && r.debug.empty()) r.debug.assign(n * 4, 0.0f);
+  r.counters["shadow_maps"] = f.shadow_maps;
+  // How much of each fitted map's width the receivers kept (1: none cut).
+  r.counters["fitted_maps"] = f.fitted_maps;
+  if (f.fitted_maps) r.counters["fit_ratio"] = f.fit_ratio_sum / f.fitted_maps;
+  r.counters["lights"] = double(f.scene.lights().size());
   r.counters["pixels"] = double(n);
   r.counters["covered_pixels"] = double(covered);
   r.counters["readback_ms"] =

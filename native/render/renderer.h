@@ -135,22 +135,54 @@ class Renderer {
 
  private:
   struct Frame;
-  // One light part's visibility, by technique: the GL compute passes or the
-  // CPU backend. Each ends with the part's visibility in its backend's
-  // v-buffer (v_gl_ or v_cpu_) and the part's shading parameters returned.
-  gpu::LightParams gpu_part(Frame& f, const Light& light, size_t li);
-  gpu::LightParams cpu_part(Frame& f, const Light& light, size_t li);
+  struct Part;
+
+  // The frame's stages, in order (render() calls them). Each reads and
+  // writes the Frame and the passes' buffers named in its comment.
+  void begin_frame(Frame& f);    // settings resolved: backend, map size, method kind
+  void upload_scene(Frame& f);   // scene -> gpu_scene_
+  void gbuffer(Frame& f);        // gpu_scene_ -> G-buffer (g_ on the CPU), section 5.2's discontinuity buffer
+  void light(Frame& f, size_t li);  // one light: its parts' visibility and shading, its Visibility pass
+  void finish(Frame& f);         // shading sums and G-buffer -> RenderResult
+
+  // Section 8: the parts of light li (the light itself unless it splits).
+  std::vector<Light> light_parts(Frame& f, const Light& light);
+  // A split light's own shading sums: cleared, and on the CPU the whole
+  // light's unshadowed shading added (cpu::shade_occlusion takes parts away).
+  void begin_split(Frame& f, const Light& light);
+  // The part's visibility -> shade sums (and the split light's own).
+  void compose(Frame& f, const gpu::LightParams& shading, bool split);
+  // The light's Visibility pass, from its part or its split sums.
+  void light_visibility(Frame& f, bool split);
+
+  // One light part's visibility: one technique per kind of part and
+  // backend (kTechniques in renderer.cpp). Each leaves the part's
+  // visibility in its backend's v-buffer (v_gl_ or v_cpu_.v) and returns
+  // the part's shading parameters. A new method adds a technique, not a
+  // flag here.
+  using Technique = gpu::LightParams (Renderer::*)(Frame& f, const Part& part);
+  gpu::LightParams unshadowed_gpu(Frame& f, const Part& part);
+  gpu::LightParams unshadowed_cpu(Frame& f, const Part& part);
+  gpu::LightParams hard_gpu(Frame& f, const Part& part);
+  gpu::LightParams hard_cpu(Frame& f, const Part& part);
+  gpu::LightParams soft_gpu(Frame& f, const Part& part);
+  gpu::LightParams soft_cpu(Frame& f, const Part& part);
+  gpu::LightParams reference(Frame& f, const Part& part);  // GL on both backends
+
+  // Per view of a part: its LightParams (also in the light UBO), its shadow
+  // map rasterised, then per_map(params, map, view index); the first map of
+  // capture_light kept for tests.
+  template <class PerMap>
+  gpu::LightParams for_each_map(Frame& f, const Part& part, int map_size, PerMap&& per_map);
+  // The CPU backend's copy of the map just rasterised.
+  void read_map(Frame& f, const gpu::LightParams& lp, int map_size);
+
   std::vector<ShadowFrustum> part_views(Frame& f, const Light& light, bool reference);
   // The part's LightParams for one view, also written to the light UBO
   // (the GL passes, the shadow-map pass included, read it there).
   gpu::LightParams part_params(const Frame& f, const Light& light, const ShadowFrustum& view);
-  // REFERENCE's hard shadow maps over an area light (GL on both backends);
-  // returns the centre's parameters, for shading.
-  gpu::LightParams reference_part(Frame& f, const Light& light, const ShadowFrustum& centre);
   ReceiverWindow receiver_window(const Frame& f, const ShadowFrustum& view);
   void read_gbuffer(const Frame& f);
-  void compose(Frame& f, const gpu::LightParams& shading, bool split);
-  void finish(Frame& f);
   const cpu::TileRunner& runner(int threads);
 
   void check_limits(const Camera& camera, const RenderSettings& settings) const;

@@ -1,7 +1,6 @@
-// One light part's visibility with the CPU backend: GL rasterises each
-// shadow map, which is read back once; every per-pixel stage runs on the
-// CPU's cores (native/cpu/passes.h).
-#include "core/shadow_fit.h"
+// The visibility techniques of the CPU backend: GL rasterises each shadow
+// map, which is read back once; every per-pixel stage runs on the CPU's
+// cores (native/cpu/passes.h).
 #include "cpu/passes.h"
 #include "render/light_params.h"
 #include "render/renderer.h"
@@ -9,60 +8,57 @@
 
 namespace assm::render {
 
-gpu::LightParams Renderer::cpu_part(Frame& f, const Light& light, size_t li) {
-  const RenderSettings& s = f.s;
+void Renderer::read_map(Frame& f, const gpu::LightParams& lp, int map_size) {
+  TimedStage t(timers_, "readback_map");
+  map_.map.resolution = map_size;
+  map_.map.tan_half = lp.soft.w;
+  map_.map.orthographic = lp.shadow.y > 0.0f;
+  read_texture(shadow_map_.shadow_map(), GL_RED, 1, map_.map.depth);
+  check_gl("the shadow-map read-back");
+  f.token.check();
+}
+
+gpu::LightParams Renderer::unshadowed_cpu(Frame& f, const Part& part) {
+  v_cpu_.clear(g_.pixels(), false);  // visibility 1
+  return part_params(f, part.light, ShadowFrustum{});
+}
+
+// Hard shadows: one depth test per pixel.
+gpu::LightParams Renderer::hard_cpu(Frame& f, const Part& part) {
+  v_cpu_.clear(g_.pixels(), false);
+  const int size = f.s.shadow_map_size;
+  return for_each_map(f, part, size, [&](const gpu::LightParams& lp, const gl::Texture2D&, size_t) {
+    read_map(f, lp, size);
+    TimedStage t(timers_, "visibility");
+    cpu::hard_visibility(g_, lp, &map_.map, v_cpu_.v, *runner_, f.token);
+  });
+}
+
+// The soft methods: the HSM (section 3), then per pixel classification,
+// section 5.2's selection and the visibility (sections 4 and 5.1) in one
+// pass over work-stealing tiles, and the pull-push of the gaps.
+gpu::LightParams Renderer::soft_cpu(Frame& f, const Part& part) {
   RenderResult& r = f.r;
-  const cpu::TileRunner& run = *runner_;
   const size_t n = g_.pixels();
-  const PartPlan plan = plan_part(s, f.soft, light);
-  const std::vector<ShadowFrustum> views = part_views(f, light, plan.reference);
-  gpu::LightParams lp{};
-  v_cpu_.clear(n, plan.soft && s.want_debug && r.debug.empty());
-  if (views.empty()) return part_params(f, light, ShadowFrustum{});  // unshadowed: visibility 1
-  if (plan.reference) return reference_part(f, light, views[0]);
+  v_cpu_.clear(n, f.s.want_debug && r.debug.empty());
   uint64_t gaps = 0;
-  for (size_t vi = 0; vi < views.size(); ++vi) {
-    lp = part_params(f, light, views[vi]);
-    const int size = plan.soft ? f.map_size : s.shadow_map_size;
+  const gpu::LightParams lp = for_each_map(f, part, f.map_size, [&](const gpu::LightParams& view_lp,
+                                                                    const gl::Texture2D&, size_t) {
+    read_map(f, view_lp, f.map_size);
     {
-      TimedStage t(timers_, "shadow_map");
-      shadow_map_.execute(f.scene, gpu_scene_, size);
-      ++f.shadow_maps;
+      TimedStage t(timers_, "hsm");
+      cpu::build_hierarchy(map_, part.plan.method == Method::Adaptive, *runner_, f.token);
     }
-    {
-      TimedStage t(timers_, "readback_map");
-      map_.map.resolution = size;
-      map_.map.tan_half = lp.soft.w;
-      map_.map.orthographic = lp.shadow.y > 0.0f;
-      read_texture(shadow_map_.shadow_map(), GL_RED, 1, map_.map.depth);
-      check_gl("the shadow-map read-back");
-    }
-    f.token.check();
-    if (plan.soft) {
-      {
-        TimedStage t(timers_, "hsm");
-        cpu::build_hierarchy(map_, plan.method == Method::Adaptive, run, f.token);
-      }
-      TimedStage t(timers_, "visibility");
-      const cpu::SoftInputs in{int(plan.method), &frame_params_, &lp, &map_,
-                               f.discontinuity_cpu};
-      const cpu::SoftCounts c = cpu::soft_visibility(g_, in, v_cpu_, run, f.token);
-      r.counters["computed_pixels"] += double(c.computed);
-      r.counters["skipped_pixels"] += double(c.gaps);
-      gaps += c.gaps;
-    } else {
-      TimedStage t(timers_, "visibility");
-      cpu::hard_visibility(g_, lp, &map_.map, v_cpu_.v, run, f.token);
-    }
-    if (int(li) == s.capture_light && vi == 0 && r.captured.resolution == 0) {
-      r.captured.params = lp;
-      r.captured.resolution = size;
-      r.captured.shadow_map = map_.map.depth;
-    }
-  }
-  if (plan.soft && f.screen_adaptive && gaps > 0) {  // nothing skipped: nothing to fill
+    TimedStage t(timers_, "visibility");
+    const cpu::SoftInputs in{int(part.plan.method), &frame_params_, &view_lp, &map_, f.discontinuity_cpu};
+    const cpu::SoftCounts c = cpu::soft_visibility(g_, in, v_cpu_, *runner_, f.token);
+    r.counters["computed_pixels"] += double(c.computed);
+    r.counters["skipped_pixels"] += double(c.gaps);
+    gaps += c.gaps;
+  });
+  if (f.screen_adaptive && gaps > 0) {  // nothing skipped: nothing to fill
     TimedStage t(timers_, "pull_push");
-    pull_push_cpu_.execute(v_cpu_, f.w, f.h, run, f.token);
+    pull_push_cpu_.execute(v_cpu_, f.w, f.h, *runner_, f.token);
   }
   if (!v_cpu_.debug.empty()) {
     r.debug.resize(4 * n);

@@ -2,6 +2,7 @@
 // The state of one frame that the renderer's steps share (renderer.cpp,
 // renderer_gpu.cpp, renderer_cpu.cpp): settings resolved once per frame.
 #include "render/renderer.h"
+#include "render/stage_timers.h"
 
 #include <cstdio>
 #include <stdexcept>
@@ -50,6 +51,22 @@ inline PartPlan plan_part(const RenderSettings& s, bool soft_method, const Light
   return p;
 }
 
+// The kinds of light part, each with one visibility technique per backend.
+enum class PartKind { Unshadowed, Hard, Soft, Reference };
+
+// One light part as the techniques read it.
+struct Renderer::Part {
+  const Light& light;
+  size_t li = 0;  // the scene light it is a part of
+  PartPlan plan;
+  std::vector<ShadowFrustum> views;  // one per shadow map; none: unshadowed
+  PartKind kind() const {
+    if (views.empty()) return PartKind::Unshadowed;
+    if (plan.reference) return PartKind::Reference;
+    return plan.soft ? PartKind::Soft : PartKind::Hard;
+  }
+};
+
 inline void check_gl(const char* stage) {
   const GLenum e = glGetError();
   if (e == GL_OUT_OF_MEMORY) throw std::runtime_error(std::string("the GPU ran out of memory during ") + stage);
@@ -73,6 +90,30 @@ template <class T>
 void read_texture(const gl::Texture2D& t, GLenum format, int channels, std::vector<T>& out) {
   out.resize(size_t(t.width()) * size_t(t.height()) * size_t(channels) * sizeof(float) / sizeof(T));
   glGetTextureImage(t.id(), 0, format, GL_FLOAT, GLsizei(out.size() * sizeof(T)), out.data());
+}
+
+template <class PerMap>
+gpu::LightParams Renderer::for_each_map(Frame& f, const Part& part, int map_size, PerMap&& per_map) {
+  gpu::LightParams lp{};
+  // One view per shadow map (six cube faces for a point light, a rim map
+  // beside a fitted one), each shading the receivers it owns.
+  for (size_t vi = 0; vi < part.views.size(); ++vi) {
+    lp = part_params(f, part.light, part.views[vi]);
+    {
+      TimedStage t(timers_, "shadow_map");
+      shadow_map_.execute(f.scene, gpu_scene_, map_size);
+      ++f.shadow_maps;
+    }
+    f.token.check();
+    per_map(lp, shadow_map_.shadow_map(), vi);
+    if (int(part.li) == f.s.capture_light && vi == 0 && f.r.captured.resolution == 0) {
+      f.r.captured.params = lp;
+      f.r.captured.resolution = map_size;
+      read_texture(shadow_map_.shadow_map(), GL_RED, 1, f.r.captured.shadow_map);
+    }
+    f.token.check();
+  }
+  return lp;
 }
 
 }  // namespace assm::render

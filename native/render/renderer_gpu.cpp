@@ -1,86 +1,98 @@
-// One light part's visibility with the GL compute passes.
-#include "core/shadow_fit.h"
+// The visibility techniques of the GPU backend: a light part's visibility
+// with the GL compute passes (native/render/*_pass.cpp).
 #include "render/light_params.h"
 #include "render/renderer.h"
 #include "render/renderer_frame.h"
 
 namespace assm::render {
 
-gpu::LightParams Renderer::gpu_part(Frame& f, const Light& light, size_t li) {
-  const RenderSettings& s = f.s;
-  RenderResult& r = f.r;
-  const PartPlan plan = plan_part(s, f.soft, light);
-  const std::vector<ShadowFrustum> views = part_views(f, light, plan.reference);
-  gpu::LightParams lp{};
-  if (views.empty()) {
-    lp = part_params(f, light, ShadowFrustum{});  // unshadowed: the pass writes 1 everywhere
-    TimedStage t(timers_, "visibility");
-    hard_visibility_.clear(f.w, f.h);
-    hard_visibility_.execute(gbuffer_.position(), gbuffer_.normal(), no_shadow_map_);
-    v_gl_ = &hard_visibility_.v_buffer();
-    return lp;
-  }
-  if (plan.reference) return reference_part(f, light, views[0]);
-  if (plan.soft) soft_buffers_.clear(f.w, f.h);
-  else hard_visibility_.clear(f.w, f.h);
-  uint32_t gaps = 0;
-  // One view per shadow map (six cube faces for a point light), each
-  // shading the receivers it owns.
-  for (size_t vi = 0; vi < views.size(); ++vi) {
-    lp = part_params(f, light, views[vi]);
-    {
-      TimedStage t(timers_, "shadow_map");
-      shadow_map_.execute(f.scene, gpu_scene_, plan.soft ? f.map_size : s.shadow_map_size);
-      ++f.shadow_maps;
-    }
-    const gl::Texture2D& map = shadow_map_.shadow_map();
-    if (plan.soft) {
-      {
-        TimedStage t(timers_, "hsm");
-        hsm_.execute(map);
-      }
-      {
-        TimedStage t(timers_, "selection");
-        selection_.execute(int(plan.method), gbuffer_.position(), gbuffer_.normal(), map, hsm_.hsm(),
-                           *f.discontinuity, soft_buffers_, penumbra_list_);
-      }
-      const PenumbraCounts counts = penumbra_list_.counts();
-      r.counters["packed_pixels"] += counts.packed_pixels;
-      r.counters["dense_blocks"] += counts.dense_blocks;
-      r.counters["skipped_pixels"] += counts.gaps;
-      gaps += counts.gaps;
-      f.token.check();
-      {
+gpu::LightParams Renderer::unshadowed_gpu(Frame& f, const Part& part) {
+  const gpu::LightParams lp = part_params(f, part.light, ShadowFrustum{});
+  TimedStage t(timers_, "visibility");
+  hard_visibility_.clear(f.w, f.h);
+  hard_visibility_.execute(gbuffer_.position(), gbuffer_.normal(), no_shadow_map_);  // no map: 1 everywhere
+  v_gl_ = &hard_visibility_.v_buffer();
+  return lp;
+}
+
+// Hard shadows: one depth test per pixel (hard_visibility.comp).
+gpu::LightParams Renderer::hard_gpu(Frame& f, const Part& part) {
+  hard_visibility_.clear(f.w, f.h);
+  const gpu::LightParams lp =
+      for_each_map(f, part, f.s.shadow_map_size, [&](const gpu::LightParams&, const gl::Texture2D& map, size_t) {
         TimedStage t(timers_, "visibility");
-        soft_visibility_.execute(int(plan.method), gbuffer_.position(), gbuffer_.normal(), map, hsm_.hsm(),
-                                 penumbra_list_, soft_buffers_, f.token);
-      }
-      r.counters["visibility_dispatches"] += soft_visibility_.passes();
-      if (s.want_penumbra_list && r.packed_pixels.empty() && r.dense_blocks.empty()) {
-        r.packed_pixels = penumbra_list_.packed_pixels();
-        r.dense_blocks = penumbra_list_.dense_blocks();
-      }
-    } else {
-      TimedStage t(timers_, "visibility");
-      hard_visibility_.execute(gbuffer_.position(), gbuffer_.normal(), map);
+        hard_visibility_.execute(gbuffer_.position(), gbuffer_.normal(), map);
+      });
+  v_gl_ = &hard_visibility_.v_buffer();
+  return lp;
+}
+
+// The soft methods: the HSM (section 3), then classification and section
+// 5.2's selection into the penumbra list (section 6), the visibility of the
+// listed pixels (sections 4 and 5.1), and the pull-push of the gaps.
+gpu::LightParams Renderer::soft_gpu(Frame& f, const Part& part) {
+  RenderResult& r = f.r;
+  soft_buffers_.clear(f.w, f.h);
+  uint32_t gaps = 0;
+  const int method = int(part.plan.method);
+  const gpu::LightParams lp = for_each_map(f, part, f.map_size, [&](const gpu::LightParams&, const gl::Texture2D& map,
+                                                                    size_t) {
+    {
+      TimedStage t(timers_, "hsm");
+      hsm_.execute(map);
     }
-    if (int(li) == s.capture_light && vi == 0 && r.captured.resolution == 0) {
-      r.captured.params = lp;
-      r.captured.resolution = map.width();
-      read_texture(map, GL_RED, 1, r.captured.shadow_map);
+    {
+      TimedStage t(timers_, "selection");
+      selection_.execute(method, gbuffer_.position(), gbuffer_.normal(), map, hsm_.hsm(), *f.discontinuity,
+                         soft_buffers_, penumbra_list_);
     }
+    const PenumbraCounts counts = penumbra_list_.counts();
+    r.counters["packed_pixels"] += counts.packed_pixels;
+    r.counters["dense_blocks"] += counts.dense_blocks;
+    r.counters["skipped_pixels"] += counts.gaps;
+    gaps += counts.gaps;
     f.token.check();
-  }
-  if (plan.soft && f.screen_adaptive && gaps > 0) {  // nothing skipped: nothing to fill
+    {
+      TimedStage t(timers_, "visibility");
+      soft_visibility_.execute(method, gbuffer_.position(), gbuffer_.normal(), map, hsm_.hsm(), penumbra_list_,
+                               soft_buffers_, f.token);
+    }
+    r.counters["visibility_dispatches"] += soft_visibility_.passes();
+    if (f.s.want_penumbra_list && r.packed_pixels.empty() && r.dense_blocks.empty()) {
+      r.packed_pixels = penumbra_list_.packed_pixels();
+      r.dense_blocks = penumbra_list_.dense_blocks();
+    }
+  });
+  if (f.screen_adaptive && gaps > 0) {  // nothing skipped: nothing to fill
     TimedStage t(timers_, "pull_push");
     pull_push_.execute(soft_buffers_.v_buffer, soft_buffers_.weight);
   }
-  if (plan.soft && s.want_debug && r.debug.empty()) {
+  if (f.s.want_debug && r.debug.empty()) {
     read_texture(soft_buffers_.debug, GL_RGBA, 4, r.debug);
     flip_rows(r.debug, size_t(f.w), size_t(f.h), 4);
   }
-  v_gl_ = plan.soft ? &soft_buffers_.v_buffer : &hard_visibility_.v_buffer();
+  v_gl_ = &soft_buffers_.v_buffer;
   return lp;
+}
+
+// REFERENCE: per light sample one rasterised map and one depth test per
+// pixel. llvmpipe does that as fast as the CPU would, so it stays on GL for
+// both backends (the CPU one reads the result back).
+gpu::LightParams Renderer::reference(Frame& f, const Part& part) {
+  const RenderSettings& s = f.s;
+  const ShadowFrustum& centre = part.views[0];
+  part_params(f, part.light, centre);
+  if (!reference_) reference_ = std::make_unique<ReferencePass>();
+  {
+    TimedStage t(timers_, "visibility");
+    reference_->execute(f.scene, gpu_scene_, part.light, f.bounds, gbuffer_.position(), gbuffer_.normal(),
+                        light_ubo_.id(),
+                        {s.light_samples, s.shadow_map_size, s.bias_scale, int(s.integral), s.fit_to_view}, f.token);
+    if (f.cpu) read_texture(reference_->v_buffer(), GL_RED, 1, v_cpu_.v);
+  }
+  v_gl_ = &reference_->v_buffer();
+  f.shadow_maps += uint32_t(s.light_samples);
+  return part_params(f, part.light, centre);  // the centre's again, for shading
 }
 
 }  // namespace assm::render

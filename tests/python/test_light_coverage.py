@@ -107,9 +107,10 @@ def test_a_shrinking_area_light_converges_to_its_point_limit(native, context, de
 
 
 def test_receivers_beyond_every_map_are_named_in_a_warning(native, context):
-    """A 1000 m light 3 m over the floor: its parts' maps see the receivers
-    from at least 89 degrees off, beyond the rim; they are left unlit, and
-    the render says so."""
+    """A 1000 m light 3 m over the floor, split 4x4: its parts' maps see the
+    receivers from at least 89 degrees off, beyond the rim; they are left
+    unlit, and the render says so. Split 3x3 (the automatic split's most),
+    the centre part is right over them and brings nearly all the light."""
     s = native.Scene()
     p, t = plane()
     s.add_instance(s.add_mesh(p, t), np.eye(4))
@@ -117,5 +118,9 @@ def test_receivers_beyond_every_map_are_named_in_a_warning(native, context):
     s.add_light("AREA", translation(0.0, 0.0, 3.0), power=1e8, size=1000.0, name="Sky")
     view, proj = look_down(extent=4.0, pixels=16, height=1.0)
     with pytest.warns(UserWarning, match="'Sky': receivers more than 86 degrees"):
-        out = context.render(s, native.Camera(view, proj, 16, 16), method="ADAPTIVE")
+        out = context.render(s, native.Camera(view, proj, 16, 16), method="ADAPTIVE", light_split=4)
     assert out["visibility"].max() < 1e-5  # the parts' sum, to rounding
+    with pytest.warns(UserWarning, match="'Sky': receivers more than 86 degrees"):
+        auto = context.render(s, native.Camera(view, proj, 16, 16), method="ADAPTIVE")
+    assert auto["stats"]["counters"]["light_parts"] == 9
+    assert auto["visibility"].min() > 0.999
