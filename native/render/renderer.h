@@ -156,7 +156,7 @@ class Renderer {
   void light_visibility(Frame& f, bool split);
 
   // One light part's visibility: one technique per kind of part and
-  // backend (kTechniques in renderer.cpp). Each leaves the part's
+  // backend (kTechniques in renderer_light.cpp). Each leaves the part's
   // visibility in its backend's v-buffer (v_gl_ or v_cpu_.v) and returns
   // the part's shading parameters. A new method adds a technique, not a
   // flag here.

@@ -1,6 +1,7 @@
 #pragma once
-// The state of one frame that the renderer's steps share (renderer.cpp,
-// renderer_gpu.cpp, renderer_cpu.cpp): settings resolved once per frame.
+// The state of one frame that the renderer's stages share (renderer.cpp,
+// renderer_light.cpp, and the techniques of renderer_gpu.cpp and
+// renderer_cpu.cpp): settings resolved once per frame.
 #include "render/renderer.h"
 #include "render/stage_timers.h"
 
