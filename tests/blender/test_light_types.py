@@ -9,6 +9,8 @@ import pytest
 
 from conftest import LIGHT_SCENES, imaging, open_scene, reference, render_engine
 
+import render_setup  # tools/, on the path from conftest
+
 
 def soft_render(tmp_path, name):
     open_scene(name)
@@ -34,6 +36,32 @@ def test_soft_shadows_match_cycles(tmp_path, name):
     # The soft shadows are not the light centre's hard ones.
     hard = render_engine(tmp_path, "HARD")["Visibility"][..., 0]
     assert rmse < 0.5 * float(np.sqrt(np.mean((hard[mask] - cycles[mask]) ** 2)))
+
+
+@pytest.mark.parametrize("name", LIGHT_SCENES)
+def test_soft_shadows_beat_cycles_16_and_eevee_64(tmp_path, name):
+    """Every light type at least as accurate as Cycles at 16 samples and EEVEE
+    at 64 (soft shadows on): the visibility RMSE against the 512-sample Cycles
+    reference, each engine's shadowed image over the unshadowed reference."""
+    unshadowed, shadowed = reference(name, False), reference(name, True)
+    mask = imaging.lit_mask(unshadowed)
+    truth = imaging.visibility_ratio(shadowed, unshadowed, mask)
+
+    def rmse(v):
+        return float(np.sqrt(np.mean((v[mask] - truth[mask]) ** 2)))
+
+    ours = rmse(soft_render(tmp_path, name)["Visibility"][..., 0])
+    others = {}
+    for label, setup, engine in (("Cycles 16", lambda sc: render_setup.cycles(sc, 16), "CYCLES"),
+                                 ("EEVEE 64", lambda sc: render_setup.eevee(sc, 64), "BLENDER_EEVEE")):
+        sc = open_scene(name)
+        render_setup.common(sc)
+        setup(sc)
+        image = render_engine(tmp_path, label.replace(" ", "_"), engine=engine)["Combined"]
+        others[label] = rmse(imaging.visibility_ratio(image, unshadowed, mask))
+    print(f"{name}: visibility RMSE ADAPTIVE {ours:.4f}, " + ", ".join(f"{k} {v:.4f}" for k, v in others.items()))
+    for label, theirs in others.items():
+        assert ours <= theirs, label
 
 
 def test_each_light_has_its_own_visibility_pass(tmp_path):
