@@ -95,6 +95,8 @@ std::string match_name(const ::testing::TestParamInfo<BackendCase>& info) {
          (split ? "_Split" + std::to_string(split) : "");
 }
 
+void PrintTo(const BackendCase& c, std::ostream* os) { *os << match_name({c, 0}); }
+
 // Default settings (ADAPTIVE with both of section 5's strategies and its
 // pull-push, fitted maps, the automatic split): the same image pixel for
 // pixel, up to float rounding. Stated bound: 1e-4 in visibility on all but

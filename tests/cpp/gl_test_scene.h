@@ -7,7 +7,14 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <vector>
+
+namespace assm::render {
+// GoogleTest prints parameters with these (ADL), not as raw bytes.
+inline void PrintTo(Backend b, std::ostream* os) { *os << to_string(b); }
+inline void PrintTo(Method m, std::ostream* os) { *os << to_string(m); }
+}  // namespace assm::render
 
 namespace assm::test {
 

@@ -57,6 +57,10 @@ std::string case_name(const ::testing::TestParamInfo<std::tuple<Case, render::Ba
   return name;
 }
 
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << case_name({std::tuple(c, render::Backend::Auto), 0}).c_str();
+}
+
 TEST_P(SoftVisibilityGLTest, BackendMatchesCpuReference) {
   const Case param = std::get<0>(GetParam());
   render::Device device({.debug = true});
