@@ -23,10 +23,10 @@ void HardVisibilityPass::execute(const gl::Texture2D& position, const gl::Textur
   const int w = position.width(), h = position.height();
   if (!v_buffer_ || v_buffer_.width() != w || v_buffer_.height() != h) clear(w, h);
   glUseProgram(program_.id());
-  glBindTextureUnit(0, position.id());
-  glBindTextureUnit(1, normal.id());
-  glBindTextureUnit(2, shadow_map.id());
-  glBindImageTexture(0, v_buffer_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  glBindTextureUnit(ASSM_TEX_POSITION, position.id());
+  glBindTextureUnit(ASSM_TEX_NORMAL, normal.id());
+  glBindTextureUnit(ASSM_TEX_SHADOW_MAP, shadow_map.id());
+  glBindImageTexture(ASSM_IMG_V_BUFFER, v_buffer_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
   dispatch_pixels(w, h);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
 }

@@ -2,6 +2,7 @@
 
 #include "gl/program.h"
 #include "render/hard_visibility_pass.h"
+#include "shaders/gpu_types.h"
 
 #include <algorithm>
 #include <bit>
@@ -21,11 +22,11 @@ void HsmPass::execute(const gl::Texture2D& shadow_map) {
     glTextureParameteri(hsm_.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST);
   }
   glUseProgram(program_.id());
-  glBindTextureUnit(2, shadow_map.id());
+  glBindTextureUnit(ASSM_TEX_SHADOW_MAP, shadow_map.id());
   for (int l = 0; l < levels; ++l) {
     glProgramUniform1i(program_.id(), u_level_, l);
-    glBindImageTexture(0, hsm_.id(), std::max(l - 1, 0), GL_FALSE, 0, GL_READ_ONLY, GL_RG32F);
-    glBindImageTexture(1, hsm_.id(), l, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG32F);
+    glBindImageTexture(ASSM_IMG_FINER, hsm_.id(), std::max(l - 1, 0), GL_FALSE, 0, GL_READ_ONLY, GL_RG32F);
+    glBindImageTexture(ASSM_IMG_COARSER, hsm_.id(), l, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG32F);
     const int size = std::max(n >> l, 1);
     dispatch_pixels(size, size);
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);

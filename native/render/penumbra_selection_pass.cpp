@@ -46,8 +46,8 @@ void PenumbraList::reset() {
 }
 
 void PenumbraList::bind() const {
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, list_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, blocks_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ASSM_SSBO_PENUMBRA_LIST, list_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ASSM_SSBO_PENUMBRA_BLOCKS, blocks_.id());
   glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, list_.id());
 }
 
@@ -81,22 +81,22 @@ void PenumbraSelectionPass::execute(int method, const gl::Texture2D& position, c
   list.bind();
   list.reset();
   glUseProgram(program_object.id());
-  glBindTextureUnit(0, position.id());
-  glBindTextureUnit(1, normal.id());
-  glBindTextureUnit(2, shadow_map.id());
-  glBindTextureUnit(4, hsm.id());
-  glBindTextureUnit(5, discontinuity.id());
-  glBindImageTexture(0, b.v_buffer.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
-  glBindImageTexture(1, b.state.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-  glBindImageTexture(2, b.debug.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-  glBindImageTexture(3, b.weight.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  glBindTextureUnit(ASSM_TEX_POSITION, position.id());
+  glBindTextureUnit(ASSM_TEX_NORMAL, normal.id());
+  glBindTextureUnit(ASSM_TEX_SHADOW_MAP, shadow_map.id());
+  glBindTextureUnit(ASSM_TEX_HSM, hsm.id());
+  glBindTextureUnit(ASSM_TEX_DISCONTINUITY, discontinuity.id());
+  glBindImageTexture(ASSM_IMG_V_BUFFER, b.v_buffer.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  glBindImageTexture(ASSM_IMG_STATE, b.state.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+  glBindImageTexture(ASSM_IMG_DEBUG, b.debug.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+  glBindImageTexture(ASSM_IMG_WEIGHT, b.weight.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
   glDispatchCompute(GLuint(blocks_for(w)), GLuint(blocks_for(h)), 1);
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
   glUseProgram(dispatch_.id());
   glDispatchCompute(1, 1, 1);
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
                   GL_TEXTURE_FETCH_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
-  glBindTextureUnit(5, 0);
+  glBindTextureUnit(ASSM_TEX_DISCONTINUITY, 0);
 }
 
 }  // namespace assm::render

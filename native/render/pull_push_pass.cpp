@@ -2,6 +2,7 @@
 
 #include "gl/program.h"
 #include "render/hard_visibility_pass.h"
+#include "shaders/gpu_types.h"
 
 namespace assm::render {
 
@@ -21,13 +22,13 @@ void PullPushPass::execute(const gl::Texture2D& v_buffer, const gl::Texture2D& w
   }
   const GLuint p = program_.id();
   glUseProgram(p);
-  glBindImageTexture(2, v_buffer.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32F);
-  glBindImageTexture(3, weight.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_R32F);
+  glBindImageTexture(ASSM_IMG_V_BUFFER, v_buffer.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32F);
+  glBindImageTexture(ASSM_IMG_WEIGHT, weight.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_R32F);
   const auto run = [&](int mode, const gl::Texture2D& fine, const gl::Texture2D& coarse, const gl::Texture2D& out) {
     glProgramUniform1i(p, u_mode_, mode);
     glProgramUniform2i(p, u_size_, out.width(), out.height());
-    glBindImageTexture(0, fine.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RG32F);
-    glBindImageTexture(1, coarse.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RG32F);
+    glBindImageTexture(ASSM_IMG_FINER, fine.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RG32F);
+    glBindImageTexture(ASSM_IMG_COARSER, coarse.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RG32F);
     dispatch_pixels(out.width(), out.height());
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   };

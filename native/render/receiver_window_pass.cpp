@@ -34,7 +34,7 @@ ReceiverWindow ReceiverWindowPass::execute(const gl::Texture2D& position, const 
   glProgramUniformMatrix4fv(program_.id(), u_view_, 1, GL_FALSE, glm::value_ptr(view.view));
   glProgramUniform1i(program_.id(), u_ortho_, view.orthographic ? 1 : 0);
   glProgramUniform1f(program_.id(), u_z_near_, view.z_near);
-  glBindTextureUnit(0, position.id());
+  glBindTextureUnit(ASSM_TEX_POSITION, position.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ASSM_SSBO_RECEIVER_WINDOW, keys_.id());
   dispatch_pixels(position.width(), position.height());
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);

@@ -3,6 +3,7 @@
 #include "gl/program.h"
 #include "render/hard_visibility_pass.h"
 #include "render/light_params.h"
+#include "shaders/gpu_types.h"
 
 #include <glm/geometric.hpp>
 
@@ -83,18 +84,18 @@ void ReferencePass::execute(const Scene& scene, const GpuScene& gpu, const Light
       glNamedBufferSubData(light_ubo, 0, sizeof(lp), &lp);
       shadow_map_.execute(scene, gpu, s.shadow_map_size);
       glUseProgram(accumulate_.id());
-      glBindTextureUnit(0, position.id());
-      glBindTextureUnit(1, normal.id());
-      glBindTextureUnit(2, shadow_map_.shadow_map().id());
-      glBindImageTexture(1, accum_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RG32F);
+      glBindTextureUnit(ASSM_TEX_POSITION, position.id());
+      glBindTextureUnit(ASSM_TEX_NORMAL, normal.id());
+      glBindTextureUnit(ASSM_TEX_SHADOW_MAP, shadow_map_.shadow_map().id());
+      glBindImageTexture(ASSM_IMG_REFERENCE_SUMS, accum_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RG32F);
       dispatch_pixels(w, h);
       glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
     }
     in_flight[k % 2] = gl::Fence::insert();
   }
   glUseProgram(resolve_.id());
-  glBindImageTexture(1, accum_.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RG32F);
-  glBindImageTexture(0, v_buffer_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  glBindImageTexture(ASSM_IMG_REFERENCE_SUMS, accum_.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RG32F);
+  glBindImageTexture(ASSM_IMG_V_BUFFER, v_buffer_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
   dispatch_pixels(w, h);
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
 }

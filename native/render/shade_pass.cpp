@@ -2,6 +2,7 @@
 
 #include "gl/program.h"
 #include "render/hard_visibility_pass.h"
+#include "shaders/gpu_types.h"
 
 namespace assm::render {
 
@@ -20,12 +21,12 @@ void ShadePass::clear(int width, int height) {
 void ShadePass::accumulate(const gl::Texture2D& position, const gl::Texture2D& normal,
                            const gl::Texture2D& albedo, const gl::Texture2D& v_buffer) {
   glUseProgram(program_.id());
-  glBindTextureUnit(0, position.id());
-  glBindTextureUnit(1, normal.id());
-  glBindTextureUnit(2, albedo.id());
-  glBindTextureUnit(3, v_buffer.id());
-  glBindImageTexture(0, radiance_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
-  glBindImageTexture(1, weights_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RG32F);
+  glBindTextureUnit(ASSM_TEX_POSITION, position.id());
+  glBindTextureUnit(ASSM_TEX_NORMAL, normal.id());
+  glBindTextureUnit(ASSM_TEX_ALBEDO, albedo.id());
+  glBindTextureUnit(ASSM_TEX_V_BUFFER, v_buffer.id());
+  glBindImageTexture(ASSM_IMG_RADIANCE, radiance_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+  glBindImageTexture(ASSM_IMG_SHADE_WEIGHTS, weights_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RG32F);
   dispatch_pixels(position.width(), position.height());
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
 }

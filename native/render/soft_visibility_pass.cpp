@@ -21,14 +21,14 @@ void SoftVisibilityPass::execute(int method, const gl::Texture2D& position, cons
   const GLint u_pass = glGetUniformLocation(program, "u_pass");
   const GLint u_mode = glGetUniformLocation(program, "u_mode");
   const GLint u_stage = glGetUniformLocation(program, "u_stage");
-  glBindTextureUnit(0, position.id());
-  glBindTextureUnit(1, normal.id());
-  glBindTextureUnit(2, shadow_map.id());
-  glBindTextureUnit(4, hsm.id());
-  glBindImageTexture(0, b.v_buffer.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32F);
-  glBindImageTexture(1, b.state.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
-  glBindImageTexture(2, b.debug.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA32F);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, unfinished_.id());
+  glBindTextureUnit(ASSM_TEX_POSITION, position.id());
+  glBindTextureUnit(ASSM_TEX_NORMAL, normal.id());
+  glBindTextureUnit(ASSM_TEX_SHADOW_MAP, shadow_map.id());
+  glBindTextureUnit(ASSM_TEX_HSM, hsm.id());
+  glBindImageTexture(ASSM_IMG_V_BUFFER, b.v_buffer.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32F);
+  glBindImageTexture(ASSM_IMG_STATE, b.state.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+  glBindImageTexture(ASSM_IMG_DEBUG, b.debug.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA32F);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ASSM_SSBO_UNFINISHED, unfinished_.id());
   list.bind();
   passes_ = 0;
   // ADAPTIVE: stage 0 at level floor(lambda), stage 1 at the blended level.

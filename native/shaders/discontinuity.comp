@@ -6,10 +6,10 @@
 #include "common.glsl"
 
 layout(local_size_x = ASSM_COMPUTE_GROUP, local_size_y = ASSM_COMPUTE_GROUP) in;
-layout(binding = 0) uniform sampler2D g_position;
-layout(binding = 1) uniform sampler2D g_normal;
-layout(binding = 5) uniform sampler2D marks_in;
-layout(r8, binding = 0) uniform writeonly image2D marks_out;
+layout(binding = ASSM_TEX_POSITION) uniform sampler2D g_position;
+layout(binding = ASSM_TEX_NORMAL) uniform sampler2D g_normal;
+layout(binding = ASSM_TEX_DISCONTINUITY) uniform sampler2D marks_in;
+layout(r8, binding = ASSM_IMG_MARKS) uniform writeonly image2D marks_out;
 uniform int u_mode;
 uniform int u_radius;
 

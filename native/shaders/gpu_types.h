@@ -103,6 +103,29 @@ using mat4 = glm::mat4;
 #define ASSM_SSBO_TRIANGLE_MATERIALS 2
 #define ASSM_SSBO_MATERIALS 3
 #define ASSM_SSBO_RECEIVER_WINDOW 8  // receiver_window.comp: 5 ordered float keys
+#define ASSM_SSBO_UNFINISHED 5       // soft_visibility.comp: the pixels a budgeted pass left
+#define ASSM_SSBO_PENUMBRA_LIST 6    // section 6's packed pixels (penumbra_list.glsl)
+#define ASSM_SSBO_PENUMBRA_BLOCKS 7  // its dense blocks
+// Texture units: one per input, the same in every pass that reads it.
+#define ASSM_TEX_POSITION 0       // G-buffer world position, w coverage
+#define ASSM_TEX_NORMAL 1         // G-buffer shading normal
+#define ASSM_TEX_SHADOW_MAP 2     // R32F linear depth
+#define ASSM_TEX_V_BUFFER 3       // a part's visibility, read by shade.comp
+#define ASSM_TEX_HSM 4            // RG32F (min, max) mip chain
+#define ASSM_TEX_DISCONTINUITY 5  // section 5.2's marks (R8)
+#define ASSM_TEX_ALBEDO 6         // G-buffer albedo
+// Image units, bound per pass (GL 4.5 guarantees 8): the roles one pass
+// binds together have distinct units.
+#define ASSM_IMG_V_BUFFER 0       // visibility out
+#define ASSM_IMG_STATE 1          // per-pixel state of the selection and the resumable visibility
+#define ASSM_IMG_DEBUG 2          // class, lambda, kernel, computed
+#define ASSM_IMG_WEIGHT 3         // 1 computed, 0 a gap for the pull-push
+#define ASSM_IMG_FINER 4          // a pyramid's finer level (HSM, pull-push)
+#define ASSM_IMG_COARSER 5        // its coarser level
+#define ASSM_IMG_RADIANCE 6       // shade.comp's sums
+#define ASSM_IMG_SHADE_WEIGHTS 7  // shadowed and unshadowed irradiance
+#define ASSM_IMG_MARKS 0          // discontinuity.comp's marks out (its only image)
+#define ASSM_IMG_REFERENCE_SUMS 1 // reference.comp's running sums (beside the v-buffer)
 
 struct FrameParams {
   mat4 view;        // world -> camera

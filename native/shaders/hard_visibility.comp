@@ -5,10 +5,10 @@
 #include "lighting.glsl"
 
 layout(local_size_x = ASSM_COMPUTE_GROUP, local_size_y = ASSM_COMPUTE_GROUP) in;
-layout(binding = 0) uniform sampler2D g_position;
-layout(binding = 1) uniform sampler2D g_normal;
-layout(binding = 2) uniform sampler2D shadow_map;
-layout(r32f, binding = 0) uniform writeonly image2D v_buffer;
+layout(binding = ASSM_TEX_POSITION) uniform sampler2D g_position;
+layout(binding = ASSM_TEX_NORMAL) uniform sampler2D g_normal;
+layout(binding = ASSM_TEX_SHADOW_MAP) uniform sampler2D shadow_map;
+layout(r32f, binding = ASSM_IMG_V_BUFFER) uniform writeonly image2D v_buffer;
 
 void main() {
   ivec2 px = ivec2(gl_GlobalInvocationID.xy);

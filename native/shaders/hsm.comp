@@ -3,9 +3,9 @@
 #include "gpu_types.h"
 
 layout(local_size_x = ASSM_COMPUTE_GROUP, local_size_y = ASSM_COMPUTE_GROUP) in;
-layout(binding = 2) uniform sampler2D shadow_map;
-layout(rg32f, binding = 0) uniform readonly image2D src;   // level - 1
-layout(rg32f, binding = 1) uniform writeonly image2D dst;  // level
+layout(binding = ASSM_TEX_SHADOW_MAP) uniform sampler2D shadow_map;
+layout(rg32f, binding = ASSM_IMG_FINER) uniform readonly image2D src;   // level - 1
+layout(rg32f, binding = ASSM_IMG_COARSER) uniform writeonly image2D dst;  // level
 uniform int u_level;
 
 void main() {

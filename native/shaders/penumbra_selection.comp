@@ -17,13 +17,13 @@
 #include "penumbra_list.glsl"
 
 layout(local_size_x = ASSM_BLOCK, local_size_y = ASSM_BLOCK) in;
-layout(binding = 0) uniform sampler2D g_position;
-layout(binding = 1) uniform sampler2D g_normal;
-layout(binding = 5) uniform sampler2D discontinuity;  // R8, 1 near a discontinuity
-layout(r32f, binding = 0) uniform writeonly image2D v_buffer;
-layout(rgba32f, binding = 1) uniform writeonly image2D state;
-layout(rgba32f, binding = 2) uniform writeonly image2D debug_out;
-layout(r32f, binding = 3) uniform writeonly image2D weight;
+layout(binding = ASSM_TEX_POSITION) uniform sampler2D g_position;
+layout(binding = ASSM_TEX_NORMAL) uniform sampler2D g_normal;
+layout(binding = ASSM_TEX_DISCONTINUITY) uniform sampler2D discontinuity;  // R8, 1 near a discontinuity
+layout(r32f, binding = ASSM_IMG_V_BUFFER) uniform writeonly image2D v_buffer;
+layout(rgba32f, binding = ASSM_IMG_STATE) uniform writeonly image2D state;
+layout(rgba32f, binding = ASSM_IMG_DEBUG) uniform writeonly image2D debug_out;
+layout(r32f, binding = ASSM_IMG_WEIGHT) uniform writeonly image2D weight;
 
 shared uint s_count;
 shared uint s_base;

@@ -7,10 +7,10 @@
 #include "common.glsl"
 
 layout(local_size_x = ASSM_COMPUTE_GROUP, local_size_y = ASSM_COMPUTE_GROUP) in;
-layout(rg32f, binding = 0) uniform image2D fine;
-layout(rg32f, binding = 1) uniform image2D coarse;
-layout(r32f, binding = 2) uniform image2D v_buffer;
-layout(r32f, binding = 3) uniform image2D weight;
+layout(rg32f, binding = ASSM_IMG_FINER) uniform image2D fine;
+layout(rg32f, binding = ASSM_IMG_COARSER) uniform image2D coarse;
+layout(r32f, binding = ASSM_IMG_V_BUFFER) uniform image2D v_buffer;
+layout(r32f, binding = ASSM_IMG_WEIGHT) uniform image2D weight;
 uniform int u_mode;
 uniform ivec2 u_size;  // the level being written
 

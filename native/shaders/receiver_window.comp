@@ -5,7 +5,7 @@
 #include "common.glsl"
 
 layout(local_size_x = ASSM_COMPUTE_GROUP, local_size_y = ASSM_COMPUTE_GROUP) in;
-layout(binding = 0) uniform sampler2D g_position;
+layout(binding = ASSM_TEX_POSITION) uniform sampler2D g_position;
 // min x, min y, max x, max y, max depth.
 layout(std430, binding = ASSM_SSBO_RECEIVER_WINDOW) buffer Window { uint keys[5]; };
 uniform mat4 u_view;

@@ -8,10 +8,10 @@
 #include "soft_visibility.glsl"
 
 layout(local_size_x = ASSM_COMPUTE_GROUP, local_size_y = ASSM_COMPUTE_GROUP) in;
-layout(binding = 0) uniform sampler2D g_position;
-layout(binding = 1) uniform sampler2D g_normal;
-layout(rg32f, binding = 1) uniform image2D accum;
-layout(r32f, binding = 0) uniform writeonly image2D v_buffer;
+layout(binding = ASSM_TEX_POSITION) uniform sampler2D g_position;
+layout(binding = ASSM_TEX_NORMAL) uniform sampler2D g_normal;
+layout(rg32f, binding = ASSM_IMG_REFERENCE_SUMS) uniform image2D accum;
+layout(r32f, binding = ASSM_IMG_V_BUFFER) uniform writeonly image2D v_buffer;
 
 void main() {
   ivec2 px = ivec2(gl_GlobalInvocationID.xy);

@@ -6,12 +6,12 @@
 #include "lighting.glsl"
 
 layout(local_size_x = ASSM_COMPUTE_GROUP, local_size_y = ASSM_COMPUTE_GROUP) in;
-layout(binding = 0) uniform sampler2D g_position;
-layout(binding = 1) uniform sampler2D g_normal;
-layout(binding = 2) uniform sampler2D g_albedo;
-layout(binding = 3) uniform sampler2D v_buffer;
-layout(rgba32f, binding = 0) uniform image2D radiance;
-layout(rg32f, binding = 1) uniform image2D weights;
+layout(binding = ASSM_TEX_POSITION) uniform sampler2D g_position;
+layout(binding = ASSM_TEX_NORMAL) uniform sampler2D g_normal;
+layout(binding = ASSM_TEX_ALBEDO) uniform sampler2D g_albedo;
+layout(binding = ASSM_TEX_V_BUFFER) uniform sampler2D v_buffer;
+layout(rgba32f, binding = ASSM_IMG_RADIANCE) uniform image2D radiance;
+layout(rg32f, binding = ASSM_IMG_SHADE_WEIGHTS) uniform image2D weights;
 
 void main() {
   ivec2 px = ivec2(gl_GlobalInvocationID.xy);

@@ -14,12 +14,12 @@
 #include "penumbra_list.glsl"
 
 layout(local_size_x = ASSM_LIST_GROUP) in;
-layout(binding = 0) uniform sampler2D g_position;
-layout(binding = 1) uniform sampler2D g_normal;
-layout(r32f, binding = 0) uniform image2D v_buffer;
-layout(rgba32f, binding = 1) uniform image2D state;  // x measure, y cursor, z done, w selected
-layout(rgba32f, binding = 2) uniform readonly image2D selection_debug;  // class, lambda, kernel, computed
-layout(std430, binding = 5) buffer Counters {
+layout(binding = ASSM_TEX_POSITION) uniform sampler2D g_position;
+layout(binding = ASSM_TEX_NORMAL) uniform sampler2D g_normal;
+layout(r32f, binding = ASSM_IMG_V_BUFFER) uniform image2D v_buffer;
+layout(rgba32f, binding = ASSM_IMG_STATE) uniform image2D state;  // x measure, y cursor, z done, w selected
+layout(rgba32f, binding = ASSM_IMG_DEBUG) uniform readonly image2D selection_debug;  // class, lambda, kernel, computed
+layout(std430, binding = ASSM_SSBO_UNFINISHED) buffer Counters {
   uint unfinished;    // pixels that need another dispatch
   uint blend_pixels;  // ADAPTIVE: pixels that stage 1 blends
 };

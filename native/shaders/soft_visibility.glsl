@@ -17,8 +17,8 @@ const float INF = 1.0 / 0.0;
 // dispatch instead of running past it (see soft_visibility.comp).
 int g_iter = 0;
 
-layout(binding = 2) uniform sampler2D shadow_map;  // R32F linear depth z_s
-layout(binding = 4) uniform sampler2D hsm;         // RG32F (min, max) mip chain
+layout(binding = ASSM_TEX_SHADOW_MAP) uniform sampler2D shadow_map;  // R32F linear depth z_s
+layout(binding = ASSM_TEX_HSM) uniform sampler2D hsm;         // RG32F (min, max) mip chain
 
 // --- the receiver being shaded (light space) --------------------------------
 // (Initialised so the compiler sees no use before assignment.)
