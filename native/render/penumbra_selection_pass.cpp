@@ -41,8 +41,10 @@ void PenumbraList::ensure(int w, int h) {
 
 void PenumbraList::reset() {
   // Counts start at zero; penumbra_dispatch.comp writes the group counts.
-  const GLuint header[12] = {0, 1, 1, 0, 0, 1, 1, 0, 0, 0, 0, 0};
-  glNamedBufferSubData(list_.id(), 0, sizeof(header), header);
+  gpu::PenumbraListHeader header{};
+  header.pixel_dispatch = {0, 1, 1, 0};
+  header.block_dispatch = {0, 1, 1, 0};
+  glNamedBufferSubData(list_.id(), 0, sizeof(header), &header);
 }
 
 void PenumbraList::bind() const {
@@ -52,9 +54,9 @@ void PenumbraList::bind() const {
 }
 
 PenumbraCounts PenumbraList::counts() const {
-  GLuint header[12] = {};
-  glGetNamedBufferSubData(list_.id(), 0, sizeof(header), header);
-  return {header[3], header[7], header[8]};
+  gpu::PenumbraListHeader header{};
+  glGetNamedBufferSubData(list_.id(), 0, sizeof(header), &header);
+  return {header.pixel_dispatch.w, header.block_dispatch.w, header.gaps.x};
 }
 
 std::vector<uint32_t> PenumbraList::packed_pixels() const {

@@ -9,7 +9,9 @@
 //            PenumbraList of selected pixels with its indirect dispatches
 #include "gl/handles.h"
 #include "gl/program.h"
+#include "shaders/gpu_types.h"
 
+#include <cstddef>
 #include <map>
 #include <vector>
 
@@ -43,7 +45,9 @@ class PenumbraList {
   // Read back for tests: the packed pixels and the dense blocks (x | y << 16).
   std::vector<uint32_t> packed_pixels() const;
   std::vector<uint32_t> dense_blocks() const;
-  static constexpr GLintptr kPixelDispatch = 0, kBlockDispatch = 16, kHeader = 48;
+  static constexpr GLintptr kPixelDispatch = offsetof(gpu::PenumbraListHeader, pixel_dispatch),
+                            kBlockDispatch = offsetof(gpu::PenumbraListHeader, block_dispatch),
+                            kHeader = sizeof(gpu::PenumbraListHeader);
 
  private:
   gl::Buffer list_, blocks_;

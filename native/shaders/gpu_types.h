@@ -163,7 +163,17 @@ struct LightParams {
                          // y = ASSM_COVERAGE_ALL for every receiver); zw unused
 };
 
+// The header of section 6's packed list (PenumbraList in
+// penumbra_list.glsl): the indirect dispatch arguments of both visibility
+// dispatches, then the counts the selection gathered.
+struct PenumbraListHeader {
+  uvec4 pixel_dispatch;  // xyz: work groups over the packed pixels, w: packed pixel count
+  uvec4 block_dispatch;  // xyz: one work group per dense block, w: dense block count
+  uvec4 gaps;            // x: penumbra pixels left to the pull-push
+};
+
 #ifdef __cplusplus
+static_assert(sizeof(PenumbraListHeader) == 3 * 16);
 static_assert(sizeof(FrameParams) == 2 * 64 + 4 * 16);
 static_assert(sizeof(LightParams) == 6 * 16 + 2 * 64 + 16 + 8 * 16 + 5 * 16);
 }  // namespace assm::gpu

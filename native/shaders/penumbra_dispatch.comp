@@ -5,6 +5,6 @@
 layout(local_size_x = 1) in;
 
 void main() {
-  pixel_dispatch.xyz = uvec3((pixel_dispatch.w + uint(ASSM_LIST_GROUP) - 1u) / uint(ASSM_LIST_GROUP), 1u, 1u);
-  block_dispatch.xyz = uvec3(block_dispatch.w, 1u, 1u);
+  list.pixel_dispatch.xyz = uvec3((list.pixel_dispatch.w + uint(ASSM_LIST_GROUP) - 1u) / uint(ASSM_LIST_GROUP), 1u, 1u);
+  list.block_dispatch.xyz = uvec3(list.block_dispatch.w, 1u, 1u);
 }

@@ -1,10 +1,8 @@
 // Section 6's packed penumbra pixels, written by penumbra_selection.comp and
 // read by soft_visibility.comp through indirect dispatches.
 layout(std430, binding = ASSM_SSBO_PENUMBRA_LIST) buffer PenumbraList {
-  uvec4 pixel_dispatch;  // xyz: work groups over `pixels`, w: packed pixel count
-  uvec4 block_dispatch;  // xyz: one work group per dense block, w: dense block count
-  uvec4 gaps;            // x: penumbra pixels left to the pull-push
-  uint pixels[];         // x | y << 16, each sparse block's run contiguous
+  PenumbraListHeader list;  // gpu_types.h
+  uint pixels[];            // x | y << 16, each sparse block's run contiguous
 };
 layout(std430, binding = ASSM_SSBO_PENUMBRA_BLOCKS) buffer PenumbraBlocks { uint blocks[]; };  // bx | by << 16
 

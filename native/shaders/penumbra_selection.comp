@@ -127,15 +127,15 @@ void main() {
     }
     imageStore(state, px, vec4(0.0, 0.0, kind == 1 ? 0.0 : 1.0, kind == 1 ? 1.0 : 0.0));
     if (kind == 1) atomicAdd(s_count, 1u);
-    if (kind == 2) atomicAdd(gaps.x, 1u);
+    if (kind == 2) atomicAdd(list.gaps.x, 1u);
   }
   barrier();
   if (gl_LocalInvocationIndex == 0u) {
     s_base = DENSE;
     if (s_count >= uint(ASSM_DENSE_BLOCK_PIXELS)) {
-      blocks[atomicAdd(block_dispatch.w, 1u)] = pack_xy(ivec2(gl_WorkGroupID.xy));
+      blocks[atomicAdd(list.block_dispatch.w, 1u)] = pack_xy(ivec2(gl_WorkGroupID.xy));
     } else if (s_count > 0u) {
-      s_base = atomicAdd(pixel_dispatch.w, s_count);
+      s_base = atomicAdd(list.pixel_dispatch.w, s_count);
     }
   }
   barrier();

@@ -37,7 +37,7 @@ void finish(ivec2 px, float v) {
 
 bool list_pixel(out ivec2 px) {
   if (u_mode == 0) {
-    if (gl_GlobalInvocationID.x >= pixel_dispatch.w) return false;
+    if (gl_GlobalInvocationID.x >= list.pixel_dispatch.w) return false;
     px = unpack_xy(pixels[gl_GlobalInvocationID.x]);
     return true;
   }
