@@ -7,14 +7,12 @@ GPU, with the device named. Run through tools/bench.sh (see --help)."""
 import argparse
 import math
 import os
-import sys
 import time
 
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(os.path.dirname(HERE), "build", "addon"))  # staged by the build
-from adaptive_ssm import _native  # noqa: E402
+from adaptive_ssm import _native  # the build's staged add-on, on PYTHONPATH from tools/bench.sh
 
 METHODS = ["HARD", "PCSS", "GBP06", "SSM", "ADAPTIVE"]
 

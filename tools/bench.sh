@@ -4,4 +4,5 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/tools/setup.sh" > /dev/null
+export PYTHONPATH="$root/build/addon${PYTHONPATH:+:$PYTHONPATH}"  # the module the build staged
 exec /usr/bin/python3 "$root/tools/bench.py" "$@"

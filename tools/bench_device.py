@@ -6,12 +6,12 @@
 
 Renders every bundled scene at RESOLUTION^2 with the engine's default
 settings (2048^2 maps, automatic light split) on each backend and with
-Cycles (direct light only, tools/render_setup.py) at a few sample counts,
+Cycles (direct light only, tools/lib/assm_tools/render_setup.py) at a few sample counts,
 each once warm (shader compilation and scene sync excluded), in its own
 Blender process. Visibility RMSE is measured against a Cycles reference at
 --reference-samples of the same image (the ratio of its render with and
 without shadows; cached in out/cache/bench_device), over the pixels the
-light reaches and away from geometric edges (tools/imaging.py). A GPU
+light reaches and away from geometric edges (tools/lib/assm_tools/imaging.py). A GPU
 backend frame that runs past --gpu-budget seconds is stopped and reported
 as over budget. Prints the table with frame times as ratios to Cycles at
 the first sample count, and writes OUT/metrics.json.
@@ -23,11 +23,8 @@ import sys
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
-sys.path.insert(0, HERE)
-import compare  # noqa: E402
-import imaging  # noqa: E402
+from assm_tools import ROOT, TOOLS, imaging
+from assm_tools import renders as compare
 
 
 render = compare.render
@@ -69,7 +66,7 @@ def main():
     rows = []
     for name in names:
         scene = os.path.join(scenes_dir, name + ".blend")
-        base = compare.digest(scene, os.path.join(HERE, "render_setup.py"), extra=f"res={res}")
+        base = compare.digest(scene, os.path.join(TOOLS, "lib", "assm_tools", "render_setup.py"), extra=f"res={res}")
         refs = {}
         for label, kw in (("reference", {}), ("unshadowed", {"no_shadows": True})):
             key = f"{base}_{label}_{a.reference_samples}"

@@ -11,7 +11,6 @@ import sys
 import time
 
 import bpy
-import numpy as np
 
 from adaptive_ssm import engine, export
 

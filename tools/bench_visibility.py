@@ -5,8 +5,7 @@ import sys
 
 import bpy
 
-sys.path.insert(0, os.path.dirname(__file__))
-from adaptive_ssm import engine, export  # noqa: E402
+from adaptive_ssm import engine, export
 
 args = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
 size = int(args[0]) if args else 512

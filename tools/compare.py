@@ -3,76 +3,14 @@ several sample counts and EEVEE at several TAA sample counts, against a
 high-sample Cycles reference. Writes OUTDIR/metrics.json and OUTDIR/report.html.
 Run through tools/compare.sh (see --help)."""
 import argparse
-import hashlib
 import json
 import os
-import shutil
-import subprocess
 import sys
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
-sys.path.insert(0, HERE)
-import imaging  # noqa: E402
-import report  # noqa: E402
-
-ENGINE_METHODS = ["HARD", "PCSS", "GBP06", "SSM", "ADAPTIVE", "REFERENCE"]
-
-
-def engine_methods():
-    """The methods the installed engine offers, in ENGINE_METHODS' order."""
-    props = open(os.path.join(ROOT, "addon", "adaptive_ssm", "properties.py")).read()
-    return [m for m in ENGINE_METHODS if f'("{m}",' in props]
-
-
-def digest(*paths, extra=""):
-    h = hashlib.sha256(extra.encode())
-    for p in paths:
-        with open(p, "rb") as f:
-            h.update(f.read())
-    return h.hexdigest()[:16]
-
-
-def blender_command(engine):
-    cmd = [os.path.join(HERE, "blender")] if engine == "ADAPTIVE_SSM" else ["blender"]
-    if engine == "EEVEE" and not os.environ.get("DISPLAY") and shutil.which("xvfb-run"):
-        cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x800x24"] + cmd
-    return cmd
-
-
-def render(scene, out, engine, timeout=None, **kw):
-    """Runs tools/render_one.py; returns its JSON record, None when it ran
-    past `timeout` seconds, or raises RuntimeError."""
-    args = ["--engine", engine, "--out", out]
-    for k, v in kw.items():
-        if v is True:
-            args.append("--" + k.replace("_", "-"))
-        elif isinstance(v, (list, tuple)):
-            args += ["--" + k.replace("_", "-")] + [str(x) for x in v]
-        elif v not in (None, False):
-            args += ["--" + k.replace("_", "-"), str(v)]
-    cmd = blender_command(engine) + ["-b", scene, "--python", os.path.join(HERE, "render_one.py"), "--"] + args
-    try:
-        p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
-    except subprocess.TimeoutExpired:
-        return None
-    if p.returncode != 0 or not os.path.exists(out + ".json"):
-        tail = "\n".join((p.stdout + p.stderr).strip().splitlines()[-6:])
-        raise RuntimeError(f"{engine} could not render ({' '.join(cmd[:3])}...):\n{tail}")
-    return json.load(open(out + ".json"))
-
-
-def cached(cache, key, out, make):
-    """Reuses a render of the same scene content and settings."""
-    path = os.path.join(cache, key + ".exr")
-    if not (os.path.exists(path) and os.path.exists(path + ".json")):
-        make(path)
-    shutil.copyfile(path, out)
-    shutil.copyfile(path + ".json", out + ".json")
-    return json.load(open(out + ".json"))
-
+from assm_tools import ROOT, TOOLS, imaging, report
+from assm_tools.renders import cached, digest, engine_methods, render
 
 def metrics(image, vis, ref, unshadowed, mask):
     """RMSE and PSNR (OpenImageIO's compare), SSIM (scikit-image), and the
@@ -117,7 +55,7 @@ def main():
     os.makedirs(images, exist_ok=True)
     cache = os.path.join(ROOT, "out", "cache", "compare")
     os.makedirs(cache, exist_ok=True)
-    base = digest(scene, os.path.join(HERE, "render_setup.py"), os.path.join(HERE, "render_one.py"),
+    base = digest(scene, os.path.join(TOOLS, "lib", "assm_tools", "render_setup.py"), os.path.join(TOOLS, "render_one.py"),
                   extra=f"scale={a.scale}")
 
     methods = a.methods.split(",") if a.methods else engine_methods()

@@ -9,4 +9,5 @@ if [ $# -lt 2 ]; then
   exit 2
 fi
 "$root/tools/setup.sh" > /dev/null
+export PYTHONPATH="$root/tools/lib${PYTHONPATH:+:$PYTHONPATH}"  # the tools package, assm_tools
 exec /usr/bin/python3 "$root/tools/compare.py" "$@"

@@ -3,17 +3,15 @@
     blender -b SCENE.blend --python tools/cycles_reference.py -- \\
         --out OUT.exr [--samples 256] [--no-shadows] [--resolution W H] [--seed 0] [--black-world]
 
-Settings: tools/render_setup.py cycles() (direct light only, 0.01 px filter,
+Settings: tools/lib/assm_tools/render_setup.py cycles() (direct light only, 0.01 px filter,
 no shadow-terminator offset); --no-shadows gives the unshadowed reference.
 """
 import argparse
-import os
 import sys
 
 import bpy
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import render_setup  # noqa: E402
+from assm_tools import render_setup
 
 
 def main(argv):

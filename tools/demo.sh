@@ -27,14 +27,14 @@ render() {  # method shadow_map_size
 render ADAPTIVE 2048
 render HARD 2048
 
-key="$(cat "$scene" "$root/tools/cycles_reference.py" "$root/tools/render_setup.py" | sha256sum | cut -c1-16)"
+key="$(cat "$scene" "$root/tools/cycles_reference.py" "$root/tools/lib/assm_tools/lib/assm_tools/render_setup.py" | sha256sum | cut -c1-16)"
 for mode in shadows no_shadows; do
   ref="$cache/default_${key}_${samples}_${mode}.exr"
   if [ ! -f "$ref" ]; then
     echo "== Cycles reference ($samples spp, $mode): rendering once, then cached =="
     flag=""; [ "$mode" = no_shadows ] && flag="--no-shadows"
     start=$(date +%s.%N)
-    blender -b "$scene" --python "$root/tools/cycles_reference.py" -- \
+    ASSM_ADDON=0 "$root/tools/blender" -b "$scene" --python "$root/tools/cycles_reference.py" -- \
       --out "$ref.tmp.exr" --samples "$samples" $flag > "$out/cycles_$mode.log" 2>&1 \
       || { cat "$out/cycles_$mode.log"; exit 1; }
     end=$(date +%s.%N)
@@ -43,6 +43,7 @@ for mode in shadows no_shadows; do
   fi
 done
 
+export PYTHONPATH="$root/tools/lib${PYTHONPATH:+:$PYTHONPATH}"  # the tools package, assm_tools
 for method in ADAPTIVE HARD; do
   /usr/bin/python3 "$root/tools/demo_report.py" --ours "$out/ours_${method}_0001.exr" \
     --stats "$out/stats_$method.json" --cycles "$cache/default_${key}_${samples}_shadows.exr" \

@@ -3,12 +3,10 @@ render times and the error against Cycles. Used by tools/demo.sh."""
 import argparse
 import json
 import os
-import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(__file__))
-import imaging  # noqa: E402
+from assm_tools import imaging
 
 
 def main():

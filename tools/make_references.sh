@@ -22,7 +22,7 @@ for name in "${names[@]}"; do
     else
       scene=("$root/blend_scenes/$name.blend")
     fi
-    blender -b "${scene[@]}" --python "$root/tools/cycles_reference.py" -- \
+    ASSM_ADDON=0 "$root/tools/blender" -b "${scene[@]}" --python "$root/tools/cycles_reference.py" -- \
       --out "$out/${name}_${mode}.exr" --samples "$samples" --resolution 160 120 $flag \
       | grep "cycles reference"
   done

@@ -38,11 +38,8 @@ import sys
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
-sys.path.insert(0, HERE)
-import compare  # noqa: E402
-import imaging  # noqa: E402
+from assm_tools import ROOT, TOOLS, imaging
+from assm_tools.renders import blender_command
 
 # label: (engine, method or samples)
 ENGINES = {"ADAPTIVE": ("ADAPTIVE_SSM", "ADAPTIVE"), "HARD": ("ADAPTIVE_SSM", "HARD"),
@@ -58,7 +55,7 @@ def render_sequence(scene, label, mode, a, out):
     if engine == "ADAPTIVE_SSM":
         for item in a.set:
             args += ["--set", item]
-    cmd = compare.blender_command(engine) + ["-b", scene, "--python", os.path.join(HERE, "stability_render.py"),
+    cmd = blender_command(engine) + ["-b", scene, "--python", os.path.join(TOOLS, "stability_render.py"),
                                              "--"] + args
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0 or not os.path.exists(os.path.join(out, "sequence.json")):

@@ -11,4 +11,5 @@ if [ $# -lt 1 ]; then
   exit 2
 fi
 "$root/tools/setup.sh" > /dev/null
+export PYTHONPATH="$root/tools/lib${PYTHONPATH:+:$PYTHONPATH}"  # the tools package, assm_tools
 exec /usr/bin/python3 "$root/tools/stability.py" "$@"

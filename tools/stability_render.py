@@ -26,8 +26,7 @@ import sys
 import bpy
 from mathutils import Matrix, Vector
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import render_setup  # noqa: E402
+from assm_tools import render_setup
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--engine", required=True, choices=["CYCLES", "EEVEE", "ADAPTIVE_SSM"])

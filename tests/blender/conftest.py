@@ -1,6 +1,5 @@
 """Helpers for tests that run inside Blender (see run_tests.py)."""
 import os
-import sys
 
 import bpy
 import numpy as np
@@ -9,9 +8,7 @@ import pytest
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 SCENES = os.path.join(ROOT, "blend_scenes")
 REFERENCES = os.path.join(ROOT, "tests", "references")
-sys.path.insert(0, os.path.join(ROOT, "tools"))
-
-import imaging  # noqa: E402
+from assm_tools import imaging  # tools/lib, linked into Blender's addons/modules by tools/blender
 
 BUNDLED = sorted(f[:-6] for f in os.listdir(SCENES) if f.endswith(".blend"))
 # Scenes of the paper's case (one area light) and scenes of one light type each.

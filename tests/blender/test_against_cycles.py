@@ -1,6 +1,6 @@
 """Each bundled scene against the Cycles references in tests/references
 (160x120, 512 spp, direct light only, 0.01 px filter; tools/make_references.sh).
-Metrics are over lit pixels away from geometric edges (tools/imaging.py)."""
+Metrics are over lit pixels away from geometric edges (tools/lib/assm_tools/imaging.py)."""
 import numpy as np
 import pytest
 

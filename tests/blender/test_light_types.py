@@ -9,7 +9,7 @@ import pytest
 
 from conftest import LIGHT_SCENES, imaging, open_scene, reference, render_engine
 
-import render_setup  # tools/, on the path from conftest
+from assm_tools import render_setup
 
 
 def soft_render(tmp_path, name):

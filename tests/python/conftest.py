@@ -1,12 +1,13 @@
 """Makes the add-on staged by the build (build/addon: the module beside links
 to the add-on's files) importable, so `adaptive_ssm._native` loads without
-Blender."""
+Blender, and the tools' package (tools/lib/assm_tools)."""
 import os
 import sys
 
 # ASSM_ADDON_ROOT: another build's staged add-on (tools/sanitize.sh: build-sanitize/addon).
 ADDON_ROOT = os.environ.get("ASSM_ADDON_ROOT") or os.path.join(os.path.dirname(__file__), "..", "..", "build", "addon")
 sys.path.insert(0, os.path.abspath(ADDON_ROOT))
+sys.path.insert(0, os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "tools", "lib")))
 
 import numpy as np
 import pytest

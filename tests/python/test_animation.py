@@ -3,13 +3,11 @@ renders the same whatever frame the render started from, after a seek or in
 a render-farm chunk that resumes mid-animation."""
 import os
 import subprocess
-import sys
 
 import pytest
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
-import imaging  # noqa: E402
+from assm_tools import imaging
 
 ANIMATE = """
 import bpy, sys

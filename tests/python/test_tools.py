@@ -1,5 +1,6 @@
-"""Smoke tests of the comparison and benchmark tools at tiny sizes: they run,
-and what they write holds sane values (the real measurements are not tests)."""
+"""Smoke tests of the comparison and benchmark tools at tiny sizes, through
+their shell wrappers as a user runs them: they run, and what they write holds
+sane values (the real measurements are not tests)."""
 import json
 import os
 import re
@@ -11,7 +12,7 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 def test_compare_writes_metrics_and_a_report(tmp_path):
     out = tmp_path / "cmp"
     p = subprocess.run(
-        ["/usr/bin/python3", os.path.join(ROOT, "tools", "compare.py"),
+        [os.path.join(ROOT, "tools", "compare.sh"),
          os.path.join(ROOT, "blend_scenes", "contact.blend"), str(out), "--scale", "8",
          "--methods", "HARD,SSM", "--shadow-map-size", "128", "--cycles-samples", "4",
          "--reference-samples", "16", "--eevee-samples", "1"],
@@ -34,7 +35,7 @@ def test_compare_writes_metrics_and_a_report(tmp_path):
 
 def test_bench_prints_ratio_tables_and_a_plot(tmp_path):
     plot = tmp_path / "bench.png"
-    p = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "tools", "bench.py"), "--quick",
+    p = subprocess.run([os.path.join(ROOT, "tools", "bench.sh"), "--quick",
                         "--repeats", "1", "--methods", "HARD,SSM", "--plot", str(plot)],
                        capture_output=True, text=True, timeout=600)
     assert p.returncode == 0, p.stdout + p.stderr
@@ -62,7 +63,7 @@ def test_bench_adaptive_prints_the_light_size_sweep_and_section5_work():
 
 def test_stability_measures_a_pan_and_a_light_move(tmp_path):
     out = tmp_path / "stab"
-    p = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "tools", "stability.py"), "contact", str(out),
+    p = subprocess.run([os.path.join(ROOT, "tools", "stability.sh"), "contact", str(out),
                         "--frames", "3", "--resolution", "48", "--engines", "ADAPTIVE,HARD,C16"],
                        capture_output=True, text=True, timeout=600)
     assert p.returncode == 0, p.stdout + p.stderr

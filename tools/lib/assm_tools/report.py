@@ -6,7 +6,7 @@ import os
 
 import numpy as np
 
-import imaging
+from . import imaging
 
 
 def write(out, rows, ref, ref_record, ref_samples, scene):
