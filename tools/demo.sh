@@ -27,7 +27,7 @@ render() {  # method shadow_map_size
 render ADAPTIVE 2048
 render HARD 2048
 
-key="$(cat "$scene" "$root/tools/cycles_reference.py" "$root/tools/lib/assm_tools/lib/assm_tools/render_setup.py" | sha256sum | cut -c1-16)"
+key="$(cat "$scene" "$root/tools/cycles_reference.py" "$root/tools/lib/assm_tools/render_setup.py" | sha256sum | cut -c1-16)"
 for mode in shadows no_shadows; do
   ref="$cache/default_${key}_${samples}_${mode}.exr"
   if [ ! -f "$ref" ]; then

@@ -1,8 +1,23 @@
 // Unshadowed irradiance of one light at a receiver (p, n). Area lights use
 // Lambert's polygon formula with the polygon clipped to the receiver's
-// horizon; the CPU twin is native/core/polygon_irradiance.cpp.
+// horizon; the CPU twin is native/core/polygon_irradiance.cpp. Included by
+// the shading passes and by soft_visibility.glsl (once: the guard).
+#ifndef ASSM_LIGHTING_GLSL
+#define ASSM_LIGHTING_GLSL
 
 #define ASSM_MAX_POLY (ASSM_ELLIPSE_VERTICES + 1)
+
+// Lambert's formula, one edge's term: the angle the edge (a, b), given
+// relative to the receiver, subtends there, times the cosine between the
+// normal of the plane through it and the receiver's normal n. Half the sum
+// over a polygon's edges is its projected solid angle (signed by winding).
+float lambert_edge(vec3 a, vec3 b, vec3 n) {
+  a = normalize(a);
+  b = normalize(b);
+  vec3 g = cross(a, b);
+  float len = length(g);
+  return len > 1e-12 ? atan(len, dot(a, b)) * dot(n, g / len) : 0.0;
+}
 
 // Projected solid angle of the polygon v[0..count) given relative to p.
 float polygon_projected_solid_angle(inout vec3 v[ASSM_MAX_POLY], int count, vec3 n) {
@@ -18,13 +33,7 @@ float polygon_projected_solid_angle(inout vec3 v[ASSM_MAX_POLY], int count, vec3
   }
   if (m < 3) return 0.0;
   float sum = 0.0;
-  for (int i = 0; i < m; ++i) {
-    vec3 a = normalize(c[i]);
-    vec3 b = normalize(c[(i + 1) % m]);
-    vec3 g = cross(a, b);
-    float len = length(g);
-    if (len > 1e-12) sum += atan(len, dot(a, b)) * dot(n, g / len);
-  }
+  for (int i = 0; i < m; ++i) sum += lambert_edge(c[i], c[(i + 1) % m], n);
   return 0.5 * abs(sum);
 }
 
@@ -125,3 +134,5 @@ float uncovered_visibility(vec3 p, vec3 n) {
   vec3 e = unshadowed_irradiance(light, p, n);
   return e.x + e.y + e.z > 0.0 ? 0.0 : 1.0;
 }
+
+#endif  // ASSM_LIGHTING_GLSL

@@ -27,24 +27,24 @@ float round_light_measure(int integral) {
     vec3 cur = vec3(ab.x * cos(t), ab.y * sin(t), 0.0) - R_pp;
     float dcur = dot(R_np, cur);
     if (dprev >= 0.0 && dcur >= 0.0) {
-      sum += lambert_edge(prev, cur);
+      sum += lambert_edge(prev, cur, R_np);
     } else if (dprev >= 0.0) {  // leaves the horizon
       vec3 c = prev + (dprev / (dprev - dcur)) * (cur - prev);
-      sum += lambert_edge(prev, c);
+      sum += lambert_edge(prev, c, R_np);
       exit_pt = c;
       pending_exit = true;
     } else if (dcur >= 0.0) {  // comes back: the horizon chord closes the gap
       vec3 c = prev + (dprev / (dprev - dcur)) * (cur - prev);
-      if (pending_exit) sum += lambert_edge(exit_pt, c);
+      if (pending_exit) sum += lambert_edge(exit_pt, c, R_np);
       else first_entry = c;
       have_first_entry = have_first_entry || !pending_exit;
       pending_exit = false;
-      sum += lambert_edge(c, cur);
+      sum += lambert_edge(c, cur, R_np);
     }
     prev = cur;
     dprev = dcur;
   }
-  if (pending_exit && have_first_entry) sum += lambert_edge(exit_pt, first_entry);
+  if (pending_exit && have_first_entry) sum += lambert_edge(exit_pt, first_entry, R_np);
   g_iter += ASSM_ROUND_SEGMENTS;
   return 0.5 * sum;
 }

@@ -3,6 +3,7 @@
 // CPU reference of every function here is native/core/soft_visibility.cpp
 // and native/core/radial_integration.cpp; keep them in step.
 #include "contour_table.h"
+#include "lighting.glsl"
 
 #define ASSM_RULE(n, ax, axt, ay, ayt, ha, bx, bxt, by, byt, hb) n, ax, axt, ay, ayt, ha, bx, bxt, by, byt, hb,
 const int CONTOUR[16 * ASSM_RULE_SIZE + 1] = int[](ASSM_CONTOUR_RULES 0);
@@ -152,15 +153,6 @@ void clip_P_to_light() {
   }
 }
 
-// One edge's term of Lambert's formula, the edge relative to the receiver.
-float lambert_edge(vec3 a, vec3 b) {
-  a = normalize(a);
-  b = normalize(b);
-  vec3 g = cross(a, b);
-  float len = length(g);
-  return len > 1e-12 ? atan(len, dot(a, b)) * dot(R_np, g / len) : 0.0;
-}
-
 // Signed measure of P: shoelace area, or the signed projected solid angle
 // from the receiver (Lambert's formula, clipped to the horizon).
 float measure_P(int integral) {
@@ -181,12 +173,7 @@ float measure_P(int integral) {
   }
   if (m < 3) return 0.0;
   float sum = 0.0;
-  for (int i = 0; i < m; ++i) {
-    vec3 a = normalize(c[i]), b = normalize(c[(i + 1) % m]);
-    vec3 g = cross(a, b);
-    float len = length(g);
-    if (len > 1e-12) sum += atan(len, dot(a, b)) * dot(R_np, g / len);
-  }
+  for (int i = 0; i < m; ++i) sum += lambert_edge(c[i], c[(i + 1) % m], R_np);
   return 0.5 * sum;
 }
 
