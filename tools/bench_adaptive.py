@@ -38,7 +38,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 SCENES = os.path.join(ROOT, "blend_scenes")
 
-from adaptive_ssm import engine, export  # noqa: E402
+from adaptive_ssm import export, session  # noqa: E402
 
 # One shadow map per light, as in the paper's section 5 and 7 (light_split 1);
 # the split of section 8 is measured on its own at the end.
@@ -85,7 +85,7 @@ def exported(name, width, height, light_scale=1.0, warm_size=None):
             light.size *= light_scale
             light.size_y *= light_scale
     depsgraph = bpy.context.evaluated_depsgraph_get()
-    native = engine.native_module()
+    native = session.native_module()
     scene, _, _ = export.export_scene(native, depsgraph)
     camera = export.export_camera(native, depsgraph, width, height)
     if warm_size:
@@ -112,7 +112,7 @@ def main():
         a.resolution, a.shadow_map_size, a.repeats = 64, 256, 1
         a.sweep_resolution = a.sweep_shadow_map_size = None
     w, h = a.resolution, a.resolution * 3 // 4
-    ctx = engine.native_module().Context()
+    ctx = session.native_module().Context()
     gpu = gpu_device(ctx)
     print(f"device: {ctx.gl_renderer} ({'GPU' if gpu else 'CPU rasteriser: ratios only'}); median of {a.repeats}")
 

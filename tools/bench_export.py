@@ -12,7 +12,7 @@ import time
 
 import bpy
 
-from adaptive_ssm import engine, export
+from adaptive_ssm import export, session
 
 args = argparse.ArgumentParser()
 args.add_argument("--triangles", type=int, default=1_000_000)
@@ -30,7 +30,7 @@ bpy.context.scene.collection.objects.link(cam)
 bpy.context.scene.camera = cam
 depsgraph = bpy.context.evaluated_depsgraph_get()
 
-native = engine.native_module()
+native = session.native_module()
 t0 = time.perf_counter()
 scene, lights, _ = export.export_scene(native, depsgraph)
 t1 = time.perf_counter()

@@ -5,13 +5,13 @@ import sys
 
 import bpy
 
-from adaptive_ssm import engine, export
+from adaptive_ssm import export, session
 
 args = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
 size = int(args[0]) if args else 512
 width, height = (int(args[1]), int(args[2])) if len(args) > 2 else (160, 120)
 scenes = os.path.join(os.path.dirname(__file__), "..", "blend_scenes")
-ctx = engine.shared_context()
+ctx = session.shared_context()
 print(f"device: {ctx.gl_renderer}; {width}x{height}, {size}^2 shadow maps; stage wall times (ms)")
 print(f"{'scene':16s} {'HARD':>9s} {'GBP06':>10s} {'SSM':>10s} {'GBP06/SSM':>10s} {'SSM/HARD':>10s}")
 for name in sorted(f[:-6] for f in os.listdir(scenes) if f.endswith(".blend")):
@@ -19,7 +19,7 @@ for name in sorted(f[:-6] for f in os.listdir(scenes) if f.endswith(".blend")):
     bpy.context.scene.render.resolution_x, bpy.context.scene.render.resolution_y = width, height
     bpy.context.scene.render.resolution_percentage = 100
     depsgraph = bpy.context.evaluated_depsgraph_get()
-    native = engine.native_module()
+    native = session.native_module()
     scene, _, _ = export.export_scene(native, depsgraph)
     camera = export.export_camera(native, depsgraph, width, height)
     ms = {}

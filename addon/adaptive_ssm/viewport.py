@@ -226,3 +226,29 @@ class ViewportSession:
             self.preview_ctx.close()
         self.texture = None
         log("closed")
+
+
+# --- the engine's viewport callbacks (engine.py forwards them) ---------------
+def view_update(engine, context, depsgraph):
+    session = getattr(engine, "_viewport", None)
+    try:
+        if session is None:
+            from .session import native_module
+            session = engine._viewport = ViewportSession(engine, native_module())
+        session.update(depsgraph)
+    except Exception as e:  # shown in the viewport's status, never a crash
+        engine.update_stats("", f"Adaptive Soft Shadows: {e}")
+        if session is not None:
+            session.error = str(e)
+
+
+def view_draw(engine, context, depsgraph):
+    session = getattr(engine, "_viewport", None)
+    if session is not None:
+        session.draw(context, depsgraph)
+
+
+def close(engine):
+    session = getattr(engine, "_viewport", None)
+    if session is not None:
+        session.close()

@@ -94,8 +94,8 @@ def test_stats_file_holds_timings_counts_and_settings(tmp_path):
     assert record["settings"]["shadow_map_size"] == 2048
     assert record["counters"]["pixels"] == 160 * 120
     assert record["counters"]["triangles"] > 1000
-    from adaptive_ssm import engine
-    no_queries = "llvmpipe-timer-query" in engine.shared_context().workarounds  # none issued there
+    from adaptive_ssm import session
+    no_queries = "llvmpipe-timer-query" in session.shared_context().workarounds  # none issued there
     assert (record["gpu_ms"] == {}) == no_queries
     for stage in ("gbuffer", "shadow_map", "visibility", "shade"):
         assert no_queries or record["gpu_ms"][stage] >= 0.0

@@ -45,13 +45,13 @@ def test_threads_follow_blenders_render_threads(tmp_path):
     every core; AUTO (the default device) picks the CPU backend on a software
     rasteriser."""
     import os
-    from adaptive_ssm import engine
+    from adaptive_ssm import session
     open_scene("contact")
     sc = bpy.context.scene
     assert sc.adaptive_ssm.device == "AUTO"
     stats = str(tmp_path / "stats.json")
     render_engine(tmp_path, "ADAPTIVE", stats=stats)
-    assert json.load(open(stats))["backend"] == ("CPU" if engine.shared_context().software_gl else "GPU")
+    assert json.load(open(stats))["backend"] == ("CPU" if session.shared_context().software_gl else "GPU")
     sc.adaptive_ssm.device = "CPU"
     sc.render.threads_mode = "FIXED"
     sc.render.threads = 1

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from conftest import imaging, open_scene, render_engine
-from adaptive_ssm import engine, export
+from adaptive_ssm import export, session
 
 
 def test_linked_duplicates_share_one_mesh():
@@ -17,7 +17,7 @@ def test_linked_duplicates_share_one_mesh():
         dup.location.x += 1.5 * (i + 1)
         bpy.context.scene.collection.objects.link(dup)
     depsgraph = bpy.context.evaluated_depsgraph_get()
-    scene, lights, warnings = export.export_scene(engine.native_module(), depsgraph)
+    scene, lights, warnings = export.export_scene(session.native_module(), depsgraph)
     meshes = [o for o in bpy.context.scene.objects if o.type == "MESH"]
     assert scene.instance_count == len(meshes)
     assert scene.mesh_count == len(meshes) - 3
@@ -35,7 +35,7 @@ def test_collection_instances_are_exported():
         inst.location = (-3.0 + 1.5 * i, 3.0, 0.0)
         bpy.context.scene.collection.objects.link(inst)
     depsgraph = bpy.context.evaluated_depsgraph_get()
-    scene, _, _ = export.export_scene(engine.native_module(), depsgraph)
+    scene, _, _ = export.export_scene(session.native_module(), depsgraph)
     meshes = [o for o in bpy.context.scene.objects if o.type == "MESH"]
     assert scene.instance_count == len(meshes) + 4
     assert scene.mesh_count == len(meshes)

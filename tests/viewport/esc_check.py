@@ -129,6 +129,7 @@ s.stats_path = os.path.join(OUT, "stats.json")
 # must stay within 0.2 s. Blender's job timer notices the job ended on its
 # next tick.
 from adaptive_ssm import engine as assm_engine  # noqa: E402
+from adaptive_ssm import session as assm_session  # noqa: E402
 
 _render = assm_engine.AdaptiveSSMEngine.render
 
@@ -146,7 +147,7 @@ bpy.app.handlers.render_cancel.append(on_cancel)
 bpy.app.handlers.render_complete.append(on_complete)
 bpy.app.timers.register(step, first_interval=1.0)
 
-_shared = assm_engine.shared_context
+_shared = assm_session.shared_context
 
 
 class CancelSpy:
@@ -163,4 +164,4 @@ class CancelSpy:
         return getattr(self._ctx, name)
 
 
-assm_engine.shared_context = lambda: CancelSpy(_shared())
+assm_session.shared_context = lambda: CancelSpy(_shared())
