@@ -62,9 +62,9 @@ float smoothstep01(float x) {
 // times a smoothstep over the blend.
 float spot_attenuation(const gpu::LightParams& L, const glm::vec3& to_receiver) {
   const float c = glm::dot(to_receiver, glm::vec3(L.direction_shape));
-  const float t = c - L.spot.x;
+  const float t = c - L.spot_cos;
   if (t <= 0.0f) return 0.0f;
-  return t < L.spot.y ? c * smoothstep01(t / L.spot.y) : c;
+  return t < L.spot_blend ? c * smoothstep01(t / L.spot_blend) : c;
 }
 
 }  // namespace

@@ -135,22 +135,22 @@ const std::vector<uint8_t>& DiscontinuityPass::execute(const GBuffer& g, const g
 
 void hard_visibility(const GBuffer& g, const gpu::LightParams& light, const ShadowMapData* map,
                      std::vector<float>& v, const TileRunner& run, const FrameToken& token) {
-  const bool ortho = light.shadow.y > 0.0f;
+  const bool ortho = light.orthographic > 0.0f;
   for_each_pixel(g, run, token, [&](size_t i) {
     const glm::vec4 pos4 = g.position[i];
     const glm::vec3 pos(pos4);
     if (pos4.w > 0.0f && !render::map_owns(light, pos)) return;  // another cube face's receiver
     float vis = 1.0f;
-    if (pos4.w > 0.0f && map && light.shadow.x > 0.0f) {
+    if (pos4.w > 0.0f && map && light.shadowed > 0.0f) {
       const glm::vec3 n(g.normal[i]);
       const glm::vec3 to_light = ortho ? -glm::vec3(light.direction_shape)
                                        : glm::normalize(glm::vec3(light.position_type) - pos);
       const float cos_t = std::clamp(std::abs(glm::dot(n, to_light)), 0.05f, 1.0f);
       const float sin_t = std::sqrt(1.0f - cos_t * cos_t), tan_t = sin_t / cos_t;
       const float z_p0 = -(light.shadow_view * glm::vec4(pos, 1.0f)).z;
-      const float texel = ortho ? light.shadow.z : light.shadow.z * z_p0;
+      const float texel = ortho ? light.texel_scale : light.texel_scale * z_p0;
       // Normal offset plus a slope-scaled depth bias (hard_visibility.comp).
-      const glm::vec3 q = pos + n * (light.shadow.w * texel * sin_t);
+      const glm::vec3 q = pos + n * (light.slope_bias * texel * sin_t);
       const glm::vec4 clip = light.shadow_view_proj * glm::vec4(q, 1.0f);
       const glm::vec3 ndc = glm::vec3(clip) / clip.w;
       const float z_p = -(light.shadow_view * glm::vec4(q, 1.0f)).z;
@@ -161,7 +161,7 @@ void hard_visibility(const GBuffer& g, const gpu::LightParams& light, const Shad
         const int ti = std::clamp(int((ndc.x * 0.5f + 0.5f) * float(size)), 0, size - 1);
         const int tj = std::clamp(int((ndc.y * 0.5f + 0.5f) * float(size)), 0, size - 1);
         const float z_s = map->at(ti, tj);
-        const float bias = light.shadow.w * texel * (1.0f + std::min(tan_t, 10.0f));
+        const float bias = light.slope_bias * texel * (1.0f + std::min(tan_t, 10.0f));
         vis = z_s < z_p - bias ? 0.0f : 1.0f;
       }
     }

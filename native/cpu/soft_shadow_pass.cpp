@@ -33,14 +33,14 @@ class SoftPixel {
  public:
   SoftPixel(const SoftInputs& in, const GBuffer& g)
       : in_(in), g_(g), light_(*in.light), sm_(in.map->map), hsm_(in.map->hsm), shape_(render::light_shape(light_)) {
-    tk_ = light_.adaptive.x > 0.0f ? light_.adaptive.x : 1e30;  // 0: section 5.1 off
-    params_ = {tk_, light_.adaptive.y, light_.soft_params.x, Integral(int(light_.soft_params.y))};
+    tk_ = light_.kernel_threshold > 0.0f ? light_.kernel_threshold : 1e30;  // 0: section 5.1 off
+    params_ = {tk_, light_.blend_width, light_.contour_t, Integral(int(light_.integral))};
   }
 
   // penumbra_selection.comp's select_pixel, then the visibility.
   Pixel run(int x, int y, const glm::vec4& pos, const glm::vec3& nw) const {
     Pixel px;
-    if (!(pos.w > 0.0f && light_.shadow.x > 0.0f)) return px;
+    if (!(pos.w > 0.0f && light_.shadowed > 0.0f)) return px;
     if (!render::map_covers(light_, glm::vec3(pos))) {
       px.v = render::uncovered_visibility(light_, glm::vec3(pos), nw);
       return px;
@@ -96,20 +96,20 @@ class SoftPixel {
   // Section 5.2, eq. (4)-(6), away from the discontinuity buffer's marks.
   bool selected(int x, int y, const glm::vec4& pos, const glm::vec3& nw, const Receiver& r, const SsmResult& k,
                 double z_occ) const {
-    const float s_min = light_.adaptive.z;
+    const float s_min = light_.s_min;
     if (!(s_min > 0.0f) || !in_.discontinuity) return true;
     if ((*in_.discontinuity)[size_t(y) * size_t(in_.frame->size.x) + size_t(x)]) return true;
-    if (near_another_map(x, y, int(light_.adaptive.w))) return true;
+    if (near_another_map(x, y, int(light_.pattern_size))) return true;
     // Eq. (4) with the light's smaller width (an underestimate only adds
     // samples); without an occluder texel near p' the kernel's z_min.
     const double zp = -r.p.z, res = sm_.resolution, tan = sm_.tan_half;
-    const double lw = 2.0 * std::min(light_.soft.y, light_.soft.z);
+    const double lw = 2.0 * std::min(light_.half_x, light_.half_y);
     const double kw = 2.0 * std::min(k.kernel_half.x, k.kernel_half.y);
     double s_obj = z_occ > 0.0 ? penumbra_object_size(lw, zp, z_occ) : kernel_penumbra_size(kw, zp, tan, int(res));
     // The sun's penumbra grows as tan * (z_p - z_occ); its map is orthographic.
     if (sm_.orthographic) s_obj = z_occ > 0.0 ? lw * (zp - z_occ) : kw * (2.0 * tan / res);
     const double s_scr = double(in_.frame->screen.x) * s_obj * view_factor(*in_.frame, glm::vec3(pos), glm::normalize(nw));
-    return selected_on_surface(float(s_scr), s_min, int(light_.adaptive.w), glm::vec3(pos), glm::normalize(nw),
+    return selected_on_surface(float(s_scr), s_min, int(light_.pattern_size), glm::vec3(pos), glm::normalize(nw),
                                *in_.frame, x, y);
   }
 

@@ -34,7 +34,8 @@ gpu::LightParams make_light_params(const Light& light, const ShadowFrustum& frus
     }
     case LightType::Spot: {
       const float cos_half = std::cos(0.5f * light.spot_size);
-      p.spot = glm::vec4(cos_half, (1.0f - cos_half) * light.spot_blend, 0, 0);
+      p.spot_cos = cos_half;
+      p.spot_blend = (1.0f - cos_half) * light.spot_blend;
       scale = point_light_intensity(light.power);
       break;
     }
@@ -49,9 +50,10 @@ gpu::LightParams make_light_params(const Light& light, const ShadowFrustum& frus
   const bool has_map = shadowed && frustum.valid;
   p.shadow_view = frustum.view;
   p.shadow_view_proj = frustum.projection * frustum.view;
-  p.shadow = glm::vec4(has_map ? 1.0f : 0.0f, frustum.orthographic ? 1.0f : 0.0f,
-                       shadow_texel_size(frustum, shadow_map_size, 1.0f),
-                       bias_scale);
+  p.shadowed = has_map ? 1.0f : 0.0f;
+  p.orthographic = frustum.orthographic ? 1.0f : 0.0f;
+  p.texel_scale = shadow_texel_size(frustum, shadow_map_size, 1.0f);
+  p.slope_bias = bias_scale;
   // The light in its back-projection plane (section 4.2): for area lights
   // the light's own plane in the shadow map's space (z = 0, the centre at
   // the origin); for point and spot lights the disk through the centre that
@@ -91,17 +93,26 @@ gpu::LightParams make_light_params(const Light& light, const ShadowFrustum& frus
       slot.w = ls.y;
     }
   }
-  // Round lights' soft shadows use the exact ellipse (plane.zw), its
+  // Round lights' soft shadows use the exact ellipse (round_axes), its
   // semi-axes also bounding the kernel of eq. (1).
   const bool round = n != 4;
   if (round) half /= float(k);
-  p.soft = glm::vec4(float(n), half.x, half.y, frustum.half_extent);
+  p.vertex_count = float(n);
+  p.half_x = half.x;
+  p.half_y = half.y;
+  p.frustum_tan = frustum.half_extent;
   const int plane = light.type == LightType::Area  ? ASSM_PLANE_AREA
                     : light.type == LightType::Sun ? ASSM_PLANE_SUN
                                                    : ASSM_PLANE_SPHERE;
-  p.plane = glm::vec4(float(plane), float(frustum.cube_face), round ? half.x : 0.0f, round ? half.y : 0.0f);
-  p.soft_params = glm::vec4(contour_t, float(integral), float(shadow_map_size), bias_scale);
-  p.coverage = glm::vec4(frustum.owns_from, frustum.owns_to, 0.0f, 0.0f);
+  p.plane_kind = float(plane);
+  p.cube_face = float(frustum.cube_face);
+  p.round_axes = round ? half : glm::vec2(0.0f);
+  p.contour_t = contour_t;
+  p.integral = float(integral);
+  p.map_resolution = float(shadow_map_size);
+  p.bias_scale = bias_scale;
+  p.coverage_from = frustum.owns_from;
+  p.coverage_to = frustum.owns_to;
   return p;
 }
 
@@ -132,14 +143,14 @@ bool has_soft_shadows(const Light& light) {
 
 LightShape light_shape(const gpu::LightParams& p) {
   LightShape s;
-  const int n = int(p.soft.x);
+  const int n = int(p.vertex_count);
   for (int i = 0; i < n; ++i) {
     const glm::vec4& slot = p.polygon[i / 2];
     s.polygon.emplace_back(i % 2 == 0 ? slot.x : slot.z, i % 2 == 0 ? slot.y : slot.w);
   }
-  s.half_extent = {p.soft.y, p.soft.z};
-  s.plane = int(p.plane.x);
-  s.round_axes = {p.plane.z, p.plane.w};
+  s.half_extent = {p.half_x, p.half_y};
+  s.plane = int(p.plane_kind);
+  s.round_axes = p.round_axes;
   return s;
 }
 
@@ -147,21 +158,21 @@ Receiver light_space_receiver(const gpu::LightParams& p, const glm::vec3& world,
   Receiver r;
   r.p = glm::dvec3(p.shadow_view * glm::vec4(world, 1.0f));
   r.n = glm::normalize(glm::dvec3(glm::mat3(p.shadow_view) * normal));
-  const bool ortho = p.shadow.y > 0.0f;
-  r.bias = soft_shadow_bias(p.soft_params.w, p.soft.w, int(p.soft_params.z), ortho ? 1.0 : std::max(-r.p.z, 0.0));
-  r.set_light_plane(int(p.plane.x));
+  const bool ortho = p.orthographic > 0.0f;
+  r.bias = soft_shadow_bias(p.bias_scale, p.frustum_tan, int(p.map_resolution), ortho ? 1.0 : std::max(-r.p.z, 0.0));
+  r.set_light_plane(int(p.plane_kind));
   return r;
 }
 
 bool map_owns(const gpu::LightParams& p, const glm::vec3& x) {
-  const int face = int(p.plane.y);
+  const int face = int(p.cube_face);
   if (face < 0) {
-    if (!(p.coverage.y < float(ASSM_COVERAGE_ALL))) return true;
+    if (!(p.coverage_to < float(ASSM_COVERAGE_ALL))) return true;
     // A centre map or its rim: by the image coordinate (a receiver behind
     // the light plane, unlit, to the centre).
     const glm::vec3 q(p.shadow_view * glm::vec4(x, 1.0f));
     const float m = -q.z > 0.0f ? std::max(std::abs(q.x), std::abs(q.y)) / -q.z : 0.0f;
-    return m >= p.coverage.x && m < p.coverage.y;
+    return m >= p.coverage_from && m < p.coverage_to;
   }
   const glm::vec3 d = x - glm::vec3(p.position_type), a = glm::abs(d);
   const int owner = a.x >= a.y && a.x >= a.z ? (d.x >= 0.0f ? 0 : 1)
@@ -171,7 +182,7 @@ bool map_owns(const gpu::LightParams& p, const glm::vec3& x) {
 }
 
 bool map_shares_receivers(const gpu::LightParams& p) {
-  return int(p.plane.y) >= 0 || p.coverage.x > 0.0f || p.coverage.y < float(ASSM_COVERAGE_ALL);
+  return int(p.cube_face) >= 0 || p.coverage_from > 0.0f || p.coverage_to < float(ASSM_COVERAGE_ALL);
 }
 
 bool map_covers(const gpu::LightParams& p, const glm::vec3& x) {
@@ -183,7 +194,7 @@ float uncovered_visibility(const gpu::LightParams& p, const glm::vec3& x, const 
   // Outside a spot's cone only the blur of its edge by the light's disk
   // reaches (as Cycles samples it): no map covers that, nor hides it.
   if (int(p.position_type.w) == ASSM_LIGHT_SPOT &&
-      glm::dot(glm::normalize(x - glm::vec3(p.position_type)), glm::vec3(p.direction_shape)) <= p.spot.x)
+      glm::dot(glm::normalize(x - glm::vec3(p.position_type)), glm::vec3(p.direction_shape)) <= p.spot_cos)
     return 1.0f;
   const glm::vec3 e = unshadowed_irradiance(p, x, n);
   return e.x + e.y + e.z > 0.0f ? 0.0f : 1.0f;

@@ -71,8 +71,8 @@ Integral integral_from_string(const std::string& s) {
 ShadowMapData CapturedLight::shadow_map_data() const {
   ShadowMapData sm;
   sm.resolution = resolution;
-  sm.tan_half = params.soft.w;
-  sm.orthographic = params.shadow.y > 0.0f;
+  sm.tan_half = params.frustum_tan;
+  sm.orthographic = params.orthographic > 0.0f;
   sm.depth = shadow_map;
   return sm;
 }

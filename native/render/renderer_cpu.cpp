@@ -11,8 +11,8 @@ namespace assm::render {
 void Renderer::read_map(Frame& f, const gpu::LightParams& lp, int map_size) {
   TimedStage t(timers_, "readback_map");
   map_.map.resolution = map_size;
-  map_.map.tan_half = lp.soft.w;
-  map_.map.orthographic = lp.shadow.y > 0.0f;
+  map_.map.tan_half = lp.frustum_tan;
+  map_.map.orthographic = lp.orthographic > 0.0f;
   read_texture(shadow_map_.shadow_map(), GL_RED, 1, map_.map.depth);
   check_gl("the shadow-map read-back");
   f.token.check();

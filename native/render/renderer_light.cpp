@@ -155,8 +155,10 @@ gpu::LightParams Renderer::part_params(const Frame& f, const Light& light, const
   const PartPlan plan = plan_part(s, f.soft, light);
   gpu::LightParams lp = make_light_params(light, view, plan.shadowed, plan.soft ? f.map_size : s.shadow_map_size,
                                           s.bias_scale, s.contour_t, int(s.integral));
-  lp.adaptive = glm::vec4(s.light_adaptive ? s.kernel_threshold : 0.0f, s.blend_width,
-                          f.screen_adaptive ? s.s_min / f.part_scale : 0.0f, float(s.pattern_size));
+  lp.kernel_threshold = s.light_adaptive ? s.kernel_threshold : 0.0f;
+  lp.blend_width = s.blend_width;
+  lp.s_min = f.screen_adaptive ? s.s_min / f.part_scale : 0.0f;
+  lp.pattern_size = float(s.pattern_size);
   glNamedBufferSubData(light_ubo_.id(), 0, sizeof(lp), &lp);
   return lp;
 }

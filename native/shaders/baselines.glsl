@@ -42,7 +42,7 @@ bool gbp06_resume(vec2 h, int integral, inout float occluded_measure, inout int 
     P[1] = vec2(x1, y0);
     P[2] = vec2(x1, y1);
     P[3] = vec2(x0, y1);
-    if (int(light.plane.x) == ASSM_PLANE_SPHERE) {
+    if (int(light.plane_kind) == ASSM_PLANE_SPHERE) {
       // A plane tilted from the map's: the texel's corners back-projected
       // one by one (no gap filling; the method is defined for area lights).
       P[0] = back_project(sample_position(vec2(i, j), z));

@@ -18,18 +18,18 @@ int cube_face(vec3 d) {
 // centre map and its rim (core/light_frustum.h add_rim_view) by the image
 // coordinate (a receiver behind the light plane, unlit, to the centre).
 bool map_owns(vec3 x) {
-  int face = int(light.plane.y);
+  int face = int(light.cube_face);
   if (face >= 0) return cube_face(x - light.position_type.xyz) == face;
-  if (!(light.coverage.y < ASSM_COVERAGE_ALL)) return true;
+  if (!(light.coverage_to < ASSM_COVERAGE_ALL)) return true;
   vec3 q = (light.shadow_view * vec4(x, 1.0)).xyz;
   float m = -q.z > 0.0 ? max(abs(q.x), abs(q.y)) / -q.z : 0.0;
-  return m >= light.coverage.x && m < light.coverage.y;
+  return m >= light.coverage_from && m < light.coverage_to;
 }
 
 // Whether this map shares the light's receivers with other maps (a cube
 // face, a centre map or its rim).
 bool map_shares_receivers() {
-  return int(light.plane.y) >= 0 || light.coverage.x > 0.0 || light.coverage.y < ASSM_COVERAGE_ALL;
+  return int(light.cube_face) >= 0 || light.coverage_from > 0.0 || light.coverage_to < ASSM_COVERAGE_ALL;
 }
 
 // Whether this shadow map holds the receiver at world point x: inside its

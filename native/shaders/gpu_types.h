@@ -1,12 +1,17 @@
 // Shared by the C++ core and the GLSL passes: constants and the uniform
-// blocks that cross the boundary. Layout is std140 on the GLSL side; every
-// member is a vec4, uvec4 or mat4 so that it matches glm's tight packing
-// (checked by the static_asserts below).
+// blocks that cross the boundary. Layout is std140 on the GLSL side; the
+// members come in 16-byte groups (a vec4, uvec4 or mat4, or four floats, or
+// two floats and a vec2) so that it matches glm's tight packing (checked by
+// the static_asserts below).
 #ifdef __cplusplus
 #pragma once
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
+
+#include <cstddef>
 namespace assm::gpu {
+using vec2 = glm::vec2;
 using vec4 = glm::vec4;
 using uvec4 = glm::uvec4;
 using mat4 = glm::mat4;
@@ -142,25 +147,36 @@ struct LightParams {
   vec4 axis_v;           // xyz unit Y axis, w half size along it (area)
   vec4 direction_shape;  // xyz unit emission direction (-Z), w ASSM_SHAPE_* (area)
   vec4 emission;         // rgb: radiance (area), intensity (point, spot), irradiance (sun); w radius
-  vec4 spot;             // x cos(half cone angle), y blend width in cosine
+  float spot_cos;        // spot: cos(half cone angle)
+  float spot_blend;      // spot: blend width in cosine
+  float spot_pad0, spot_pad1;
   mat4 shadow_view;      // world -> light space; linear depth is -z (paper section 3)
   mat4 shadow_view_proj; // world -> shadow clip space
-  vec4 shadow;           // x 1 if shadowed, y 1 if orthographic, z texel size per unit depth
-                         // (perspective) or texel size (orthographic), w slope bias scale
+  float shadowed;        // 1 if this view has a shadow map
+  float orthographic;    // 1 for an orthographic map (the sun's)
+  float texel_scale;     // texel size per unit depth (perspective) or texel size (orthographic)
+  float slope_bias;      // hard shadows' slope bias scale
   vec4 polygon[ASSM_MAX_LIGHT_VERTICES / 2];  // the light in light space (z = 0), two
                          // vertices per vec4 (xy, zw), counter-clockwise around the centre
-  vec4 soft;             // x polygon vertex count, y half extent along x, z along y,
-                         // w tan of the shadow frustum's half angle
-  vec4 soft_params;      // x contour t, y ASSM_INTEGRAL_*, z shadow-map resolution, w bias scale
-  vec4 plane;            // x ASSM_PLANE_*, y cube face 0..5 (+X -X +Y -Y +Z -Z) owning the
-                         // receivers this map shades, -1 for every receiver; zw the semi-axes
-                         // of a round light (disk, ellipse, sphere, sun), 0 for a rectangle
-  vec4 adaptive;         // section 5: x kernel threshold tk in texels (eq. 2; 0 = light-space
-                         // multi-resolution off), y blending width beta (5.1), z s_min of eq. (6)
-                         // (0 = screen-space selection off), w dithering pattern width h
-  vec4 coverage;         // x, y: this map shades the receivers whose image coordinate
-                         // max(|x|, |y|) / d lies in [x, y) (a centre map and its rim;
-                         // y = ASSM_COVERAGE_ALL for every receiver); zw unused
+  float vertex_count;    // of `polygon`
+  float half_x, half_y;  // the light's half extents in the back-projection plane (section 4.2)
+  float frustum_tan;     // tan of the shadow frustum's half angle (orthographic: half width)
+  float contour_t;       // section 4.1's t
+  float integral;        // ASSM_INTEGRAL_*
+  float map_resolution;  // shadow-map texels per side
+  float bias_scale;      // soft shadows' depth bias, in texels
+  float plane_kind;      // ASSM_PLANE_*
+  float cube_face;       // 0..5 (+X -X +Y -Y +Z -Z): the face owning the receivers this map
+                         // shades; -1 for every receiver
+  vec2 round_axes;       // the semi-axes of a round light (disk, ellipse, sphere, sun), 0 for a rectangle
+  float kernel_threshold;  // section 5.1: tk of eq. (2) in texels; 0: light-space multi-resolution off
+  float blend_width;     // section 5.1's beta
+  float s_min;           // section 5.2: s_min of eq. (6); 0: screen-space selection off
+  float pattern_size;    // section 5.2: the dithering pattern width h
+  float coverage_from, coverage_to;  // this map shades the receivers whose image coordinate
+                         // max(|x|, |y|) / d lies in [from, to) (a centre map and its rim;
+                         // to = ASSM_COVERAGE_ALL for every receiver)
+  vec2 coverage_pad;
 };
 
 // The header of section 6's packed list (PenumbraList in
@@ -176,5 +192,7 @@ struct PenumbraListHeader {
 static_assert(sizeof(PenumbraListHeader) == 3 * 16);
 static_assert(sizeof(FrameParams) == 2 * 64 + 4 * 16);
 static_assert(sizeof(LightParams) == 6 * 16 + 2 * 64 + 16 + 8 * 16 + 5 * 16);
+static_assert(offsetof(LightParams, shadow_view) == 6 * 16 && offsetof(LightParams, polygon) == 6 * 16 + 2 * 64 + 16);
+static_assert(offsetof(LightParams, round_axes) == 6 * 16 + 2 * 64 + 16 + 8 * 16 + 2 * 16 + 8);
 }  // namespace assm::gpu
 #endif

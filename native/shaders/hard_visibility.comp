@@ -16,18 +16,18 @@ void main() {
   vec4 pos = texelFetch(g_position, px, 0);
   if (pos.w > 0.0 && !map_owns(pos.xyz)) return;  // another cube face's receiver
   float v = 1.0;
-  if (pos.w > 0.0 && light.shadow.x > 0.0) {
+  if (pos.w > 0.0 && light.shadowed > 0.0) {
     vec3 n = texelFetch(g_normal, px, 0).xyz;
-    vec3 to_light = light.shadow.y > 0.0 ? -light.direction_shape.xyz
+    vec3 to_light = light.orthographic > 0.0 ? -light.direction_shape.xyz
                                         : normalize(light.position_type.xyz - pos.xyz);
     float cos_t = clamp(abs(dot(n, to_light)), 0.05, 1.0);
     float tan_t = sqrt(1.0 - cos_t * cos_t) / cos_t;
     float z_p0 = -(light.shadow_view * vec4(pos.xyz, 1.0)).z;
-    float texel = light.shadow.y > 0.0 ? light.shadow.z : light.shadow.z * z_p0;
+    float texel = light.orthographic > 0.0 ? light.texel_scale : light.texel_scale * z_p0;
     // Normal offset (the lookup moves off the surface by about a texel where
     // the light grazes it) plus a slope-scaled depth bias: one texel's depth
     // footprint grown with tan(theta), so lit surfaces do not shadow themselves.
-    vec3 q = pos.xyz + n * (light.shadow.w * texel * sqrt(1.0 - cos_t * cos_t));
+    vec3 q = pos.xyz + n * (light.slope_bias * texel * sqrt(1.0 - cos_t * cos_t));
     vec4 clip = light.shadow_view_proj * vec4(q, 1.0);
     vec3 ndc = clip.xyz / clip.w;
     float z_p = -(light.shadow_view * vec4(q, 1.0)).z;
@@ -37,7 +37,7 @@ void main() {
       vec2 uv = ndc.xy * 0.5 + 0.5;
       ivec2 size = textureSize(shadow_map, 0);
       float z_s = texelFetch(shadow_map, clamp(ivec2(uv * vec2(size)), ivec2(0), size - 1), 0).r;
-      float bias = light.shadow.w * texel * (1.0 + min(tan_t, 10.0));
+      float bias = light.slope_bias * texel * (1.0 + min(tan_t, 10.0));
       v = z_s < z_p - bias ? 0.0 : 1.0;
     }
   }

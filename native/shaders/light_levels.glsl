@@ -38,14 +38,14 @@ float occluder_depth(float w, float tk) {
 float continuous_level(float w, float tk, float z_occ) {
   float w_smooth = w;  // no occluder texel near p': the conservative width
   if (z_occ > 0.0)
-    w_smooth = 2.0 * max(light.soft.y, light.soft.z) * R_kscale * (depth_term(z_occ) - depth_term(-R_p.z)) *
+    w_smooth = 2.0 * max(light.half_x, light.half_y) * R_kscale * (depth_term(z_occ) - depth_term(-R_p.z)) *
                R_res / (2.0 * R_tan);
   float lambda = max(log2(max(w_smooth, 1e-9) / tk), log2(max(w, 1e-9) / tk) - ASSM_LEVEL_SLACK);
   return clamp(lambda, 0.0, float(hsm_top()));
 }
 
 // tk of eq. (2); 0 in the settings turns the light-space multi-resolution off.
-float kernel_threshold() { return light.adaptive.x > 0.0 ? light.adaptive.x : 1e30; }
+float kernel_threshold() { return light.kernel_threshold > 0.0 ? light.kernel_threshold : 1e30; }
 
 // Section 5.1's pseudo-code: level la = floor(lambda), and within beta of a
 // level change the neighbouring level lb with weight wb (lb = -1: none). The

@@ -78,9 +78,9 @@ float area_light_projected_solid_angle(LightParams L, vec3 p, vec3 n) {
 // spot axis, zero outside spot_size / 2, times a smoothstep over the blend.
 float spot_attenuation(LightParams L, vec3 to_receiver) {
   float c = dot(to_receiver, L.direction_shape.xyz);
-  float t = c - L.spot.x;
+  float t = c - L.spot_cos;
   if (t <= 0.0) return 0.0;
-  return t < L.spot.y ? c * smoothstep(0.0, 1.0, t / L.spot.y) : c;
+  return t < L.spot_blend ? c * smoothstep(0.0, 1.0, t / L.spot_blend) : c;
 }
 
 // RGB irradiance (W/m^2) from the light, ignoring occlusion.
@@ -129,7 +129,7 @@ float uncovered_visibility(vec3 p, vec3 n) {
   // Outside a spot's cone only the blur of its edge by the light's disk
   // reaches (as Cycles samples it): no map covers that, nor hides it.
   if (int(light.position_type.w) == ASSM_LIGHT_SPOT &&
-      dot(normalize(p - light.position_type.xyz), light.direction_shape.xyz) <= light.spot.x)
+      dot(normalize(p - light.position_type.xyz), light.direction_shape.xyz) <= light.spot_cos)
     return 1.0;
   vec3 e = unshadowed_irradiance(light, p, n);
   return e.x + e.y + e.z > 0.0 ? 0.0 : 1.0;

@@ -63,11 +63,11 @@ int select_pixel(ivec2 px, out float v, out vec4 dbg) {
   vec4 pos = texelFetch(g_position, px, 0);
   vec3 nw = texelFetch(g_normal, px, 0).xyz;
   if (pos.w > 0.0 && !map_owns(pos.xyz)) return 3;  // another cube face's receiver
-  if (pos.w > 0.0 && light.shadow.x > 0.0 && !map_covers(pos.xyz)) {
+  if (pos.w > 0.0 && light.shadowed > 0.0 && !map_covers(pos.xyz)) {
     v = uncovered_visibility(pos.xyz, nw);
     return 0;
   }
-  if (!(pos.w > 0.0 && light.shadow.x > 0.0 && set_receiver(pos.xyz, nw))) return 0;
+  if (!(pos.w > 0.0 && light.shadowed > 0.0 && set_receiver(pos.xyz, nw))) return 0;
 #if ASSM_METHOD == ASSM_METHOD_PCSS
   dbg = vec4(2.0, 0.0, 0.0, 1.0);
   return 1;  // PCSS has no classification: every receiver runs
@@ -81,23 +81,23 @@ int select_pixel(ivec2 px, out float v, out vec4 dbg) {
     v = cls == 1 ? 0.0 : 1.0;
     return 0;
   }
-  if (!(abs(light_measure(int(light.soft_params.y))) > 1e-12)) return 0;  // light below the horizon
+  if (!(abs(light_measure(int(light.integral))) > 1e-12)) return 0;  // light below the horizon
   dbg.w = 1.0;
 #if ASSM_METHOD == ASSM_METHOD_ADAPTIVE
   float z_occ = occluder_depth(w, kernel_threshold());
   dbg.y = continuous_level(w, kernel_threshold(), z_occ);
-  float s_min = light.adaptive.z;
-  if (s_min > 0.0 && texelFetch(discontinuity, px, 0).r == 0.0 && !near_another_map(px, int(light.adaptive.w))) {
+  float s_min = light.s_min;
+  if (s_min > 0.0 && texelFetch(discontinuity, px, 0).r == 0.0 && !near_another_map(px, int(light.pattern_size))) {
     // Eq. (4) with the light's smaller width (an underestimate only adds
     // samples); where no occluder texel is near p' the kernel's z_min of
     // eq. (1) stands for z_occ, the closest occluder as in the paper.
     float zp = -R_p.z, texel = 2.0 * R_tan * (R_ortho ? 1.0 : zp) / R_res;  // at the receiver
-    float s_obj = z_occ > 0.0 ? penumbra_object_size(2.0 * min(light.soft.y, light.soft.z), zp, z_occ)
+    float s_obj = z_occ > 0.0 ? penumbra_object_size(2.0 * min(light.half_x, light.half_y), zp, z_occ)
                               : kernel_penumbra_size(2.0 * min(h.x, h.y), zp, R_tan, R_res);
     // The sun's penumbra grows as tan * (z_p - z_occ); the map is orthographic.
-    if (R_ortho) s_obj = z_occ > 0.0 ? 2.0 * min(light.soft.y, light.soft.z) * (zp - z_occ) : 2.0 * min(h.x, h.y) * texel;
+    if (R_ortho) s_obj = z_occ > 0.0 ? 2.0 * min(light.half_x, light.half_y) * (zp - z_occ) : 2.0 * min(h.x, h.y) * texel;
     float s_scr = frame.screen.x * s_obj * view_factor(pos.xyz, normalize(nw));
-    if (!selected_on_surface(s_scr, s_min, int(light.adaptive.w), pos.xyz, normalize(nw), px)) {
+    if (!selected_on_surface(s_scr, s_min, int(light.pattern_size), pos.xyz, normalize(nw), px)) {
       dbg.w = 0.0;
       return 2;
     }

@@ -28,7 +28,7 @@ void main() {
   float d2 = dot(to_light, to_light);
   vec3 l = to_light * inversesqrt(max(d2, 1e-20));
   float w = 1.0;
-  if (int(light.soft_params.y) == ASSM_INTEGRAL_WEIGHTED)
+  if (int(light.integral) == ASSM_INTEGRAL_WEIGHTED)
     w = max(dot(n, l), 0.0) * max(dot(-l, light.direction_shape.xyz), 0.0) / max(d2, 1e-20);
   float visible = 1.0;
   if (!map_covers(pos.xyz)) {

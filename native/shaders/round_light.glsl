@@ -5,8 +5,8 @@
 // The light is the ellipse x^2/a^2 + y^2/b^2 <= 1 of the plane (a = b for
 // disks); the map (x / a, y / b) takes it to the unit disk and keeps area
 // ratios (issue 5).
-bool light_round() { return light.plane.z > 0.0; }
-vec2 light_axes() { return light.plane.zw; }
+bool light_round() { return light.round_axes.x > 0.0; }
+vec2 light_axes() { return light.round_axes; }
 
 // The full measure: the area pi a b, or Lambert's sum along the ellipse as
 // a polygon of ASSM_ROUND_SEGMENTS edges clipped to the receiver's horizon

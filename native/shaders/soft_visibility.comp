@@ -57,7 +57,7 @@ void main() {
 #endif
   vec4 pos = texelFetch(g_position, px, 0);
   set_receiver(pos.xyz, texelFetch(g_normal, px, 0).xyz);
-  int integral = int(light.soft_params.y);
+  int integral = int(light.integral);
 #if ASSM_METHOD == ASSM_METHOD_PCSS
   finish(px, pcss_visibility());
 #else
@@ -69,13 +69,13 @@ void main() {
   float lambda = imageLoad(selection_debug, px).y;  // eq. (3), as the selection computed it
   int la, lb;
   float wb;
-  blend_levels(lambda, light.adaptive.y, la, lb, wb);
+  blend_levels(lambda, light.blend_width, la, lb, wb);
 #endif
   float full = light_measure(integral);
   float measure = st.x;
   int cursor = u_pass == 0 ? 0 : int(st.y);
 #if ASSM_METHOD == ASSM_METHOD_SSM || ASSM_METHOD == ASSM_METHOD_ADAPTIVE
-  float t = light.soft_params.x;
+  float t = light.contour_t;
 #if ASSM_METHOD == ASSM_METHOD_ADAPTIVE
   // Coarse levels use the HSM's min depth with contours shrunk by t = 1.
   int level_here = u_stage == 0 ? la : lb;

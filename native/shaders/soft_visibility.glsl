@@ -122,7 +122,7 @@ vec2 hsm_at(int l, ivec2 t) {
 int hsm_top() { return textureQueryLevels(hsm) - 1; }
 
 // --- light polygon and measures (section 4.2) -------------------------------
-int light_count() { return int(light.soft.x); }
+int light_count() { return int(light.vertex_count); }
 vec2 light_vertex(int k) {
   vec4 v = light.polygon[k >> 1];
   return (k & 1) == 0 ? v.xy : v.zw;
@@ -270,7 +270,7 @@ uint block_mask(ivec2 t) {
 // --- section 3: kernel (eq. 1), refinement, classification -------------------
 vec2 kernel_half(float z_min) {
   float zp = -R_p.z;
-  return light.soft.yz * R_kscale * (depth_term(z_min) - depth_term(zp)) * R_res / (2.0 * R_tan);
+  return vec2(light.half_x, light.half_y) * R_kscale * (depth_term(z_min) - depth_term(zp)) * R_res / (2.0 * R_tan);
 }
 
 vec2 level_bounds(int l, vec2 c, vec2 h) {
@@ -353,14 +353,14 @@ bool tile_is_full(ivec2 t0) {
 bool set_receiver(vec3 world, vec3 normal) {
   R_p = (light.shadow_view * vec4(world, 1.0)).xyz;
   R_n = normalize(mat3(light.shadow_view) * normal);
-  R_res0 = R_res = light.soft_params.z;
-  R_tan = light.soft.w;
-  R_ortho = light.shadow.y > 0.0;
-  R_bias0 = R_bias = light.soft_params.w * 2.0 * R_tan * (R_ortho ? 1.0 : -R_p.z) / R_res;
+  R_res0 = R_res = light.map_resolution;
+  R_tan = light.frustum_tan;
+  R_ortho = light.orthographic > 0.0;
+  R_bias0 = R_bias = light.bias_scale * 2.0 * R_tan * (R_ortho ? 1.0 : -R_p.z) / R_res;
   R_M = mat3(1.0);
   R_o = vec3(0.0);
   R_kscale = 1.0;
-  int kind = int(light.plane.x);
+  int kind = int(light.plane_kind);
   if (kind == ASSM_PLANE_SPHERE) {
     // The disk through the centre facing p (as Cycles samples a sphere
     // light): normal d from p to the centre, basis e1, e2 with e1 x e2 = d.

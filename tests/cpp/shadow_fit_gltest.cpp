@@ -156,9 +156,9 @@ TEST_F(FitRenderGLTest, ACameraMoveLeavesTheMapsTexelsWhereTheyWere) {
     if (light.type != LightType::Sun) continue;
     // A pan of 0.3 m: the window's centre moves by a whole number of texels.
     const auto c = render({0.3f, 0, 0});
-    ASSERT_EQ(a.captured.params.shadow.z, c.captured.params.shadow.z) << "the same ladder step";
+    ASSERT_EQ(a.captured.params.texel_scale, c.captured.params.texel_scale) << "the same ladder step";
     const glm::vec2 shift = glm::vec2((c.captured.params.shadow_view * glm::inverse(a.captured.params.shadow_view))[3]);
-    const glm::vec2 texels = -shift / a.captured.params.shadow.z;
+    const glm::vec2 texels = -shift / a.captured.params.texel_scale;
     EXPECT_NEAR(texels.x, std::round(texels.x), 1e-2f);
     EXPECT_NEAR(texels.y, std::round(texels.y), 1e-2f);
     EXPECT_GT(std::abs(texels.x) + std::abs(texels.y), 0.5f) << "the pan should move the window";
