@@ -39,6 +39,14 @@ void PenumbraList::ensure(int w, int h) {
   capacity_blocks_ = blocks;
 }
 
+void bind_receiver_inputs(const gl::Texture2D& position, const gl::Texture2D& normal, const gl::Texture2D& shadow_map,
+                          const gl::Texture2D& hsm) {
+  glBindTextureUnit(ASSM_TEX_POSITION, position.id());
+  glBindTextureUnit(ASSM_TEX_NORMAL, normal.id());
+  glBindTextureUnit(ASSM_TEX_SHADOW_MAP, shadow_map.id());
+  glBindTextureUnit(ASSM_TEX_HSM, hsm.id());
+}
+
 void PenumbraList::reset() {
   // Counts start at zero; penumbra_dispatch.comp writes the group counts.
   gpu::PenumbraListHeader header{};
@@ -83,10 +91,7 @@ void PenumbraSelectionPass::execute(int method, const gl::Texture2D& position, c
   list.bind();
   list.reset();
   glUseProgram(program_object.id());
-  glBindTextureUnit(ASSM_TEX_POSITION, position.id());
-  glBindTextureUnit(ASSM_TEX_NORMAL, normal.id());
-  glBindTextureUnit(ASSM_TEX_SHADOW_MAP, shadow_map.id());
-  glBindTextureUnit(ASSM_TEX_HSM, hsm.id());
+  bind_receiver_inputs(position, normal, shadow_map, hsm);
   glBindTextureUnit(ASSM_TEX_DISCONTINUITY, discontinuity.id());
   glBindImageTexture(ASSM_IMG_V_BUFFER, b.v_buffer.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
   glBindImageTexture(ASSM_IMG_STATE, b.state.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);

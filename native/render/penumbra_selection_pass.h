@@ -28,6 +28,11 @@ struct VisibilityBuffers {
   void clear(int width, int height);
 };
 
+// Binds what every soft pass samples per receiver: the G-buffer's position
+// and normal, the shadow map and its HSM (soft_visibility.glsl's inputs).
+void bind_receiver_inputs(const gl::Texture2D& position, const gl::Texture2D& normal, const gl::Texture2D& shadow_map,
+                          const gl::Texture2D& hsm);
+
 struct PenumbraCounts {
   uint32_t packed_pixels = 0;  // selected pixels of sparse blocks
   uint32_t dense_blocks = 0;   // blocks that run whole

@@ -21,10 +21,7 @@ void SoftVisibilityPass::execute(int method, const gl::Texture2D& position, cons
   const GLint u_pass = glGetUniformLocation(program, "u_pass");
   const GLint u_mode = glGetUniformLocation(program, "u_mode");
   const GLint u_stage = glGetUniformLocation(program, "u_stage");
-  glBindTextureUnit(ASSM_TEX_POSITION, position.id());
-  glBindTextureUnit(ASSM_TEX_NORMAL, normal.id());
-  glBindTextureUnit(ASSM_TEX_SHADOW_MAP, shadow_map.id());
-  glBindTextureUnit(ASSM_TEX_HSM, hsm.id());
+  bind_receiver_inputs(position, normal, shadow_map, hsm);
   glBindImageTexture(ASSM_IMG_V_BUFFER, b.v_buffer.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32F);
   glBindImageTexture(ASSM_IMG_STATE, b.state.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
   glBindImageTexture(ASSM_IMG_DEBUG, b.debug.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA32F);

@@ -308,6 +308,19 @@ def uv_sphere(centre, radius, segments=32, rings=16):
     return np.array(pts, np.float32) + np.array(centre, np.float32), np.array(tris, np.uint32)
 
 
+def sphere_under_a_large_light(native, sphere_z, light_z, pixels):
+    """A floor, a sphere of radius 0.5 m (hidden from the camera) and a 3 m
+    area light over it, seen from above."""
+    s = native.Scene()
+    p, t = plane(size=12.0)
+    s.add_instance(s.add_mesh(p, t), np.eye(4))
+    p2, t2 = uv_sphere((0.3, 0.0, sphere_z), 0.5)
+    s.add_instance(s.add_mesh(p2, t2), np.eye(4), camera_visible=False)
+    s.add_light("AREA", translation(0, 0, light_z), power=100.0, size=3.0, name="Big")
+    view, proj = look_down(extent=6.0, height=3.0)
+    return s, native.Camera(view, proj, pixels, pixels)
+
+
 def test_split_light_parts_are_sampled_at_the_whole_lights_spacing(native, context):
     """Sections 5.2 and 8: a split light's parts add up to the light's
     visibility, whose penumbra is the whole light's. Each part is sampled at
@@ -315,14 +328,7 @@ def test_split_light_parts_are_sampled_at_the_whole_lights_spacing(native, conte
     the same share of its penumbra pixels as the unsplit light (a part's own,
     n times smaller, penumbra would sample n^2 times more densely), and the
     reconstruction stays close to computing every pixel."""
-    s = native.Scene()
-    p, t = plane(size=12.0)
-    s.add_instance(s.add_mesh(p, t), np.eye(4))
-    p2, t2 = uv_sphere((0.3, 0.0, 1.0), 0.5)
-    s.add_instance(s.add_mesh(p2, t2), np.eye(4), camera_visible=False)
-    s.add_light("AREA", translation(0, 0, 3.0), power=100.0, size=3.0, name="Big")
-    view, proj = look_down(extent=6.0, height=3.0)
-    cam = native.Camera(view, proj, 160, 160)
+    s, cam = sphere_under_a_large_light(native, sphere_z=1.0, light_z=3.0, pixels=160)
     share = {}
     for split in (1, 2, 3):
         kw = dict(method="ADAPTIVE", shadow_map_size=512, light_split=split)
@@ -341,14 +347,7 @@ def test_light_split_removes_the_single_sample_bias(native, context):
     the silhouette from the light's centre only, so SSM is too light around
     the shadow; split into parts, each with its own map, it stays at the
     reference. The light itself is unchanged by the split."""
-    s = native.Scene()
-    p, t = plane(size=12.0)
-    s.add_instance(s.add_mesh(p, t), np.eye(4))
-    p2, t2 = uv_sphere((0.3, 0.0, 1.3), 0.5)
-    s.add_instance(s.add_mesh(p2, t2), np.eye(4), camera_visible=False)
-    s.add_light("AREA", translation(0, 0, 2.8), power=100.0, size=3.0, name="Big")
-    view, proj = look_down(extent=6.0, height=3.0)
-    cam = native.Camera(view, proj, 32, 32)
+    s, cam = sphere_under_a_large_light(native, sphere_z=1.3, light_z=2.8, pixels=32)
     kw = dict(shadow_map_size=512)
     ref = context.render(s, cam, method="REFERENCE", light_samples=256, **kw)["visibility"]
     one = context.render(s, cam, method="SSM", light_split=1, **kw)
