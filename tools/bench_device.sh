@@ -3,6 +3,4 @@
 # tools/bench_device.py): frame times as ratios and visibility RMSE, one run.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$root/tools/setup.sh" > /dev/null
-export PYTHONPATH="$root/tools/lib${PYTHONPATH:+:$PYTHONPATH}"  # the tools package, assm_tools
-exec /usr/bin/python3 "$root/tools/bench_device.py" "$@"
+exec "$root/tools/lib/python_tool.sh" bench_device "$@"

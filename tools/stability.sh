@@ -6,10 +6,4 @@
 # (tools/stability.py --help).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-if [ $# -lt 1 ]; then
-  echo "usage: tools/stability.sh SCENE [OUTDIR] [options: tools/stability.py --help]" >&2
-  exit 2
-fi
-"$root/tools/setup.sh" > /dev/null
-export PYTHONPATH="$root/tools/lib${PYTHONPATH:+:$PYTHONPATH}"  # the tools package, assm_tools
-exec /usr/bin/python3 "$root/tools/stability.py" "$@"
+exec "$root/tools/lib/python_tool.sh" stability "$@"
