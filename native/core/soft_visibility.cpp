@@ -284,10 +284,6 @@ SsmResult ssm_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightSha
   return res;
 }
 
-namespace {
-
-}  // namespace
-
 double contour_visibility(const ShadowMapData& sm, const LightShape& light, const Receiver& r,
                           const glm::dvec2& kernel_half, float t, Integral integral, int* edge_count,
                           const Hsm* hsm, int level) {

@@ -117,6 +117,8 @@ struct RenderResult {
   Backend backend = Backend::Gpu;  // the one that ran (AUTO resolved)
 };
 
+struct PartPlan;  // renderer_frame.h
+
 class Renderer {
  public:
   Renderer();
@@ -177,10 +179,10 @@ class Renderer {
   // The CPU backend's copy of the map just rasterised.
   void read_map(Frame& f, const gpu::LightParams& lp, int map_size);
 
-  std::vector<ShadowFrustum> part_views(Frame& f, const Light& light, bool reference);
+  std::vector<ShadowFrustum> part_views(Frame& f, const Light& light, const PartPlan& plan);
   // The part's LightParams for one view, also written to the light UBO
   // (the GL passes, the shadow-map pass included, read it there).
-  gpu::LightParams part_params(const Frame& f, const Light& light, const ShadowFrustum& view);
+  gpu::LightParams part_params(const Frame& f, const Part& part, const ShadowFrustum& view);
   ReceiverWindow receiver_window(const Frame& f, const ShadowFrustum& view);
   void read_gbuffer(const Frame& f);
   const cpu::TileRunner& runner(int threads);

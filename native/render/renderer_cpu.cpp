@@ -20,7 +20,7 @@ void Renderer::read_map(Frame& f, const gpu::LightParams& lp, int map_size) {
 
 gpu::LightParams Renderer::unshadowed_cpu(Frame& f, const Part& part) {
   v_cpu_.clear(g_.pixels(), false);  // visibility 1
-  return part_params(f, part.light, ShadowFrustum{});
+  return part_params(f, part, ShadowFrustum{});
 }
 
 // Hard shadows: one depth test per pixel.

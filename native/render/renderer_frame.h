@@ -99,7 +99,7 @@ gpu::LightParams Renderer::for_each_map(Frame& f, const Part& part, int map_size
   // One view per shadow map (six cube faces for a point light, a rim map
   // beside a fitted one), each shading the receivers it owns.
   for (size_t vi = 0; vi < part.views.size(); ++vi) {
-    lp = part_params(f, part.light, part.views[vi]);
+    lp = part_params(f, part, part.views[vi]);
     {
       TimedStage t(timers_, "shadow_map");
       shadow_map_.execute(f.scene, gpu_scene_, map_size);

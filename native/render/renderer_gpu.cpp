@@ -7,7 +7,7 @@
 namespace assm::render {
 
 gpu::LightParams Renderer::unshadowed_gpu(Frame& f, const Part& part) {
-  const gpu::LightParams lp = part_params(f, part.light, ShadowFrustum{});
+  const gpu::LightParams lp = part_params(f, part, ShadowFrustum{});
   TimedStage t(timers_, "visibility");
   hard_visibility_.clear(f.w, f.h);
   hard_visibility_.execute(gbuffer_.position(), gbuffer_.normal(), no_shadow_map_);  // no map: 1 everywhere
@@ -81,7 +81,7 @@ gpu::LightParams Renderer::soft_gpu(Frame& f, const Part& part) {
 gpu::LightParams Renderer::reference(Frame& f, const Part& part) {
   const RenderSettings& s = f.s;
   const ShadowFrustum& centre = part.views[0];
-  part_params(f, part.light, centre);
+  part_params(f, part, centre);
   if (!reference_) reference_ = std::make_unique<ReferencePass>();
   {
     TimedStage t(timers_, "visibility");
@@ -92,7 +92,7 @@ gpu::LightParams Renderer::reference(Frame& f, const Part& part) {
   }
   v_gl_ = &reference_->v_buffer();
   f.shadow_maps += uint32_t(s.light_samples);
-  return part_params(f, part.light, centre);  // the centre's again, for shading
+  return part_params(f, part, centre);  // the centre's again, for shading
 }
 
 }  // namespace assm::render

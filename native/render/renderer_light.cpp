@@ -32,7 +32,7 @@ void Renderer::light(Frame& f, size_t li) {
     f.token.set_step((double(li) + double(pi) / double(parts.size())) / lights,
                      (double(li) + double(pi + 1) / double(parts.size())) / lights);
     const PartPlan plan = plan_part(f.s, f.soft, parts[pi]);
-    const Part part{parts[pi], li, plan, part_views(f, parts[pi], plan.reference)};
+    const Part part{parts[pi], li, plan, part_views(f, parts[pi], plan)};
     const Technique technique = kTechniques[size_t(part.kind())][f.cpu ? 1 : 0];
     const gpu::LightParams shading = (this->*technique)(f, part);
     f.token.check();
@@ -113,8 +113,7 @@ void Renderer::light_visibility(Frame& f, bool split) {
   flip_rows(v, size_t(f.w), size_t(f.h), 1);
 }
 
-std::vector<ShadowFrustum> Renderer::part_views(Frame& f, const Light& light, bool reference) {
-  const PartPlan p = plan_part(f.s, f.soft, light);
+std::vector<ShadowFrustum> Renderer::part_views(Frame& f, const Light& light, const PartPlan& p) {
   std::vector<ShadowFrustum> views = p.shadowed ? shadow_views(light, f.bounds, &f.camera) : std::vector<ShadowFrustum>{};
   if (f.s.method == Method::Reference && has_soft_shadows(light) && !p.reference)
     f.r.warnings.push_back("light '" + light.name + "': REFERENCE renders area lights only; ADAPTIVE used");
@@ -123,7 +122,7 @@ std::vector<ShadowFrustum> Renderer::part_views(Frame& f, const Light& light, bo
                            std::to_string(int(std::lround(light.angle * 180.0 / M_PI))) +
                            " degrees is wider than a shadow map can represent; its shadows are those of a " +
                            std::to_string(int(std::lround(kMaxSunAngle * 180.0 / M_PI))) + " degree sun");
-  if (reference || views.size() != 1 || views[0].cube_face >= 0) return views;  // REFERENCE: per sample
+  if (p.reference || views.size() != 1 || views[0].cube_face >= 0) return views;  // REFERENCE: per sample
   const ShadowFrustum scene_fit = views[0];
   float receivers_tan = views[0].orthographic ? 0.0f : bounds_tan(views[0], f.bounds);
   if (f.s.fit_to_view) {
@@ -150,10 +149,10 @@ std::vector<ShadowFrustum> Renderer::part_views(Frame& f, const Light& light, bo
   return views;
 }
 
-gpu::LightParams Renderer::part_params(const Frame& f, const Light& light, const ShadowFrustum& view) {
+gpu::LightParams Renderer::part_params(const Frame& f, const Part& part, const ShadowFrustum& view) {
   const RenderSettings& s = f.s;
-  const PartPlan plan = plan_part(s, f.soft, light);
-  gpu::LightParams lp = make_light_params(light, view, plan.shadowed, plan.soft ? f.map_size : s.shadow_map_size,
+  const PartPlan& plan = part.plan;
+  gpu::LightParams lp = make_light_params(part.light, view, plan.shadowed, plan.soft ? f.map_size : s.shadow_map_size,
                                           s.bias_scale, s.contour_t, int(s.integral));
   lp.kernel_threshold = s.light_adaptive ? s.kernel_threshold : 0.0f;
   lp.blend_width = s.blend_width;
