@@ -116,6 +116,7 @@ add_library(assm_gl STATIC
   native/render/pull_push_pass.cpp
   native/render/reference_pass.cpp
   native/render/renderer.cpp
+  native/render/settings.cpp
   native/render/renderer_gpu.cpp
   native/render/renderer_cpu.cpp
   native/render/renderer_light.cpp
@@ -140,7 +141,8 @@ endforeach()
 pybind11_add_module(_native
   native/python/module.cpp
   native/python/bind_scene.cpp
-  native/python/bind_context.cpp)
+  native/python/bind_context.cpp
+  native/python/bind_settings.cpp)
 target_link_libraries(_native PRIVATE assm_gl)
 target_compile_options(_native PRIVATE ${ASSM_WARNINGS})
 set_target_properties(_native PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ASSM_STAGED_ADDON})

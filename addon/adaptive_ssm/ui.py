@@ -1,9 +1,18 @@
 """The add-on's panels in Render Properties, and Blender's own Light,
-Material, World and Camera panels opened to this engine. Panels only draw
-the settings of properties.py; nothing here renders."""
+Material, World and Camera panels opened to this engine. The panels and
+their order come from the native settings schema (properties.schema());
+nothing here renders."""
+import re
+
 import bpy
 
+from . import properties
 from .engine import AdaptiveSSMEngine
+
+
+# The add-on's own properties (not native settings), by panel.
+ADDON_PROPERTIES = {"Debug": ("stats_path",)}
+CLOSED_PANELS = {"Debug"}
 
 
 class AdaptiveSSMPanel:
@@ -11,75 +20,66 @@ class AdaptiveSSMPanel:
     bl_region_type = "WINDOW"
     bl_context = "render"
     COMPAT_ENGINES = {AdaptiveSSMEngine.bl_idname}
+    panel = ""  # the settings' `panel` in the native schema
 
     @classmethod
     def poll(cls, context):
         return context.engine in cls.COMPAT_ENGINES
 
+    def settings(self):
+        return [s for s in properties.schema() if s["panel"] == self.panel]
+
+    def draw(self, context):
+        st = context.scene.adaptive_ssm
+        layout = self.layout
+        layout.use_property_split = True
+        header = next((s for s in self.settings() if s["header"]), None)
+        if header:
+            layout.active = getattr(st, header["blender"]) and applies(header, st)
+        for s in self.settings():
+            if s is not header:
+                row = layout.row()
+                row.active = applies(s, st)
+                row.prop(st, s["blender"])
+        for name in ADDON_PROPERTIES.get(self.panel, ()):
+            layout.prop(st, name)
+
+
+def applies(setting, st):
+    """Whether the setting does anything with the chosen method (greyed out
+    otherwise)."""
+    return not setting["methods"] or st.method in setting["methods"]
+
 
 class RENDER_PT_adaptive_ssm(AdaptiveSSMPanel, bpy.types.Panel):
     bl_label = "Adaptive Soft Shadows"
 
-    def draw(self, context):
-        s = context.scene.adaptive_ssm
-        layout = self.layout
-        layout.use_property_split = True
-        layout.prop(s, "method")
-        layout.prop(s, "device")
-        layout.prop(s, "integral")
-        layout.prop(s, "contour_t")
-        col = layout.column()
-        col.active = s.method == "REFERENCE"
-        col.prop(s, "light_samples")
-
 
 class AdaptiveSSMSubPanel(AdaptiveSSMPanel):
-    """A group of settings: `props` drawn under the header; `toggle`, when
-    set, is the switch in the header, and the group is live only with it on
-    and the method ADAPTIVE."""
+    """One `panel` of the schema under the main one; a setting marked
+    `header` is the switch in its header."""
     bl_parent_id = "RENDER_PT_adaptive_ssm"
-    props = ()
-    toggle = None
 
     def draw_header(self, context):
-        if self.toggle:
-            self.layout.prop(context.scene.adaptive_ssm, self.toggle, text="")
-
-    def draw(self, context):
-        s = context.scene.adaptive_ssm
-        layout = self.layout
-        layout.use_property_split = True
-        if self.toggle:
-            layout.active = s.method == "ADAPTIVE" and getattr(s, self.toggle)
-        for name in self.props:
-            layout.prop(s, name)
+        header = next((s for s in self.settings() if s["header"]), None)
+        if header:
+            self.layout.prop(context.scene.adaptive_ssm, header["blender"], text="")
 
 
-class RENDER_PT_adaptive_ssm_shadow_map(AdaptiveSSMSubPanel, bpy.types.Panel):
-    bl_label = "Shadow Map"
-    props = ("shadow_map_size", "shadow_bias", "fit_to_view", "light_split")
+def panel_idname(label):
+    return "RENDER_PT_adaptive_ssm_" + re.sub(r"[^a-z0-9]+", "_", label.lower()).strip("_")
 
 
-class RENDER_PT_adaptive_ssm_light_space(AdaptiveSSMSubPanel, bpy.types.Panel):
-    bl_label = "Light-Space Adaptivity"
-    toggle = "light_adaptive"
-    props = ("kernel_threshold", "blend_width")
+def sub_panels():
+    """A panel class per schema panel, in the order of their first setting."""
+    labels = list(dict.fromkeys(s["panel"] for s in properties.schema() if s["panel"]))
+    return [type(panel_idname(label), (AdaptiveSSMSubPanel, bpy.types.Panel),
+                 {"bl_label": label, "panel": label,
+                  "bl_options": {"DEFAULT_CLOSED"} if label in CLOSED_PANELS else set()})
+            for label in labels]
 
 
-class RENDER_PT_adaptive_ssm_screen_space(AdaptiveSSMSubPanel, bpy.types.Panel):
-    bl_label = "Screen-Space Adaptivity"
-    toggle = "screen_adaptive"
-    props = ("s_min", "pattern_size")
-
-
-class RENDER_PT_adaptive_ssm_debug(AdaptiveSSMSubPanel, bpy.types.Panel):
-    bl_label = "Debug"
-    bl_options = {"DEFAULT_CLOSED"}
-    props = ("debug_passes", "stats_path")
-
-
-PANELS = (RENDER_PT_adaptive_ssm, RENDER_PT_adaptive_ssm_shadow_map, RENDER_PT_adaptive_ssm_light_space,
-          RENDER_PT_adaptive_ssm_screen_space, RENDER_PT_adaptive_ssm_debug)
+_panels = []
 
 
 def _blender_panels():
@@ -95,7 +95,8 @@ def _blender_panels():
 
 
 def register():
-    for panel in PANELS:
+    _panels[:] = [RENDER_PT_adaptive_ssm] + sub_panels()
+    for panel in _panels:
         bpy.utils.register_class(panel)
     for panel in _blender_panels():
         panel.COMPAT_ENGINES.add(AdaptiveSSMEngine.bl_idname)
@@ -104,5 +105,6 @@ def register():
 def unregister():
     for panel in _blender_panels():
         panel.COMPAT_ENGINES.discard(AdaptiveSSMEngine.bl_idname)
-    for panel in reversed(PANELS):
+    for panel in reversed(_panels):
         bpy.utils.unregister_class(panel)
+    _panels.clear()

@@ -1,5 +1,6 @@
 // Context: the render thread with its EGL context, and the render call.
 #include "python/arrays.h"
+#include "python/settings.h"
 #include "render/device.h"
 
 #include <pybind11/stl.h>
@@ -34,62 +35,58 @@ class Context {
     device_.reset();
   }
 
-  // An integer setting: a Python int too large for C++'s int is out of
-  // range (ValueError), not of the wrong type.
-  static int int_setting(const std::string& key, const py::handle& value) {
+  // One keyword's value into its RenderSettings field, by the field's type.
+  static void assign(bool& field, const py::handle& value, const render::SettingInfo&) {
+    field = py::cast<bool>(value);
+  }
+  static void assign(float& field, const py::handle& value, const render::SettingInfo&) {
+    field = py::cast<float>(value);
+  }
+  // A Python int too large for C++'s int is out of range (ValueError), not
+  // of the wrong type.
+  static void assign(int& field, const py::handle& value, const render::SettingInfo& info) {
     if (!py::isinstance<py::int_>(value)) throw py::cast_error("not an int");
     const py::int_ v = py::reinterpret_borrow<py::int_>(value);
     if (v > py::int_(std::numeric_limits<int>::max()) || v < py::int_(std::numeric_limits<int>::min()))
-      throw py::value_error("render(): setting '" + key + "' is out of range (" + std::string(py::str(py::handle(v))) + ")");
-    return v.cast<int>();
+      throw py::value_error("render(): setting '" + std::string(info.name) + "' is out of range (" +
+                            std::string(py::str(py::handle(v))) + ")");
+    field = v.cast<int>();
+  }
+  template <class E>
+    requires std::is_enum_v<E>
+  static void assign(E& field, const py::handle& value, const render::SettingInfo& info) {
+    const std::string name = py::cast<std::string>(value);
+    try {
+      field = E(render::item_value(info, name));
+    } catch (const std::invalid_argument& e) {
+      throw py::value_error(e.what());
+    }
   }
 
-  // Keyword settings of render(): each one a RenderSettings field.
-  static render::RenderSettings parse_settings(const py::kwargs& kw, std::string& method, std::string& integral,
-                                               std::string& device) {
+  // render()'s keywords: each one a setting of render/settings.def.
+  static render::RenderSettings parse_settings(const py::kwargs& kw) {
     render::RenderSettings s;
-    method = "ADAPTIVE";
-    integral = "WEIGHTED";
-    device = "AUTO";
     for (const auto& [key_obj, value] : kw) {
       const std::string key = py::cast<std::string>(key_obj);
+      bool known = false;
       try {
-        if (key == "method") method = py::cast<std::string>(value);
-        else if (key == "integral") integral = py::cast<std::string>(value);
-        else if (key == "shadow_map_size") s.shadow_map_size = int_setting(key, value);
-        else if (key == "bias") s.bias_scale = py::cast<float>(value);
-        else if (key == "depth") s.want_depth = py::cast<bool>(value);
-        else if (key == "normal") s.want_normal = py::cast<bool>(value);
-        else if (key == "debug") s.want_debug = py::cast<bool>(value);
-        else if (key == "position") s.want_position = py::cast<bool>(value);
-        else if (key == "contour_t") s.contour_t = py::cast<float>(value);
-        else if (key == "light_samples") s.light_samples = int_setting(key, value);
-        else if (key == "kernel_threshold") s.kernel_threshold = py::cast<float>(value);
-        else if (key == "blend_width") s.blend_width = py::cast<float>(value);
-        else if (key == "light_adaptive") s.light_adaptive = py::cast<bool>(value);
-        else if (key == "screen_adaptive") s.screen_adaptive = py::cast<bool>(value);
-        else if (key == "s_min") s.s_min = py::cast<float>(value);
-        else if (key == "pattern_size") s.pattern_size = int_setting(key, value);
-        else if (key == "fit_to_view") s.fit_to_view = py::cast<bool>(value);
-        else if (key == "light_split") s.light_split = int_setting(key, value);
-        else if (key == "device") device = py::cast<std::string>(value);
-        else if (key == "threads") s.threads = int_setting(key, value);
-        else if (key == "stage_times") s.stage_times = py::cast<bool>(value);
-        else throw py::type_error("render() got an unknown setting '" + key + "'");
+        render::for_each_setting(s, [&](auto& field, const render::SettingInfo& info) {
+          if (known || info.name != key) return;
+          known = true;
+          assign(field, value, info);
+        });
       } catch (const py::cast_error&) {
         throw py::type_error("render(): setting '" + key + "' has the wrong type (" +
                              py::cast<std::string>(py::str(value.get_type().attr("__name__"))) + ")");
       }
+      if (!known) throw py::type_error("render() got an unknown setting '" + key + "'");
     }
-    s.method = render::method_from_string(method);
-    s.integral = render::integral_from_string(integral);
-    s.device = render::backend_from_string(device);
     return s;
   }
 
   py::dict render(const Scene& scene, const Camera& camera, const py::kwargs& kw) {
     Job job;
-    job.settings = parse_settings(kw, job.method, job.integral, job.device);
+    job.settings = parse_settings(kw);
     // A snapshot taken under the GIL (meshes are shared, immutable): another
     // Python thread may edit the scene while this frame renders.
     const Scene snapshot = scene;
@@ -106,7 +103,7 @@ class Context {
   void submit(const Scene& scene, const Camera& camera, const py::kwargs& kw) {
     if (pending_.valid()) throw std::runtime_error("a frame is already being rendered: poll() it first");
     Job job;
-    job.settings = parse_settings(kw, job.method, job.integral, job.device);
+    job.settings = parse_settings(kw);
     validate(camera);
     py::gil_scoped_release release;
     pending_ = device().render_async(scene, camera, job.settings);
@@ -143,7 +140,6 @@ class Context {
  private:
   struct Job {
     render::RenderSettings settings;
-    std::string method, integral, device;
   };
 
   static py::dict to_dict(render::RenderResult&& r, const Job& job) {
@@ -168,15 +164,10 @@ class Context {
     stats["counters"] = r.counters;
     stats["warnings"] = r.warnings;
     stats["backend"] = render::to_string(r.backend);
-    stats["settings"] = py::dict(
-        py::arg("method") = job.method, py::arg("shadow_map_size") = s.shadow_map_size,
-        py::arg("bias") = s.bias_scale, py::arg("contour_t") = s.contour_t, py::arg("integral") = job.integral,
-        py::arg("light_samples") = s.light_samples, py::arg("kernel_threshold") = s.kernel_threshold,
-        py::arg("blend_width") = s.blend_width, py::arg("light_adaptive") = s.light_adaptive,
-        py::arg("screen_adaptive") = s.screen_adaptive, py::arg("s_min") = s.s_min,
-        py::arg("pattern_size") = s.pattern_size, py::arg("fit_to_view") = s.fit_to_view,
-        py::arg("light_split") = s.light_split, py::arg("device") = job.device, py::arg("threads") = s.threads,
-        py::arg("width") = r.width, py::arg("height") = r.height);
+    py::dict settings = settings_dict(s);
+    settings["width"] = r.width;
+    settings["height"] = r.height;
+    stats["settings"] = settings;
     out["stats"] = stats;
     return out;
   }
@@ -188,6 +179,20 @@ class Context {
 
 }  // namespace
 
+namespace {
+const std::string& render_doc() {
+  static const std::string doc =
+      "render(scene, camera, **settings). Settings (keywords; settings_schema() lists them):\n" + settings_doc() +
+      "Returns a dict of numpy arrays (row 0 at the top): 'combined' (H, W, 4) float32, 'visibility' (H, W), "
+      "on request 'depth' (H, W), 'normal' (H, W, 3), 'position' (H, W, 3, world) and 'debug' (H, W, 4: class, "
+      "lambda, kernel width, computed); 'light_visibility', one (H, W) array per light in 'light_names' order; "
+      "and 'stats': 'backend' (GPU or CPU, the one that ran), per-stage milliseconds from GPU timer queries "
+      "('gpu_ms') and, with stage_times=True, as wall time up to glFinish ('stage_ms', which serialises GL; "
+      "the one to read on llvmpipe), counters, warnings and settings.";
+  return doc;
+}
+}  // namespace
+
 void bind_context(py::module_& m) {
   // A cancelled frame raises this (a RuntimeError), and writes nothing.
   py::register_exception<Cancelled>(m, "Cancelled", PyExc_RuntimeError);
@@ -196,23 +201,7 @@ void bind_context(py::module_& m) {
                       "(a hardware EGL device, else Mesa surfaceless; ASSM_EGL_PLATFORM overrides), "
                       "'device' or 'surfaceless'. debug: KHR_debug output, see debug_messages().")
       .def(py::init<const std::string&, bool>(), py::arg("platform") = "auto", py::arg("debug") = false)
-      .def("render", &Context::render, py::arg("scene"), py::arg("camera"),
-           "render(scene, camera, **settings). Settings (keywords): method NONE, HARD, SSM (the paper's "
-           "sections 3-4), GBP06, PCSS, REFERENCE (light_samples hard shadow maps) or ADAPTIVE (the default: "
-           "SSM with section 5's multi-resolution); shadow_map_size (2048), bias (1.0 texel), integral WEIGHTED "
-           "(irradiance) or AREA, contour_t in [-1, 1] (section 4.1), light_samples (1024), fit_to_view (True: "
-           "each area, spot and sun map fitted to the receivers the camera sees), light_split (SSM and ADAPTIVE: "
-           "square and rectangular area lights in n x n parts with a map each, 1 off, 0 automatic); ADAPTIVE: "
-           "device AUTO (CPU where GL is a software rasteriser, else GPU), GPU or CPU: where the per-pixel stages run; "
-           "threads (0: every core) for the CPU backend; light_adaptive (True, section 5.1) with kernel_threshold tk (32 texels) and blend_width beta (0.05), "
-           "screen_adaptive (True, section 5.2) with s_min (16 pixels) and pattern_size (4: 2, 4, 8 or 16); "
-           "depth, normal, position, debug (False): extra outputs. Returns a dict of numpy arrays (row 0 at the top): "
-           "'combined' (H, W, 4) float32, 'visibility' (H, W), on request 'depth' (H, W), 'normal' (H, W, 3) "
-           "'position' (H, W, 3, world) and 'debug' (H, W, 4: class, lambda, kernel width, computed); "
-           "'light_visibility', one (H, W) array per light in 'light_names' order; and 'stats': 'backend' (GPU or CPU, "
-           "the one that ran), per-stage milliseconds from GPU timer queries ('gpu_ms') and, with "
-           "stage_times=True, as wall time up to glFinish ('stage_ms', which serialises GL; the one to read on "
-           "llvmpipe), counters, warnings and settings.")
+      .def("render", &Context::render, py::arg("scene"), py::arg("camera"), render_doc().c_str())
       .def("submit", &Context::submit, py::arg("scene"), py::arg("camera"),
            "submit(scene, camera, **settings): renders a snapshot of the scene on the render thread "
            "and returns at once (later edits to the scene do not affect it); one frame at a time.")

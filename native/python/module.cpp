@@ -7,6 +7,7 @@ namespace assm::python {
 
 void bind_scene(py::module_& m);
 void bind_context(py::module_& m);
+void bind_settings(py::module_& m);
 
 glm::mat4 to_mat4(const py::handle& obj, const char* name) {
   py::array a = py::array::ensure(obj);
@@ -38,4 +39,5 @@ PYBIND11_MODULE(_native, m) {
   m.doc() = "Native core of the Adaptive Soft Shadows engine (Guennebaud et al., EG 2007)";
   assm::python::bind_scene(m);
   assm::python::bind_context(m);
+  assm::python::bind_settings(m);
 }

@@ -28,45 +28,7 @@ constexpr double kBytesPerPixel = 16 + 8 + 8 + 4 + 4 + 16 + 8;
 // tens of GiB of process memory with its read-backs.
 constexpr double kMaxFrameBytes = 2.0 * (1ull << 30);
 
-const std::pair<const char*, Method> kMethods[] = {
-    {"NONE", Method::None}, {"HARD", Method::Hard},   {"SSM", Method::Ssm},
-    {"GBP06", Method::Gbp06}, {"PCSS", Method::Pcss}, {"REFERENCE", Method::Reference},
-    {"ADAPTIVE", Method::Adaptive}};
-const std::pair<const char*, Backend> kBackends[] = {
-    {"AUTO", Backend::Auto}, {"GPU", Backend::Gpu}, {"CPU", Backend::Cpu}};
-
 }  // namespace
-
-Method method_from_string(const std::string& s) {
-  for (const auto& [name, m] : kMethods)
-    if (s == name) return m;
-  throw std::invalid_argument("unknown shadow method '" + s +
-                              "' (NONE, HARD, SSM, GBP06, PCSS, REFERENCE or ADAPTIVE)");
-}
-
-std::string to_string(Method m) {
-  for (const auto& [name, v] : kMethods)
-    if (v == m) return name;
-  return "?";
-}
-
-Backend backend_from_string(const std::string& s) {
-  for (const auto& [name, b] : kBackends)
-    if (s == name) return b;
-  throw std::invalid_argument("unknown device '" + s + "' (AUTO, GPU or CPU)");
-}
-
-std::string to_string(Backend b) {
-  for (const auto& [name, v] : kBackends)
-    if (v == b) return name;
-  return "?";
-}
-
-Integral integral_from_string(const std::string& s) {
-  if (s == "AREA") return Integral::Area;
-  if (s == "WEIGHTED") return Integral::Weighted;
-  throw std::invalid_argument("unknown integral '" + s + "' (AREA or WEIGHTED)");
-}
 
 ShadowMapData CapturedLight::shadow_map_data() const {
   ShadowMapData sm;
@@ -110,28 +72,10 @@ void Renderer::check_limits(const Camera& camera, const RenderSettings& s) const
                                 std::to_string(camera.height) + " needs more than " +
                                 std::to_string(int(kMaxFrameBytes / (1 << 30))) +
                                 " GiB of frame buffers");
-  if (s.shadow_map_size < 16 || s.shadow_map_size > max_texture_size_)
-    throw std::invalid_argument("shadow_map_size must be in [16, " +
-                                std::to_string(max_texture_size_) + "], got " +
-                                std::to_string(s.shadow_map_size));
-  if (!(s.bias_scale >= 0.0f && s.bias_scale < 1e3f))
-    throw std::invalid_argument("bias must be in [0, 1000) texels");
-  if (!(s.contour_t >= -1.0f && s.contour_t <= 1.0f))
-    throw std::invalid_argument("contour_t (section 4.1's t) must be in [-1, 1]");
-  if (!(s.kernel_threshold >= 1.0f && s.kernel_threshold <= 4096.0f))
-    throw std::invalid_argument("kernel_threshold (tk) must be in [1, 4096] texels");
-  if (!(s.blend_width >= 0.0f && s.blend_width <= 0.5f))
-    throw std::invalid_argument("blend_width (beta) must be in [0, 0.5]");
-  if (!(s.s_min > 0.0f && s.s_min <= 1e4f)) throw std::invalid_argument("s_min must be in (0, 10000] pixels");
-  if (s.pattern_size != 2 && s.pattern_size != 4 && s.pattern_size != 8 && s.pattern_size != 16)
-    throw std::invalid_argument("pattern_size must be 2, 4, 8 or 16, got " + std::to_string(s.pattern_size));
-  if (s.light_split < 0 || s.light_split > kMaxLightSplit)
-    throw std::invalid_argument("light_split must be 0 (automatic) to " + std::to_string(kMaxLightSplit) +
-                                " parts per axis, got " + std::to_string(s.light_split));
-  if (s.light_samples < 1 || s.light_samples > 65536)
-    throw std::invalid_argument("light_samples must be in [1, 65536], got " + std::to_string(s.light_samples));
-  if (s.threads < 0 || s.threads > 1024)
-    throw std::invalid_argument("threads must be 0 (every core) to 1024, got " + std::to_string(s.threads));
+  validate(s);
+  if (s.shadow_map_size > max_texture_size_)
+    throw std::invalid_argument("shadow_map_size must be at most this GL's " + std::to_string(max_texture_size_) +
+                                " texels, got " + std::to_string(s.shadow_map_size));
 }
 
 const cpu::TileRunner& Renderer::runner(int threads) {

@@ -15,6 +15,7 @@
 #include "render/reference_pass.h"
 #include "render/soft_visibility_pass.h"
 #include "render/shade_pass.h"
+#include "render/settings.h"
 #include "render/shadow_map_pass.h"
 #include "render/stage_timers.h"
 #include "core/frame_control.h"
@@ -29,55 +30,6 @@
 #include <vector>
 
 namespace assm::render {
-
-enum class Method : uint32_t {
-  None = ASSM_METHOD_NONE,
-  Hard = ASSM_METHOD_HARD,
-  Ssm = ASSM_METHOD_SSM,            // the paper's visibility at the finest level
-  Gbp06 = ASSM_METHOD_GBP06,        // Guennebaud et al. 2006 back-projection
-  Pcss = ASSM_METHOD_PCSS,          // Fernando 2005
-  Reference = ASSM_METHOD_REFERENCE, // many hard shadow maps over the light
-  Adaptive = ASSM_METHOD_ADAPTIVE    // SSM with section 5's light- and screen-space multi-resolution
-};
-
-// "NONE", "HARD", "SSM", "GBP06", "PCSS", "REFERENCE", "ADAPTIVE"
-Method method_from_string(const std::string& s);
-std::string to_string(Method m);
-Integral integral_from_string(const std::string& s);  // "AREA", "WEIGHTED"
-
-// Where the per-pixel stages run. GL always rasterises the G-buffer and the
-// shadow maps; CPU then reads them back and runs every other stage on the
-// CPU's cores (native/cpu), GPU runs them as compute shaders. AUTO picks
-// CPU where the GL renderer is a software rasteriser (driver_workarounds.h).
-enum class Backend : uint32_t { Auto = 0, Gpu = 1, Cpu = 2 };
-Backend backend_from_string(const std::string& s);  // "AUTO", "GPU", "CPU"
-std::string to_string(Backend b);
-
-struct RenderSettings {
-  Method method = Method::Adaptive;
-  int shadow_map_size = 2048;  // texels per side (soft methods round up to a power of two)
-  float bias_scale = 1.0f;     // depth bias, in shadow-map texels
-  float contour_t = 0.0f;      // section 4.1's t in [-1, 1]
-  Integral integral = Integral::Weighted;
-  int light_samples = 1024;    // REFERENCE
-  float kernel_threshold = 32.0f;  // ADAPTIVE: tk of eq. (2), texels
-  float blend_width = 0.05f;       // ADAPTIVE: beta of section 5.1
-  bool light_adaptive = true;      // ADAPTIVE: section 5.1 on (off: the finest level only)
-  bool screen_adaptive = true;     // ADAPTIVE: section 5.2 on (off: every penumbra pixel)
-  float s_min = 16.0f;             // ADAPTIVE: s_min of eq. (6), pixels
-  int pattern_size = 4;            // ADAPTIVE: dithering pattern width h (2, 4, 8 or 16)
-  bool fit_to_view = true;         // shadow maps fitted to the receivers the camera sees (core/shadow_fit.h)
-  int light_split = 0;             // SSM, ADAPTIVE: area light parts per axis, 0 automatic (core/light_split.h)
-  Backend device = Backend::Auto;  // where the per-pixel stages run
-  int threads = 0;                 // CPU backend threads, 0 every core
-  bool stage_times = false;    // stage_ms: wall time per stage, each closed by glFinish (serialises GL)
-  bool want_debug = false;     // per-pixel class, lambda, kernel width, computed
-  bool want_depth = false;
-  bool want_normal = false;
-  bool want_position = false;  // world positions (tests)
-  int capture_light = -1;      // keep this light's shadow map and parameters (tests)
-  bool want_penumbra_list = false;  // the pixels the visibility pass ran on (tests)
-};
 
 // A light's shadow map and parameters, read back for the CPU reference.
 struct CapturedLight {

@@ -21,10 +21,38 @@ def test_addon_is_enabled_and_registers_the_engine():
 
 
 def test_settings_panels_are_registered_in_groups():
-    for child in ("shadow_map", "light_space", "screen_space", "debug"):
+    for child in ("shadow_map", "light_space_adaptivity", "screen_space_adaptivity", "debug"):
         panel = getattr(bpy.types, f"RENDER_PT_adaptive_ssm_{child}")
         assert panel.bl_parent_id == "RENDER_PT_adaptive_ssm"
         assert "ADAPTIVE_SSM" in panel.COMPAT_ENGINES
+
+
+def test_blender_properties_match_the_native_schema():
+    """Each native setting with a Blender property (settings_schema()) has
+    one of its type, default, range and items, in a registered panel; the
+    render keywords are the schema's names."""
+    from adaptive_ssm import properties, session, ui
+    schema = [s for s in session.native_module().settings_schema() if s["blender"]]
+    assert {s["name"] for s in schema} >= {"method", "device", "shadow_map_size", "bias", "s_min", "debug"}
+    rna = bpy.types.Scene.bl_rna.properties["adaptive_ssm"].fixed_type.properties
+    st = bpy.context.scene.adaptive_ssm
+    for s in schema:
+        p = rna[s["blender"]]
+        assert p.name == s["label"] and s["description"] in p.description, s["name"]
+        if s["items"]:
+            assert p.type == "ENUM", s["name"]
+            assert [i.identifier for i in p.enum_items] == [i[0] for i in s["items"]], s["name"]
+            assert p.default == str(s["default"]), s["name"]
+        else:
+            assert p.type == {"bool": "BOOLEAN", "int": "INT", "float": "FLOAT"}[s["kind"]], s["name"]
+            assert p.default == pytest.approx(s["default"]), s["name"]
+        if s["kind"] in ("int", "float") and not s["items"]:
+            assert (p.hard_min, p.hard_max) == pytest.approx((s["min"], s["max"])), s["name"]
+            assert (p.soft_min, p.soft_max) == pytest.approx((s["soft_min"], s["soft_max"])), s["name"]
+        assert hasattr(bpy.types, ui.panel_idname(s["panel"])) if s["panel"] else True, s["name"]
+    kwargs = properties.render_kwargs(st)
+    assert list(kwargs) == [s["name"] for s in schema]
+    assert kwargs["pattern_size"] == 4 and kwargs["light_split"] == 0 and kwargs["bias"] == 1.0
 
 
 def test_screen_space_selection_skips_pixels_in_wide_penumbrae(tmp_path):

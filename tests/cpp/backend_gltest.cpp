@@ -107,7 +107,7 @@ TEST_P(BackendMatchGLTest, CpuMatchesGpu) {
   render::Device device({.debug = true});
   const BackendCase c = GetParam();
   const Scene s = test_scene(c.type);
-  render::RenderSettings rs{.method = c.method, .shadow_map_size = 512, .light_samples = 64};
+  render::RenderSettings rs{.method = c.method, .light_samples = 64, .shadow_map_size = 512};
   rs.light_split = c.light_split;
   rs.device = render::Backend::Gpu;
   const auto g = device.render(s, side_camera(64), rs);

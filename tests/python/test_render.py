@@ -55,7 +55,7 @@ def test_method_none_ignores_occluders(native, context):
     view, proj = look_down()
     out = context.render(simple_scene(native), native.Camera(view, proj, 32, 32), method="NONE")
     assert out["visibility"].min() == 1.0
-    with pytest.raises(ValueError, match="unknown shadow method"):
+    with pytest.raises(ValueError, match="unknown method"):
         context.render(simple_scene(native), native.Camera(view, proj, 32, 32), method="FANCY")
 
 
@@ -283,7 +283,7 @@ def test_adaptive_matches_ssm_closely_and_validates_its_settings(native, context
     assert np.sqrt(np.mean((out["visibility"][pen] - ssm[pen]) ** 2)) < 0.05
     with pytest.raises(ValueError, match="kernel_threshold"):
         context.render(soft_scene(native), cam, method="ADAPTIVE", kernel_threshold=0.0)
-    with pytest.raises(ValueError, match="beta"):
+    with pytest.raises(ValueError, match="blend_width"):
         context.render(soft_scene(native), cam, method="ADAPTIVE", blend_width=0.9)
 
 

@@ -6,15 +6,18 @@ import os
 import shutil
 import subprocess
 
-from . import ROOT, TOOLS
+from . import TOOLS
 
 ENGINE_METHODS = ["HARD", "PCSS", "GBP06", "SSM", "ADAPTIVE", "REFERENCE"]
 
 
 def engine_methods():
-    """The methods the installed engine offers, in ENGINE_METHODS' order."""
-    props = open(os.path.join(ROOT, "addon", "adaptive_ssm", "properties.py")).read()
-    return [m for m in ENGINE_METHODS if f'("{m}",' in props]
+    """The methods the built engine offers (its settings schema), in
+    ENGINE_METHODS' order."""
+    from adaptive_ssm import _native
+    method = next(s for s in _native.settings_schema() if s["name"] == "method")
+    offered = {item[0] for item in method["items"]}
+    return [m for m in ENGINE_METHODS if m in offered]
 
 
 def digest(*paths, extra=""):
