@@ -104,4 +104,66 @@ double ChainIntegral::edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end,
   return sum;
 }
 
+RoundChain::RoundChain(const glm::dvec2& axes, const LightPlaneMeasure& measure) : axes_(axes), measure_(measure) {
+  if (measure.integral != Integral::Weighted || !(axes.x > 0.0 && axes.y > 0.0)) return;
+  // The ellipse's lowest point against the receiver's tangent plane.
+  const double low = -std::hypot(measure.normal.x * axes.x, measure.normal.y * axes.y);
+  usable_ = low - glm::dot(measure.normal, measure.receiver) > 1e-9 * (1.0 + glm::length(measure.receiver));
+}
+
+double RoundChain::term(const glm::dvec2& u, const glm::dvec2& v) const {
+  // ChainIntegral::term of the light-plane points.
+  const glm::dvec3 a = glm::dvec3(u * axes_, 0.0) - measure_.receiver, b = glm::dvec3(v * axes_, 0.0) - measure_.receiver;
+  const glm::dvec3 c = glm::cross(a, b);
+  const double len = glm::length(c);
+  if (!(len > 1e-300)) return 0.0;
+  return 0.5 * std::atan2(len, glm::dot(a, b)) * glm::dot(measure_.normal, c) / len;
+}
+
+double RoundChain::ray(const glm::dvec2& x) const {
+  const double l = glm::length(x);
+  return l < 1e-12 ? 0.0 : term(x, x / l);
+}
+
+double RoundChain::edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end, bool b_end) const {
+  // As round_edge_contribution: the part of the edge inside the unit disk.
+  const glm::dvec2 A = a / axes_, B = b / axes_, d = B - A;
+  const double qa = glm::dot(d, d), qb = 2.0 * glm::dot(A, d), qc = glm::dot(A, A) - 1.0;
+  const double disc = qb * qb - 4.0 * qa * qc;
+  if (!(qa > 1e-30) || !(disc > 0.0)) return 0.0;  // outside: both ends are too, no rays to keep
+  const double r = std::sqrt(disc);
+  const double s0 = std::max(0.0, (-qb - r) / (2.0 * qa)), s1 = std::min(1.0, (-qb + r) / (2.0 * qa));
+  if (!(s1 > s0)) return 0.0;
+  const bool a_in = s0 == 0.0, b_in = s1 == 1.0;  // an end inside the disk, whose ray a neighbour shares
+  const glm::dvec2 p = a_in ? A : A + s0 * d, q = b_in ? B : A + s1 * d;
+  const double lp = glm::length(p), lq = glm::length(q);
+  const bool dropped = std::abs(cross2(A, A + d)) < 1e-12 * glm::length(A) * glm::length(A + d) || lp < 1e-12 ||
+                       lq < 1e-12;
+  if (dropped) {
+    // round_edge_contribution adds 0: give back the rays its neighbours
+    // left out for it.
+    return (a_in && !a_end ? ray(p) : 0.0) - (b_in && !b_end ? ray(q) : 0.0);
+  }
+  double sum = term(p, q) + (b_in && b_end ? ray(q) : 0.0) - (a_in && a_end ? ray(p) : 0.0);
+  // The arc from q's rim point back to p's in k equal steps.
+  const glm::dvec2 rq = q / lq, rp = p / lp;
+  constexpr double kStep = 2.0 * M_PI / kMaxRoundSegments;
+  int k = 1;
+  double sweep = 0.0;
+  if (glm::dot(p, q) < std::cos(kStep) * lp * lq) {  // more than one step: as round_edge_contribution
+    sweep = std::atan2(cross2(p, q), glm::dot(p, q));
+    k = std::clamp(int(std::ceil(std::abs(sweep) / kStep)), 1, kMaxSliverArc);
+  }
+  if (k == 1) return sum + term(rq, rp);
+  const double tq = std::atan2(rq.y, rq.x);
+  glm::dvec2 prev = rq;
+  for (int i = 1; i <= k; ++i) {
+    const double t = tq - sweep * double(i) / double(k);
+    const glm::dvec2 cur = i == k ? rp : glm::dvec2(std::cos(t), std::sin(t));
+    sum += term(prev, cur);
+    prev = cur;
+  }
+  return sum;
+}
+
 }  // namespace assm

@@ -55,4 +55,29 @@ class ChainIntegral {
   bool usable_ = false;
 };
 
+// The same for round lights (the ellipse x^2/a^2 + y^2/b^2 <= 1, a = b for
+// disks): round_edge_contribution measures, per edge, the sliver between
+// the part p -> q of the edge inside the ellipse and the rim's arc at the
+// same angles: term(p -> q), the ray out from q, the arc back and the ray
+// in to p. A contour vertex inside the ellipse is one edge's q and the
+// next one's p, so its rays cancel, and only the chain ends (and edges
+// round_edge_contribution drops) keep theirs. The arc is subdivided as
+// round_edge_contribution does, so the sum is the same to rounding. Usable
+// with the irradiance measure where the whole ellipse is above the
+// receiver's horizon (no clipping).
+class RoundChain {
+ public:
+  RoundChain(const glm::dvec2& axes, const LightPlaneMeasure& measure);
+  bool usable() const { return usable_; }
+  double edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end, bool b_end) const;
+
+ private:
+  double term(const glm::dvec2& u, const glm::dvec2& v) const;  // in unit-disk coordinates
+  double ray(const glm::dvec2& x) const;                         // term(x -> its rim point)
+
+  glm::dvec2 axes_;
+  LightPlaneMeasure measure_;
+  bool usable_ = false;
+};
+
 }  // namespace assm

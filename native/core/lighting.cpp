@@ -14,6 +14,35 @@ namespace {
 
 constexpr float kPi = std::numbers::pi_v<float>;
 
+// Unit-radius offsets of a sphere light's fixed spiral of ASSM_DISK_SAMPLES
+// points (radius sqrt((k + 0.5) / N), golden angle k), and the unit circle
+// of the ellipse's polygon: the same float expressions the per-pixel loops
+// evaluated, computed once.
+struct DiskSpiral {
+  std::array<glm::vec3, ASSM_DISK_SAMPLES> point{};  // (rho / r, cos phi, sin phi)
+  DiskSpiral() {
+    for (int k = 0; k < ASSM_DISK_SAMPLES; ++k) {
+      const float phi = 2.39996323f * float(k);
+      point[size_t(k)] = {std::sqrt((float(k) + 0.5f) / float(ASSM_DISK_SAMPLES)), std::cos(phi), std::sin(phi)};
+    }
+  }
+};
+const DiskSpiral kSpiral;
+
+struct EllipseCircle {
+  std::array<glm::vec2, ASSM_ELLIPSE_VERTICES> point{};  // (cos a, sin a)
+  float scale;  // the regular polygon's area equals the ellipse's
+  EllipseCircle() {
+    const float N = float(ASSM_ELLIPSE_VERTICES);
+    scale = std::sqrt(2.0f * kPi / (N * std::sin(2.0f * kPi / N)));
+    for (int i = 0; i < ASSM_ELLIPSE_VERTICES; ++i) {
+      const float a = 2.0f * kPi * float(i) / N;
+      point[size_t(i)] = {std::cos(a), std::sin(a)};
+    }
+  }
+};
+const EllipseCircle kCircle;
+
 double area_light_projected_solid_angle(const gpu::LightParams& L, const glm::vec3& p, const glm::vec3& n) {
   const glm::vec3 centre(L.position_type);
   // One-sided emitter: nothing behind the light's plane receives light.
@@ -34,11 +63,10 @@ double area_light_projected_solid_angle(const gpu::LightParams& L, const glm::ve
   size_t count = 4;
   if (ellipse) {
     // A regular polygon of the ellipse's area (as lighting.glsl).
-    const float N = float(ASSM_ELLIPSE_VERTICES);
-    const float k = std::sqrt(2.0f * kPi / (N * std::sin(2.0f * kPi / N)));
+    const float k = kCircle.scale;
     for (int i = 0; i < ASSM_ELLIPSE_VERTICES; ++i) {
-      const float a = 2.0f * kPi * float(i) / N;
-      poly[size_t(i)] = d + glm::dvec3(k * (std::cos(a) * u + std::sin(a) * v));
+      const glm::vec2 cs = kCircle.point[size_t(i)];
+      poly[size_t(i)] = d + glm::dvec3(k * (cs.x * u + cs.y * v));
     }
     count = ASSM_ELLIPSE_VERTICES;
   } else {
@@ -86,8 +114,9 @@ glm::vec3 unshadowed_irradiance(const gpu::LightParams& L, const glm::vec3& p, c
                                                               : glm::cross(nd, glm::vec3(0, 1, 0)));
     const glm::vec3 t2 = glm::cross(nd, t1);
     for (int k = 0; k < ASSM_DISK_SAMPLES; ++k) {
-      const float rho = r * std::sqrt((float(k) + 0.5f) / float(ASSM_DISK_SAMPLES)), phi = 2.39996323f * float(k);
-      const glm::vec3 d = c + rho * (std::cos(phi) * t1 + std::sin(phi) * t2) - p;
+      const glm::vec3 s = kSpiral.point[size_t(k)];
+      const float rho = r * s.x;
+      const glm::vec3 d = c + rho * (s.y * t1 + s.z * t2) - p;
       const float dist2 = std::max(glm::dot(d, d), 1e-12f);
       const glm::vec3 l = d / std::sqrt(dist2);
       float g = std::max(glm::dot(n, l), 0.0f) * std::max(glm::dot(nd, -l), 0.0f) / dist2;

@@ -184,12 +184,18 @@ std::vector<glm::dvec2> ellipse_polygon(const glm::dvec2& axes, int segments) {
 double round_light_measure(const glm::dvec2& axes, const LightPlaneMeasure& m) {
   if (m.integral == Integral::Area) return M_PI * axes.x * axes.y;
   // The polygon scaled to the ellipse's area (as the GLSL does).
-  const double n = kMaxRoundSegments, k = std::sqrt(2.0 * M_PI / (n * std::sin(2.0 * M_PI / n)));
+  // Its unit circle, computed once (the per-pixel cost was its sines).
+  static const std::array<glm::dvec2, kMaxRoundSegments> circle = [] {
+    const double n = kMaxRoundSegments, k = std::sqrt(2.0 * M_PI / (n * std::sin(2.0 * M_PI / n)));
+    std::array<glm::dvec2, kMaxRoundSegments> c;
+    for (int i = 0; i < kMaxRoundSegments; ++i) {
+      const double t = 2.0 * M_PI * double(i) / double(kMaxRoundSegments);
+      c[size_t(i)] = {k * std::cos(t), k * std::sin(t)};
+    }
+    return c;
+  }();
   FixedPolygon<kMaxRoundSegments> polygon;
-  for (int i = 0; i < kMaxRoundSegments; ++i) {
-    const double t = 2.0 * M_PI * double(i) / double(kMaxRoundSegments);
-    polygon.push({k * axes.x * std::cos(t), k * axes.y * std::sin(t)});
-  }
+  for (const glm::dvec2& c : circle) polygon.push(c * axes);
   return m(polygon.span());
 }
 

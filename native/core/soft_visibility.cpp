@@ -288,11 +288,12 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
                           const glm::dvec2& kernel_half, float t, Integral integral, int* edge_count,
                           const Hsm* hsm, int level) {
   const LightPlaneMeasure measure = make_measure(r, integral);
-  // Polygon lights above the receiver's horizon sum the edges along their
-  // chains (core/chain_integral.h): a vertex on a side inside the kernel is
-  // shared by two edges, so only those on the kernel's border are ends.
+  // Lights above the receiver's horizon sum the edges along their chains
+  // (core/chain_integral.h): a vertex on a side inside the kernel is shared
+  // by two edges, so only those on the kernel's border are ends.
   // The chain's border terms are then the light's measure too.
   const ChainIntegral chain(light.round() ? std::span<const glm::dvec2>() : std::span(light.polygon), measure);
+  const RoundChain round_chain(light.round() ? light.round_axes : glm::dvec2(0.0), measure);
   const double full = chain.usable() ? chain.light_measure() : light_measure(light, measure);
   if (!(std::abs(full) > 1e-12)) return 1.0;  // the light is below the horizon: nothing to shadow
   const glm::dvec2 c = sm.image_coordinates(r.p);
@@ -331,8 +332,10 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
     for (int e = 0; e < n; ++e) {
       const ContourEdge& ce = edges[size_t(e)];
       const glm::dvec2 a = lift(i, j, ce.a, ce.holder_a), b = lift(i, j, ce.b, ce.holder_b);
-      visible += chain.usable() ? chain.edge(a, b, chain_end(i, j, ce.side_a), chain_end(i, j, ce.side_b))
-                                : edge_measure(a, b, light, measure);
+      const bool a_end = chain_end(i, j, ce.side_a), b_end = chain_end(i, j, ce.side_b);
+      visible += chain.usable()         ? chain.edge(a, b, a_end, b_end)
+                 : round_chain.usable() ? round_chain.edge(a, b, a_end, b_end)
+                                        : edge_measure(a, b, light, measure);
       ++count;
     }
   };

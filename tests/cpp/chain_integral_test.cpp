@@ -98,4 +98,71 @@ TEST(ChainIntegralTest, NotUsableWhereTheLightCrossesTheHorizon) {
   EXPECT_TRUE(ChainIntegral(kRect, {Integral::Area}).usable());
 }
 
+// Round lights: RoundChain against round_edge_contribution, on a disk and
+// an ellipse, for single edges (both ends marked), closed contours and open
+// chains, including edges in line with the centre (which
+// round_edge_contribution drops) and edges sweeping several arc steps.
+const glm::dvec2 kRoundAxes[] = {{0.8, 0.8}, {1.1, 0.5}};
+
+std::vector<LightPlaneMeasure> round_measures() {
+  return {{Integral::Weighted, {0.3, -0.2, -0.8}, glm::normalize(glm::dvec3(0.4, 0.1, 1.0))},
+          {Integral::Weighted, {-0.9, 0.4, -0.6}, glm::normalize(glm::dvec3(0.5, -0.2, 1.0))}};
+}
+
+TEST(RoundChainTest, OneEdgeWithBothEndsIsRoundEdgeContribution) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(-1.4, 1.4);
+  for (const glm::dvec2& axes : kRoundAxes)
+    for (const LightPlaneMeasure& m : round_measures()) {
+      const assm::RoundChain chain(axes, m);
+      ASSERT_TRUE(chain.usable());
+      for (int k = 0; k < 4000; ++k) {
+        glm::dvec2 a(U(rng), U(rng)), b(U(rng), U(rng));
+        if (k % 7 == 0) b = a * 0.3;  // in line with the centre
+        if (k % 5 == 0) b = a + 0.02 * glm::dvec2(U(rng), U(rng));  // short: one arc step
+        EXPECT_NEAR(chain.edge(a, b, true, true), assm::round_edge_contribution(a, b, axes, m), 1e-10)
+            << "edge " << k;
+      }
+    }
+}
+
+TEST(RoundChainTest, ClosedContoursAndOpenChainsSumAsRoundEdgeContribution) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> C(-0.9, 0.9), R(0.05, 1.0), U(-1.3, 1.3);
+  for (const glm::dvec2& axes : kRoundAxes)
+    for (const LightPlaneMeasure& m : round_measures()) {
+      const assm::RoundChain chain(axes, m);
+      for (int k = 0; k < 300; ++k) {
+        const glm::dvec2 c(C(rng), C(rng));
+        const int n = 3 + int(rng() % 60);
+        std::vector<glm::dvec2> p;
+        for (int i = 0; i < n; ++i) {
+          const double t = -2.0 * std::numbers::pi * i / n;
+          p.push_back(c + R(rng) * glm::dvec2(std::cos(t), std::sin(t)));
+        }
+        if (k % 4 == 0) p[1] = p[0] * 0.5;  // an edge in line with the centre, inside the disk
+        double expected = 0.0, closed = 0.0;
+        for (int i = 0; i < n; ++i) {
+          expected += assm::round_edge_contribution(p[size_t(i)], p[size_t((i + 1) % n)], axes, m);
+          closed += chain.edge(p[size_t(i)], p[size_t((i + 1) % n)], false, false);
+        }
+        EXPECT_NEAR(closed, expected, 1e-9) << "contour " << k;
+        // The same vertices as an open chain (ends marked).
+        double open_expected = 0.0, open = 0.0;
+        for (int i = 0; i + 1 < n; ++i) {
+          open_expected += assm::round_edge_contribution(p[size_t(i)], p[size_t(i + 1)], axes, m);
+          open += chain.edge(p[size_t(i)], p[size_t(i + 1)], i == 0, i + 2 == n);
+        }
+        EXPECT_NEAR(open, open_expected, 1e-9) << "chain " << k;
+      }
+    }
+}
+
+TEST(RoundChainTest, UsableOnlyWithTheWholeEllipseAboveTheHorizon) {
+  const LightPlaneMeasure tilted{Integral::Weighted, {0.0, 0.0, -0.1}, glm::normalize(glm::dvec3(1.0, 0.0, 0.2))};
+  EXPECT_FALSE(assm::RoundChain({0.8, 0.8}, tilted).usable());
+  EXPECT_FALSE(assm::RoundChain({0.8, 0.8}, {Integral::Area}).usable());  // its closed form is cheaper
+  EXPECT_TRUE(assm::RoundChain({0.8, 0.8}, round_measures()[0]).usable());
+}
+
 }  // namespace
