@@ -60,7 +60,7 @@ class SoftPixel {
       px.v = k.cls == PixelClass::Umbra ? 0.0f : 1.0f;
       return px;
     }
-    if (!(std::abs(light_measure(r)) > 1e-12)) return px;  // the light is below the horizon
+    if (!light_above_horizon(r) && !(std::abs(light_measure(r)) > 1e-12)) return px;  // below the horizon
     px.debug.w = 1.0f;
     AdaptiveResult level;
     if (in_.method == ASSM_METHOD_ADAPTIVE) {
@@ -88,6 +88,19 @@ class SoftPixel {
   }
 
  private:
+  // Whether the whole light is above r's horizon, so that its irradiance
+  // measure is positive without computing it (most pixels; the area
+  // measure is always the light's area).
+  bool light_above_horizon(const Receiver& r) const {
+    if (params_.integral == Integral::Area) return true;
+    const glm::dvec3 q = r.to_plane(r.p), n = r.plane_rot * r.n;
+    if (shape_.round())
+      return -std::hypot(n.x * shape_.round_axes.x, n.y * shape_.round_axes.y) - glm::dot(n, q) > 0.0;
+    for (const glm::dvec2& v : shape_.polygon)
+      if (!(n.x * v.x + n.y * v.y - glm::dot(n, q) > 0.0)) return false;
+    return true;
+  }
+
   double light_measure(const Receiver& r) const {
     const LightPlaneMeasure m{params_.integral, r.to_plane(r.p), r.plane_rot * r.n};
     return shape_.round() ? round_light_measure(shape_.round_axes, m) : m(shape_.polygon);
