@@ -14,7 +14,7 @@ struct DriverWorkarounds {
   // llvmpipe-texel-fetch-level: texelFetch with a level that differs
   // between neighbouring invocations reads wrong texels (its SIMD lanes seem
   // to share one level), so the HSM is read through a switch of constant
-  // levels (soft_visibility.glsl hsm_fetch).
+  // levels (receiver.glsl hsm_fetch).
   bool constant_level_fetch = false;
   // llvmpipe-loop-limit: llvmpipe stops every loop of an invocation after
   // 65535 iterations in all (LP_MAX_TGSI_LOOP_ITERATIONS), so the kernel

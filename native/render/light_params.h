@@ -35,7 +35,7 @@ LightShape light_shape(const gpu::LightParams& p);
 
 // A receiver at world point `world` with world normal `normal` in the light
 // space of `p`'s shadow map, with the depth bias and back-projection plane
-// the GLSL's set_receiver() computes.
+// the GLSL's receiver_at() computes.
 Receiver light_space_receiver(const gpu::LightParams& p, const glm::vec3& world, const glm::vec3& normal);
 
 // Whether `p`'s map shades the receiver at world point x: every receiver,

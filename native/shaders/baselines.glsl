@@ -4,76 +4,77 @@
 // The back-projection of texel column (axis 0) or row (axis 1) border u at
 // depth z onto the light plane: for area lights (the method's case) a line
 // parallel to the plane's axes.
-float gbp_border(float u, float z, int axis) {
-  float w = (u / R_res * 2.0 - 1.0) * R_tan * (R_ortho ? 1.0 : z);
-  float k = -R_pp.z / (-z - R_o.z - R_pp.z);
-  return R_pp[axis] + (w - R_o[axis] - R_pp[axis]) * k;
+float gbp_border(Receiver r, float u, float z, int axis) {
+  float w = (u / r.res * 2.0 - 1.0) * r.tan * (r.ortho ? 1.0 : z);
+  float k = -r.pp.z / (-z - r.o.z - r.pp.z);
+  return r.pp[axis] + (w - r.o[axis] - r.pp[axis]) * k;
 }
 
 // [GBP06]: adds each occluding sample's back-projected quad (with gap
 // filling) to `occluded`, from sample `cursor` on; true when done.
-bool gbp06_resume(vec2 h, int integral, inout float occluded_measure, inout int cursor, int budget) {
-  vec2 c = image_coords(R_p);
+bool gbp06_resume(Receiver r, vec2 h, int integral, inout float occluded_measure, inout int cursor, int budget) {
+  vec2 c = image_coords(r, r.p);
   KernelWalk k = kernel_walk(ivec2(floor(c - h)), ivec2(floor(c + h)));
   int total = k.tiles.x * k.tiles.y * 64;
   while (cursor < total) {
     if (g_iter > budget) return false;
     int tile = cursor / 64;
     ivec2 origin = k.t0 + 8 * ivec2(tile % k.tiles.x, tile / k.tiles.x);
-    if ((cursor & 63) == 0 && tile_is_empty(origin)) {
+    if ((cursor & 63) == 0 && tile_is_empty(r, origin)) {
       cursor += 64;
       continue;
     }
     ivec2 s = origin + ivec2(cursor & 7, (cursor >> 3) & 7);
     ++cursor;
     ++g_iter;
-    if (any(lessThan(s, k.lo)) || any(greaterThan(s, k.hi)) || !occluded(s)) continue;
+    if (any(lessThan(s, k.lo)) || any(greaterThan(s, k.hi)) || !occluded(r, s)) continue;
     int i = s.x, j = s.y;
-    float z = depth_at(s);
-    float x0 = gbp_border(float(i), z, 0), x1 = gbp_border(float(i + 1), z, 0);
-    float y0 = gbp_border(float(j), z, 1), y1 = gbp_border(float(j + 1), z, 1);
+    float z = depth_at(r, s);
+    float x0 = gbp_border(r, float(i), z, 0), x1 = gbp_border(r, float(i + 1), z, 0);
+    float y0 = gbp_border(r, float(j), z, 1), y1 = gbp_border(r, float(j + 1), z, 1);
     // Gap filling: stretch each side to the occluding neighbour's border.
-    if (occluded(s + ivec2(-1, 0))) x0 = min(x0, gbp_border(float(i), depth_at(s + ivec2(-1, 0)), 0));
-    if (occluded(s + ivec2(1, 0))) x1 = max(x1, gbp_border(float(i + 1), depth_at(s + ivec2(1, 0)), 0));
-    if (occluded(s + ivec2(0, -1))) y0 = min(y0, gbp_border(float(j), depth_at(s + ivec2(0, -1)), 1));
-    if (occluded(s + ivec2(0, 1))) y1 = max(y1, gbp_border(float(j + 1), depth_at(s + ivec2(0, 1)), 1));
-    PN = 4;
-    P[0] = vec2(x0, y0);
-    P[1] = vec2(x1, y0);
-    P[2] = vec2(x1, y1);
-    P[3] = vec2(x0, y1);
+    if (occluded(r, s + ivec2(-1, 0))) x0 = min(x0, gbp_border(r, float(i), depth_at(r, s + ivec2(-1, 0)), 0));
+    if (occluded(r, s + ivec2(1, 0))) x1 = max(x1, gbp_border(r, float(i + 1), depth_at(r, s + ivec2(1, 0)), 0));
+    if (occluded(r, s + ivec2(0, -1))) y0 = min(y0, gbp_border(r, float(j), depth_at(r, s + ivec2(0, -1)), 1));
+    if (occluded(r, s + ivec2(0, 1))) y1 = max(y1, gbp_border(r, float(j + 1), depth_at(r, s + ivec2(0, 1)), 1));
+    Polygon quad;
+    quad.n = 4;
+    quad.v[0] = vec2(x0, y0);
+    quad.v[1] = vec2(x1, y0);
+    quad.v[2] = vec2(x1, y1);
+    quad.v[3] = vec2(x0, y1);
     if (int(light.plane_kind) == ASSM_PLANE_SPHERE) {
       // A plane tilted from the map's: the texel's corners back-projected
       // one by one (no gap filling; the method is defined for area lights).
-      P[0] = back_project(sample_position(vec2(i, j), z));
-      P[1] = back_project(sample_position(vec2(i + 1, j), z));
-      P[2] = back_project(sample_position(vec2(i + 1, j + 1), z));
-      P[3] = back_project(sample_position(vec2(i, j + 1), z));
+      quad.v[0] = back_project(r, sample_position(r, vec2(i, j), z));
+      quad.v[1] = back_project(r, sample_position(r, vec2(i + 1, j), z));
+      quad.v[2] = back_project(r, sample_position(r, vec2(i + 1, j + 1), z));
+      quad.v[3] = back_project(r, sample_position(r, vec2(i, j + 1), z));
     }
     if (light_round()) {
       // The quad's measure inside the ellipse: its edges' contributions plus
       // the whole light when the quad holds the centre (radial integration).
-      vec2 q[4] = vec2[](P[0], P[1], P[2], P[3]);
+      vec2 q[4] = vec2[](quad.v[0], quad.v[1], quad.v[2], quad.v[3]);
       bool holds = true;
       for (int e = 0; e < 4; ++e) holds = holds && cross2(q[(e + 1) % 4] - q[e], -q[e]) >= 0.0;
-      float m = holds ? light_measure(integral) : 0.0;
-      for (int e = 0; e < 4; ++e) m += round_edge_contribution(q[e], q[(e + 1) % 4], integral);
+      float m = holds ? light_measure(r, integral) : 0.0;
+      for (int e = 0; e < 4; ++e) m += round_edge_contribution(r, q[e], q[(e + 1) % 4], integral);
       occluded_measure += m;
       continue;
     }
-    clip_P_to_light();
-    occluded_measure += measure_P(integral);
+    clip_to_light(quad);
+    occluded_measure += polygon_measure(r, quad, integral);
   }
   return true;
 }
 
 // --- PCSS --------------------------------------------------------------------
-float pcss_visibility() {
-  float zp = -R_p.z;
-  float z_min = hsm_at(hsm_top(), ivec2(0)).x;
-  if (!(z_min < zp - R_bias)) return 1.0;
-  vec2 c = image_coords(R_p);
-  vec2 hs = kernel_half(z_min);
+float pcss_visibility(Receiver r) {
+  float zp = -r.p.z;
+  float z_min = hsm_at(r, hsm_top(), ivec2(0)).x;
+  if (!(z_min < zp - r.bias)) return 1.0;
+  vec2 c = image_coords(r, r.p);
+  vec2 hs = kernel_half(r, z_min);
   ivec2 ns = clamp(ivec2(ceil(2.0 * hs)) + 1, ivec2(1), ivec2(ASSM_PCSS_SEARCH_SAMPLES));
   float sum = 0.0;
   int blockers = 0;
@@ -82,20 +83,20 @@ float pcss_visibility() {
       vec2 f = vec2(ns.x > 1 ? 2.0 * float(a) / float(ns.x - 1) - 1.0 : 0.0,
                     ns.y > 1 ? 2.0 * float(b) / float(ns.y - 1) - 1.0 : 0.0);
       ivec2 s = ivec2(floor(c + f * hs));
-      if (occluded(s)) {
-        sum += depth_at(s);
+      if (occluded(r, s)) {
+        sum += depth_at(r, s);
         ++blockers;
       }
     }
   if (blockers == 0) return 1.0;
-  vec2 hf = max(kernel_half(sum / float(blockers)), vec2(0.5));
+  vec2 hf = max(kernel_half(r, sum / float(blockers)), vec2(0.5));
   ivec2 nf = clamp(ivec2(ceil(2.0 * hf)) + 1, ivec2(1), ivec2(ASSM_PCSS_FILTER_SAMPLES));
   int lit = 0;
   for (int b = 0; b < nf.y; ++b)
     for (int a = 0; a < nf.x; ++a) {
       vec2 f = vec2(nf.x > 1 ? 2.0 * float(a) / float(nf.x - 1) - 1.0 : 0.0,
                     nf.y > 1 ? 2.0 * float(b) / float(nf.y - 1) - 1.0 : 0.0);
-      lit += occluded(ivec2(floor(c + f * hf))) ? 0 : 1;
+      lit += occluded(r, ivec2(floor(c + f * hf))) ? 0 : 1;
     }
   return float(lit) / float(nf.x * nf.y);
 }

@@ -4,19 +4,19 @@
 // native/core/soft_visibility.cpp.
 
 // --- section 4: contours + radial integration --------------------------------
-vec2 lift(ivec2 block, vec2 local, int holder) {
-  float z = depth_at(holder_texel(block, holder));
+vec2 lift(Receiver r, ivec2 block, vec2 local, int holder) {
+  float z = depth_at(r, holder_texel(block, holder));
   vec2 uv = vec2(block) + 1.0 + 0.5 * local;
-  return back_project(sample_position(uv, z));
+  return back_project(r, sample_position(r, uv, z));
 }
 
 // The light centre's visibility (figure 5b): the contour of the block of
 // four samples around p', not a plain depth test.
-bool light_centre_occluded(float t) {
-  vec2 c = image_coords(R_p);
+bool light_centre_occluded(Receiver r, float t) {
+  vec2 c = image_coords(r, r.p);
   ivec2 b0 = ivec2(floor(c - 0.5));
   vec2 q = 2.0 * (c - (vec2(b0) + 1.0));
-  uint m0 = block_mask(b0);
+  uint m0 = block_mask(r, b0);
   bool inside = m0 == 15u;
   int base = int(m0) * ASSM_RULE_SIZE;
   for (int e = 0; e < CONTOUR[base] && !inside; ++e) {
@@ -61,8 +61,8 @@ KernelWalk kernel_walk(ivec2 lo, ivec2 hi) {
 
 // Section 4: adds the contour edges' radial integrals to `visible`, from the
 // block `cursor` on; true when the whole kernel is done.
-bool ssm_resume(vec2 h, float t, int integral, inout float visible, inout int cursor, int budget) {
-  vec2 c = image_coords(R_p);
+bool ssm_resume(Receiver r, vec2 h, float t, int integral, inout float visible, inout int cursor, int budget) {
+  vec2 c = image_coords(r, r.p);
   KernelWalk k = kernel_walk(ivec2(ceil(c - h - 1.5)), ivec2(floor(c + h - 0.5)));
   int total = k.tiles.x * k.tiles.y * 64;
   ivec2 prev = ivec2(-1 << 30);
@@ -71,7 +71,7 @@ bool ssm_resume(vec2 h, float t, int integral, inout float visible, inout int cu
     if (g_iter > budget) return false;
     int tile = cursor / 64;
     ivec2 origin = k.t0 + 8 * ivec2(tile % k.tiles.x, tile / k.tiles.x);
-    if ((cursor & 63) == 0 && (tile_is_empty(origin) || tile_is_full(origin))) {
+    if ((cursor & 63) == 0 && (tile_is_empty(r, origin) || tile_is_full(r, origin))) {
       cursor += 64;
       continue;
     }
@@ -82,20 +82,20 @@ bool ssm_resume(vec2 h, float t, int integral, inout float visible, inout int cu
     // Blocks along a row share a column of samples: reuse its two bits.
     uint left = blk == prev + ivec2(1, 0)
                     ? prev_right
-                    : uint(occluded(blk)) | uint(occluded(blk + ivec2(0, 1))) << 3;
-    uint m = left | uint(occluded(blk + ivec2(1, 0))) << 1 | uint(occluded(blk + ivec2(1, 1))) << 2;
+                    : uint(occluded(r, blk)) | uint(occluded(r, blk + ivec2(0, 1))) << 3;
+    uint m = left | uint(occluded(r, blk + ivec2(1, 0))) << 1 | uint(occluded(r, blk + ivec2(1, 1))) << 2;
     prev = blk;
     prev_right = (m >> 1 & 1u) | (m >> 2 & 1u) << 3;
     if (m == 0u || m == 15u) continue;
-    int r = int(m) * ASSM_RULE_SIZE;
-    for (int e = 0; e < CONTOUR[r]; ++e) {
+    int rule = int(m) * ASSM_RULE_SIZE;
+    for (int e = 0; e < CONTOUR[rule]; ++e) {
       float s = e == 0 ? 1.0 : -1.0;  // the second edge by central symmetry
-      vec2 la = s * vec2(float(CONTOUR[r + 1]) + float(CONTOUR[r + 2]) * t,
-                         float(CONTOUR[r + 3]) + float(CONTOUR[r + 4]) * t);
-      vec2 lb = s * vec2(float(CONTOUR[r + 6]) + float(CONTOUR[r + 7]) * t,
-                         float(CONTOUR[r + 8]) + float(CONTOUR[r + 9]) * t);
-      int ha = (CONTOUR[r + 5] + 2 * e) % 4, hb = (CONTOUR[r + 10] + 2 * e) % 4;
-      visible += edge_contribution(lift(blk, la, ha), lift(blk, lb, hb), integral);
+      vec2 la = s * vec2(float(CONTOUR[rule + 1]) + float(CONTOUR[rule + 2]) * t,
+                         float(CONTOUR[rule + 3]) + float(CONTOUR[rule + 4]) * t);
+      vec2 lb = s * vec2(float(CONTOUR[rule + 6]) + float(CONTOUR[rule + 7]) * t,
+                         float(CONTOUR[rule + 8]) + float(CONTOUR[rule + 9]) * t);
+      int ha = (CONTOUR[rule + 5] + 2 * e) % 4, hb = (CONTOUR[rule + 10] + 2 * e) % 4;
+      visible += edge_contribution(r, lift(r, blk, la, ha), lift(r, blk, lb, hb), integral);
     }
   }
   return true;

@@ -6,26 +6,25 @@
 // HSM level that the conservative kernel width w (level-0 texels) selects by
 // eq. (2); 0 when no occluder texel is near p'. An occluder texel occludes p
 // at that level (occluded(), the level's texels and bias): a coarse min depth
-// also holds p's own sloping surface, which would put z_occ at p. Call at
-// level 0; returns at level 0.
-float occluder_depth(float w, float tk) {
+// also holds p's own sloping surface, which would put z_occ at p. `r` is at
+// level 0.
+float occluder_depth(Receiver r0, float w, float tk) {
   int top = hsm_top();
   int l0 = clamp(int(floor(log2(max(w / tk, 1.0)))), 0, top);
-  set_level(l0);
-  vec2 c = image_coords(R_p) - 0.5;
+  Receiver r = at_level(r0, l0);
+  vec2 c = image_coords(r, r.p) - 0.5;
   vec2 f = c - floor(c);
   ivec2 i0 = ivec2(floor(c));
   float sum = 0.0, weight = 0.0;
   for (int k = 0; k < 4; ++k) {
     ivec2 t = i0 + ivec2(k & 1, k >> 1);
-    float z = hsm_at(l0, t).x;
+    float z = hsm_at(r, l0, t).x;
     float wk = ((k & 1) == 1 ? f.x : 1.0 - f.x) * ((k >> 1) == 1 ? f.y : 1.0 - f.y);
-    if (wk > 0.0 && z < -R_p.z - R_bias && dot(R_n, sample_position(vec2(t) + 0.5, z) - R_p) > R_bias) {
+    if (wk > 0.0 && z < -r.p.z - r.bias && dot(r.n, sample_position(r, vec2(t) + 0.5, z) - r.p) > r.bias) {
       sum += wk * z;
       weight += wk;
     }
   }
-  set_level(0);
   return weight > 0.0 ? sum / weight : 0.0;
 }
 
@@ -35,11 +34,11 @@ float occluder_depth(float w, float tk) {
 // deeper than the kernel's z_min (a receiver at the foot of a tall
 // occluder), and the finest level would then loop over a kernel of w texels
 // where section 5.2 relies on it being bounded (at most 2^(1 + slack) tk).
-float continuous_level(float w, float tk, float z_occ) {
+float continuous_level(Receiver r, float w, float tk, float z_occ) {
   float w_smooth = w;  // no occluder texel near p': the conservative width
   if (z_occ > 0.0)
-    w_smooth = 2.0 * max(light.half_x, light.half_y) * R_kscale * (depth_term(z_occ) - depth_term(-R_p.z)) *
-               R_res / (2.0 * R_tan);
+    w_smooth = 2.0 * max(light.half_x, light.half_y) * r.kscale * (depth_term(r, z_occ) - depth_term(r, -r.p.z)) *
+               r.res / (2.0 * r.tan);
   float lambda = max(log2(max(w_smooth, 1e-9) / tk), log2(max(w, 1e-9) / tk) - ASSM_LEVEL_SLACK);
   return clamp(lambda, 0.0, float(hsm_top()));
 }

@@ -67,35 +67,37 @@ int select_pixel(ivec2 px, out float v, out vec4 dbg) {
     v = uncovered_visibility(pos.xyz, nw);
     return 0;
   }
-  if (!(pos.w > 0.0 && light.shadowed > 0.0 && set_receiver(pos.xyz, nw))) return 0;
+  if (!(pos.w > 0.0 && light.shadowed > 0.0)) return 0;
+  Receiver r = receiver_at(pos.xyz, nw);
+  if (!in_front(r)) return 0;
 #if ASSM_METHOD == ASSM_METHOD_PCSS
   dbg = vec4(2.0, 0.0, 0.0, 1.0);
   return 1;  // PCSS has no classification: every receiver runs
 #else
   vec2 h;
   int level;
-  int cls = classify(h, level);
+  int cls = classify(r, h, level);
   float w = 2.0 * max(h.x, h.y);
   dbg = vec4(float(cls), 0.0, w, 0.0);
   if (cls != 2) {
     v = cls == 1 ? 0.0 : 1.0;
     return 0;
   }
-  if (!(abs(light_measure(int(light.integral))) > 1e-12)) return 0;  // light below the horizon
+  if (!(abs(light_measure(r, int(light.integral))) > 1e-12)) return 0;  // light below the horizon
   dbg.w = 1.0;
 #if ASSM_METHOD == ASSM_METHOD_ADAPTIVE
-  float z_occ = occluder_depth(w, kernel_threshold());
-  dbg.y = continuous_level(w, kernel_threshold(), z_occ);
+  float z_occ = occluder_depth(r, w, kernel_threshold());
+  dbg.y = continuous_level(r, w, kernel_threshold(), z_occ);
   float s_min = light.s_min;
   if (s_min > 0.0 && texelFetch(discontinuity, px, 0).r == 0.0 && !near_another_map(px, int(light.pattern_size))) {
     // Eq. (4) with the light's smaller width (an underestimate only adds
     // samples); where no occluder texel is near p' the kernel's z_min of
     // eq. (1) stands for z_occ, the closest occluder as in the paper.
-    float zp = -R_p.z, texel = 2.0 * R_tan * (R_ortho ? 1.0 : zp) / R_res;  // at the receiver
+    float zp = -r.p.z, texel = 2.0 * r.tan * (r.ortho ? 1.0 : zp) / r.res;  // at the receiver
     float s_obj = z_occ > 0.0 ? penumbra_object_size(2.0 * min(light.half_x, light.half_y), zp, z_occ)
-                              : kernel_penumbra_size(2.0 * min(h.x, h.y), zp, R_tan, R_res);
+                              : kernel_penumbra_size(2.0 * min(h.x, h.y), zp, r.tan, r.res);
     // The sun's penumbra grows as tan * (z_p - z_occ); the map is orthographic.
-    if (R_ortho) s_obj = z_occ > 0.0 ? 2.0 * min(light.half_x, light.half_y) * (zp - z_occ) : 2.0 * min(h.x, h.y) * texel;
+    if (r.ortho) s_obj = z_occ > 0.0 ? 2.0 * min(light.half_x, light.half_y) * (zp - z_occ) : 2.0 * min(h.x, h.y) * texel;
     float s_scr = frame.screen.x * s_obj * view_factor(pos.xyz, normalize(nw));
     if (!selected_on_surface(s_scr, s_min, int(light.pattern_size), pos.xyz, normalize(nw), px)) {
       dbg.w = 0.0;

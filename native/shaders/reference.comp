@@ -33,10 +33,11 @@ void main() {
   float visible = 1.0;
   if (!map_covers(pos.xyz)) {
     visible = 0.0;  // never counted lit unseen (lighting.glsl uncovered_visibility)
-  } else if (set_receiver(pos.xyz, n)) {
-    vec2 uv = image_coords(R_p);
-    if (all(greaterThanEqual(uv, vec2(0.0))) && all(lessThan(uv, vec2(R_res))))
-      visible = occluded(ivec2(floor(uv))) ? 0.0 : 1.0;
+  } else {
+    Receiver r = receiver_at(pos.xyz, n);
+    vec2 uv = image_coords(r, r.p);
+    if (in_front(r) && all(greaterThanEqual(uv, vec2(0.0))) && all(lessThan(uv, vec2(r.res))))
+      visible = occluded(r, ivec2(floor(uv))) ? 0.0 : 1.0;
   }
   vec2 a = imageLoad(accum, px).xy;
   imageStore(accum, px, vec4(a + vec2(w * visible, w), 0.0, 0.0));

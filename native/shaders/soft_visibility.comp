@@ -56,42 +56,43 @@ void main() {
   if (u_stage == 1 && u_pass == 0 && st.y < 0.0) return;
 #endif
   vec4 pos = texelFetch(g_position, px, 0);
-  set_receiver(pos.xyz, texelFetch(g_normal, px, 0).xyz);
+  Receiver r = receiver_at(pos.xyz, texelFetch(g_normal, px, 0).xyz);
   int integral = int(light.integral);
 #if ASSM_METHOD == ASSM_METHOD_PCSS
-  finish(px, pcss_visibility());
+  finish(px, pcss_visibility(r));
 #else
   // The selection's classification, again: it is deterministic and cheap.
   vec2 h;
   int level;
-  classify(h, level);
+  classify(r, h, level);
 #if ASSM_METHOD == ASSM_METHOD_ADAPTIVE
   float lambda = imageLoad(selection_debug, px).y;  // eq. (3), as the selection computed it
   int la, lb;
   float wb;
   blend_levels(lambda, light.blend_width, la, lb, wb);
 #endif
-  float full = light_measure(integral);
+  float full = light_measure(r, integral);
   float measure = st.x;
   int cursor = u_pass == 0 ? 0 : int(st.y);
 #if ASSM_METHOD == ASSM_METHOD_SSM || ASSM_METHOD == ASSM_METHOD_ADAPTIVE
   float t = light.contour_t;
+  Receiver rl = r;  // at the level the walk reads
 #if ASSM_METHOD == ASSM_METHOD_ADAPTIVE
   // Coarse levels use the HSM's min depth with contours shrunk by t = 1.
   int level_here = u_stage == 0 ? la : lb;
-  set_level(level_here);
+  rl = at_level(r, level_here);
   h /= exp2(float(level_here));
   if (level_here > 0) t = 1.0;
 #endif
-  if (u_pass == 0) measure = light_centre_occluded(t) ? 0.0 : full;
-  bool done = ssm_resume(h, t, integral, measure, cursor, u_budget);
+  if (u_pass == 0) measure = light_centre_occluded(rl, t) ? 0.0 : full;
+  bool done = ssm_resume(rl, h, t, integral, measure, cursor, u_budget);
   float v = measure / full;
-  if (done) v = reconcile_centre(v, light_centre_occluded(t));
+  if (done) v = reconcile_centre(v, light_centre_occluded(rl, t));
 #if ASSM_METHOD == ASSM_METHOD_ADAPTIVE
   if (done && u_stage == 1) v = mix(imageLoad(v_buffer, px).r, clamp(v, 0.0, 1.0), wb);
 #endif
 #else
-  bool done = gbp06_resume(h, integral, measure, cursor, u_budget);
+  bool done = gbp06_resume(r, h, integral, measure, cursor, u_budget);
   float v = 1.0 - measure / full;
 #endif
   if (done) {
