@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmark of issue 3 (not a test), every number measured in this one run:
+# Visibility benchmark (not a test), every number measured in this one run:
 #  1. CPU reference per penumbra pixel, contour method (SSM) against GBP06
 #     over the same kernels, and GL visibility passes on synthetic scenes;
 #  2. GL visibility-pass time of SSM, GBP06 and HARD on each bundled scene.

@@ -101,8 +101,8 @@ ShadowFrustum fit_shadow_frustum(const Light& light, const Bounds& b, const Came
       return perspective(glm::inverse(light_frame(light.world)), b, std::min(t, kMaxShadowTan));
     }
     case LightType::Point: {
-      // One map aimed at the scene until omnidirectional maps land (issue 5);
-      // what falls outside it is treated as lit.
+      // One map aimed at the scene: the single-frustum fit that
+      // shadow_views() replaces with cube faces for point lights.
       const glm::vec3 pos(light.world[3]);
       glm::vec3 dir = b.centre() - pos;
       if (glm::length(dir) < 1e-6f * (1.0f + b.radius())) dir = -glm::vec3(light.world[2]);

@@ -4,7 +4,7 @@
 // --- round lights (disk, ellipse, sphere, sun): exact, edge by edge --------
 // The light is the ellipse x^2/a^2 + y^2/b^2 <= 1 of the plane (a = b for
 // disks); the map (x / a, y / b) takes it to the unit disk and keeps area
-// ratios (issue 5).
+// ratios.
 bool light_round() { return light.round_axes.x > 0.0; }
 vec2 light_axes() { return light.round_axes; }
 

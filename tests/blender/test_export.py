@@ -55,7 +55,7 @@ def test_material_albedo_sources():
 
 
 def test_startup_scene_with_a_point_light_renders(tmp_path):
-    """Blender's default cube and point light (exact soft shadows: issue 5)."""
+    """Blender's default cube and point light (exact soft shadows)."""
     bpy.ops.wm.read_homefile()
     layers = render_engine(tmp_path, "HARD", resolution=(96, 54))
     c = layers["Combined"]

@@ -1,4 +1,4 @@
-"""Every Blender light type against Cycles (issue 5): one bundled scene per
+"""Every Blender light type against Cycles: one bundled scene per
 type (point with a radius, spot, sun with an angle, disk area) and one with
 several lights, against the Cycles references in tests/references (160x120,
 512 spp, direct light only); Blender's factory startup scene (cube and point

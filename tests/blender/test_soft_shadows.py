@@ -1,4 +1,4 @@
-"""Soft-shadow quality on the bundled scenes (issue 3): every method against
+"""Soft-shadow quality on the bundled scenes: every method against
 the Cycles visibility ratio (Cycles with shadows over Cycles without, over lit
 pixels away from edges) and against this engine's REFERENCE.
 
@@ -51,11 +51,11 @@ def test_soft_shadow_quality(tmp_path, name):
     # GBP06 overestimates shadows; SSM does not (the single shadow map can
     # make it slightly light where large occluders are close to the light).
     assert vs_ref["GBP06"][1] <= vs_ref["SSM"][1]
-    # Issue 3's goals against Cycles: no systematic error (the automatic light
+    # Against Cycles: no systematic error (the automatic light
     # split of section 8 takes the single-sample approximation off
     # large_penumbra) and an RMSE of at most 0.03.
     assert abs(vs_cycles["SSM"][1]) < 0.01 and vs_cycles["SSM"][0] < 0.03
-    # Section 5.1 (issue 4): the light-space multi-resolution stays within
+    # Section 5.1: the light-space multi-resolution stays within
     # +0.01 visibility RMSE of SSM against the same references.
     for against in (vs_cycles, vs_ref):
         assert against["ADAPTIVE"][0] < against["SSM"][0] + 0.01

@@ -165,7 +165,7 @@ TEST(SoftVisibilityTest, TiltedReceiverDoesNotShadowItself) {
 
 namespace {
 
-// Section 5.1 on the CPU (the GPU port is to come, issue 4).
+// Section 5.1 on the CPU (the GPU twin is light_levels.glsl).
 TEST(AdaptiveVisibilityTest, FinestLevelIsSsm) {
   const Synthetic syn(256, 0.5, 0.25);
   const auto levels = hsm_level_maps(syn.sm, syn.hsm);

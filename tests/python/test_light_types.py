@@ -1,4 +1,4 @@
-"""Soft shadows of point, spot and sun lights through the module (issue 5)."""
+"""Soft shadows of point, spot and sun lights through the module."""
 import numpy as np
 import pytest
 

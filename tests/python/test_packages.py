@@ -1,5 +1,5 @@
 """The add-on zip installs into a clean Blender user directory and renders a
-bundled scene (issue 7). Runs Debian's Blender; needs the built module."""
+bundled scene. Runs Debian's Blender; needs the built module."""
 import json
 import os
 import subprocess

@@ -1,4 +1,4 @@
-"""The viewport in a real Blender window under Xvfb (issue 7): Rendered
+"""The viewport in a real Blender window under Xvfb: Rendered
 shading shows this engine's frame, which matches an F12 render of the same
 view; moving an object and changing the view each bring a new frame, the
 first exporting no geometry, the second not exporting at all. Prints the
