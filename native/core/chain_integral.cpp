@@ -19,7 +19,11 @@ ChainIntegral::ChainIntegral(std::span<const glm::dvec2> light, const LightPlane
   if (measure.integral == Integral::Weighted)
     for (const glm::dvec2& c : light)
       if (!(glm::dot(measure.normal, glm::dvec3(c, 0.0) - measure.receiver) > 0.0)) return;  // below the horizon
-  for (size_t k = 0; k < n; ++k) border_[k + 1] = border_[k] + term(light[k], light[(k + 1) % n]);
+  for (size_t k = 0; k < n; ++k) {
+    border_[k + 1] = border_[k] + term(light[k], light[(k + 1) % n]);
+    side_[k] = light[(k + 1) % n] - light[k];
+    offset_[k] = cross2(side_[k], light[k]);
+  }
   usable_ = true;
 }
 
@@ -38,7 +42,7 @@ double ChainIntegral::term(const glm::dvec2& u, const glm::dvec2& v) const {
 bool ChainIntegral::inside(const glm::dvec2& x) const {
   const size_t n = light_.size();
   for (size_t k = 0; k < n; ++k)
-    if (cross2(light_[(k + 1) % n] - light_[k], x - light_[k]) < 0.0) return false;
+    if (cross2(side_[k], x) < offset_[k]) return false;
   return true;
 }
 
@@ -66,8 +70,8 @@ double ChainIntegral::edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end,
     double t0 = 0.0, t1 = 1.0;
     const size_t n = light_.size();
     for (size_t k = 0; k < n; ++k) {
-      const glm::dvec2 c = light_[k], e = light_[(k + 1) % n] - c;
-      const double fa = cross2(e, a - c), fd = cross2(e, d);
+      const glm::dvec2 e = side_[k];
+      const double fa = cross2(e, a) - offset_[k], fd = cross2(e, d);
       if (fd == 0.0) {
         if (fa < 0.0 && !ia && !ib) return 0.0;  // parallel, outside
         continue;

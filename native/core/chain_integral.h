@@ -52,6 +52,10 @@ class ChainIntegral {
   std::span<const glm::dvec2> light_;
   LightPlaneMeasure measure_;
   std::array<double, kMaxCorners + 1> border_{};  // F at corner k: the border's terms from corner 0
+  // Side k from corner k to k + 1, and cross2(side, corner): x is on the
+  // inner side of it where cross2(side, x) >= offset (the per-edge tests).
+  std::array<glm::dvec2, kMaxCorners> side_{};
+  std::array<double, kMaxCorners> offset_{};
   bool usable_ = false;
 };
 

@@ -310,14 +310,15 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   std::array<ContourEdge, 2> edges;
   int count = 0;
   const glm::dvec3 p_plane = r.to_plane(r.p);
+  const double ndc_per_texel = 2.0 / sm.resolution;
   const auto lift = [&](int i, int j, const glm::vec2& local, int holder) {
     const glm::ivec2 tx = block_texel(i, j, holder);
     const double z = sm.at(tx.x, tx.y);
     // The end point's image position in texels, at its holder's depth.
     const double u = i + 1 + 0.5 * local.x, v = j + 1 + 0.5 * local.y;
-    const double x = u / sm.resolution * 2.0 - 1.0, y = v / sm.resolution * 2.0 - 1.0;
-    const double s = sm.orthographic ? 1.0 : z;
-    return back_project(r, p_plane, {x * sm.tan_half * s, y * sm.tan_half * s, -z});
+    const double x = u * ndc_per_texel - 1.0, y = v * ndc_per_texel - 1.0;
+    const double s = (sm.orthographic ? 1.0 : z) * sm.tan_half;
+    return back_project(r, p_plane, {x * s, y * s, -z});
   };
   // The kernel's blocks in strips of up to 63 blocks: the occlusion bits of
   // a strip's sample rows, then only the blocks whose four samples disagree
