@@ -39,20 +39,6 @@ double ChainIntegral::term(const glm::dvec2& u, const glm::dvec2& v) const {
   return 0.5 * std::atan2(len, glm::dot(a, b)) * glm::dot(measure_.normal, c) / len;
 }
 
-bool ChainIntegral::inside(const glm::dvec2& x) const {
-  const size_t n = light_.size();
-  for (size_t k = 0; k < n; ++k)
-    if (cross2(side_[k], x) < offset_[k]) return false;
-  return true;
-}
-
-int ChainIntegral::sector(const glm::dvec2& x) const {
-  const size_t n = light_.size();
-  for (size_t k = 0; k < n; ++k)
-    if (cross2(light_[k], x) >= 0.0 && cross2(light_[(k + 1) % n], x) < 0.0) return int(k);
-  return 0;  // x at the centre: any sector (its terms vanish)
-}
-
 double ChainIntegral::g(const glm::dvec2& x, int k) const {
   const glm::dvec2 c = light_[size_t(k)], e = light_[(size_t(k) + 1) % light_.size()] - c;
   const double den = cross2(x, e);

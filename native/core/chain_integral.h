@@ -45,8 +45,20 @@ class ChainIntegral {
 
  private:
   static constexpr size_t kMaxCorners = kMaxClipVertices;
-  bool inside(const glm::dvec2& x) const;
-  int sector(const glm::dvec2& x) const;  // the border edge the ray through x meets
+  // Inline: twice per edge, the CPU backend's innermost tests.
+  bool inside(const glm::dvec2& x) const {
+    for (size_t k = 0; k < light_.size(); ++k)
+      if (side_[k].x * x.y - side_[k].y * x.x < offset_[k]) return false;
+    return true;
+  }
+  int sector(const glm::dvec2& x) const {  // the border edge the ray through x meets
+    const size_t n = light_.size();
+    for (size_t k = 0; k < n; ++k) {
+      const glm::dvec2 a = light_[k], b = light_[k + 1 < n ? k + 1 : 0];
+      if (a.x * x.y - a.y * x.x >= 0.0 && b.x * x.y - b.y * x.x < 0.0) return int(k);
+    }
+    return 0;  // x at the centre: any sector (its terms vanish)
+  }
   double g(const glm::dvec2& x, int k) const;
 
   std::span<const glm::dvec2> light_;

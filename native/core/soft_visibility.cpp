@@ -255,7 +255,7 @@ SsmResult classify(const ShadowMapData& sm, const Hsm& hsm, const LightShape& li
     const KernelBox k = kernel_box(sm, light, r, z_min);
     res.kernel_half = k.half;
     const double w = 2.0 * std::max(k.half.x, k.half.y);
-    res.level = std::clamp(int(std::floor(std::log2(std::max(w, 1.0)))), 0, hsm.top());
+    res.level = std::clamp(std::ilogb(std::max(w, 1.0)), 0, hsm.top());  // floor(log2(w))
     bounds = level_bounds(hsm, res.level, k);
     if (!(bounds.x < zp - r.bias)) return res;  // lit
     if (!(bounds.x > z_min)) break;             // converged
@@ -307,7 +307,6 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   const glm::dvec2 h = kernel_half;
   const int bi0 = int(std::ceil(c.x - h.x - 1.5)), bi1 = int(std::floor(c.x + h.x - 0.5));
   const int bj0 = int(std::ceil(c.y - h.y - 1.5)), bj1 = int(std::floor(c.y + h.y - 0.5));
-  std::array<ContourEdge, 2> edges;
   int count = 0;
   const glm::dvec3 p_plane = r.to_plane(r.p);
   const double ndc_per_texel = 2.0 / sm.resolution;
@@ -328,10 +327,14 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
     return (side == kLeft && i == bi0) || (side == kRight && i == bi1) || (side == kBottom && j == bj0) ||
            (side == kTop && j == bj1);
   };
+  // Each mask's edges for this t, once per walk.
+  std::array<std::array<ContourEdge, 2>, 16> rules;
+  std::array<int, 16> rule_edges;
+  for (unsigned m = 0; m < 16u; ++m) rule_edges[m] = contour_edges(m, t, rules[m]);
   const auto block = [&](int i, int j, unsigned mask) {
-    const int n = contour_edges(mask, t, edges);
+    const int n = rule_edges[mask];
     for (int e = 0; e < n; ++e) {
-      const ContourEdge& ce = edges[size_t(e)];
+      const ContourEdge& ce = rules[mask][size_t(e)];
       const glm::dvec2 a = lift(i, j, ce.a, ce.holder_a), b = lift(i, j, ce.b, ce.holder_b);
       const bool a_end = chain_end(i, j, ce.side_a), b_end = chain_end(i, j, ce.side_b);
       visible += chain.usable()         ? chain.edge(a, b, a_end, b_end)
