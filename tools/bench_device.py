@@ -123,15 +123,20 @@ def scaling(a, names, scenes_dir, res):
     """The CPU backend with 1 and with 2 render threads, each warm."""
     images = os.path.join(a.out, "images")
     os.makedirs(images, exist_ok=True)
-    print(f"CPU backend, {res[0]}x{res[1]}, engine defaults, {a.method}: frame time with 1 thread / with 2", flush=True)
+    print(f"CPU backend, {res[0]}x{res[1]}, engine defaults, {a.method}: time with 1 thread / with 2, of the "
+          "engine's frame (native render and passes written) and of Blender's whole F12 render (EXR file "
+          "and Blender's own work included, which do not use the render threads)", flush=True)
+    print(f"{'scene':16s} {'frame':>7s} {'F12':>7s}", flush=True)
     for name in names:
         scene = os.path.join(scenes_dir, name + ".blend")
-        t = {}
+        frame, whole = {}, {}
         for n in (1, 2):
             path = os.path.join(images, f"{name}_CPU_threads{n}.exr")
-            t[n] = render(scene, path, "ADAPTIVE_SSM", method=a.method, device="CPU", resolution=res, warm=True,
-                          threads=n)["seconds"]
-        print(f"{name:16s} {t[1] / t[2]:6.2f}x", flush=True)
+            rec = render(scene, path, "ADAPTIVE_SSM", method=a.method, device="CPU", resolution=res, warm=True,
+                         threads=n)
+            whole[n] = rec["seconds"]
+            frame[n] = rec.get("stats", {}).get("render_seconds", rec["seconds"])
+        print(f"{name:16s} {frame[1] / frame[2]:6.2f}x {whole[1] / whole[2]:6.2f}x", flush=True)
 
 
 def write_markdown(rows, path, origin):
