@@ -34,7 +34,7 @@ double occluder_depth(const ShadowMapData& sm, const Hsm& hsm, const Receiver& r
   const int top = hsm.top();
   const double zp = -r.p.z;
   // The level the conservative kernel selects (eq. 2 with the min-depth kernel).
-  const int l0 = std::clamp(int(std::floor(std::log2(std::max(kernel / tk, 1.0)))), 0, top);
+  const int l0 = std::clamp(std::ilogb(std::max(kernel / tk, 1.0)), 0, top);  // floor(log2)
   // An occluder texel is one that occludes p at that level (occluded_by with
   // the level's texels and bias, as the contour walk reads it): a coarse
   // min depth also holds p's own surface across 2^l0 texels, nearer to the

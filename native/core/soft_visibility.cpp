@@ -20,9 +20,9 @@ namespace {
 
 // Min and max depth over the texels of HSM level l covering the box.
 glm::vec2 level_bounds(const Hsm& hsm, int l, const KernelBox& k) {
-  const double s = std::ldexp(1.0, l);
-  const int i0 = int(std::floor((k.centre.x - k.half.x) / s)), i1 = int(std::floor((k.centre.x + k.half.x) / s));
-  const int j0 = int(std::floor((k.centre.y - k.half.y) / s)), j1 = int(std::floor((k.centre.y + k.half.y) / s));
+  const double s = 1.0 / double(1 << l);  // exact: a power of two
+  const int i0 = int(std::floor((k.centre.x - k.half.x) * s)), i1 = int(std::floor((k.centre.x + k.half.x) * s));
+  const int j0 = int(std::floor((k.centre.y - k.half.y) * s)), j1 = int(std::floor((k.centre.y + k.half.y) * s));
   glm::vec2 b(kInf, -kInf);
   for (int j = j0; j <= j1; ++j)
     for (int i = i0; i <= i1; ++i) {
