@@ -47,10 +47,15 @@ double penumbra_screen_size(double s_obj, double eta, double z_pe, double n_dot_
 bool selected_on_surface(float s_scr, float s_min, int h, const glm::vec3& x, const glm::vec3& n,
                          const gpu::FrameParams& frame, int i, int j);
 
+// Section 5.2: "the discontinuity lines are increased such that their width
+// is greater than the maximum allowed pixel spacing", the pattern width h:
+// a square of half width h / 2 makes lines 2 (h / 2) + 1 = h + 1 wide.
+inline int discontinuity_radius(int pattern_size) { return pattern_size / 2; }
+
 // The discontinuity buffer: a thresholded Sobel filter on the camera depth
 // (relative change per pixel > ASSM_SOBEL_DEPTH) and normals (change per
 // pixel > ASSM_SOBEL_NORMAL), coverage changes included, widened to a
-// square of `radius` pixels (the pattern width, the largest spacing).
+// square of half width `radius` pixels (discontinuity_radius).
 // Arrays are row-major, row 0 at the bottom; depth <= 0 means no surface.
 // `rows(n, f)` runs f(begin, end) over [0, n) (the default in one call;
 // the CPU backend spreads the bands over its threads).

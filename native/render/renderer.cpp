@@ -184,7 +184,7 @@ void Renderer::gbuffer(Frame& f) {
     gbuffer_.execute(f.scene, gpu_scene_, f.w, f.h);
   }
   check_gl("the G-buffer pass");
-  const int radius = f.s.pattern_size;
+  const int radius = discontinuity_radius(f.s.pattern_size);
   if (f.cpu) {
     read_gbuffer(f);
     shade_cpu_.clear(g_.pixels());

@@ -96,7 +96,7 @@ TEST_P(ScreenAdaptiveGLTest, SelectionMatchesEquation6AndThePackedListHoldsExact
       depth[o] = r.depth[i] < 1e9f ? r.depth[i] : 0.0f;
       for (int c = 0; c < 3; ++c) normal[3 * o + size_t(c)] = r.normal[3 * i + size_t(c)];
     }
-  const std::vector<uint8_t> edges = discontinuity_mask(depth, normal, W, H, s.pattern_size);
+  const std::vector<uint8_t> edges = discontinuity_mask(depth, normal, W, H, discontinuity_radius(s.pattern_size));
   const ShadowMapData sm = r.captured.shadow_map_data();
   const Hsm hsm = build_hsm(sm);
   const LightShape light = render::light_shape(r.captured.params);
