@@ -1,7 +1,5 @@
 #include "python/settings.h"
 
-#include <cmath>
-#include <cstdio>
 
 namespace assm::python {
 namespace {
@@ -21,12 +19,6 @@ const char* kind() {
 }
 
 std::string text(const py::handle& v) { return py::str(v); }
-
-std::string number(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
-}
 
 }  // namespace
 
@@ -49,7 +41,7 @@ const std::string& settings_doc() {
         out += "; ";
         for (size_t k = 0; k < info.items.size(); ++k) out += (k ? ", " : "") + std::string(info.items[k].name);
       } else if constexpr (!std::is_same_v<T, bool>) {
-        out += "; " + number(info.min) + " to " + number(info.max);
+        out += "; " + render::format_number(info.min) + " to " + render::format_number(info.max);
       }
       if (!info.unit.empty()) out += " " + std::string(info.unit);
       out += "): " + std::string(info.tip);

@@ -12,12 +12,6 @@ namespace {
 static_assert(std::size(kLightSplitItems) == kMaxLightSplit + 1 &&
               kLightSplitItems[kMaxLightSplit].value == kMaxLightSplit);
 
-std::string number(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
-}
-
 std::string item_list(std::span<const EnumItem> items) {
   std::string out;
   for (size_t k = 0; k < items.size(); ++k)
@@ -30,20 +24,26 @@ void check(const T& v, const SettingInfo& info) {
   const std::string name =
       std::string(info.name) + (info.section.empty() ? "" : " (section " + std::string(info.section) + ")");
   if constexpr (std::is_enum_v<T>) {
-    if (item_name(info.items, int(v)) == "?") throw std::invalid_argument(name + " has no value " + number(int(v)));
+    if (item_name(info.items, int(v)) == "?") throw std::invalid_argument(name + " has no value " + format_number(int(v)));
   } else if constexpr (!std::is_same_v<T, bool>) {
     if (!info.items.empty()) {
       if (item_name(info.items, int(v)) == "?")
-        throw std::invalid_argument(name + " must be " + item_list(info.items) + ", got " + number(double(v)));
+        throw std::invalid_argument(name + " must be " + item_list(info.items) + ", got " + format_number(double(v)));
     } else if (!(double(v) >= info.min && double(v) <= info.max)) {  // NaN fails too
-      throw std::invalid_argument(name + " must be in [" + number(info.min) + ", " + number(info.max) + "]" +
+      throw std::invalid_argument(name + " must be in [" + format_number(info.min) + ", " + format_number(info.max) + "]" +
                                   (info.unit.empty() ? "" : " " + std::string(info.unit)) + ", got " +
-                                  number(double(v)));
+                                  format_number(double(v)));
     }
   }
 }
 
 }  // namespace
+
+std::string format_number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
 
 void validate(const RenderSettings& s) {
   for_each_setting(s, [](const auto& v, const SettingInfo& info) { check(v, info); });

@@ -135,6 +135,7 @@ void validate(const RenderSettings& s);
 // naming the setting and its values.
 int item_value(const SettingInfo& info, std::string_view name);
 std::string_view item_name(std::span<const EnumItem> items, int value);  // "?" when none
+std::string format_number(double v);  // as messages and docs print ranges (%g)
 
 // "NONE", "HARD", "SSM", "GBP06", "PCSS", "REFERENCE", "ADAPTIVE"
 Method method_from_string(const std::string& s);
