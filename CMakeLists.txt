@@ -77,6 +77,7 @@ add_library(assm_core STATIC
   native/core/adaptive_visibility.cpp
   native/core/baselines.cpp
   native/core/screen_selection.cpp
+  native/core/surface_lattice.cpp
   native/core/pull_push.cpp
   native/core/lighting.cpp
   native/render/light_params.cpp)
@@ -114,6 +115,7 @@ add_library(assm_gl STATIC
   native/render/receiver_window_pass.cpp
   native/render/penumbra_selection_pass.cpp
   native/render/pull_push_pass.cpp
+  native/render/surface_reconstruction_pass.cpp
   native/render/reference_pass.cpp
   native/render/renderer.cpp
   native/render/settings.cpp

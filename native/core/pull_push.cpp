@@ -1,5 +1,7 @@
 #include "core/pull_push.h"
 
+#include <glm/vec4.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -15,6 +17,19 @@ constexpr float kTent[4] = {0.25f, 0.75f, 0.75f, 0.25f};
 
 }  // namespace
 
+glm::ivec2 pull_push_origin(const glm::mat4& view_proj, int width, int height) {
+  const glm::vec4 clip = view_proj * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+  if (!(clip.w > 0.0f)) return glm::ivec2(0);
+  constexpr double period = double(1 << ASSM_PULL_PUSH_ANCHOR_LEVELS);
+  const auto wrap = [&](double ndc, int size) {
+    const double px = std::floor((0.5 * ndc + 0.5) * size);
+    if (!std::isfinite(px)) return 0;
+    const double m = std::fmod(-px, period);
+    return int(m < 0.0 ? m + period : m);
+  };
+  return {wrap(double(clip.x) / double(clip.w), width), wrap(double(clip.y) / double(clip.w), height)};
+}
+
 void PullPush::pull_rows(size_t l, int y0, int y1) {
   const Level& f = levels_[l - 1];
   Level& c = levels_[l];
@@ -23,7 +38,7 @@ void PullPush::pull_rows(size_t l, int y0, int y1) {
       float sw = 0.0f, sv = 0.0f;
       for (int k = 0; k < 16; ++k) {
         const int dx = (k & 3) - 1, dy = (k >> 2) - 1;
-        const int fx = 2 * x + dx, fy = 2 * y + dy;
+        const int fx = 2 * x + dx - f.o.x, fy = 2 * y + dy - f.o.y;
         if (fx < 0 || fy < 0 || fx >= f.w || fy >= f.h) continue;
         const size_t i = size_t(fy) * size_t(f.w) + size_t(fx);
         const float h = kTent[dx + 1] * kTent[dy + 1] * f.wt[i];
@@ -46,7 +61,7 @@ void PullPush::push_rows(size_t l, int y0, int y1) {
     for (int x = 0; x < f.w; ++x) {
       const size_t i = size_t(y) * size_t(f.w) + size_t(x);
       if (f.wt[i] >= 1.0f) continue;  // a sample keeps its value
-      const float cx = (float(x) + 0.5f) * 0.5f - 0.5f, cy = (float(y) + 0.5f) * 0.5f - 0.5f;
+      const float cx = (float(x + f.o.x) + 0.5f) * 0.5f - 0.5f, cy = (float(y + f.o.y) + 0.5f) * 0.5f - 0.5f;
       const int x0 = int(std::floor(cx)), yy = int(std::floor(cy));
       const float fx = cx - float(x0), fy = cy - float(yy);
       const float up = (1 - fy) * ((1 - fx) * cv(x0, yy) + fx * cv(x0 + 1, yy)) +
@@ -56,19 +71,23 @@ void PullPush::push_rows(size_t l, int y0, int y1) {
 }
 
 void PullPush::run(std::vector<float>& value, const std::vector<float>& weight, int width, int height,
-                   const RowRunner& rows) {
+                   glm::ivec2 origin, const RowRunner& rows) {
+  // Level 0's grid is the image behind `origin` empty columns and rows;
+  // the coarser levels store their whole grid.
   size_t n = 1;
-  for (int w = width, h = height; w > 1 || h > 1; w = (w + 1) / 2, h = (h + 1) / 2) ++n;
+  for (int w = width + origin.x, h = height + origin.y; w > 1 || h > 1; w = (w + 1) / 2, h = (h + 1) / 2) ++n;
   levels_.resize(n);
   // Level 0 is the caller's buffer, swapped in and back out.
   levels_[0].w = width;
   levels_[0].h = height;
+  levels_[0].o = origin;
   levels_[0].v.swap(value);
   levels_[0].wt = weight;
   for (size_t l = 1; l < n; ++l) {
     Level& c = levels_[l];
-    c.w = (levels_[l - 1].w + 1) / 2;
-    c.h = (levels_[l - 1].h + 1) / 2;
+    const Level& f = levels_[l - 1];
+    c.w = (f.o.x + f.w + 1) / 2;
+    c.h = (f.o.y + f.h + 1) / 2;
     c.v.resize(size_t(c.w) * size_t(c.h));
     c.wt.resize(c.v.size());
     rows(c.h, [&](int y0, int y1) { pull_rows(l, y0, y1); });
@@ -78,9 +97,9 @@ void PullPush::run(std::vector<float>& value, const std::vector<float>& weight, 
 }
 
 std::vector<float> pull_push(const std::vector<float>& value, const std::vector<float>& weight, int width,
-                             int height) {
+                             int height, glm::ivec2 origin) {
   std::vector<float> v = value;
-  PullPush().run(v, weight, width, height, [](int rows, const std::function<void(int, int)>& f) { f(0, rows); });
+  PullPush().run(v, weight, width, height, origin, [](int rows, const std::function<void(int, int)>& f) { f(0, rows); });
   return v;
 }
 

@@ -27,36 +27,6 @@ double penumbra_screen_size(double s_obj, double eta, double z_pe, double n_dot_
   return eta * s_obj * n_dot_v / z_pe;
 }
 
-bool selected_on_surface(float s_scr, float s_min, int h, const glm::vec3& x, const glm::vec3& n,
-                         const gpu::FrameParams& frame, int i, int j) {
-  const float s = s_scr / s_min;
-  if (!(s > 1.0f)) return true;
-  const bool perspective = frame.camera_pos.w > 0.0f;
-  const float z_pe = perspective ? -(frame.view * glm::vec4(x, 1.0f)).z : 1.0f;
-  const float pixel = z_pe / frame.screen.x;  // a pixel's width at x, facing the camera
-  const float spacing = pixel * std::min(s, float(h));
-  const int k = int(std::ceil(2.0f * std::log2(spacing)));
-  const bool checker = (k & 1) != 0;
-  const float cell = std::exp2(std::floor(0.5f * float(k)));
-  if (cell * (checker ? std::numbers::sqrt2_v<float> : 1.0f) <= pixel) return true;
-  const glm::vec3 m = glm::abs(n);
-  const int a = m.x >= m.y && m.x >= m.z ? 0 : m.y >= m.z ? 1 : 2;  // the dominant axis
-  const int u = (a + 1) % 3, v = (a + 2) % 3;
-  const glm::vec2 uv(x[u], x[v]);
-  const glm::vec2 c = glm::floor(uv / cell);
-  if (checker && ((int(c.x) + int(c.y)) & 1) != 0) return false;
-  // The cell's centre on the tangent plane at x, and the pixel it lands in.
-  const glm::vec2 centre = (c + 0.5f) * cell;
-  glm::vec3 y = x;
-  y[u] = centre.x;
-  y[v] = centre.y;
-  y[a] = x[a] - (n[u] * (centre.x - uv.x) + n[v] * (centre.y - uv.y)) / n[a];
-  const glm::vec4 clip = frame.view_proj * glm::vec4(y, 1.0f);
-  if (!(clip.w > 0.0f)) return false;
-  const glm::vec2 px = glm::floor((glm::vec2(clip) / clip.w * 0.5f + 0.5f) * glm::vec2(frame.size));
-  return int(px.x) == i && int(px.y) == j;
-}
-
 std::vector<uint8_t> discontinuity_mask(const std::vector<float>& depth, const std::vector<float>& normal,
                                         int w, int h, int radius, const RowBands& rows) {
   DiscontinuityBuffers b;

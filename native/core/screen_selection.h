@@ -3,6 +3,7 @@
 // native/shaders/penumbra_selection.comp and discontinuity.comp: which
 // penumbra pixels compute their visibility and which are left to the
 // pull-push reconstruction (core/pull_push.h).
+#include "core/surface_lattice.h"
 #include "shaders/gpu_types.h"
 
 #include <glm/vec3.hpp>
@@ -27,25 +28,8 @@ double kernel_penumbra_size(double kernel_width, double z_p, double tan_half, in
 // camera-space depth (1 for orthographic cameras), n_dot_v = |n . v|.
 double penumbra_screen_size(double s_obj, double eta, double z_pe, double n_dot_v);
 
-// Eq. (6), its pattern anchored to the surface rather than to the screen.
-// Figure 9's pattern computes a pixel of value v while s_scr < s_min sqrt(v),
-// and its values 2^m mark nested lattices of density 2^-m (all, a
-// checkerboard, the 2x2 grid, its checkerboard, ...): the computed pixels
-// lie on the lattice of spacing about s = s_scr / s_min pixels, at most h.
-// A lattice of screen pixels moves over the surface as the camera moves, so
-// a receiver is computed in one frame and interpolated by the pull-push in
-// the next. Here the same lattice lies on the surface: spacing s pixels at
-// the receiver is s_obj |n . v| / s_min in world units (eq. (5) times the
-// pixel's size, z_pe / eta), which does not depend on the camera's distance
-// or zoom. It is rounded to a power of sqrt(2) (even powers: square cells
-// of 2^k; odd: their checkerboard) in the world coordinates across the
-// normal's dominant axis, and the pixel computed for a cell is the one
-// that the cell's centre, on the receiver's tangent plane, projects into.
-// Every pixel is computed where the spacing is a pixel or less, as the
-// screen pattern does. x, n: the receiver (world); (i, j): its pixel (GL
-// window coordinates, row 0 at the bottom). Float, as the GLSL twin.
-bool selected_on_surface(float s_scr, float s_min, int h, const glm::vec3& x, const glm::vec3& n,
-                         const gpu::FrameParams& frame, int i, int j);
+// Eq. (6)'s pattern on the surface, and its reconstruction there:
+// core/surface_lattice.h.
 
 // Section 5.2: "the discontinuity lines are increased such that their width
 // is greater than the maximum allowed pixel spacing", the pattern width h:

@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <mutex>
 #include <numbers>
@@ -32,6 +33,7 @@ void for_each_pixel(const GBuffer& g, const TileRunner& run, const FrameToken& t
 void VBuffer::clear(size_t pixels, bool debug_too) {
   v.assign(pixels, 1.0f);
   weight.assign(pixels, 1.0f);
+  lattice.assign(pixels, int16_t(ASSM_NO_LATTICE));
   debug.assign(debug_too ? pixels : 0, glm::vec4(0.0f));
 }
 
@@ -40,9 +42,39 @@ void ShadeBuffers::clear(size_t pixels) {
   weights.assign(pixels, glm::vec2(0.0f));
 }
 
-void PullPushPass::execute(VBuffer& v, int width, int height, const TileRunner& run, const FrameToken& token) {
-  pyramid_.run(v.v, v.weight, width, height,
+void PullPushPass::execute(VBuffer& v, int width, int height, glm::ivec2 origin, const TileRunner& run,
+                           const FrameToken& token) {
+  pyramid_.run(v.v, v.weight, width, height, origin,
                [&](int rows, const std::function<void(int, int)>& f) { run.for_each(rows, f, token); });
+}
+
+uint64_t SurfaceReconstructionPass::execute(const GBuffer& g, const gpu::FrameParams& frame, VBuffer& v,
+                                           const TileRunner& run, const FrameToken& token) {
+  // Reads the samples of `v` and writes the copies, swapped in at the end.
+  v_ = v.v;
+  weight_ = v.weight;
+  const LatticeImage image{&g.position, &g.normal, &v.v, &v.weight, &frame};
+  std::atomic<uint64_t> gaps{0};
+  run.for_each_tile(
+      g.width, g.height,
+      [&](int x0, int y0, int x1, int y1) {
+        uint64_t left = 0;
+        for (int y = y0; y < y1; ++y)
+          for (int x = x0; x < x1; ++x) {
+            const size_t i = size_t(y) * size_t(g.width) + size_t(x);
+            float value = 0.0f;
+            if (v.lattice[i] != ASSM_NO_LATTICE && lattice_value(image, v.lattice[i], x, y, value)) {
+              v_[i] = value;
+              weight_[i] = 1.0f;
+            }
+            left += weight_[i] < 1.0f;
+          }
+        gaps += left;
+      },
+      token);
+  v.v.swap(v_);
+  v.weight.swap(weight_);
+  return gaps.load();
 }
 
 void build_hierarchy(ShadowMapHierarchy& h, bool levels, const TileRunner& run, const FrameToken& token) {

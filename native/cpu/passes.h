@@ -33,11 +33,24 @@ class DiscontinuityPass {
   DiscontinuityBuffers buffers_;
 };
 
+// Section 5.2's reconstruction on the surface (surface_lattice.comp): each
+// pixel of a lattice takes the interpolation of its cell's samples where
+// they are all found (core/surface_lattice.h); returns the gaps left.
+class SurfaceReconstructionPass {
+ public:
+  uint64_t execute(const GBuffer& g, const gpu::FrameParams& frame, VBuffer& v, const TileRunner& run,
+                   const FrameToken& token);
+
+ private:
+  std::vector<float> v_, weight_;
+};
+
 // Section 5.2's pull-push (pull_push.comp) of `v`'s gaps (weight 0), each
 // level's rows in parallel, in a pyramid kept from part to part.
 class PullPushPass {
  public:
-  void execute(VBuffer& v, int width, int height, const TileRunner& run, const FrameToken& token);
+  void execute(VBuffer& v, int width, int height, glm::ivec2 origin, const TileRunner& run,
+               const FrameToken& token);
 
  private:
   PullPush pyramid_;

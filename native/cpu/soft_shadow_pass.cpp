@@ -27,6 +27,7 @@ struct Pixel {
   float weight = 1.0f;
   glm::vec4 debug{0.0f};
   bool computed = false, gap = false;
+  int lattice = ASSM_NO_LATTICE;  // section 5.2's surface lattice through the pixel
 };
 
 class SoftPixel {
@@ -66,12 +67,15 @@ class SoftPixel {
     if (in_.method == ASSM_METHOD_ADAPTIVE) {
       level = adaptive_level(sm_, hsm_, shape_, r, k, tk_);
       px.debug.y = float(level.lambda);
-      if (!selected(x, y, pos, nw, r, k, level.z_occ)) {
+      const SurfaceSelection sel = select(x, y, pos, nw, r, k, level.z_occ);
+      px.lattice = sel.k;
+      if (!sel.computed) {
         px.debug.w = 0.0f;
         px.weight = 0.0f;
         px.gap = true;
         return px;
       }
+      if (sel.at != glm::vec3(pos) && sample_at(sel.at, nw, px)) return px;
     }
     px.computed = true;
     const Integral integral = params_.integral;
@@ -88,6 +92,27 @@ class SoftPixel {
   }
 
  private:
+  // ADAPTIVE's visibility at a lattice sample y, its cell's centre on the
+  // tangent plane (core/surface_lattice.h), classified again there as it
+  // may be lit or in the umbra. False where y is not in the map (the pixel
+  // is then evaluated at its own receiver).
+  bool sample_at(const glm::vec3& y, const glm::vec3& nw, Pixel& px) const {
+    if (!render::map_covers(light_, y)) return false;
+    const Receiver ry = render::light_space_receiver(light_, y, nw);
+    if (!(-ry.p.z > 0.0)) return false;
+    const SsmResult ky = classify(sm_, hsm_, shape_, ry);
+    if (ky.cls != PixelClass::Penumbra) {
+      px.v = ky.cls == PixelClass::Umbra ? 0.0f : 1.0f;
+      return true;
+    }
+    if (!light_above_horizon(ry) && !(std::abs(light_measure(ry)) > 1e-12)) return true;  // v = 1
+    const AdaptiveResult ly = adaptive_level(sm_, hsm_, shape_, ry, ky, tk_);
+    px.debug.y = float(ly.lambda);
+    px.computed = true;
+    px.v = float(adaptive_blend(in_.map->levels, hsm_, shape_, ry, ky, ly.lambda, params_));
+    return true;
+  }
+
   // Whether the whole light is above r's horizon, so that its irradiance
   // measure is positive without computing it (most pixels; the area
   // measure is always the light's area).
@@ -107,12 +132,14 @@ class SoftPixel {
   }
 
   // Section 5.2, eq. (4)-(6), away from the discontinuity buffer's marks.
-  bool selected(int x, int y, const glm::vec4& pos, const glm::vec3& nw, const Receiver& r, const SsmResult& k,
-                double z_occ) const {
+  SurfaceSelection select(int x, int y, const glm::vec4& pos, const glm::vec3& nw, const Receiver& r,
+                          const SsmResult& k, double z_occ) const {
+    SurfaceSelection all;
+    all.at = glm::vec3(pos);
     const float s_min = light_.s_min;
-    if (!(s_min > 0.0f) || !in_.discontinuity) return true;
-    if ((*in_.discontinuity)[size_t(y) * size_t(in_.frame->size.x) + size_t(x)]) return true;
-    if (near_another_map(x, y, int(light_.pattern_size))) return true;
+    if (!(s_min > 0.0f) || !in_.discontinuity) return all;
+    if ((*in_.discontinuity)[size_t(y) * size_t(in_.frame->size.x) + size_t(x)]) return all;
+    if (near_another_map(x, y, int(light_.pattern_size))) return all;
     // Eq. (4) with the light's smaller width (an underestimate only adds
     // samples); without an occluder texel near p' the kernel's z_min.
     const double zp = -r.p.z, res = sm_.resolution, tan = sm_.tan_half;
@@ -122,8 +149,8 @@ class SoftPixel {
     // The sun's penumbra grows as tan * (z_p - z_occ); its map is orthographic.
     if (sm_.orthographic) s_obj = z_occ > 0.0 ? lw * (zp - z_occ) : kw * (2.0 * tan / res);
     const double s_scr = double(in_.frame->screen.x) * s_obj * view_factor(*in_.frame, glm::vec3(pos), glm::normalize(nw));
-    return selected_on_surface(float(s_scr), s_min, int(light_.pattern_size), glm::vec3(pos), glm::normalize(nw),
-                               *in_.frame, x, y);
+    return select_on_surface(float(s_scr), s_min, int(light_.pattern_size), glm::vec3(pos), glm::normalize(nw),
+                             *in_.frame, x, y);
   }
 
   // penumbra_selection.comp's near_another_map.
@@ -170,6 +197,7 @@ SoftCounts soft_visibility(const GBuffer& g, const SoftInputs& in, VBuffer& out,
             const Pixel p = pixel.run(x, y, pos, glm::vec3(g.normal[i]));
             if (!p.gap) out.v[i] = p.v;
             out.weight[i] = p.weight;
+            out.lattice[i] = int16_t(p.lattice);
             if (debug) out.debug[i] = p.debug;
             c += p.computed;
             gp += p.gap;

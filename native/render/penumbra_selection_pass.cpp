@@ -14,14 +14,16 @@ void VisibilityBuffers::ensure(int w, int h) {
   weight = gl::Texture2D(GL_R32F, w, h);
   state = gl::Texture2D(GL_RGBA32F, w, h);
   debug = gl::Texture2D(GL_RGBA32F, w, h);
+  sample = gl::Texture2D(GL_RGBA32F, w, h);
 }
 
 void VisibilityBuffers::clear(int w, int h) {
   ensure(w, h);
-  const float one = 1.0f, zero[4] = {0, 0, 0, 0};
+  const float one = 1.0f, zero[4] = {0, 0, 0, 0}, no_lattice[4] = {0, 0, 0, float(ASSM_NO_LATTICE)};
   glClearTexImage(v_buffer.id(), 0, GL_RED, GL_FLOAT, &one);
   glClearTexImage(weight.id(), 0, GL_RED, GL_FLOAT, &one);
   glClearTexImage(debug.id(), 0, GL_RGBA, GL_FLOAT, zero);
+  glClearTexImage(sample.id(), 0, GL_RGBA, GL_FLOAT, no_lattice);
 }
 
 namespace {
@@ -97,6 +99,7 @@ void PenumbraSelectionPass::execute(int method, const gl::Texture2D& position, c
   glBindImageTexture(ASSM_IMG_STATE, b.state.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   glBindImageTexture(ASSM_IMG_DEBUG, b.debug.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   glBindImageTexture(ASSM_IMG_WEIGHT, b.weight.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  glBindImageTexture(ASSM_IMG_SAMPLE, b.sample.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   glDispatchCompute(GLuint(blocks_for(w)), GLuint(blocks_for(h)), 1);
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
   glUseProgram(dispatch_.id());

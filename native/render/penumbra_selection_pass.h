@@ -23,6 +23,7 @@ struct VisibilityBuffers {
   gl::Texture2D weight;    // R32F: 1 known, 0 a gap left to the pull-push
   gl::Texture2D state;     // RGBA32F: measure, cursor, done, selected
   gl::Texture2D debug;     // RGBA32F: class, lambda, kernel width, computed
+  gl::Texture2D sample;    // RGBA32F: xyz where the visibility is evaluated, w the surface lattice (5.2)
   void ensure(int width, int height);
   // Before a light's first map: visibility 1, weight 1, no debug values.
   void clear(int width, int height);

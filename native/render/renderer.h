@@ -11,6 +11,7 @@
 #include "render/hsm_pass.h"
 #include "render/penumbra_selection_pass.h"
 #include "render/pull_push_pass.h"
+#include "render/surface_reconstruction_pass.h"
 #include "render/receiver_window_pass.h"
 #include "render/reference_pass.h"
 #include "render/soft_visibility_pass.h"
@@ -151,6 +152,7 @@ class Renderer {
   PenumbraList penumbra_list_;
   VisibilityBuffers soft_buffers_;
   SoftVisibilityPass soft_visibility_;
+  SurfaceReconstructionPass surface_reconstruction_;
   PullPushPass pull_push_;
   std::unique_ptr<ReferencePass> reference_;  // built on first use
   ShadePass shade_;
@@ -172,6 +174,7 @@ class Renderer {
   cpu::VBuffer v_cpu_;
   cpu::ShadeBuffers shade_cpu_, light_shade_cpu_;
   cpu::DiscontinuityPass discontinuity_cpu_;
+  cpu::SurfaceReconstructionPass surface_reconstruction_cpu_;
   cpu::PullPushPass pull_push_cpu_;
 };
 

@@ -56,9 +56,15 @@ gpu::LightParams Renderer::soft_cpu(Frame& f, const Part& part) {
     r.counters["skipped_pixels"] += double(c.gaps);
     gaps += c.gaps;
   });
+  if (f.screen_adaptive && gaps > 0) {
+    TimedStage t(timers_, "surface_reconstruction");
+    gaps = surface_reconstruction_cpu_.execute(g_, frame_params_, v_cpu_, *runner_, f.token);
+    r.counters["pull_push_pixels"] += double(gaps);
+  }
   if (f.screen_adaptive && gaps > 0) {  // nothing skipped: nothing to fill
     TimedStage t(timers_, "pull_push");
-    pull_push_cpu_.execute(v_cpu_, f.w, f.h, *runner_, f.token);
+    pull_push_cpu_.execute(v_cpu_, f.w, f.h, pull_push_origin(frame_params_.view_proj, f.w, f.h), *runner_,
+                           f.token);
   }
   if (!v_cpu_.debug.empty()) {
     r.debug.resize(4 * n);

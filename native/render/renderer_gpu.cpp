@@ -1,5 +1,6 @@
 // The visibility techniques of the GPU backend: a light part's visibility
 // with the GL compute passes (native/render/*_pass.cpp).
+#include "core/pull_push.h"
 #include "render/light_params.h"
 #include "render/renderer.h"
 #include "render/renderer_frame.h"
@@ -63,9 +64,14 @@ gpu::LightParams Renderer::soft_gpu(Frame& f, const Part& part) {
       r.dense_blocks = penumbra_list_.dense_blocks();
     }
   });
+  if (f.screen_adaptive && gaps > 0) {
+    TimedStage t(timers_, "surface_reconstruction");
+    surface_reconstruction_.execute(gbuffer_.position(), gbuffer_.normal(), soft_buffers_);
+  }
   if (f.screen_adaptive && gaps > 0) {  // nothing skipped: nothing to fill
     TimedStage t(timers_, "pull_push");
-    pull_push_.execute(soft_buffers_.v_buffer, soft_buffers_.weight);
+    pull_push_.execute(soft_buffers_.v_buffer, soft_buffers_.weight,
+                       pull_push_origin(frame_params_.view_proj, f.w, f.h));
   }
   if (f.s.want_debug && r.debug.empty()) {
     read_texture(soft_buffers_.debug, GL_RGBA, 4, r.debug);

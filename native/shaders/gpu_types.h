@@ -81,6 +81,13 @@ using mat4 = glm::mat4;
 // camera depth (relative change) and of the normal (change of the unit vector).
 #define ASSM_SOBEL_DEPTH 0.02
 #define ASSM_SOBEL_NORMAL 0.3
+// Section 5.2's pull-push: the levels whose grid stays on the world as the
+// camera pans (core/pull_push.h). The largest pattern (16) leaves gaps of up
+// to 15 pixels, which the pull fills by about level log2(16) + 2 = 6.
+#define ASSM_PULL_PUSH_ANCHOR_LEVELS 6
+// Section 5.2's surface lattice code of a pixel that lies on none (every
+// pixel computed there; core/surface_lattice.h).
+#define ASSM_NO_LATTICE (-1000)
 // Section 6: screen blocks of ASSM_BLOCK^2 pixels (one work group); a block
 // with at least this many selected pixels runs whole, the selected pixels of
 // the others are packed into a list, and blocks without any are skipped.
@@ -119,6 +126,7 @@ using mat4 = glm::mat4;
 #define ASSM_TEX_HSM 4            // RG32F (min, max) mip chain
 #define ASSM_TEX_DISCONTINUITY 5  // section 5.2's marks (R8)
 #define ASSM_TEX_ALBEDO 6         // G-buffer albedo
+#define ASSM_TEX_WEIGHT 7         // section 5.2's weights, read by surface_reconstruction.comp
 // Image units, bound per pass (GL 4.5 guarantees 8): the roles one pass
 // binds together have distinct units.
 #define ASSM_IMG_V_BUFFER 0       // visibility out
@@ -126,6 +134,7 @@ using mat4 = glm::mat4;
 #define ASSM_IMG_DEBUG 2          // class, lambda, kernel, computed
 #define ASSM_IMG_WEIGHT 3         // 1 computed, 0 a gap for the pull-push
 #define ASSM_IMG_FINER 4          // a pyramid's finer level (HSM, pull-push)
+#define ASSM_IMG_SAMPLE 4         // xyz where a pixel's visibility is evaluated, w its surface lattice
 #define ASSM_IMG_COARSER 5        // its coarser level
 #define ASSM_IMG_RADIANCE 6       // shade.comp's sums
 #define ASSM_IMG_SHADE_WEIGHTS 7  // shadowed and unshadowed irradiance

@@ -8,8 +8,9 @@
 // and blocks without any add nothing.
 //
 // Outputs per pixel: v-buffer (exact values), weight (1 known, 0 a gap for
-// the pull-push), state (w 1 when selected for soft_visibility.comp) and
-// debug (class, lambda, kernel width, computed).
+// the pull-push), state (w 1 when selected for soft_visibility.comp),
+// debug (class, lambda, kernel width, computed) and sample (where the
+// visibility is evaluated, and the pixel's surface lattice of section 5.2).
 #include "common.glsl"
 #include "lighting.glsl"
 #include "soft_visibility.glsl"
@@ -24,6 +25,7 @@ layout(r32f, binding = ASSM_IMG_V_BUFFER) uniform writeonly image2D v_buffer;
 layout(rgba32f, binding = ASSM_IMG_STATE) uniform writeonly image2D state;
 layout(rgba32f, binding = ASSM_IMG_DEBUG) uniform writeonly image2D debug_out;
 layout(r32f, binding = ASSM_IMG_WEIGHT) uniform writeonly image2D weight;
+layout(rgba32f, binding = ASSM_IMG_SAMPLE) uniform writeonly image2D sample_out;
 
 shared uint s_count;
 shared uint s_base;
@@ -57,11 +59,12 @@ bool near_another_map(ivec2 px, int h) {
 
 // Returns 0 for an exact pixel (v set), 1 for a selected one, 2 for a gap,
 // 3 for a pixel another map of this light shades (its buffers untouched).
-int select_pixel(ivec2 px, out float v, out vec4 dbg) {
+int select_pixel(ivec2 px, out float v, out vec4 dbg, out vec4 sample_at) {
   v = 1.0;
   dbg = vec4(0.0);
   vec4 pos = texelFetch(g_position, px, 0);
   vec3 nw = texelFetch(g_normal, px, 0).xyz;
+  sample_at = vec4(pos.xyz, float(ASSM_NO_LATTICE));
   if (pos.w > 0.0 && !map_owns(pos.xyz)) return 3;  // another cube face's receiver
   if (pos.w > 0.0 && light.shadowed > 0.0 && !map_covers(pos.xyz)) {
     v = uncovered_visibility(pos.xyz, nw);
@@ -99,9 +102,26 @@ int select_pixel(ivec2 px, out float v, out vec4 dbg) {
     // The sun's penumbra grows as tan * (z_p - z_occ); the map is orthographic.
     if (r.ortho) s_obj = z_occ > 0.0 ? 2.0 * min(light.half_x, light.half_y) * (zp - z_occ) : 2.0 * min(h.x, h.y) * texel;
     float s_scr = frame.screen.x * s_obj * view_factor(pos.xyz, normalize(nw));
-    if (!selected_on_surface(s_scr, s_min, int(light.pattern_size), pos.xyz, normalize(nw), px)) {
+    vec3 at;
+    int k;
+    bool computed = select_on_surface(s_scr, s_min, int(light.pattern_size), pos.xyz, normalize(nw), px, at, k);
+    sample_at = vec4(pos.xyz, float(k));
+    if (!computed) {
       dbg.w = 0.0;
       return 2;
+    }
+    // A lattice sample: its cell's centre, classified again there.
+    Receiver ry = receiver_at(at, nw);
+    if (at != pos.xyz && map_covers(at) && in_front(ry)) {
+      sample_at.xyz = at;
+      int cls_y = classify(ry, h, level);
+      if (cls_y != 2) {
+        v = cls_y == 1 ? 0.0 : 1.0;
+        return 0;
+      }
+      if (!(abs(light_measure(ry, int(light.integral))) > 1e-12)) return 0;
+      float wy = 2.0 * max(h.x, h.y);
+      dbg.y = continuous_level(ry, wy, kernel_threshold(), occluder_depth(ry, wy, kernel_threshold()));
     }
   }
 #endif
@@ -120,12 +140,13 @@ void main() {
   int kind = 0;
   if (inside) {
     float v;
-    vec4 dbg;
-    kind = select_pixel(px, v, dbg);
+    vec4 dbg, sample_at;
+    kind = select_pixel(px, v, dbg, sample_at);
     if (kind == 0) imageStore(v_buffer, px, vec4(v));
     if (kind != 3) {
       imageStore(weight, px, vec4(kind == 2 ? 0.0 : 1.0));
       imageStore(debug_out, px, dbg);
+      imageStore(sample_out, px, sample_at);
     }
     imageStore(state, px, vec4(0.0, 0.0, kind == 1 ? 0.0 : 1.0, kind == 1 ? 1.0 : 0.0));
     if (kind == 1) atomicAdd(s_count, 1u);

@@ -4,6 +4,8 @@
 //   u_mode 1: pull   coarse <- tent-weighted mean of fine's 4x4, weight min(1, sum)
 //   u_mode 2: push   fine.v <- w v + (1 - w) bilinear(coarse.v)
 //   u_mode 3: push into the v-buffer itself (level 0)
+// The pyramid's grid is anchored to the world: the finer level's texel p
+// sits at p + u_fine_origin on the grid (the origin at level 0, else 0).
 #include "common.glsl"
 
 layout(local_size_x = ASSM_COMPUTE_GROUP, local_size_y = ASSM_COMPUTE_GROUP) in;
@@ -12,7 +14,9 @@ layout(rg32f, binding = ASSM_IMG_COARSER) uniform image2D coarse;
 layout(r32f, binding = ASSM_IMG_V_BUFFER) uniform image2D v_buffer;
 layout(r32f, binding = ASSM_IMG_WEIGHT) uniform image2D weight;
 uniform int u_mode;
-uniform ivec2 u_size;  // the level being written
+uniform ivec2 u_size;         // the level being written
+uniform ivec2 u_read_size;    // the level read: the finer one (pull), the coarser one (push)
+uniform ivec2 u_fine_origin;  // the finer level's texel (0, 0) on the grid
 
 void main() {
   ivec2 p = ivec2(gl_GlobalInvocationID.xy);
@@ -20,13 +24,13 @@ void main() {
   if (u_mode == 0) {
     imageStore(fine, p, vec4(imageLoad(v_buffer, p).r, imageLoad(weight, p).r, 0.0, 0.0));
   } else if (u_mode == 1) {
-    ivec2 fs = imageSize(fine);
+    ivec2 fs = u_read_size;
     // The tent (1, 3, 3, 1) / 4 per axis over fine texels 2p - 1 .. 2p + 2.
     const float tent[4] = float[](0.25, 0.75, 0.75, 0.25);
     float sw = 0.0, sv = 0.0;
     for (int k = 0; k < 16; ++k) {
       ivec2 d = ivec2(k & 3, k >> 2) - 1;
-      ivec2 q = 2 * p + d;
+      ivec2 q = 2 * p + d - u_fine_origin;
       if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, fs))) continue;
       vec2 c = imageLoad(fine, q).rg;
       float h = tent[d.x + 1] * tent[d.y + 1] * c.y;
@@ -35,8 +39,8 @@ void main() {
     }
     imageStore(coarse, p, vec4(sw > 0.0 ? sv / sw : 0.0, min(sw, 1.0), 0.0, 0.0));
   } else {
-    ivec2 cs = imageSize(coarse);
-    vec2 c = (vec2(p) + 0.5) * 0.5 - 0.5;
+    ivec2 cs = u_read_size;
+    vec2 c = (vec2(p + u_fine_origin) + 0.5) * 0.5 - 0.5;
     ivec2 c0 = ivec2(floor(c));
     vec2 f = c - vec2(c0);
     float v00 = imageLoad(coarse, clamp(c0, ivec2(0), cs - 1)).r;

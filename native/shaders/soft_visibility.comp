@@ -19,6 +19,7 @@ layout(binding = ASSM_TEX_NORMAL) uniform sampler2D g_normal;
 layout(r32f, binding = ASSM_IMG_V_BUFFER) uniform image2D v_buffer;
 layout(rgba32f, binding = ASSM_IMG_STATE) uniform image2D state;  // x measure, y cursor, z done, w selected
 layout(rgba32f, binding = ASSM_IMG_DEBUG) uniform readonly image2D selection_debug;  // class, lambda, kernel, computed
+layout(rgba32f, binding = ASSM_IMG_SAMPLE) uniform readonly image2D sample_at;  // xyz where to evaluate
 layout(std430, binding = ASSM_SSBO_UNFINISHED) buffer Counters {
   uint unfinished;    // pixels that need another dispatch
   uint blend_pixels;  // ADAPTIVE: pixels that stage 1 blends
@@ -55,8 +56,7 @@ void main() {
   // Stage 0 left the neighbouring level lb in state.y (-1: no blending here).
   if (u_stage == 1 && u_pass == 0 && st.y < 0.0) return;
 #endif
-  vec4 pos = texelFetch(g_position, px, 0);
-  Receiver r = receiver_at(pos.xyz, texelFetch(g_normal, px, 0).xyz);
+  Receiver r = receiver_at(imageLoad(sample_at, px).xyz, texelFetch(g_normal, px, 0).xyz);
   int integral = int(light.integral);
 #if ASSM_METHOD == ASSM_METHOD_PCSS
   finish(px, pcss_visibility(r));

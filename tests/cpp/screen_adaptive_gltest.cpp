@@ -192,8 +192,11 @@ TEST_P(ScreenAdaptiveGLTest, ComputedPixelsAreExactAndTheReconstructionStaysClos
   const render::RenderResult sparse = device.render(sc.scene, sc.cam, s);
   s.screen_adaptive = false;
   const render::RenderResult full = device.render(sc.scene, sc.cam, s);
-  // Computed pixels hold the visibility computed at them (the scatter);
-  // the others come from the pull-push and stay close to it.
+  // Computed pixels hold the visibility computed at them: the lattice's
+  // cells here (1/8 m, 5 pixels) have their centres on pixel centres, so a
+  // sample's cell centre is its pixel's receiver, and the reconstruction
+  // on the surface (core/surface_lattice.h) gives its value back. The
+  // others are reconstructed and stay close to it.
   int computed = 0, off = 0;
   double sq = 0.0;
   int n = 0;
@@ -211,7 +214,7 @@ TEST_P(ScreenAdaptiveGLTest, ComputedPixelsAreExactAndTheReconstructionStaysClos
   EXPECT_EQ(off, 0);
   const double rmse = std::sqrt(sq / n);
   EXPECT_LT(rmse, 0.02) << "over " << n << " penumbra pixels";
-  std::printf("pull-push RMSE over %d penumbra pixels: %.4f (%d computed)\n", n, rmse, computed);
+  std::printf("reconstruction RMSE over %d penumbra pixels: %.4f (%d computed)\n", n, rmse, computed);
   EXPECT_TRUE(device.take_debug_messages().empty());
 }
 

@@ -1,0 +1,149 @@
+#include "core/surface_lattice.h"
+
+#include <glm/common.hpp>
+#include <glm/exponential.hpp>
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace assm {
+
+SurfaceLattice::SurfaceLattice(int code, const glm::vec3& n) : k(code) {
+  if (dense()) return;
+  checker = (k & 1) != 0;
+  cell = std::exp2(std::floor(0.5f * float(k)));
+  const glm::vec3 m = glm::abs(n);
+  a = m.x >= m.y && m.x >= m.z ? 0 : m.y >= m.z ? 1 : 2;
+  u = (a + 1) % 3;
+  v = (a + 2) % 3;
+}
+
+glm::ivec2 SurfaceLattice::cell_of(const glm::vec3& x) const { return glm::ivec2(glm::floor(coords(x) / cell)); }
+
+glm::vec3 SurfaceLattice::centre_on_plane(glm::ivec2 c, const glm::vec3& x, const glm::vec3& n) const {
+  const glm::vec2 uv = coords(x);
+  const glm::vec2 centre = (glm::vec2(c) + 0.5f) * cell;
+  glm::vec3 y = x;
+  y[u] = centre.x;
+  y[v] = centre.y;
+  y[a] = x[a] - (n[u] * (centre.x - uv.x) + n[v] * (centre.y - uv.y)) / n[a];
+  return y;
+}
+
+SurfaceLattice::Surrounding SurfaceLattice::surrounding(const glm::vec3& x) const {
+  // The lattice's coordinates at x: cell indices on the square lattice,
+  // (c.x + c.y, c.x - c.y) / 2 on the checkerboard's, whose samples then
+  // lie on the integers.
+  const glm::vec2 p = coords(x) / cell - 0.5f;
+  const glm::vec2 q = checker ? glm::vec2(p.x + p.y, p.x - p.y) * 0.5f : p;
+  const glm::vec2 q0 = glm::floor(q), f = q - q0;
+  Surrounding s;
+  for (int i = 0; i < 4; ++i) {
+    const glm::ivec2 d(i & 1, i >> 1);
+    const glm::ivec2 e = glm::ivec2(q0) + d;
+    s.cell[i] = checker ? glm::ivec2(e.x + e.y, e.x - e.y) : e;
+    s.weight[i] = (d.x ? f.x : 1.0f - f.x) * (d.y ? f.y : 1.0f - f.y);
+  }
+  return s;
+}
+
+SurfaceLattice surface_lattice(float s_scr, float s_min, int h, const glm::vec3& x, const glm::vec3& n,
+                               const gpu::FrameParams& frame) {
+  const float s = s_scr / s_min;
+  if (!(s > 1.0f)) return {};
+  const bool perspective = frame.camera_pos.w > 0.0f;
+  const float z_pe = perspective ? -(frame.view * glm::vec4(x, 1.0f)).z : 1.0f;
+  const glm::vec3 to_eye = perspective ? glm::normalize(glm::vec3(frame.camera_pos) - x) : -glm::vec3(frame.camera_dir);
+  const float n_dot_v = std::abs(glm::dot(n, to_eye));
+  const float pixel = z_pe / frame.screen.x;  // a pixel's width at x, facing the camera
+  // s pixels across the penumbra's narrowest screen direction, where the
+  // surface is foreshortened by |n . v|: s pixel / |n . v| = s_obj / s_min
+  // on the surface, whatever the view; at most h pixels in the widest.
+  const float spacing = std::min(s * pixel / std::max(n_dot_v, 1e-6f), float(h) * pixel);
+  const int k = int(std::ceil(2.0f * std::log2(spacing)));
+  const SurfaceLattice l(k, n);
+  // Every cell must own the pixel its centre lands in, so that its sample
+  // exists: the cell spans sqrt(2) pixels or more across the foreshortened
+  // direction too.
+  if (l.cell * n_dot_v < std::numbers::sqrt2_v<float> * pixel) return {};
+  return l;
+}
+
+bool pixel_of(const glm::vec3& y, const gpu::FrameParams& frame, glm::ivec2& px) {
+  const glm::vec4 clip = frame.view_proj * glm::vec4(y, 1.0f);
+  if (!(clip.w > 0.0f)) return false;
+  px = glm::ivec2(glm::floor((glm::vec2(clip) / clip.w * 0.5f + 0.5f) * glm::vec2(frame.size)));
+  return true;
+}
+
+SurfaceSelection select_on_surface(float s_scr, float s_min, int h, const glm::vec3& x, const glm::vec3& n,
+                                   const gpu::FrameParams& frame, int i, int j) {
+  SurfaceSelection sel;
+  sel.at = x;
+  const SurfaceLattice l = surface_lattice(s_scr, s_min, h, x, n, frame);
+  if (l.dense()) return sel;
+  // A receiver whose surrounding samples lie beyond the image's border is
+  // computed: the reconstruction would miss them. They lie within two
+  // spacings, at most sqrt(2) h pixels each (k rounds up).
+  glm::ivec2 px;
+  const int w = int(frame.size.x), ht = int(frame.size.y), margin = 3 * h;
+  if (i < margin || j < margin || i >= w - margin || j >= ht - margin) {
+    const SurfaceLattice::Surrounding around = l.surrounding(x);
+    for (const glm::ivec2& c : around.cell)
+      if (!pixel_of(l.centre_on_plane(c, x, n), frame, px) || px.x < 0 || px.y < 0 || px.x >= w || px.y >= ht)
+        return sel;
+  }
+  sel.k = l.k;
+  const glm::ivec2 c = l.cell_of(x);
+  sel.computed = false;
+  if (!l.holds_sample(c)) return sel;
+  const glm::vec3 y = l.centre_on_plane(c, x, n);
+  if (!pixel_of(y, frame, px) || px != glm::ivec2(i, j)) return sel;
+  sel.computed = true;
+  sel.at = y;
+  return sel;
+}
+
+bool lattice_value(const LatticeImage& im, int k, int i, int j, float& value) {
+  const int w = int(im.frame->size.x), h = int(im.frame->size.y);
+  const size_t here = size_t(j) * size_t(w) + size_t(i);
+  const glm::vec3 x((*im.position)[here]);
+  const glm::vec3 n = glm::normalize(glm::vec3((*im.normal)[here]));
+  const SurfaceLattice l(k, n);
+  const SurfaceLattice::Surrounding around = l.surrounding(x);
+  // A point of the tangent plane moved by (du, dv) across the dominant
+  // axis is clip(x) + du cu + dv cv in clip space: the projection is
+  // linear in homogeneous coordinates.
+  const glm::mat4& m = im.frame->view_proj;
+  const glm::vec4 cx = m * glm::vec4(x, 1.0f);
+  const glm::vec4 cu = m[l.u] - (n[l.u] / n[l.a]) * m[l.a], cv = m[l.v] - (n[l.v] / n[l.a]) * m[l.a];
+  const glm::vec2 uv = l.coords(x), size(im.frame->size);
+  const float inv_cell = 1.0f / l.cell;
+  float sum = 0.0f;
+  for (int s = 0; s < 4; ++s) {
+    const glm::ivec2 c = around.cell[s];
+    const glm::vec2 d = (glm::vec2(c) + 0.5f) * l.cell - uv;
+    const glm::vec4 clip = cx + d.x * cu + d.y * cv;
+    if (!(clip.w > 0.0f)) return false;
+    const glm::ivec2 px(glm::floor((glm::vec2(clip) / clip.w * 0.5f + 0.5f) * size));
+    if (px.x < 0 || px.y < 0 || px.x >= w || px.y >= h) return false;
+    const size_t o = size_t(px.y) * size_t(w) + size_t(px.x);
+    if (!((*im.weight)[o] >= 1.0f)) return false;
+    // The pixel must show this cell of the same surface: not an occluder
+    // in front of it, nor a receiver across an edge.
+    const glm::vec4 xo = (*im.position)[o];
+    const float ya = x[l.a] - (n[l.u] * d.x + n[l.v] * d.y) / n[l.a];
+    if (!(xo.w > 0.0f) || glm::ivec2(glm::floor(l.coords(glm::vec3(xo)) * inv_cell)) != c ||
+        !(std::abs(xo[l.a] - ya) <= l.cell) ||
+        !(glm::dot(glm::vec3((*im.normal)[o]), n) > 0.5f * glm::length(glm::vec3((*im.normal)[o]))))
+      return false;
+    sum += around.weight[s] * (*im.v)[o];
+  }
+  value = sum;
+  return true;
+}
+
+}  // namespace assm
