@@ -14,7 +14,7 @@ namespace assm {
 SurfaceLattice::SurfaceLattice(int code, const glm::vec3& n) : k(code) {
   if (dense()) return;
   checker = (k & 1) != 0;
-  cell = std::exp2(std::floor(0.5f * float(k)));
+  cell = std::ldexp(1.0f, k >> 1);  // 2^floor(k / 2), exactly
   const glm::vec3 m = glm::abs(n);
   a = m.x >= m.y && m.x >= m.z ? 0 : m.y >= m.z ? 1 : 2;
   u = (a + 1) % 3;
@@ -62,14 +62,18 @@ SurfaceLattice surface_lattice(float s_scr, float s_min, int h, const glm::vec3&
   // s pixels across the penumbra's narrowest screen direction, where the
   // surface is foreshortened by |n . v|: s pixel / |n . v| = s_obj / s_min
   // on the surface, whatever the view; at most h pixels in the widest.
-  const float spacing = std::min(s * pixel / std::max(n_dot_v, 1e-6f), float(h) * pixel);
-  const int k = int(std::ceil(2.0f * std::log2(spacing)));
-  const SurfaceLattice l(k, n);
+  const float facing = std::max(n_dot_v, 1e-6f), sqrt2 = std::numbers::sqrt2_v<float>;
+  const float spacing = std::min(s * pixel / facing, float(h) * pixel);
+  int k = int(std::ceil(2.0f * std::log2(spacing)));
   // Every cell must own the pixel its centre lands in, so that its sample
-  // exists: the cell spans sqrt(2) pixels or more across the foreshortened
-  // direction too.
-  if (l.cell * n_dot_v < std::numbers::sqrt2_v<float> * pixel) return {};
-  return l;
+  // exists: it spans sqrt(2) pixels or more across the foreshortened
+  // direction too (a checkerboard's cells are its spacing / sqrt(2)).
+  while (std::ldexp(1.0f, k >> 1) * facing < sqrt2 * pixel) ++k;
+  // A lattice that coarse leaves more than the pattern width between
+  // samples (up to sqrt(2) h from the rounding up is the paper's own
+  // rounding of figure 9's values): every pixel is computed.
+  if (std::exp2(0.5f * float(k)) > sqrt2 * float(h) * pixel) return {};
+  return SurfaceLattice(k, n);
 }
 
 bool pixel_of(const glm::vec3& y, const gpu::FrameParams& frame, glm::ivec2& px) {
@@ -111,7 +115,7 @@ bool lattice_value(const LatticeImage& im, int k, int i, int j, float& value) {
   const int w = int(im.frame->size.x), h = int(im.frame->size.y);
   const size_t here = size_t(j) * size_t(w) + size_t(i);
   const glm::vec3 x((*im.position)[here]);
-  const glm::vec3 n = glm::normalize(glm::vec3((*im.normal)[here]));
+  const glm::vec3 n((*im.normal)[here]);  // its length does not matter here
   const SurfaceLattice l(k, n);
   const SurfaceLattice::Surrounding around = l.surrounding(x);
   // A point of the tangent plane moved by (du, dv) across the dominant
@@ -119,9 +123,10 @@ bool lattice_value(const LatticeImage& im, int k, int i, int j, float& value) {
   // linear in homogeneous coordinates.
   const glm::mat4& m = im.frame->view_proj;
   const glm::vec4 cx = m * glm::vec4(x, 1.0f);
-  const glm::vec4 cu = m[l.u] - (n[l.u] / n[l.a]) * m[l.a], cv = m[l.v] - (n[l.v] / n[l.a]) * m[l.a];
+  const float inv_na = 1.0f / n[l.a];
+  const glm::vec4 cu = m[l.u] - (n[l.u] * inv_na) * m[l.a], cv = m[l.v] - (n[l.v] * inv_na) * m[l.a];
   const glm::vec2 uv = l.coords(x), size(im.frame->size);
-  const float inv_cell = 1.0f / l.cell;
+  const float inv_cell = 1.0f / l.cell, n2 = glm::dot(n, n);
   float sum = 0.0f;
   for (int s = 0; s < 4; ++s) {
     const glm::ivec2 c = around.cell[s];
@@ -135,10 +140,11 @@ bool lattice_value(const LatticeImage& im, int k, int i, int j, float& value) {
     // The pixel must show this cell of the same surface: not an occluder
     // in front of it, nor a receiver across an edge.
     const glm::vec4 xo = (*im.position)[o];
-    const float ya = x[l.a] - (n[l.u] * d.x + n[l.v] * d.y) / n[l.a];
+    const glm::vec3 no((*im.normal)[o]);
+    const float ya = x[l.a] - (n[l.u] * d.x + n[l.v] * d.y) * inv_na;
+    const float cos_no = glm::dot(no, n);  // > |no| |n| / 2: within 60 degrees
     if (!(xo.w > 0.0f) || glm::ivec2(glm::floor(l.coords(glm::vec3(xo)) * inv_cell)) != c ||
-        !(std::abs(xo[l.a] - ya) <= l.cell) ||
-        !(glm::dot(glm::vec3((*im.normal)[o]), n) > 0.5f * glm::length(glm::vec3((*im.normal)[o]))))
+        !(std::abs(xo[l.a] - ya) <= l.cell) || !(cos_no > 0.0f && 4.0f * cos_no * cos_no > glm::dot(no, no) * n2))
       return false;
     sum += around.weight[s] * (*im.v)[o];
   }

@@ -13,7 +13,7 @@ SurfaceLattice lattice_of(int k, vec3 n) {
   SurfaceLattice l;
   l.k = k;
   l.checker = (k & 1) != 0;
-  l.cell = exp2(floor(0.5 * float(k)));
+  l.cell = exp2(float(k >> 1));  // 2^floor(k / 2), exactly
   vec3 m = abs(n);
   l.a = m.x >= m.y && m.x >= m.z ? 0 : m.y >= m.z ? 1 : 2;
   l.u = (l.a + 1) % 3;
@@ -62,10 +62,13 @@ SurfaceLattice surface_lattice(float s_scr, float s_min, int h, vec3 x, vec3 n) 
   vec3 to_eye = perspective ? normalize(frame.camera_pos.xyz - x) : -frame.camera_dir.xyz;
   float n_dot_v = abs(dot(n, to_eye));
   float pixel = z_pe / frame.screen.x;
-  float spacing = min(s * pixel / max(n_dot_v, 1e-6), float(h) * pixel);
-  SurfaceLattice l = lattice_of(int(ceil(2.0 * log2(spacing))), n);
-  if (l.cell * n_dot_v < 1.41421356 * pixel) return none;
-  return l;
+  float facing = max(n_dot_v, 1e-6);
+  float spacing = min(s * pixel / facing, float(h) * pixel);
+  int k = int(ceil(2.0 * log2(spacing)));
+  // Cells of sqrt(2) pixels or more across the foreshortened direction.
+  while (exp2(float(k >> 1)) * facing < 1.41421356 * pixel) ++k;
+  if (exp2(0.5 * float(k)) > 1.41421356 * float(h) * pixel) return none;
+  return lattice_of(k, n);
 }
 
 bool pixel_of(vec3 y, out ivec2 px) {

@@ -22,7 +22,7 @@ void main() {
   int k = int(imageLoad(samples, px).w);
   if (k == ASSM_NO_LATTICE) return;
   vec3 x = texelFetch(g_position, px, 0).xyz;
-  vec3 n = normalize(texelFetch(g_normal, px, 0).xyz);
+  vec3 n = texelFetch(g_normal, px, 0).xyz;  // its length does not matter here
   SurfaceLattice l = lattice_of(k, n);
   ivec2 cells[4];
   float weights[4];
@@ -31,9 +31,10 @@ void main() {
   // linear in homogeneous coordinates), as the CPU reference computes them.
   mat4 m = frame.view_proj;
   vec4 cx = m * vec4(x, 1.0);
-  vec4 cu = m[l.u] - (n[l.u] / n[l.a]) * m[l.a], cv = m[l.v] - (n[l.v] / n[l.a]) * m[l.a];
+  float inv_na = 1.0 / n[l.a];
+  vec4 cu = m[l.u] - (n[l.u] * inv_na) * m[l.a], cv = m[l.v] - (n[l.v] * inv_na) * m[l.a];
   vec2 uv = lattice_coords(l, x), size = vec2(frame.size.xy);
-  float inv_cell = 1.0 / l.cell;
+  float inv_cell = 1.0 / l.cell, n2 = dot(n, n);
   float sum = 0.0;
   for (int s = 0; s < 4; ++s) {
     vec2 d = (vec2(cells[s]) + 0.5) * l.cell - uv;
@@ -44,9 +45,10 @@ void main() {
     // The pixel must show this cell of the same surface.
     vec4 xo = texelFetch(g_position, q, 0);
     vec3 no = texelFetch(g_normal, q, 0).xyz;
-    float ya = x[l.a] - (n[l.u] * d.x + n[l.v] * d.y) / n[l.a];
+    float ya = x[l.a] - (n[l.u] * d.x + n[l.v] * d.y) * inv_na;
+    float cos_no = dot(no, n);  // > |no| |n| / 2: within 60 degrees
     if (!(xo.w > 0.0) || ivec2(floor(lattice_coords(l, xo.xyz) * inv_cell)) != cells[s] ||
-        !(abs(xo[l.a] - ya) <= l.cell) || !(dot(no, n) > 0.5 * length(no)))
+        !(abs(xo[l.a] - ya) <= l.cell) || !(cos_no > 0.0 && 4.0 * cos_no * cos_no > dot(no, no) * n2))
       return;
     sum += weights[s] * texelFetch(v_in, q, 0).r;
   }

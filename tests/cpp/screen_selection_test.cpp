@@ -66,7 +66,9 @@ TEST(SurfacePatternTest, DensityFallsAsTheSquareOfTheSpacing) {
   const int inner = (128 - 2 * kBorder) * (128 - 2 * kBorder);
   const auto in = [&](float s_scr) { return count_in(selection(f, s_scr), 128, kBorder, 128 - kBorder); };
   EXPECT_EQ(count(selection(f, 15.9f)), 128 * 128);     // below s_min: every pixel
-  EXPECT_EQ(in(16.0f * std::sqrt(2.0f)), inner);        // a checkerboard of pixels: too fine to own its pixels
+  // A checkerboard of single pixels would be too fine for its cells to own
+  // the pixels their centres land in: the next lattice, 2x2 cells.
+  EXPECT_EQ(in(16.0f * std::sqrt(2.0f)), inner / 4);
   EXPECT_EQ(in(16.0f * 2.0f), inner / 4);               // every second pixel each way
   EXPECT_EQ(in(16.0f * 2.0f * std::sqrt(2.0f)), inner / 8);  // the checkerboard of 2x2 cells
   EXPECT_EQ(in(16.0f * 4.0f), inner / 16);              // every fourth
