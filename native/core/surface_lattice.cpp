@@ -68,11 +68,14 @@ SurfaceLattice surface_lattice(float s_scr, float s_min, int h, const glm::vec3&
   // Every cell must own the pixel its centre lands in, so that its sample
   // exists: it spans sqrt(2) pixels or more across the foreshortened
   // direction too (a checkerboard's cells are its spacing / sqrt(2)).
+  const int within_h = k;
   while (std::ldexp(1.0f, k >> 1) * facing < sqrt2 * pixel) ++k;
-  // A lattice that coarse leaves more than the pattern width between
-  // samples (up to sqrt(2) h from the rounding up is the paper's own
-  // rounding of figure 9's values): every pixel is computed.
-  if (std::exp2(0.5f * float(k)) > sqrt2 * float(h) * pixel) return {};
+  // Seen so obliquely that such cells would leave more than the pattern
+  // width h between samples (sqrt(2) h, the rounding up of figure 9's
+  // values), the lattice stays within h: its cells' samples exist where
+  // their centres' pixels lie in them, and the pull-push fills around the
+  // others, as the paper's screen pattern does everywhere.
+  if (std::exp2(0.5f * float(k)) > sqrt2 * float(h) * pixel) k = within_h;
   return SurfaceLattice(k, n);
 }
 

@@ -65,9 +65,11 @@ SurfaceLattice surface_lattice(float s_scr, float s_min, int h, vec3 x, vec3 n) 
   float facing = max(n_dot_v, 1e-6);
   float spacing = min(s * pixel / facing, float(h) * pixel);
   int k = int(ceil(2.0 * log2(spacing)));
-  // Cells of sqrt(2) pixels or more across the foreshortened direction.
+  // Cells of sqrt(2) pixels or more across the foreshortened direction,
+  // unless that leaves more than the pattern width between samples.
+  int within_h = k;
   while (exp2(float(k >> 1)) * facing < 1.41421356 * pixel) ++k;
-  if (exp2(0.5 * float(k)) > 1.41421356 * float(h) * pixel) return none;
+  if (exp2(0.5 * float(k)) > 1.41421356 * float(h) * pixel) k = within_h;
   return lattice_of(k, n);
 }
 

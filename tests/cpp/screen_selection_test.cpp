@@ -125,11 +125,24 @@ TEST(SurfacePatternTest, TheCellsFollowThePenumbraOnTheSurface) {
   ASSERT_FALSE(a.dense());
   EXPECT_EQ(a.k, b.k);
   EXPECT_EQ(a.cell, b.cell);
-  // Seen at a grazing angle the cells would be thinner than sqrt(2) pixels
-  // across the tilt, too thin to own the pixels their centres land in:
-  // every pixel is computed.
+  // A narrower penumbra on the tilted plane: cells of s_obj / s_min would
+  // be thinner than sqrt(2) pixels across the tilt, too thin to own the
+  // pixels their centres land in, so they grow until they are not.
+  const float pixel = 1.0f / f.screen.x;
+  const SurfaceLattice c = surface_lattice(20.0f, 16.0f, 4, x, tilted, f);
+  ASSERT_FALSE(c.dense());
+  // (s = 1.25: 2.5 pixels on the surface round up to the checkerboard of
+  // 2-pixel cells, 1 pixel across the tilt; the next lattice has 4-pixel
+  // cells, 2 across it.)
+  EXPECT_FLOAT_EQ(c.cell, 4.0f * pixel);
+  EXPECT_FALSE(c.checker);
+  // At a grazing angle that would take more than the pattern width between
+  // samples: the lattice stays within it (and the pull-push fills around
+  // the cells whose samples do not own their pixels).
   const glm::vec3 grazing(std::sin(1.45f), 0.0f, std::cos(1.45f));
-  EXPECT_TRUE(surface_lattice(48.0f * std::cos(1.45f), 16.0f, 4, x, grazing, f).dense());
+  const SurfaceLattice g = surface_lattice(48.0f, 16.0f, 4, x, grazing, f);
+  ASSERT_FALSE(g.dense());
+  EXPECT_LE(std::exp2(0.5f * float(g.k)), std::sqrt(2.0f) * 4.0f * pixel);
 }
 
 // The selection of a plane with a linear ramp of visibility: samples take
