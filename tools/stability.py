@@ -1,6 +1,7 @@
 """Temporal stability of the Visibility pass (a benchmark, not a test):
 
-    tools/stability.sh SCENE [OUTDIR] [--frames 5] [--resolution 256] [--engines ADAPTIVE,HARD,C16,C1024,E16]
+    tools/stability.sh SCENE [OUTDIR] [--frames 5] [--resolution 256]
+                       [--engines ADAPTIVE,ADAPTIVE_ALL,HARD,C16,C1024,E16]
                        [--modes pan,orbit,light] [--set NAME=VALUE ...]
 
 SCENE is a bundled scene's name or a .blend path. Each engine renders
@@ -45,6 +46,11 @@ from assm_tools.renders import blender_command
 ENGINES = {"ADAPTIVE": ("ADAPTIVE_SSM", "ADAPTIVE"), "HARD": ("ADAPTIVE_SSM", "HARD"),
            "SSM": ("ADAPTIVE_SSM", "SSM"), "NONE": ("ADAPTIVE_SSM", "NONE"),
            "C16": ("CYCLES", 16), "C1024": ("CYCLES", 1024), "E16": ("EEVEE", 16)}
+# Engines that are another with settings of their own: ADAPTIVE computing
+# every penumbra pixel (section 5.2 off), what the measure gives without
+# the sparse sampling and its reconstruction.
+VARIANTS = {"ADAPTIVE_ALL": ("ADAPTIVE", ["screen_adaptive=False"])}
+ENGINES.update({name: ENGINES[base] for name, (base, _) in VARIANTS.items()})
 
 
 def render_sequence(scene, label, mode, a, out):
@@ -53,7 +59,7 @@ def render_sequence(scene, label, mode, a, out):
             "--resolution", str(a.resolution), str(a.resolution)]
     args += ["--method", arg] if engine == "ADAPTIVE_SSM" else ["--samples", str(arg)]
     if engine == "ADAPTIVE_SSM":
-        for item in a.set:
+        for item in a.set + VARIANTS.get(label, (None, []))[1]:
             args += ["--set", item]
     cmd = blender_command(engine) + ["-b", scene, "--python", os.path.join(TOOLS, "stability_render.py"),
                                              "--"] + args
@@ -209,8 +215,10 @@ this page by its `--markdown` (or `--from-json` with a run's metrics.json).
   is part of every row.
 - Cycles renders each frame with a new seed, so Cycles-1024's row is its
   noise floor; EEVEE is deterministic from frame to frame.
+- ADAPTIVE_ALL is ADAPTIVE computing every penumbra pixel (section 5.2
+  off): what the measure gives without 5.2's sparse sampling.
 - "computed pixels": the share of pixels whose visibility section 5.2 lets
-  the visibility pass compute (the rest is pull-push), for ADAPTIVE.
+  the visibility pass compute (the rest is reconstructed), for ADAPTIVE.
 
 """
 
@@ -249,7 +257,7 @@ def main():
     ap.add_argument("out", nargs="?")
     ap.add_argument("--frames", type=int, default=5)
     ap.add_argument("--resolution", type=int, default=256)
-    ap.add_argument("--engines", default="ADAPTIVE,HARD,C16,C1024,E16")
+    ap.add_argument("--engines", default="ADAPTIVE,ADAPTIVE_ALL,HARD,C16,C1024,E16")
     ap.add_argument("--modes", default="pan,orbit,light")
     ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                     help="an add-on setting for this engine's renders (scene.adaptive_ssm.NAME = VALUE)")

@@ -9,13 +9,16 @@
 // pixels, at most the pattern width h. A lattice of screen pixels moves
 // over the surface as the camera moves: a receiver computed in one frame is
 // interpolated in the next. Here the lattice lies on the surface instead.
-// Spacing s pixels at the receiver is s_obj |n . v| / s_min in world units
-// (eq. (5) times the pixel's size, z_pe / eta), which does not depend on
-// the camera's distance or zoom. It is rounded up to a power of sqrt(2),
+// Its spacing is s pixels across the penumbra's narrowest screen direction,
+// where the surface is foreshortened by |n . v| (eq. (5)'s smallest
+// diameter): s_obj / s_min in world units, whatever the view. It is at most
+// h pixels in the widest direction and rounded up to a power of sqrt(2),
 // its code k = ceil(2 log2 spacing): cells of 2^floor(k / 2) in the world
 // coordinates across the normal's dominant axis, and for odd k only the
 // cells of even parity (their checkerboard). A cell's sample is its centre
-// on the receiver's tangent plane, computed by the pixel it projects into.
+// on the receiver's tangent plane, computed by the pixel it projects into;
+// the cells grow until they span sqrt(2) pixels across the foreshortening,
+// so that each owns that pixel (unless that would pass h).
 //
 // A sample's visibility is that of the cell's centre, not of its pixel's
 // centre, and each pixel of a lattice then takes the bilinear interpolation
@@ -23,8 +26,9 @@
 // receiver. Both depend on world positions only, so a static receiver keeps
 // its value while the camera moves (pans and orbits alike), as long as its
 // lattice does; and a linear ramp is rebuilt exactly. Where a surrounding
-// sample is missing (the lattice changes, a discontinuity, the image's
-// border) a gap is left to the pull-push (core/pull_push.h).
+// sample is missing (the lattice changes, a discontinuity, an oblique
+// receiver) a gap is left to the pull-push (core/pull_push.h); receivers
+// whose samples would lie beyond the image are computed.
 #include "shaders/gpu_types.h"
 
 #include <glm/vec2.hpp>

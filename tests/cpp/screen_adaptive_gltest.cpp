@@ -218,6 +218,46 @@ TEST_P(ScreenAdaptiveGLTest, ComputedPixelsAreExactAndTheReconstructionStaysClos
   EXPECT_TRUE(device.take_debug_messages().empty());
 }
 
+TEST_P(ScreenAdaptiveGLTest, ACameraPanByWholePixelsMovesTheShadowWithTheImage) {
+  // The camera moved right by one pixel: each pixel shows what its right
+  // neighbour showed, and with the lattice, the samples, the reconstruction
+  // and the pull-push's grid all on the surface its visibility is what the
+  // neighbour's was. The first camera sits a third of a pixel off the
+  // cells' grid, so samples lie off the pixels' centres. With only the
+  // pull-push on a grid fixed to the screen, 70% of them change by more
+  // than 1e-4.
+  render::Device device({.debug = true});
+  const ScreenAdaptiveScene sc;
+  render::RenderSettings s = sc.settings();
+  s.device = GetParam();
+  s.want_penumbra_list = false;
+  const float pixel = 4.0f / 160.0f;
+  const auto camera = [&](float dx) {
+    Camera c = sc.cam;
+    const glm::vec3 eye(0.33f * pixel + dx, 0.21f * pixel, 1.0f);
+    c.view = glm::lookAt(eye, eye - glm::vec3(0, 0, 1), glm::vec3(0, 1, 0));
+    return c;
+  };
+  const render::RenderResult a = device.render(sc.scene, camera(0.0f), s);
+  const render::RenderResult b = device.render(sc.scene, camera(pixel), s);
+  const int W = 160, H = 160, margin = 3 * s.pattern_size;
+  int compared = 0, changed = 0;
+  float worst = 0.0f;
+  for (int y = margin; y < H - margin; ++y)
+    for (int x = margin; x + 1 < W - margin; ++x) {
+      const size_t i = size_t(y * W + x);
+      if (int(b.debug[4 * i]) != 2) continue;  // penumbra receivers
+      const float d = std::abs(b.visibility[i] - a.visibility[i + 1]);
+      ++compared;
+      changed += d > 1e-4f;
+      worst = std::max(worst, d);
+    }
+  EXPECT_GT(compared, 3000);
+  EXPECT_LE(changed, compared / 1000) << changed << " of " << compared << ", worst " << worst;
+  EXPECT_LT(worst, 0.01f);
+  EXPECT_TRUE(device.take_debug_messages().empty());
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, ScreenAdaptiveGLTest,
                          ::testing::Values(render::Backend::Gpu, render::Backend::Cpu), backend_name);
 

@@ -64,7 +64,7 @@ def test_bench_adaptive_prints_the_light_size_sweep_and_section5_work():
 def test_stability_measures_a_pan_and_a_light_move(tmp_path):
     out = tmp_path / "stab"
     p = subprocess.run([os.path.join(ROOT, "tools", "stability.sh"), "contact", str(out),
-                        "--frames", "3", "--resolution", "48", "--engines", "ADAPTIVE,HARD,C16"],
+                        "--frames", "3", "--resolution", "48", "--engines", "ADAPTIVE,ADAPTIVE_ALL,HARD,C16"],
                        capture_output=True, text=True, timeout=600)
     assert p.returncode == 0, p.stdout + p.stderr
     m = json.loads((out / "metrics.json").read_text())
@@ -79,4 +79,6 @@ def test_stability_measures_a_pan_and_a_light_move(tmp_path):
     assert m["pan"]["HARD"]["max"] < 1e-6 and m["pan"]["ADAPTIVE"]["mean"] <= m["pan"]["ADAPTIVE"]["max"]
     assert m["pan"]["C16"]["mean"] > m["pan"]["ADAPTIVE"]["mean"]
     assert 0.0 < m["pan"]["ADAPTIVE"]["computed_share"] <= 1.0
+    # ADAPTIVE_ALL computes every penumbra pixel: the same pass, 5.2 off.
+    assert m["pan"]["ADAPTIVE_ALL"]["pairs"] == 2 and "computed_share" not in m["pan"]["ADAPTIVE_ALL"]
     assert (out / "stability.png").stat().st_size > 0 and (out / "worst_pair.png").stat().st_size > 0
