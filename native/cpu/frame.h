@@ -32,7 +32,7 @@ struct ShadowMapHierarchy {
 // Per-pixel buffers of one light's visibility (the GPU's VisibilityBuffers).
 struct VBuffer {
   std::vector<float> v;       // visibility factor
-  std::vector<float> weight;  // 1 known, 0 a gap left to the pull-push
+  std::vector<float> weight;  // 1 known, 0 a gap to reconstruct
   std::vector<int16_t> lattice;  // section 5.2's surface lattice code (core/surface_lattice.h)
   std::vector<glm::vec4> debug;  // class, lambda, kernel width, computed (on request)
   // Before a light's first map: visibility 1, weight 1, no debug values.

@@ -66,7 +66,7 @@ struct SoftInputs {
 
 struct SoftCounts {
   uint64_t computed = 0;  // pixels whose visibility ran (section 3's penumbra, selected by 5.2)
-  uint64_t gaps = 0;      // penumbra pixels left to the pull-push
+  uint64_t gaps = 0;      // penumbra pixels left to the reconstruction
 };
 
 // Classification, selection and visibility of one shadow map's receivers

@@ -20,7 +20,7 @@ namespace assm::render {
 // The per-pixel buffers that selection, visibility and pull-push share.
 struct VisibilityBuffers {
   gl::Texture2D v_buffer;  // R32F visibility factor
-  gl::Texture2D weight;    // R32F: 1 known, 0 a gap left to the pull-push
+  gl::Texture2D weight;    // R32F: 1 known, 0 a gap to reconstruct
   gl::Texture2D state;     // RGBA32F: measure, cursor, done, selected
   gl::Texture2D debug;     // RGBA32F: class, lambda, kernel width, computed
   gl::Texture2D sample;    // RGBA32F: xyz where the visibility is evaluated, w the surface lattice (5.2)
@@ -37,7 +37,7 @@ void bind_receiver_inputs(const gl::Texture2D& position, const gl::Texture2D& no
 struct PenumbraCounts {
   uint32_t packed_pixels = 0;  // selected pixels of sparse blocks
   uint32_t dense_blocks = 0;   // blocks that run whole
-  uint32_t gaps = 0;           // skipped penumbra pixels (the pull-push fills them)
+  uint32_t gaps = 0;           // skipped penumbra pixels (reconstructed on the surface or by the pull-push)
 };
 
 // The packed list: indirect dispatch arguments, then pixels; dense blocks

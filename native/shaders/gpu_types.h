@@ -194,7 +194,7 @@ struct LightParams {
 struct PenumbraListHeader {
   uvec4 pixel_dispatch;  // xyz: work groups over the packed pixels, w: packed pixel count
   uvec4 block_dispatch;  // xyz: one work group per dense block, w: dense block count
-  uvec4 gaps;            // x: penumbra pixels left to the pull-push
+  uvec4 gaps;            // x: penumbra pixels left to the reconstruction
 };
 
 #ifdef __cplusplus
