@@ -35,8 +35,6 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include <cstdint>
-#include <functional>
 #include <vector>
 
 namespace assm {
