@@ -86,6 +86,10 @@ bool pixel_of(const glm::vec3& y, const gpu::FrameParams& frame, glm::ivec2& px)
   return true;
 }
 
+bool in_image(glm::ivec2 px, const gpu::FrameParams& frame) {
+  return px.x >= 0 && px.y >= 0 && px.x < int(frame.size.x) && px.y < int(frame.size.y);
+}
+
 SurfaceSelection select_on_surface(float s_scr, float s_min, int h, const glm::vec3& x, const glm::vec3& n,
                                    const gpu::FrameParams& frame, int i, int j) {
   SurfaceSelection sel;
@@ -100,7 +104,7 @@ SurfaceSelection select_on_surface(float s_scr, float s_min, int h, const glm::v
   if (i < margin || j < margin || i >= w - margin || j >= ht - margin) {
     const SurfaceLattice::Surrounding around = l.surrounding(x);
     for (const glm::ivec2& c : around.cell)
-      if (!pixel_of(l.centre_on_plane(c, x, n), frame, px) || px.x < 0 || px.y < 0 || px.x >= w || px.y >= ht)
+      if (!pixel_of(l.centre_on_plane(c, x, n), frame, px) || !in_image(px, frame))
         return sel;
   }
   sel.k = l.k;
@@ -115,7 +119,7 @@ SurfaceSelection select_on_surface(float s_scr, float s_min, int h, const glm::v
 }
 
 bool lattice_value(const LatticeImage& im, int k, int i, int j, float& value) {
-  const int w = int(im.frame->size.x), h = int(im.frame->size.y);
+  const int w = int(im.frame->size.x);
   const size_t here = size_t(j) * size_t(w) + size_t(i);
   const glm::vec3 x((*im.position)[here]);
   const glm::vec3 n((*im.normal)[here]);  // its length does not matter here
@@ -137,7 +141,7 @@ bool lattice_value(const LatticeImage& im, int k, int i, int j, float& value) {
     const glm::vec4 clip = cx + d.x * cu + d.y * cv;
     if (!(clip.w > 0.0f)) return false;
     const glm::ivec2 px(glm::floor((glm::vec2(clip) / clip.w * 0.5f + 0.5f) * size));
-    if (px.x < 0 || px.y < 0 || px.x >= w || px.y >= h) return false;
+    if (!in_image(px, *im.frame)) return false;
     const size_t o = size_t(px.y) * size_t(w) + size_t(px.x);
     if (!((*im.weight)[o] >= 1.0f)) return false;
     // The pixel must show this cell of the same surface: not an occluder

@@ -71,6 +71,7 @@ SurfaceLattice surface_lattice(float s_scr, float s_min, int h, const glm::vec3&
 // The pixel (GL window coordinates, row 0 at the bottom) that world point
 // y projects into; false behind the camera.
 bool pixel_of(const glm::vec3& y, const gpu::FrameParams& frame, glm::ivec2& px);
+bool in_image(glm::ivec2 px, const gpu::FrameParams& frame);
 
 // Section 5.2's choice for pixel (i, j) with receiver (x, n): whether it
 // computes its visibility, and where (`at`: x, or its cell's centre).
