@@ -112,6 +112,7 @@ AdaptiveResult adaptive_visibility(const std::vector<ShadowMapData>& levels, con
                                    const LightShape& light, const Receiver& r, const AdaptiveParams& a) {
   const SsmResult k = classify(levels[0], hsm, light, r);
   AdaptiveResult out = adaptive_level(levels[0], hsm, light, r, k, a.tk);
+  if (k.cls == PixelClass::Lit) out.visibility = facet_visibility(light, r, a.integral);
   if (k.cls == PixelClass::Penumbra) out.visibility = adaptive_blend(levels, hsm, light, r, k, out.lambda, a);
   return out;
 }

@@ -19,10 +19,15 @@ double gbp06_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShap
 
 double gbp06_visibility(const ShadowMapData& sm, const LightShape& light, const Receiver& r, Integral integral,
                         const SsmResult& k) {
+  if (k.cls == PixelClass::Lit) return facet_visibility(light, r, integral);
   if (k.cls != PixelClass::Penumbra) return k.visibility;
-  const LightPlaneMeasure measure = make_measure(r, integral);
+  const LightPlaneMeasure measure = make_measure(r, integral, light);
   const double full = light_measure(light, measure);
-  if (!(std::abs(full) > 1e-12)) return 1.0;
+  LightPlaneMeasure unshadowed = measure;  // as contour_visibility: the share of the unshadowed measure
+  unshadowed.facet = glm::dvec3(0.0);
+  const double whole = measure.facet == glm::dvec3(0.0) ? full : light_measure(light, unshadowed);
+  if (!(std::abs(whole) > 1e-12)) return 1.0;
+  if (!(std::abs(full) > 1e-12)) return 0.0;  // the light is behind the facet
   const glm::dvec2 c = sm.image_coordinates(r.p);
   const glm::dvec2 h = k.kernel_half;
   const int i0 = int(std::floor(c.x - h.x)), i1 = int(std::floor(c.x + h.x));
@@ -72,7 +77,7 @@ double gbp06_visibility(const ShadowMapData& sm, const LightShape& light, const 
       clip_to_convex(quad, light.polygon, clipped);
       occluded += measure(clipped.span());
     }
-  return std::clamp(1.0 - occluded / full, 0.0, 1.0);
+  return std::clamp(1.0 - occluded / full, 0.0, 1.0) * (full / whole);
 }
 
 double pcss_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light, const Receiver& r) {

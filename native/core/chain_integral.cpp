@@ -15,7 +15,7 @@ double cross2(const glm::dvec2& u, const glm::dvec2& v) { return u.x * v.y - u.y
 ChainIntegral::ChainIntegral(std::span<const glm::dvec2> light, const LightPlaneMeasure& measure)
     : light_(light), measure_(measure) {
   const size_t n = light.size();
-  if (n < 3 || n > kMaxCorners) return;
+  if (n < 3 || n > kMaxCorners || measure.facet != glm::dvec3(0.0)) return;  // a facet plane clips the light
   if (measure.integral == Integral::Weighted)
     for (const glm::dvec2& c : light)
       if (!(glm::dot(measure.normal, glm::dvec3(c, 0.0) - measure.receiver) > 0.0)) return;  // below the horizon
@@ -96,6 +96,7 @@ double ChainIntegral::edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end,
 
 RoundChain::RoundChain(const glm::dvec2& axes, const LightPlaneMeasure& measure) : axes_(axes), measure_(measure) {
   if (measure.integral != Integral::Weighted || !(axes.x > 0.0 && axes.y > 0.0)) return;
+  if (measure.facet != glm::dvec3(0.0)) return;  // a facet plane clips the light
   // The ellipse's lowest point against the receiver's tangent plane.
   const double low = -std::hypot(measure.normal.x * axes.x, measure.normal.y * axes.y);
   usable_ = low - glm::dot(measure.normal, measure.receiver) > 1e-9 * (1.0 + glm::length(measure.receiver));

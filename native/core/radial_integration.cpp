@@ -47,9 +47,13 @@ double LightPlaneMeasure::operator()(std::span<const glm::dvec2> polygon) const 
   // Signed Lambert sum: positive for a counter-clockwise polygon above a
   // receiver that faces it; clipped to the receiver's horizon first.
   std::array<glm::dvec3, 2 * kMaxRoundSegments> rel, clipped;  // written before read: no zeroing per call
-  const size_t n = std::min(polygon.size(), rel.size() - 1);
+  const size_t n = std::min(polygon.size(), rel.size() - 2);
   for (size_t i = 0; i < n; ++i) rel[i] = glm::dvec3(polygon[i], 0.0) - receiver;
-  const int m = clip_polygon_to_horizon(std::span(rel.data(), n), normal, clipped);
+  int m = clip_polygon_to_horizon(std::span(rel.data(), n), normal, clipped);
+  if (facet != glm::dvec3(0.0)) {  // and to the facet's plane (each clip adds at most one vertex)
+    std::copy_n(clipped.begin(), m, rel.begin());
+    m = clip_polygon_to_horizon(std::span(rel.data(), size_t(m)), facet, clipped);
+  }
   for (int i = 0; i < m; ++i) clipped[size_t(i)] = glm::normalize(clipped[size_t(i)]);  // once per vertex
   double sum = 0.0;
   for (int i = 0; i < m; ++i) {

@@ -50,6 +50,10 @@ struct LightPlaneMeasure {
   Integral integral = Integral::Weighted;
   glm::dvec3 receiver{0.0};  // light space (the light plane is z = 0)
   glm::dvec3 normal{0.0, 0.0, 1.0};
+  // The irradiance measure counts only the part of a polygon above the
+  // receiver's facet plane too, where the facet differs from `normal`
+  // (Receiver::facet, in the plane's frame); 0: no facet plane.
+  glm::dvec3 facet{0.0};
   // Signed measure of a light-plane polygon (positive counter-clockwise).
   double operator()(std::span<const glm::dvec2> polygon) const;
 };

@@ -276,9 +276,19 @@ SsmResult classify(const ShadowMapData& sm, const Hsm& hsm, const LightShape& li
   return res;
 }
 
+double facet_visibility(const LightShape& light, const Receiver& r, Integral integral) {
+  const LightPlaneMeasure m = make_measure(r, integral, light);
+  if (m.facet == glm::dvec3(0.0)) return 1.0;
+  LightPlaneMeasure whole = m;
+  whole.facet = glm::dvec3(0.0);
+  const double above = light_measure(light, m), all = light_measure(light, whole);
+  return std::abs(all) > 1e-12 ? std::clamp(above / all, 0.0, 1.0) : 1.0;
+}
+
 SsmResult ssm_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light,
                          const Receiver& r, float t, Integral integral) {
   SsmResult res = classify(sm, hsm, light, r);
+  if (res.cls == PixelClass::Lit) res.visibility = facet_visibility(light, r, integral);
   if (res.cls != PixelClass::Penumbra) return res;
   res.visibility = contour_visibility(sm, light, r, res.kernel_half, t, integral, &res.edges, &hsm, 0);
   return res;
@@ -287,7 +297,7 @@ SsmResult ssm_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightSha
 double contour_visibility(const ShadowMapData& sm, const LightShape& light, const Receiver& r,
                           const glm::dvec2& kernel_half, float t, Integral integral, int* edge_count,
                           const Hsm* hsm, int level) {
-  const LightPlaneMeasure measure = make_measure(r, integral);
+  const LightPlaneMeasure measure = make_measure(r, integral, light);
   // Lights above the receiver's horizon sum the edges along their chains
   // (core/chain_integral.h): a vertex on a side inside the kernel is shared
   // by two edges, so only those on the kernel's border are ends.
@@ -295,7 +305,13 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   const ChainIntegral chain(light.round() ? std::span<const glm::dvec2>() : std::span(light.polygon), measure);
   const RoundChain round_chain(light.round() ? light.round_axes : glm::dvec2(0.0), measure);
   const double full = chain.usable() ? chain.light_measure() : light_measure(light, measure);
-  if (!(std::abs(full) > 1e-12)) return 1.0;  // the light is below the horizon: nothing to shadow
+  // The unshadowed irradiance's measure, which the visible part's is a share
+  // of: without the facet's plane (the part below it is dark, not absent).
+  LightPlaneMeasure unshadowed = measure;
+  unshadowed.facet = glm::dvec3(0.0);
+  const double whole = measure.facet == glm::dvec3(0.0) ? full : light_measure(light, unshadowed);
+  if (!(std::abs(whole) > 1e-12)) return 1.0;  // the light is below the horizon: nothing to shadow
+  if (!(std::abs(full) > 1e-12)) return 0.0;   // the light is behind the facet
   const glm::dvec2 c = sm.image_coordinates(r.p);
   // Figure 5b: is the light centre visible? The contour of the block around
   // p's projection p' tells, not a plain depth test.
@@ -377,7 +393,7 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   constexpr double kSlack = ASSM_CENTRE_SLACK;
   if (!centre_occluded && v > 1.0 + kSlack) v -= 1.0;
   if (centre_occluded && v < -kSlack) v += 1.0;
-  return std::clamp(v, 0.0, 1.0);
+  return std::clamp(v, 0.0, 1.0) * (full / whole);
 }
 
 }  // namespace assm

@@ -77,6 +77,12 @@ struct Receiver {
   glm::dmat3 plane_rot{1.0};
   glm::dvec3 plane_origin{0.0};
   double kernel_scale = 1.0;  // a tilted plane's image grows by 1 / cos(tilt)
+  // The unit normal of the facet p lies on (light space) where it differs
+  // from the shading normal n (smooth shading), else 0. Light below the
+  // facet's plane reaches the facet's back, not p: it is not counted
+  // visible (make_measure), while n still weighs what is (Lambert's cosine).
+  glm::dvec3 facet{0.0};
+  bool has_facet() const { return facet != glm::dvec3(0.0); }
   // ASSM_PLANE_SPHERE: the disk through the centre facing p (point and spot
   // lights, as Cycles samples spheres); ASSM_PLANE_SUN: directions, the
   // plane at unit distance from p towards the sun. Call after setting p.
@@ -109,6 +115,11 @@ struct SsmResult {
 // HSM level floor(log2(w_k)) (section 3), and the classification from the
 // kernel's depth bounds.
 SsmResult classify(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light, const Receiver& r);
+
+// The visibility of r where no sample occludes it: the share of the light's
+// irradiance above r's facet plane (Receiver::facet), 1 where the light is
+// wholly above it, without a facet, or for the area measure.
+double facet_visibility(const LightShape& light, const Receiver& r, Integral integral);
 
 // Section 4: contour edges of the blocks in the kernel, back-projected and
 // radially integrated, started from the centre's inside/outside test.

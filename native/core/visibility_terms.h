@@ -4,6 +4,9 @@
 // (baselines.cpp); not part of the core's interface.
 #include "core/soft_visibility.h"
 
+#include <glm/geometric.hpp>
+
+#include <cmath>
 #include <limits>
 
 namespace assm::detail {
@@ -12,8 +15,25 @@ inline constexpr float kInf = std::numeric_limits<float>::infinity();
 
 inline double cross(const glm::dvec2& u, const glm::dvec2& v) { return u.x * v.y - u.y * v.x; }
 
-inline LightPlaneMeasure make_measure(const Receiver& r, Integral integral) {
-  return {integral, r.to_plane(r.p), r.plane_rot * r.n};
+// Whether the whole light is above the plane through q with normal n (both
+// in the light plane's frame).
+inline bool light_above(const LightShape& light, const glm::dvec3& q, const glm::dvec3& n) {
+  if (light.round()) return -std::hypot(n.x * light.round_axes.x, n.y * light.round_axes.y) - glm::dot(n, q) > 0.0;
+  for (const glm::dvec2& v : light.polygon)
+    if (!(n.x * v.x + n.y * v.y - glm::dot(n, q) > 0.0)) return false;
+  return true;
+}
+
+// r's measure of `light`'s visible part: with r's facet plane where the
+// light reaches below it (elsewhere clipping to it changes nothing, and the
+// chain sums of core/chain_integral.h stay usable).
+inline LightPlaneMeasure make_measure(const Receiver& r, Integral integral, const LightShape& light) {
+  LightPlaneMeasure m{integral, r.to_plane(r.p), r.plane_rot * r.n};
+  if (integral == Integral::Weighted && r.has_facet()) {
+    const glm::dvec3 f = r.plane_rot * r.facet;
+    if (!light_above(light, m.receiver, f)) m.facet = f;
+  }
+  return m;
 }
 
 inline double light_measure(const LightShape& light, const LightPlaneMeasure& m) {

@@ -17,6 +17,7 @@ struct GBuffer {
   int width = 0, height = 0;
   std::vector<glm::vec4> position;  // world xyz, w coverage
   std::vector<glm::vec4> normal;    // world, facing the eye
+  std::vector<glm::vec4> facet;     // world facet normal, on the normal's side; the normal itself where they agree
   std::vector<glm::vec4> albedo;
   size_t pixels() const { return size_t(width) * size_t(height); }
 };

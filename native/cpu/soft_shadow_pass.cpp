@@ -39,18 +39,18 @@ class SoftPixel {
   }
 
   // penumbra_selection.comp's select_pixel, then the visibility.
-  Pixel run(int x, int y, const glm::vec4& pos, const glm::vec3& nw) const {
+  Pixel run(int x, int y, const glm::vec4& pos, const glm::vec3& nw, const glm::vec3& fw) const {
     Pixel px;
     if (!(pos.w > 0.0f && light_.shadowed > 0.0f)) return px;
     if (!render::map_covers(light_, glm::vec3(pos))) {
       px.v = render::uncovered_visibility(light_, glm::vec3(pos), nw);
       return px;
     }
-    const Receiver r = render::light_space_receiver(light_, glm::vec3(pos), nw);
+    const Receiver r = render::light_space_receiver(light_, glm::vec3(pos), nw, fw);
     if (!(-r.p.z > 0.0)) return px;
     if (in_.method == ASSM_METHOD_PCSS) {  // no classification: every receiver runs
       px.debug = {2.0f, 0.0f, 0.0f, 1.0f};
-      px.v = float(pcss_visibility(sm_, hsm_, shape_, r));
+      px.v = float(pcss_visibility(sm_, hsm_, shape_, r) * facet_visibility(shape_, r, params_.integral));
       px.computed = true;
       return px;
     }
@@ -58,7 +58,7 @@ class SoftPixel {
     const double w = 2.0 * std::max(k.kernel_half.x, k.kernel_half.y);
     px.debug = {float(k.cls), 0.0f, float(w), 0.0f};
     if (k.cls != PixelClass::Penumbra) {
-      px.v = k.cls == PixelClass::Umbra ? 0.0f : 1.0f;
+      px.v = k.cls == PixelClass::Umbra ? 0.0f : float(facet_visibility(shape_, r, params_.integral));
       return px;
     }
     if (!light_above_horizon(r) && !(std::abs(light_measure(r)) > 1e-12)) return px;  // below the horizon
@@ -75,7 +75,7 @@ class SoftPixel {
         px.gap = true;
         return px;
       }
-      if (sel.at != glm::vec3(pos) && sample_at(sel.at, nw, px)) return px;
+      if (sel.at != glm::vec3(pos) && sample_at(sel.at, nw, fw, px)) return px;
     }
     px.computed = true;
     const Integral integral = params_.integral;
@@ -96,13 +96,13 @@ class SoftPixel {
   // tangent plane (core/surface_lattice.h), classified again there as it
   // may be lit or in the umbra. False where y is not in the map (the pixel
   // is then evaluated at its own receiver).
-  bool sample_at(const glm::vec3& y, const glm::vec3& nw, Pixel& px) const {
+  bool sample_at(const glm::vec3& y, const glm::vec3& nw, const glm::vec3& fw, Pixel& px) const {
     if (!render::map_covers(light_, y)) return false;
-    const Receiver ry = render::light_space_receiver(light_, y, nw);
+    const Receiver ry = render::light_space_receiver(light_, y, nw, fw);
     if (!(-ry.p.z > 0.0)) return false;
     const SsmResult ky = classify(sm_, hsm_, shape_, ry);
     if (ky.cls != PixelClass::Penumbra) {
-      px.v = ky.cls == PixelClass::Umbra ? 0.0f : 1.0f;
+      px.v = ky.cls == PixelClass::Umbra ? 0.0f : float(facet_visibility(shape_, ry, params_.integral));
       return true;
     }
     if (!light_above_horizon(ry) && !(std::abs(light_measure(ry)) > 1e-12)) return true;  // v = 1
@@ -194,7 +194,8 @@ SoftCounts soft_visibility(const GBuffer& g, const SoftInputs& in, VBuffer& out,
             const size_t i = size_t(y) * size_t(g.width) + size_t(x);
             const glm::vec4 pos = g.position[i];
             if (pos.w > 0.0f && !render::map_owns(*in.light, glm::vec3(pos))) continue;  // another face's
-            const Pixel p = pixel.run(x, y, pos, glm::vec3(g.normal[i]));
+            const glm::vec3 facet = g.facet.empty() ? glm::vec3(0.0f) : glm::vec3(g.facet[i]);
+            const Pixel p = pixel.run(x, y, pos, glm::vec3(g.normal[i]), facet);
             if (!p.gap) out.v[i] = p.v;
             out.weight[i] = p.weight;
             out.lattice[i] = int16_t(p.lattice);

@@ -16,14 +16,16 @@ void GBufferPass::resize(int width, int height) {
   position_ = gl::Texture2D(GL_RGBA32F, width, height);
   normal_ = gl::Texture2D(GL_RGBA16F, width, height);
   albedo_ = gl::Texture2D(GL_RGBA16F, width, height);
+  facet_ = gl::Texture2D(GL_RGBA16F, width, height);
   depth_ = gl::Texture2D(GL_DEPTH_COMPONENT32F, width, height);
   fbo_ = gl::Framebuffer::create();
   glNamedFramebufferTexture(fbo_.id(), GL_COLOR_ATTACHMENT0, position_.id(), 0);
   glNamedFramebufferTexture(fbo_.id(), GL_COLOR_ATTACHMENT1, normal_.id(), 0);
   glNamedFramebufferTexture(fbo_.id(), GL_COLOR_ATTACHMENT2, albedo_.id(), 0);
+  glNamedFramebufferTexture(fbo_.id(), GL_COLOR_ATTACHMENT3, facet_.id(), 0);
   glNamedFramebufferTexture(fbo_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0);
-  const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
-  glNamedFramebufferDrawBuffers(fbo_.id(), 3, buffers);
+  const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2, GL_COLOR_ATTACHMENT3};
+  glNamedFramebufferDrawBuffers(fbo_.id(), 4, buffers);
 }
 
 void GBufferPass::execute(const Scene& scene, const GpuScene& gpu, int width, int height) {
@@ -32,7 +34,7 @@ void GBufferPass::execute(const Scene& scene, const GpuScene& gpu, int width, in
   glViewport(0, 0, width, height);
   const float zero[4] = {0, 0, 0, 0};
   const float one = 1.0f;
-  for (GLint i = 0; i < 3; ++i) glClearNamedFramebufferfv(fbo_.id(), GL_COLOR, i, zero);
+  for (GLint i = 0; i < 4; ++i) glClearNamedFramebufferfv(fbo_.id(), GL_COLOR, i, zero);
   glClearNamedFramebufferfv(fbo_.id(), GL_DEPTH, 0, &one);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);

@@ -33,10 +33,12 @@ bool has_soft_shadows(const Light& light);
 // The light polygon of `p` for the CPU reference (core/soft_visibility.h).
 LightShape light_shape(const gpu::LightParams& p);
 
-// A receiver at world point `world` with world normal `normal` in the light
-// space of `p`'s shadow map, with the depth bias and back-projection plane
-// the GLSL's receiver_at() computes.
-Receiver light_space_receiver(const gpu::LightParams& p, const glm::vec3& world, const glm::vec3& normal);
+// A receiver at world point `world` with world shading normal `normal` and
+// facet normal `facet` (the G-buffer's; equal to `normal`, or 0, where the
+// two agree) in the light space of `p`'s shadow map, with the depth bias and
+// back-projection plane the GLSL's receiver_at() computes.
+Receiver light_space_receiver(const gpu::LightParams& p, const glm::vec3& world, const glm::vec3& normal,
+                              const glm::vec3& facet = glm::vec3(0.0f));
 
 // Whether `p`'s map shades the receiver at world point x: every receiver,
 // those of its cube face for point lights, those of its share of a centre

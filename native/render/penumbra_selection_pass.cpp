@@ -41,10 +41,11 @@ void PenumbraList::ensure(int w, int h) {
   capacity_blocks_ = blocks;
 }
 
-void bind_receiver_inputs(const gl::Texture2D& position, const gl::Texture2D& normal, const gl::Texture2D& shadow_map,
-                          const gl::Texture2D& hsm) {
+void bind_receiver_inputs(const gl::Texture2D& position, const gl::Texture2D& normal, const gl::Texture2D& facet,
+                          const gl::Texture2D& shadow_map, const gl::Texture2D& hsm) {
   glBindTextureUnit(ASSM_TEX_POSITION, position.id());
   glBindTextureUnit(ASSM_TEX_NORMAL, normal.id());
+  glBindTextureUnit(ASSM_TEX_FACET, facet.id());
   glBindTextureUnit(ASSM_TEX_SHADOW_MAP, shadow_map.id());
   glBindTextureUnit(ASSM_TEX_HSM, hsm.id());
 }
@@ -84,6 +85,7 @@ std::vector<uint32_t> PenumbraList::dense_blocks() const {
 PenumbraSelectionPass::PenumbraSelectionPass() : dispatch_(gl::make_compute_program("penumbra_dispatch.comp")) {}
 
 void PenumbraSelectionPass::execute(int method, const gl::Texture2D& position, const gl::Texture2D& normal,
+               const gl::Texture2D& facet,
                                     const gl::Texture2D& shadow_map, const gl::Texture2D& hsm,
                                     const gl::Texture2D& discontinuity, VisibilityBuffers& b, PenumbraList& list) {
   const gl::Program& program_object = programs_.get(method);
@@ -93,7 +95,7 @@ void PenumbraSelectionPass::execute(int method, const gl::Texture2D& position, c
   list.bind();
   list.reset();
   glUseProgram(program_object.id());
-  bind_receiver_inputs(position, normal, shadow_map, hsm);
+  bind_receiver_inputs(position, normal, facet, shadow_map, hsm);
   glBindTextureUnit(ASSM_TEX_DISCONTINUITY, discontinuity.id());
   glBindImageTexture(ASSM_IMG_V_BUFFER, b.v_buffer.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
   glBindImageTexture(ASSM_IMG_STATE, b.state.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);

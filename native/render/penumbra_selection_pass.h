@@ -29,10 +29,10 @@ struct VisibilityBuffers {
   void clear(int width, int height);
 };
 
-// Binds what every soft pass samples per receiver: the G-buffer's position
-// and normal, the shadow map and its HSM (soft_visibility.glsl's inputs).
-void bind_receiver_inputs(const gl::Texture2D& position, const gl::Texture2D& normal, const gl::Texture2D& shadow_map,
-                          const gl::Texture2D& hsm);
+// Binds what every soft pass samples per receiver: the G-buffer's position,
+// normal and facet, the shadow map and its HSM (soft_visibility.glsl's inputs).
+void bind_receiver_inputs(const gl::Texture2D& position, const gl::Texture2D& normal, const gl::Texture2D& facet,
+                          const gl::Texture2D& shadow_map, const gl::Texture2D& hsm);
 
 struct PenumbraCounts {
   uint32_t packed_pixels = 0;  // selected pixels of sparse blocks
@@ -65,6 +65,7 @@ class PenumbraSelectionPass {
   PenumbraSelectionPass();
   // `method` is ASSM_METHOD_SSM, _GBP06, _PCSS or _ADAPTIVE.
   void execute(int method, const gl::Texture2D& position, const gl::Texture2D& normal,
+               const gl::Texture2D& facet,
                const gl::Texture2D& shadow_map, const gl::Texture2D& hsm, const gl::Texture2D& discontinuity,
                VisibilityBuffers& buffers, PenumbraList& list);
 

@@ -44,7 +44,8 @@ ReferencePass::ReferencePass()
       resolve_(gl::make_compute_program("reference.comp", {{"ASSM_RESOLVE", "1"}})) {}
 
 void ReferencePass::execute(const Scene& scene, const GpuScene& gpu, const Light& light, const Bounds& bounds,
-                            const gl::Texture2D& position, const gl::Texture2D& normal, GLuint light_ubo,
+                            const gl::Texture2D& position, const gl::Texture2D& normal, const gl::Texture2D& facet,
+                            GLuint light_ubo,
                             const ReferenceSettings& s, const FrameToken& token) {
   const int w = position.width(), h = position.height();
   if (!accum_ || accum_.width() != w || accum_.height() != h) {
@@ -86,6 +87,7 @@ void ReferencePass::execute(const Scene& scene, const GpuScene& gpu, const Light
       glUseProgram(accumulate_.id());
       glBindTextureUnit(ASSM_TEX_POSITION, position.id());
       glBindTextureUnit(ASSM_TEX_NORMAL, normal.id());
+      glBindTextureUnit(ASSM_TEX_FACET, facet.id());
       glBindTextureUnit(ASSM_TEX_SHADOW_MAP, shadow_map_.shadow_map().id());
       glBindImageTexture(ASSM_IMG_REFERENCE_SUMS, accum_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RG32F);
       dispatch_pixels(w, h);

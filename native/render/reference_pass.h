@@ -30,7 +30,8 @@ class ReferencePass {
  public:
   ReferencePass();
   void execute(const Scene& scene, const GpuScene& gpu, const Light& light, const Bounds& bounds,
-               const gl::Texture2D& position, const gl::Texture2D& normal, GLuint light_ubo,
+               const gl::Texture2D& position, const gl::Texture2D& normal, const gl::Texture2D& facet,
+               GLuint light_ubo,
                const ReferenceSettings& settings, const FrameToken& token = FrameToken());
   const gl::Texture2D& v_buffer() const { return v_buffer_; }
 

@@ -39,8 +39,8 @@ ShadowMapData CapturedLight::shadow_map_data() const {
   return sm;
 }
 
-Receiver CapturedLight::receiver(const glm::vec3& p, const glm::vec3& n) const {
-  return light_space_receiver(params, p, n);
+Receiver CapturedLight::receiver(const glm::vec3& p, const glm::vec3& n, const glm::vec3& facet) const {
+  return light_space_receiver(params, p, n, facet);
 }
 
 Renderer::Renderer() {
@@ -110,6 +110,7 @@ void Renderer::read_gbuffer(const Frame& f) {
   g_.height = f.h;
   read_texture(gbuffer_.position(), GL_RGBA, 4, g_.position);
   read_texture(gbuffer_.normal(), GL_RGBA, 4, g_.normal);
+  read_texture(gbuffer_.facet(), GL_RGBA, 4, g_.facet);
   read_texture(gbuffer_.albedo(), GL_RGBA, 4, g_.albedo);
   check_gl("the G-buffer read-back");
 }

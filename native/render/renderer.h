@@ -42,7 +42,7 @@ struct CapturedLight {
   ShadowMapData shadow_map_data() const;
   // A receiver at world point p with world normal n, in light space, with
   // the depth bias the GPU passes use.
-  Receiver receiver(const glm::vec3& p, const glm::vec3& n) const;
+  Receiver receiver(const glm::vec3& p, const glm::vec3& n, const glm::vec3& facet = glm::vec3(0.0f)) const;
 };
 
 // The frame's uniforms for `camera` (size.zw, the light count and method,

@@ -44,7 +44,7 @@ gpu::LightParams Renderer::soft_gpu(Frame& f, const Part& part) {
     }
     {
       TimedStage t(timers_, "selection");
-      selection_.execute(method, gbuffer_.position(), gbuffer_.normal(), map, hsm_.hsm(), *f.discontinuity,
+      selection_.execute(method, gbuffer_.position(), gbuffer_.normal(), gbuffer_.facet(), map, hsm_.hsm(), *f.discontinuity,
                          soft_buffers_, penumbra_list_);
     }
     const PenumbraCounts counts = penumbra_list_.counts();
@@ -55,7 +55,7 @@ gpu::LightParams Renderer::soft_gpu(Frame& f, const Part& part) {
     f.token.check();
     {
       TimedStage t(timers_, "visibility");
-      soft_visibility_.execute(method, gbuffer_.position(), gbuffer_.normal(), map, hsm_.hsm(), penumbra_list_,
+      soft_visibility_.execute(method, gbuffer_.position(), gbuffer_.normal(), gbuffer_.facet(), map, hsm_.hsm(), penumbra_list_,
                                soft_buffers_, f.token);
     }
     r.counters["visibility_dispatches"] += soft_visibility_.passes();
@@ -92,7 +92,7 @@ gpu::LightParams Renderer::reference(Frame& f, const Part& part) {
   {
     TimedStage t(timers_, "visibility");
     reference_->execute(f.scene, gpu_scene_, part.light, f.bounds, gbuffer_.position(), gbuffer_.normal(),
-                        light_ubo_.id(),
+                        gbuffer_.facet(),                        light_ubo_.id(),
                         {s.light_samples, s.shadow_map_size, s.bias_scale, int(s.integral), s.fit_to_view}, f.token);
     if (f.cpu) read_texture(reference_->v_buffer(), GL_RED, 1, v_cpu_.v);
   }

@@ -8,6 +8,7 @@
 namespace assm::render {
 
 void SoftVisibilityPass::execute(int method, const gl::Texture2D& position, const gl::Texture2D& normal,
+               const gl::Texture2D& facet,
                                  const gl::Texture2D& shadow_map, const gl::Texture2D& hsm,
                                  const PenumbraList& list, VisibilityBuffers& b, const FrameToken& token) {
   const gl::Program& program_object = programs_.get(method);
@@ -21,7 +22,7 @@ void SoftVisibilityPass::execute(int method, const gl::Texture2D& position, cons
   const GLint u_pass = glGetUniformLocation(program, "u_pass");
   const GLint u_mode = glGetUniformLocation(program, "u_mode");
   const GLint u_stage = glGetUniformLocation(program, "u_stage");
-  bind_receiver_inputs(position, normal, shadow_map, hsm);
+  bind_receiver_inputs(position, normal, facet, shadow_map, hsm);
   glBindImageTexture(ASSM_IMG_V_BUFFER, b.v_buffer.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32F);
   glBindImageTexture(ASSM_IMG_STATE, b.state.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
   glBindImageTexture(ASSM_IMG_DEBUG, b.debug.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA32F);

@@ -10,14 +10,26 @@ in vec3 v_normal;
 layout(location = 0) out vec4 out_position;  // xyz world, w coverage
 layout(location = 1) out vec4 out_normal;    // xyz unit world normal facing the eye
 layout(location = 2) out vec4 out_albedo;
+layout(location = 3) out vec4 out_facet;     // xyz unit world normal of the triangle, on n's side
 
 void main() {
   vec3 n = normalize(v_normal);
   // Two-sided shading as in Cycles: a back face is shaded with its normal
   // flipped towards the viewer.
   if (gl_FrontFacing == u_mirrored) n = -n;
+  // The triangle's own plane: its world position's screen derivatives lie
+  // in it (helper invocations extrapolate the same plane). On the side the
+  // eye sees, as n is; the shading normal where the two agree (see
+  // Receiver::facet in core/soft_visibility.h for what it bounds).
+  vec3 f = cross(dFdx(v_world), dFdy(v_world));
+  vec3 eye = frame.camera_pos.w > 0.0 ? frame.camera_pos.xyz - v_world : -frame.camera_dir.xyz;
+  float fl = length(f);
+  f = fl > 0.0 ? f / fl : n;
+  if (dot(f, eye) < 0.0) f = -f;
+  if (!(dot(f, n) < ASSM_FACET_SAME_COS)) f = n;
   uint m = triangle_material[gl_PrimitiveID];
   out_position = vec4(v_world, 1.0);
   out_normal = vec4(n, 0.0);
+  out_facet = vec4(f, 0.0);
   out_albedo = m < u_material_count ? albedo[m] : vec4(0.8, 0.8, 0.8, 1.0);
 }

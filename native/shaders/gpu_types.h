@@ -109,6 +109,11 @@ using mat4 = glm::mat4;
 #define ASSM_DENSE_BLOCK_PIXELS 52  // 80% of 64, the paper's example ratio
 #define ASSM_LIST_GROUP 64          // invocations per group over the packed list
 
+// A facet within this cosine of the shading normal is taken to be the
+// shading normal's plane (gbuffer.frag): flat and planar surfaces, whose
+// derivatives give their normal only to rounding, clip nothing.
+#define ASSM_FACET_SAME_COS 0.99995
+
 // Binding points.
 #define ASSM_UBO_FRAME 0
 #define ASSM_UBO_LIGHT 1
@@ -127,6 +132,7 @@ using mat4 = glm::mat4;
 #define ASSM_TEX_DISCONTINUITY 5  // section 5.2's marks (R8)
 #define ASSM_TEX_ALBEDO 6         // G-buffer albedo
 #define ASSM_TEX_WEIGHT 7         // section 5.2's weights, read by surface_reconstruction.comp
+#define ASSM_TEX_FACET 8          // G-buffer facet normal (gbuffer.frag)
 // Image units, bound per pass (GL 4.5 guarantees 8): the roles one pass
 // binds together have distinct units.
 #define ASSM_IMG_V_BUFFER 0       // visibility out

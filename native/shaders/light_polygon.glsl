@@ -56,6 +56,18 @@ float polygon_measure(Receiver r, Polygon P, int integral) {
   }
   if (m < 3) return 0.0;
   float sum = 0.0;
+  if (r.facet_clips) {  // and to the facet's plane (core/radial_integration.cpp)
+    vec3 d[MAXC + 2];
+    int k = 0;
+    for (int i = 0; i < m; ++i) {
+      vec3 a = c[i], b = c[(i + 1) % m];
+      float da = dot(r.fp, a), db = dot(r.fp, b);
+      if (da >= 0.0) d[k++] = a;
+      if ((da >= 0.0) != (db >= 0.0)) d[k++] = a + (da / (da - db)) * (b - a);
+    }
+    for (int i = 0; i < k; ++i) sum += lambert_edge(d[i], d[(i + 1) % k], r.np);
+    return k < 3 ? 0.0 : 0.5 * sum;
+  }
   for (int i = 0; i < m; ++i) sum += lambert_edge(c[i], c[(i + 1) % m], r.np);
   return 0.5 * sum;
 }

@@ -20,6 +20,7 @@
 layout(local_size_x = ASSM_BLOCK, local_size_y = ASSM_BLOCK) in;
 layout(binding = ASSM_TEX_POSITION) uniform sampler2D g_position;
 layout(binding = ASSM_TEX_NORMAL) uniform sampler2D g_normal;
+layout(binding = ASSM_TEX_FACET) uniform sampler2D g_facet;
 layout(binding = ASSM_TEX_DISCONTINUITY) uniform sampler2D discontinuity;  // R8, 1 near a discontinuity
 layout(r32f, binding = ASSM_IMG_V_BUFFER) uniform writeonly image2D v_buffer;
 layout(rgba32f, binding = ASSM_IMG_STATE) uniform writeonly image2D state;
@@ -64,6 +65,7 @@ int select_pixel(ivec2 px, out float v, out vec4 dbg, out vec4 sample_at) {
   dbg = vec4(0.0);
   vec4 pos = texelFetch(g_position, px, 0);
   vec3 nw = texelFetch(g_normal, px, 0).xyz;
+  vec3 fw = texelFetch(g_facet, px, 0).xyz;
   sample_at = vec4(pos.xyz, float(ASSM_NO_LATTICE));
   if (pos.w > 0.0 && !map_owns(pos.xyz)) return 3;  // another cube face's receiver
   if (pos.w > 0.0 && light.shadowed > 0.0 && !map_covers(pos.xyz)) {
@@ -71,7 +73,7 @@ int select_pixel(ivec2 px, out float v, out vec4 dbg, out vec4 sample_at) {
     return 0;
   }
   if (!(pos.w > 0.0 && light.shadowed > 0.0)) return 0;
-  Receiver r = receiver_at(pos.xyz, nw);
+  Receiver r = with_facet(receiver_at(pos.xyz, nw), nw, fw);
   if (!in_front(r)) return 0;
 #if ASSM_METHOD == ASSM_METHOD_PCSS
   dbg = vec4(2.0, 0.0, 0.0, 1.0);
@@ -83,10 +85,10 @@ int select_pixel(ivec2 px, out float v, out vec4 dbg, out vec4 sample_at) {
   float w = 2.0 * max(h.x, h.y);
   dbg = vec4(float(cls), 0.0, w, 0.0);
   if (cls != 2) {
-    v = cls == 1 ? 0.0 : 1.0;
+    v = cls == 1 ? 0.0 : facet_visibility(r, int(light.integral));
     return 0;
   }
-  if (!(abs(light_measure(r, int(light.integral))) > 1e-12)) return 0;  // light below the horizon
+  if (!(abs(light_measure(without_facet(r), int(light.integral))) > 1e-12)) return 0;  // light below the horizon
   dbg.w = 1.0;
 #if ASSM_METHOD == ASSM_METHOD_ADAPTIVE
   float z_occ = occluder_depth(r, w, kernel_threshold());
@@ -111,15 +113,15 @@ int select_pixel(ivec2 px, out float v, out vec4 dbg, out vec4 sample_at) {
       return 2;
     }
     // A lattice sample: its cell's centre, classified again there.
-    Receiver ry = receiver_at(at, nw);
+    Receiver ry = with_facet(receiver_at(at, nw), nw, fw);
     if (at != pos.xyz && map_covers(at) && in_front(ry)) {
       sample_at.xyz = at;
       int cls_y = classify(ry, h, level);
       if (cls_y != 2) {
-        v = cls_y == 1 ? 0.0 : 1.0;
+        v = cls_y == 1 ? 0.0 : facet_visibility(ry, int(light.integral));
         return 0;
       }
-      if (!(abs(light_measure(ry, int(light.integral))) > 1e-12)) return 0;
+      if (!(abs(light_measure(without_facet(ry), int(light.integral))) > 1e-12)) return 0;
       float wy = 2.0 * max(h.x, h.y);
       dbg.y = continuous_level(ry, wy, kernel_threshold(), occluder_depth(ry, wy, kernel_threshold()));
     }

@@ -17,6 +17,10 @@ struct Receiver {
   vec3 o;
   vec3 pp;       // the receiver in that frame
   vec3 np;
+  // The facet's normal in that frame, and whether its plane clips the light
+  // (Receiver::facet in core/soft_visibility.h; set by with_facet()).
+  vec3 fp;
+  bool facet_clips;
   float kscale;  // kernel growth for a light plane tilted from the map's
   // Section 5.1: the HSM level the contour walk reads (its min depths), and
   // the level-0 values that at_level() scales.
@@ -55,6 +59,8 @@ Receiver receiver_at(vec3 world, vec3 normal) {
   }
   r.pp = r.M * (r.p - r.o);
   r.np = r.M * r.n;
+  r.fp = vec3(0.0);
+  r.facet_clips = false;
   return r;
 }
 

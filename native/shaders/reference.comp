@@ -10,6 +10,7 @@
 layout(local_size_x = ASSM_COMPUTE_GROUP, local_size_y = ASSM_COMPUTE_GROUP) in;
 layout(binding = ASSM_TEX_POSITION) uniform sampler2D g_position;
 layout(binding = ASSM_TEX_NORMAL) uniform sampler2D g_normal;
+layout(binding = ASSM_TEX_FACET) uniform sampler2D g_facet;
 layout(rg32f, binding = ASSM_IMG_REFERENCE_SUMS) uniform image2D accum;
 layout(r32f, binding = ASSM_IMG_V_BUFFER) uniform writeonly image2D v_buffer;
 
@@ -31,7 +32,9 @@ void main() {
   if (int(light.integral) == ASSM_INTEGRAL_WEIGHTED)
     w = max(dot(n, l), 0.0) * max(dot(-l, light.direction_shape.xyz), 0.0) / max(d2, 1e-20);
   float visible = 1.0;
-  if (!map_covers(pos.xyz)) {
+  if (int(light.integral) == ASSM_INTEGRAL_WEIGHTED && !(dot(texelFetch(g_facet, px, 0).xyz, to_light) > 0.0)) {
+    visible = 0.0;  // behind the facet's plane: it lights the triangle's back (Receiver::facet)
+  } else if (!map_covers(pos.xyz)) {
     visible = 0.0;  // never counted lit unseen (lighting.glsl uncovered_visibility)
   } else {
     Receiver r = receiver_at(pos.xyz, n);

@@ -17,6 +17,22 @@ float round_light_measure(Receiver r, int integral) {
   // The polygon scaled to the ellipse's area.
   const float n = float(ASSM_ROUND_SEGMENTS);
   ab *= sqrt(2.0 * PI / (n * sin(2.0 * PI / n)));
+  if (r.facet_clips) {
+    // Two planes clip it: the sum of its triangles from the centre, each
+    // clipped by polygon_measure (the measure is additive, and the shared
+    // sides' terms cancel).
+    float fan = 0.0;
+    Polygon T;
+    T.n = 3;
+    T.v[0] = vec2(0.0);
+    for (int k = 0; k < ASSM_ROUND_SEGMENTS; ++k) {
+      float t0 = 2.0 * PI * float(k) / n, t1 = 2.0 * PI * float(k + 1) / n;
+      T.v[1] = vec2(ab.x * cos(t0), ab.y * sin(t0));
+      T.v[2] = vec2(ab.x * cos(t1), ab.y * sin(t1));
+      fan += polygon_measure(r, T, integral);
+    }
+    return fan;
+  }
   float sum = 0.0;
   vec3 prev = vec3(ab.x, 0.0, 0.0) - r.pp;
   float dprev = dot(r.np, prev);

@@ -16,6 +16,7 @@
 layout(local_size_x = ASSM_LIST_GROUP) in;
 layout(binding = ASSM_TEX_POSITION) uniform sampler2D g_position;
 layout(binding = ASSM_TEX_NORMAL) uniform sampler2D g_normal;
+layout(binding = ASSM_TEX_FACET) uniform sampler2D g_facet;
 layout(r32f, binding = ASSM_IMG_V_BUFFER) uniform image2D v_buffer;
 layout(rgba32f, binding = ASSM_IMG_STATE) uniform image2D state;  // x measure, y cursor, z done, w selected
 layout(rgba32f, binding = ASSM_IMG_DEBUG) uniform readonly image2D selection_debug;  // class, lambda, kernel, computed
@@ -56,10 +57,11 @@ void main() {
   // Stage 0 left the neighbouring level lb in state.y (-1: no blending here).
   if (u_stage == 1 && u_pass == 0 && st.y < 0.0) return;
 #endif
-  Receiver r = receiver_at(imageLoad(sample_at, px).xyz, texelFetch(g_normal, px, 0).xyz);
+  vec3 nw = texelFetch(g_normal, px, 0).xyz;
+  Receiver r = with_facet(receiver_at(imageLoad(sample_at, px).xyz, nw), nw, texelFetch(g_facet, px, 0).xyz);
   int integral = int(light.integral);
 #if ASSM_METHOD == ASSM_METHOD_PCSS
-  finish(px, pcss_visibility(r));
+  finish(px, pcss_visibility(r) * facet_visibility(r, integral));
 #else
   // The selection's classification, again: it is deterministic and cheap.
   vec2 h;
@@ -72,6 +74,14 @@ void main() {
   blend_levels(lambda, light.blend_width, la, lb, wb);
 #endif
   float full = light_measure(r, integral);
+  // The share of the unshadowed measure that `full` is (below 1 where the
+  // facet's plane clips the light: core/soft_visibility.cpp).
+  float whole = r.facet_clips ? light_measure(without_facet(r), integral) : full;
+  if (!(abs(full) > 1e-12)) {  // the light is behind the facet
+    finish(px, 0.0);
+    return;
+  }
+  float share = full / whole;
   float measure = st.x;
   int cursor = u_pass == 0 ? 0 : int(st.y);
 #if ASSM_METHOD == ASSM_METHOD_SSM || ASSM_METHOD == ASSM_METHOD_ADAPTIVE
@@ -87,13 +97,13 @@ void main() {
   if (u_pass == 0) measure = light_centre_occluded(rl, t) ? 0.0 : full;
   bool done = ssm_resume(rl, h, t, integral, measure, cursor, u_budget);
   float v = measure / full;
-  if (done) v = reconcile_centre(v, light_centre_occluded(rl, t));
+  if (done) v = clamp(reconcile_centre(v, light_centre_occluded(rl, t)), 0.0, 1.0) * share;
 #if ASSM_METHOD == ASSM_METHOD_ADAPTIVE
-  if (done && u_stage == 1) v = mix(imageLoad(v_buffer, px).r, clamp(v, 0.0, 1.0), wb);
+  if (done && u_stage == 1) v = mix(imageLoad(v_buffer, px).r, v, wb);
 #endif
 #else
   bool done = gbp06_resume(r, h, integral, measure, cursor, u_budget);
-  float v = 1.0 - measure / full;
+  float v = clamp(1.0 - measure / full, 0.0, 1.0) * share;
 #endif
   if (done) {
     finish(px, clamp(v, 0.0, 1.0));

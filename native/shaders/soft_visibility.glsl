@@ -26,6 +26,41 @@ layout(binding = ASSM_TEX_HSM) uniform sampler2D hsm;         // RG32F (min, max
 #include "light_polygon.glsl"
 #include "round_light.glsl"
 
+// --- the receiver's facet (Receiver::facet in core/soft_visibility.h) -------
+// Light below the plane of the triangle p lies on reaches the triangle's
+// back: where the facet differs from the shading normal (smooth shading)
+// and the light reaches below its plane, polygon_measure clips to it.
+Receiver with_facet(Receiver r, vec3 normal, vec3 facet) {
+  if (int(light.integral) != ASSM_INTEGRAL_WEIGHTED || facet == normal || facet == vec3(0.0)) return r;
+  vec3 f = r.M * normalize(mat3(light.shadow_view) * facet);
+  float h = dot(f, r.pp);
+  bool above = true;
+  if (light_round()) {
+    vec2 ab = light_axes();
+    above = -length(vec2(f.x * ab.x, f.y * ab.y)) - h > 0.0;
+  } else {
+    for (int i = 0; i < light_count(); ++i) above = above && f.x * light_vertex(i).x + f.y * light_vertex(i).y - h > 0.0;
+  }
+  r.fp = f;
+  r.facet_clips = !above;
+  return r;
+}
+
+Receiver without_facet(Receiver r) {
+  r.facet_clips = false;
+  return r;
+}
+
+float light_measure(Receiver r, int integral);
+
+// The visibility of a receiver no sample occludes: the share of the light's
+// irradiance above the facet's plane.
+float facet_visibility(Receiver r, int integral) {
+  if (!r.facet_clips) return 1.0;
+  float all = light_measure(without_facet(r), integral);
+  return abs(all) > 1e-12 ? clamp(light_measure(r, integral) / all, 0.0, 1.0) : 1.0;
+}
+
 // --- the light's measure and one edge's radial integral (section 4.2) -------
 float light_measure(Receiver r, int integral) {
   if (light_round()) return round_light_measure(r, integral);

@@ -109,6 +109,59 @@ TEST(SoftVisibilityTest, SsmMatchesTheExactPenumbraOfAPlanarOccluder) {
   EXPECT_NEAR(bias_sum / penumbra, 0.0, 0.003);  // no systematic over- or underestimation
 }
 
+// A receiver on a facet of a smooth-shaded mesh: light below the facet's
+// plane reaches the facet's back, so it is not visible, while the shading
+// normal's cosine weighs what is. Brute force over the light (a fine grid,
+// occluder tested per ray) against SSM, GBP06 and the unoccluded share, for
+// a square and a disk light, with the facet's plane cutting the light.
+TEST(SoftVisibilityTest, TheLightBehindTheFacetsPlaneIsNotVisible) {
+  for (const bool disk : {false, true}) {
+    Synthetic syn(512, 0.5, 0.0);
+    if (disk) syn.light.round_axes = {0.5, 0.5};
+    const auto brute = [&](const Receiver& r, bool with_facet) {
+      constexpr int kGrid = 500;
+      double seen = 0.0, all = 0.0;
+      const double t = (syn.z_f - syn.z_o) / syn.z_f;  // where a ray crosses the occluder's depth
+      for (int b = 0; b < kGrid; ++b)
+        for (int a = 0; a < kGrid; ++a) {
+          const glm::dvec3 l{-0.5 + (a + 0.5) / kGrid, -0.5 + (b + 0.5) / kGrid, 0.0};
+          if (disk && l.x * l.x + l.y * l.y > 0.25) continue;
+          const glm::dvec3 d = l - r.p;
+          const double w = std::max(glm::dot(r.n, d), 0.0) * d.z / std::pow(glm::dot(d, d), 2.0);
+          all += w;
+          const glm::dvec3 x = r.p + d * t;
+          const bool hit = std::abs(x.x - syn.oc.x) <= syn.s && std::abs(x.y - syn.oc.y) <= syn.s;
+          if (!hit && (!with_facet || glm::dot(r.facet, d) > 0.0)) seen += w;
+        }
+      return seen / all;
+    };
+    int clipped = 0, shadowed = 0;
+    for (int k = 0; k <= 30; ++k) {
+      Receiver r = syn.receiver({-1.2123 + 2.6 * k / 30.0, 0.1});
+      r.n = glm::normalize(glm::dvec3(0.15, 0.0, 1.0));
+      r.facet = glm::normalize(glm::dvec3(1.0, 0.0, 0.1));  // its plane crosses the light at x = p.x - 0.3
+      const double e = brute(r, true), unclipped = brute(r, false);
+      clipped += unclipped - e > 0.05;
+      const SsmResult ssm = ssm_visibility(syn.sm, syn.hsm, syn.light, r, 0.0f, Integral::Weighted);
+      const double gbp = gbp06_visibility(syn.sm, syn.hsm, syn.light, r, Integral::Weighted);
+      if (ssm.cls == PixelClass::Lit) {
+        EXPECT_NEAR(ssm.visibility, e, 3e-3) << "x " << r.p.x << (disk ? " disk" : " square");
+        EXPECT_NEAR(facet_visibility(syn.light, r, Integral::Weighted), e, 3e-3);
+      } else {
+        shadowed += unclipped - e > 0.05;
+        EXPECT_NEAR(ssm.visibility, e, 0.01) << "x " << r.p.x << (disk ? " disk" : " square");
+        EXPECT_NEAR(gbp, e, 0.02) << "x " << r.p.x << (disk ? " disk" : " square");
+      }
+      // Without a facet (the shading normal's own plane) nothing changes.
+      r.facet = glm::dvec3(0.0);
+      EXPECT_NEAR(ssm_visibility(syn.sm, syn.hsm, syn.light, r, 0.0f, Integral::Weighted).visibility, unclipped,
+                  ssm.cls == PixelClass::Lit ? 3e-3 : 0.01);
+    }
+    EXPECT_GE(clipped, 6) << clipped;
+    EXPECT_GE(shadowed, 3) << shadowed;  // receivers both shadowed and clipped
+  }
+}
+
 TEST(SoftVisibilityTest, LightCentreTestFollowsTheContourNotTheNearestSample) {
   // Receivers just inside and outside the hard shadow border from the centre.
   const Synthetic syn(64, 0.05);
