@@ -161,6 +161,55 @@ INSTANTIATE_TEST_SUITE_P(
                       BackendCase{render::Method::Reference, LightType::Area}),
     match_name);
 
+// A coarse sphere with smooth normals under a light above it: in the band
+// where the light grazes it, each receiver sees only the light above its
+// facet's plane (Receiver::facet). Both backends render the same band, and
+// it matches REFERENCE, which tests each light sample against the facet.
+TEST_F(BackendGLTest, ASmoothLowPolySphereIsShadedByItsFacetsOnBothBackends) {
+  Scene s;
+  s.add_instance({.mesh = s.add_mesh(test::square(8.0f, 0.0f))});
+  const glm::vec3 c(0.0f, 0.0f, 0.8f);
+  Mesh sphere = uv_sphere_mesh(c, 0.6f, 8, 4);
+  for (const glm::uvec3& t : sphere.triangles)
+    for (int k = 0; k < 3; ++k) sphere.corner_normals.push_back(glm::normalize(sphere.positions[t[k]] - c));
+  s.add_instance({.mesh = s.add_mesh(std::move(sphere))});
+  // A light low in the sky (20 degrees above the horizon) facing the sphere.
+  Light l = test::area_light(1.5f, 0.0f, 300.0f);
+  const float tilt = glm::radians(70.0f);
+  l.world = glm::rotate(glm::translate(glm::mat4(1.0f), c + 2.5f * glm::vec3(std::sin(tilt), 0.0f, std::cos(tilt))),
+                        tilt, glm::vec3(0, 1, 0));
+  s.add_light(l);
+  render::RenderSettings rs{.method = render::Method::Adaptive, .light_samples = 256, .shadow_map_size = 512};
+  rs.want_normal = true;
+  rs.device = render::Backend::Gpu;
+  const auto g = device.render(s, side_camera(96), rs);
+  rs.device = render::Backend::Cpu;
+  const auto k = device.render(s, side_camera(96), rs);
+  rs.method = render::Method::Reference;
+  const auto ref = device.render(s, side_camera(96), rs);
+  int off = 0, band = 0, facing = 0;
+  double band_error = 0.0;
+  for (size_t i = 0; i < k.visibility.size(); ++i) {
+    off += std::abs(g.visibility[i] - k.visibility[i]) > 1e-4f;
+    const glm::vec3 n(k.normal[3 * i], k.normal[3 * i + 1], k.normal[3 * i + 2]);
+    if (!(n.z < 0.99f) || !(std::abs(n.x) + std::abs(n.y) > 0.0f)) continue;  // the floor
+    if (glm::dot(n, glm::vec3(std::sin(tilt), 0.0f, std::cos(tilt))) > 0.95f) {  // facing the light: nothing clips it
+      ++facing;
+      EXPECT_GT(k.visibility[i], 0.999f) << "pixel " << i;
+    }
+    if (ref.visibility[i] > 0.05f && ref.visibility[i] < 0.95f) {
+      ++band;
+      band_error += std::abs(double(k.visibility[i]) - ref.visibility[i]);
+    }
+  }
+  EXPECT_LE(off, int(k.visibility.size() / 200));
+  EXPECT_GT(facing, 10);
+  ASSERT_GT(band, 20);
+  // REFERENCE's 256 samples and its own map-sampled self-shadowing.
+  EXPECT_LT(band_error / band, 0.05) << band << " band pixels";
+  std::printf("facet band: %d pixels, mean error %.4f\n", band, band_error / band);
+}
+
 TEST_F(BackendGLTest, TheThreadCountDoesNotChangeTheImage) {
   const Scene s = test_scene(LightType::Area);
   render::RenderSettings rs{.method = render::Method::Adaptive, .shadow_map_size = 512};
