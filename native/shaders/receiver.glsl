@@ -17,9 +17,13 @@ struct Receiver {
   vec3 o;
   vec3 pp;       // the receiver in that frame
   vec3 np;
-  // The facet's normal in that frame, and whether its plane clips the light
-  // (Receiver::facet in core/soft_visibility.h; set by with_facet()).
+  // The facet's normal (light space, and in that frame), whether p has one
+  // and whether its plane clips the light (Receiver::facet in
+  // core/soft_visibility.h; set by with_facet()). Only REFERENCE tests
+  // occluders against the facet's plane (reference.comp).
+  vec3 fl;
   vec3 fp;
+  bool has_facet;
   bool facet_clips;
   float kscale;  // kernel growth for a light plane tilted from the map's
   // Section 5.1: the HSM level the contour walk reads (its min depths), and
@@ -59,8 +63,8 @@ Receiver receiver_at(vec3 world, vec3 normal) {
   }
   r.pp = r.M * (r.p - r.o);
   r.np = r.M * r.n;
-  r.fp = vec3(0.0);
-  r.facet_clips = false;
+  r.fl = r.fp = vec3(0.0);
+  r.has_facet = r.facet_clips = false;
   return r;
 }
 

@@ -31,8 +31,11 @@ layout(binding = ASSM_TEX_HSM) uniform sampler2D hsm;         // RG32F (min, max
 // back: where the facet differs from the shading normal (smooth shading)
 // and the light reaches below its plane, polygon_measure clips to it.
 Receiver with_facet(Receiver r, vec3 normal, vec3 facet) {
-  if (int(light.integral) != ASSM_INTEGRAL_WEIGHTED || facet == normal || facet == vec3(0.0)) return r;
-  vec3 f = r.M * normalize(mat3(light.shadow_view) * facet);
+  if (facet == normal || facet == vec3(0.0)) return r;
+  r.fl = normalize(mat3(light.shadow_view) * facet);
+  r.has_facet = true;
+  if (int(light.integral) != ASSM_INTEGRAL_WEIGHTED) return r;
+  vec3 f = r.M * r.fl;
   float h = dot(f, r.pp);
   bool above = true;
   if (light_round()) {
