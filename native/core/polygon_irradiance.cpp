@@ -45,7 +45,7 @@ double polygon_projected_solid_angle(std::span<const glm::dvec3> vertices,
     const glm::dvec3 c = glm::cross(a, b);
     const double len = glm::length(c);
     if (len < 1e-300) continue;
-    const double theta = subtended_angle(len, glm::dot(a, b));
+    const double theta = std::atan2(len, glm::dot(a, b));
     sum += theta * glm::dot(n, c / len);
   }
   return 0.5 * std::abs(sum);

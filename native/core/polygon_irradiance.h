@@ -4,8 +4,6 @@
 // native/shaders/lighting.glsl; this one is the CPU reference for tests and for
 // the CPU visibility reference of later stages.
 #include <glm/vec3.hpp>
-
-#include <cmath>
 #include <span>
 
 namespace assm {
@@ -20,22 +18,6 @@ inline constexpr int kMaxPolygonVertices = 24;
 // half-space n.(x - p) >= 0 first, so parts below the horizon do not count.
 double polygon_projected_solid_angle(std::span<const glm::dvec3> vertices,
                                      const glm::dvec3& p, const glm::dvec3& n);
-
-// The angle between two vectors from |a x b| = s >= 0 and a . b = c:
-// atan2(s, c), in a few multiplications where it is small (Lambert's terms
-// of the short contour edges of section 4.2, the CPU visibility's most
-// frequent call). Below tan = 0.2 the odd series to t^17 is within 2e-14
-// of it relative (the first omitted term, t^19 / 19, bounds the error of
-// an alternating series).
-inline double subtended_angle(double s, double c) {
-  if (c > 0.0 && s <= 0.2 * c) {
-    const double t = s / c, t2 = t * t;
-    double p = 1.0 / 17.0;
-    for (const double k : {15.0, 13.0, 11.0, 9.0, 7.0, 5.0, 3.0}) p = 1.0 / k - t2 * p;
-    return t * (1.0 - t2 * p);
-  }
-  return std::atan2(s, c);
-}
 
 // Clips the polygon (relative to p) to n.x >= 0 (Sutherland-Hodgman, one
 // plane). Returns the number of output vertices written to out.

@@ -82,25 +82,4 @@ TEST(PolygonIrradianceTest, WindingDoesNotMatter) {
                    assm::polygon_projected_solid_angle(cw, {0, 0, 0}, n));
 }
 
-// The series of subtended_angle against atan2 on both sides of its switch,
-// from tiny angles to the whole range.
-TEST(PolygonIrradianceTest, SubtendedAngleIsAtan2) {
-  double worst = 0.0;
-  for (int k = -400; k <= 400; ++k) {
-    const double angle = std::ldexp(1.0, -30) + (std::numbers::pi - 1e-9) * (k + 400) / 800.0;
-    for (const double scale : {1e-6, 1.0, 1e4}) {
-      const double s = scale * std::sin(angle), c = scale * std::cos(angle);
-      const double want = std::atan2(s, c);
-      worst = std::max(worst, std::abs(assm::subtended_angle(s, c) - want) / want);
-    }
-  }
-  for (double t = 1e-12; t < 0.25; t *= 1.01) {  // dense around tan = 0.2
-    const double want = std::atan2(t, 1.0);
-    worst = std::max(worst, std::abs(assm::subtended_angle(t, 1.0) - want) / want);
-  }
-  EXPECT_LT(worst, 2e-14);
-  EXPECT_EQ(assm::subtended_angle(0.0, 1.0), 0.0);
-  EXPECT_EQ(assm::subtended_angle(0.0, -1.0), std::atan2(0.0, -1.0));
-}
-
 }  // namespace
