@@ -19,12 +19,13 @@ void HardVisibilityPass::clear(int w, int h) {
 }
 
 void HardVisibilityPass::execute(const gl::Texture2D& position, const gl::Texture2D& normal,
-                                 const gl::Texture2D& shadow_map) {
+                                 const gl::Texture2D& facet, const gl::Texture2D& shadow_map) {
   const int w = position.width(), h = position.height();
   if (!v_buffer_ || v_buffer_.width() != w || v_buffer_.height() != h) clear(w, h);
   glUseProgram(program_.id());
   glBindTextureUnit(ASSM_TEX_POSITION, position.id());
   glBindTextureUnit(ASSM_TEX_NORMAL, normal.id());
+  glBindTextureUnit(ASSM_TEX_FACET, facet.id());
   glBindTextureUnit(ASSM_TEX_SHADOW_MAP, shadow_map.id());
   glBindImageTexture(ASSM_IMG_V_BUFFER, v_buffer_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
   dispatch_pixels(w, h);

@@ -1,6 +1,6 @@
 #pragma once
 // Hard-shadow visibility pass (method HARD): one shadow-map test per pixel.
-//   inputs:  G-buffer position and normal, shadow map, LightParams (UBO)
+//   inputs:  G-buffer position, normal and facet, shadow map, LightParams (UBO)
 //   outputs: v-buffer (R32F visibility factor in {0, 1} per pixel)
 #include "gl/handles.h"
 
@@ -12,7 +12,7 @@ class HardVisibilityPass {
   // Before a light's first map: visibility 1 everywhere.
   void clear(int width, int height);
   // Writes the pixels this map owns (every one, or a cube face's).
-  void execute(const gl::Texture2D& position, const gl::Texture2D& normal,
+  void execute(const gl::Texture2D& position, const gl::Texture2D& normal, const gl::Texture2D& facet,
                const gl::Texture2D& shadow_map);
   const gl::Texture2D& v_buffer() const { return v_buffer_; }
 

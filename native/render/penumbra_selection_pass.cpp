@@ -85,9 +85,9 @@ std::vector<uint32_t> PenumbraList::dense_blocks() const {
 PenumbraSelectionPass::PenumbraSelectionPass() : dispatch_(gl::make_compute_program("penumbra_dispatch.comp")) {}
 
 void PenumbraSelectionPass::execute(int method, const gl::Texture2D& position, const gl::Texture2D& normal,
-               const gl::Texture2D& facet,
-                                    const gl::Texture2D& shadow_map, const gl::Texture2D& hsm,
-                                    const gl::Texture2D& discontinuity, VisibilityBuffers& b, PenumbraList& list) {
+                                    const gl::Texture2D& facet, const gl::Texture2D& shadow_map,
+                                    const gl::Texture2D& hsm, const gl::Texture2D& discontinuity,
+                                    VisibilityBuffers& b, PenumbraList& list) {
   const gl::Program& program_object = programs_.get(method);
   const int w = position.width(), h = position.height();
   b.ensure(w, h);

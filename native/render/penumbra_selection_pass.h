@@ -64,8 +64,7 @@ class PenumbraSelectionPass {
  public:
   PenumbraSelectionPass();
   // `method` is ASSM_METHOD_SSM, _GBP06, _PCSS or _ADAPTIVE.
-  void execute(int method, const gl::Texture2D& position, const gl::Texture2D& normal,
-               const gl::Texture2D& facet,
+  void execute(int method, const gl::Texture2D& position, const gl::Texture2D& normal, const gl::Texture2D& facet,
                const gl::Texture2D& shadow_map, const gl::Texture2D& hsm, const gl::Texture2D& discontinuity,
                VisibilityBuffers& buffers, PenumbraList& list);
 

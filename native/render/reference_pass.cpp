@@ -45,8 +45,7 @@ ReferencePass::ReferencePass()
 
 void ReferencePass::execute(const Scene& scene, const GpuScene& gpu, const Light& light, const Bounds& bounds,
                             const gl::Texture2D& position, const gl::Texture2D& normal, const gl::Texture2D& facet,
-                            GLuint light_ubo,
-                            const ReferenceSettings& s, const FrameToken& token) {
+                            GLuint light_ubo, const ReferenceSettings& s, const FrameToken& token) {
   const int w = position.width(), h = position.height();
   if (!accum_ || accum_.width() != w || accum_.height() != h) {
     accum_ = gl::Texture2D(GL_RG32F, w, h);

@@ -31,8 +31,7 @@ class ReferencePass {
   ReferencePass();
   void execute(const Scene& scene, const GpuScene& gpu, const Light& light, const Bounds& bounds,
                const gl::Texture2D& position, const gl::Texture2D& normal, const gl::Texture2D& facet,
-               GLuint light_ubo,
-               const ReferenceSettings& settings, const FrameToken& token = FrameToken());
+               GLuint light_ubo, const ReferenceSettings& settings, const FrameToken& token = FrameToken());
   const gl::Texture2D& v_buffer() const { return v_buffer_; }
 
  private:

@@ -11,7 +11,8 @@ gpu::LightParams Renderer::unshadowed_gpu(Frame& f, const Part& part) {
   const gpu::LightParams lp = part_params(f, part, ShadowFrustum{});
   TimedStage t(timers_, "visibility");
   hard_visibility_.clear(f.w, f.h);
-  hard_visibility_.execute(gbuffer_.position(), gbuffer_.normal(), no_shadow_map_);  // no map: 1 everywhere
+  // No map: 1 everywhere.
+  hard_visibility_.execute(gbuffer_.position(), gbuffer_.normal(), gbuffer_.facet(), no_shadow_map_);
   v_gl_ = &hard_visibility_.v_buffer();
   return lp;
 }
@@ -22,7 +23,7 @@ gpu::LightParams Renderer::hard_gpu(Frame& f, const Part& part) {
   const gpu::LightParams lp =
       for_each_map(f, part, f.s.shadow_map_size, [&](const gpu::LightParams&, const gl::Texture2D& map, size_t) {
         TimedStage t(timers_, "visibility");
-        hard_visibility_.execute(gbuffer_.position(), gbuffer_.normal(), map);
+        hard_visibility_.execute(gbuffer_.position(), gbuffer_.normal(), gbuffer_.facet(), map);
       });
   v_gl_ = &hard_visibility_.v_buffer();
   return lp;
@@ -44,8 +45,8 @@ gpu::LightParams Renderer::soft_gpu(Frame& f, const Part& part) {
     }
     {
       TimedStage t(timers_, "selection");
-      selection_.execute(method, gbuffer_.position(), gbuffer_.normal(), gbuffer_.facet(), map, hsm_.hsm(), *f.discontinuity,
-                         soft_buffers_, penumbra_list_);
+      selection_.execute(method, gbuffer_.position(), gbuffer_.normal(), gbuffer_.facet(), map, hsm_.hsm(),
+                         *f.discontinuity, soft_buffers_, penumbra_list_);
     }
     const PenumbraCounts counts = penumbra_list_.counts();
     r.counters["packed_pixels"] += counts.packed_pixels;
@@ -55,8 +56,8 @@ gpu::LightParams Renderer::soft_gpu(Frame& f, const Part& part) {
     f.token.check();
     {
       TimedStage t(timers_, "visibility");
-      soft_visibility_.execute(method, gbuffer_.position(), gbuffer_.normal(), gbuffer_.facet(), map, hsm_.hsm(), penumbra_list_,
-                               soft_buffers_, f.token);
+      soft_visibility_.execute(method, gbuffer_.position(), gbuffer_.normal(), gbuffer_.facet(), map, hsm_.hsm(),
+                               penumbra_list_, soft_buffers_, f.token);
     }
     r.counters["visibility_dispatches"] += soft_visibility_.passes();
     if (f.s.want_penumbra_list && r.packed_pixels.empty() && r.dense_blocks.empty()) {
@@ -92,7 +93,7 @@ gpu::LightParams Renderer::reference(Frame& f, const Part& part) {
   {
     TimedStage t(timers_, "visibility");
     reference_->execute(f.scene, gpu_scene_, part.light, f.bounds, gbuffer_.position(), gbuffer_.normal(),
-                        gbuffer_.facet(),                        light_ubo_.id(),
+                        gbuffer_.facet(), light_ubo_.id(),
                         {s.light_samples, s.shadow_map_size, s.bias_scale, int(s.integral), s.fit_to_view}, f.token);
     if (f.cpu) read_texture(reference_->v_buffer(), GL_RED, 1, v_cpu_.v);
   }

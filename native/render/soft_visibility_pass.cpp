@@ -8,8 +8,7 @@
 namespace assm::render {
 
 void SoftVisibilityPass::execute(int method, const gl::Texture2D& position, const gl::Texture2D& normal,
-               const gl::Texture2D& facet,
-                                 const gl::Texture2D& shadow_map, const gl::Texture2D& hsm,
+                                 const gl::Texture2D& facet, const gl::Texture2D& shadow_map, const gl::Texture2D& hsm,
                                  const PenumbraList& list, VisibilityBuffers& b, const FrameToken& token) {
   const gl::Program& program_object = programs_.get(method);
   if (!unfinished_) {

@@ -16,8 +16,7 @@ namespace assm::render {
 class SoftVisibilityPass {
  public:
   // `method` is ASSM_METHOD_SSM, _GBP06, _PCSS or _ADAPTIVE.
-  void execute(int method, const gl::Texture2D& position, const gl::Texture2D& normal,
-               const gl::Texture2D& facet,
+  void execute(int method, const gl::Texture2D& position, const gl::Texture2D& normal, const gl::Texture2D& facet,
                const gl::Texture2D& shadow_map, const gl::Texture2D& hsm, const PenumbraList& list,
                VisibilityBuffers& buffers, const FrameToken& token = FrameToken());
   // Dispatches the last execute() needed (see soft_visibility.comp).

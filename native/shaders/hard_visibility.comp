@@ -1,12 +1,13 @@
 // Hard shadows: one shadow-map test from the light centre (paper section 3,
 // before any soft-shadow computation) with a slope-scaled bias and a
-// normal offset.
+// normal offset; none where the centre is behind the receiver's facet.
 #include "common.glsl"
 #include "lighting.glsl"
 
 layout(local_size_x = ASSM_COMPUTE_GROUP, local_size_y = ASSM_COMPUTE_GROUP) in;
 layout(binding = ASSM_TEX_POSITION) uniform sampler2D g_position;
 layout(binding = ASSM_TEX_NORMAL) uniform sampler2D g_normal;
+layout(binding = ASSM_TEX_FACET) uniform sampler2D g_facet;
 layout(binding = ASSM_TEX_SHADOW_MAP) uniform sampler2D shadow_map;
 layout(r32f, binding = ASSM_IMG_V_BUFFER) uniform writeonly image2D v_buffer;
 
@@ -31,8 +32,11 @@ void main() {
     vec4 clip = light.shadow_view_proj * vec4(q, 1.0);
     vec3 ndc = clip.xyz / clip.w;
     float z_p = -(light.shadow_view * vec4(q, 1.0)).z;
+    vec3 f = texelFetch(g_facet, px, 0).xyz;
     if (!map_covers(pos.xyz)) {
       v = uncovered_visibility(pos.xyz, n);
+    } else if (f != n && f != vec3(0.0) && !(dot(f, to_light) > 0.0)) {
+      v = 0.0;  // the light centre is behind the facet's plane (Receiver::facet)
     } else if (clip.w > 0.0) {  // the offset point may leave the map by a texel: clamped
       vec2 uv = ndc.xy * 0.5 + 0.5;
       ivec2 size = textureSize(shadow_map, 0);

@@ -204,6 +204,15 @@ TEST_F(BackendGLTest, ASmoothLowPolySphereIsShadedByItsFacetsOnBothBackends) {
   }
   EXPECT_LE(off, int(k.visibility.size() / 200));
   EXPECT_GT(facing, 10);
+  // HARD's test of the light centre against the facet, on both backends.
+  rs.method = render::Method::Hard;
+  rs.device = render::Backend::Gpu;
+  const auto hard_gpu = device.render(s, side_camera(96), rs);
+  rs.device = render::Backend::Cpu;
+  const auto hard_cpu = device.render(s, side_camera(96), rs);
+  int hard_off = 0;
+  for (size_t i = 0; i < hard_cpu.visibility.size(); ++i) hard_off += hard_gpu.visibility[i] != hard_cpu.visibility[i];
+  EXPECT_LE(hard_off, int(k.visibility.size() / 200));
   ASSERT_GT(band, 20);
   // REFERENCE's 256 samples and its own map-sampled self-shadowing.
   EXPECT_LT(band_error / band, 0.05) << band << " band pixels";
