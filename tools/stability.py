@@ -212,7 +212,11 @@ this page by its `--markdown` (or `--from-json` with a run's metrics.json).
   each static receiver is compared with itself.
 - The orbit reprojects each receiver through the Depth pass and bilinear
   interpolation, whose own error (largest at hard shadow edges: see HARD)
-  is part of every row.
+  is part of every row. Nor can it follow detail smaller than a pixel:
+  where light grazes a smooth low-poly surface (the posts of `default`),
+  each facet has its own share of the light, so visibility steps from facet
+  to facet, and every engine that renders those steps, Cycles too, changes
+  there under the orbit.
 - Cycles renders each frame with a new seed, so Cycles-1024's row is its
   noise floor; EEVEE is deterministic from frame to frame.
 - ADAPTIVE_ALL is ADAPTIVE computing every penumbra pixel (section 5.2

@@ -14,19 +14,28 @@
 #include <algorithm>
 #include <bit>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 
 namespace assm::render {
 namespace {
 
-// Frame memory the renderer allocates per camera pixel (G-buffer, v-buffer,
-// accumulators), used to refuse absurd sizes before the driver does.
-constexpr double kBytesPerPixel = 16 + 8 + 8 + 4 + 4 + 16 + 8;
-// Frame buffers of at most 2 GiB: 2^25 pixels, which 8K UHD (7680x4320)
-// fits; a larger frame would take minutes on a software rasteriser and
-// tens of GiB of process memory with its read-backs.
-constexpr double kMaxFrameBytes = 2.0 * (1ull << 30);
+// Frame memory the renderer allocates per camera pixel (G-buffer with its
+// facet normals, v-buffer, accumulators), used to refuse absurd sizes before
+// the driver does.
+constexpr double kBytesPerPixel = 16 + 8 + 8 + 8 + 4 + 4 + 16 + 8;
+// Frame buffers for at most 2^25 pixels, which 8K UHD (7680x4320) fits; a
+// larger frame would take minutes on a software rasteriser and tens of GiB
+// of process memory with its read-backs.
+constexpr double kMaxFrameBytes = double(1u << 25) * kBytesPerPixel;
+
+std::string gib(double bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f GiB", bytes / double(1u << 30));
+  return text;
+}
 
 }  // namespace
 
@@ -69,9 +78,8 @@ void Renderer::check_limits(const Camera& camera, const RenderSettings& s) const
                                 std::to_string(limit) + " pixels per side");
   if (double(camera.width) * double(camera.height) * kBytesPerPixel > kMaxFrameBytes)
     throw std::invalid_argument("resolution " + std::to_string(camera.width) + "x" +
-                                std::to_string(camera.height) + " needs more than " +
-                                std::to_string(int(kMaxFrameBytes / (1 << 30))) +
-                                " GiB of frame buffers");
+                                std::to_string(camera.height) + " needs more than " + gib(kMaxFrameBytes) +
+                                " of frame buffers");
   validate(s);
   if (s.shadow_map_size > max_texture_size_)
     throw std::invalid_argument("shadow_map_size must be at most this GL's " + std::to_string(max_texture_size_) +
