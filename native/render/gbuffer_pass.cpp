@@ -8,6 +8,7 @@ GBufferPass::GBufferPass() : program_(gl::make_graphics_program("gbuffer.vert", 
   u_model_ = glGetUniformLocation(program_.id(), "u_model");
   u_normal_matrix_ = glGetUniformLocation(program_.id(), "u_normal_matrix");
   u_mirrored_ = glGetUniformLocation(program_.id(), "u_mirrored");
+  u_cast_shadow_ = glGetUniformLocation(program_.id(), "u_cast_shadow");
   u_material_count_ = glGetUniformLocation(program_.id(), "u_material_count");
 }
 
@@ -43,7 +44,7 @@ void GBufferPass::execute(const Scene& scene, const GpuScene& gpu, int width, in
   glProgramUniform1ui(program_.id(), u_material_count_, gpu.material_count());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ASSM_SSBO_MATERIALS, gpu.materials().id());
   draw_instances(scene, gpu, program_.id(), [](const Instance& i) { return i.camera_visible; },
-                 u_model_, u_normal_matrix_, u_mirrored_);
+                 u_model_, u_normal_matrix_, u_mirrored_, u_cast_shadow_);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 

@@ -3,9 +3,9 @@
 //   inputs:  scene instances visible to the camera, FrameParams (bound UBO)
 //   outputs: position (RGBA32F: world xyz, coverage), normal (RGBA16F: world
 //            shading normal, facing the eye), facet (RGBA16F: the world
-//            normal of the triangle's plane on the same side, the shading
-//            normal itself where the two agree), albedo (RGBA16F), depth
-//            (DEPTH32F)
+//            normal of the triangle's plane on the same side; the shading
+//            normal itself where the two agree or the instance casts no
+//            shadow), albedo (RGBA16F), depth (DEPTH32F)
 #include "core/scene.h"
 #include "gl/handles.h"
 #include "render/gpu_scene.h"
@@ -24,7 +24,7 @@ class GBufferPass {
  private:
   void resize(int width, int height);
   gl::Program program_;
-  GLint u_model_, u_normal_matrix_, u_mirrored_, u_material_count_;
+  GLint u_model_, u_normal_matrix_, u_mirrored_, u_cast_shadow_, u_material_count_;
   gl::Framebuffer fbo_;
   gl::Texture2D position_, normal_, facet_, albedo_, depth_;
 };

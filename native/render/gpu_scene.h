@@ -42,10 +42,12 @@ class GpuScene {
 };
 
 // Draws every instance that passes `filter`, with `model_uniform` (and, when
-// valid, `normal_uniform` / `mirrored_uniform`) set per instance.
+// valid, `normal_uniform` / `mirrored_uniform` / `cast_shadow_uniform`) set
+// per instance.
 template <class Filter>
 void draw_instances(const Scene& scene, const GpuScene& gpu, GLuint program, Filter filter,
-                    GLint model_uniform, GLint normal_uniform, GLint mirrored_uniform);
+                    GLint model_uniform, GLint normal_uniform, GLint mirrored_uniform,
+                    GLint cast_shadow_uniform = -1);
 
 }  // namespace assm::render
 

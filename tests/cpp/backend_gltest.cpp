@@ -166,19 +166,23 @@ INSTANTIATE_TEST_SUITE_P(
 // facet's plane (Receiver::facet). Both backends render the same band, and
 // it matches REFERENCE, which tests each light sample against the facet.
 TEST_F(BackendGLTest, ASmoothLowPolySphereIsShadedByItsFacetsOnBothBackends) {
-  Scene s;
-  s.add_instance({.mesh = s.add_mesh(test::square(8.0f, 0.0f))});
   const glm::vec3 c(0.0f, 0.0f, 0.8f);
-  Mesh sphere = uv_sphere_mesh(c, 0.6f, 8, 4);
-  for (const glm::uvec3& t : sphere.triangles)
-    for (int k = 0; k < 3; ++k) sphere.corner_normals.push_back(glm::normalize(sphere.positions[t[k]] - c));
-  s.add_instance({.mesh = s.add_mesh(std::move(sphere))});
-  // A light low in the sky (20 degrees above the horizon) facing the sphere.
-  Light l = test::area_light(1.5f, 0.0f, 300.0f);
   const float tilt = glm::radians(70.0f);
-  l.world = glm::rotate(glm::translate(glm::mat4(1.0f), c + 2.5f * glm::vec3(std::sin(tilt), 0.0f, std::cos(tilt))),
-                        tilt, glm::vec3(0, 1, 0));
-  s.add_light(l);
+  const auto scene = [&](bool sphere_casts_shadow) {
+    Scene s;
+    s.add_instance({.mesh = s.add_mesh(test::square(8.0f, 0.0f))});
+    Mesh sphere = uv_sphere_mesh(c, 0.6f, 8, 4);
+    for (const glm::uvec3& t : sphere.triangles)
+      for (int k = 0; k < 3; ++k) sphere.corner_normals.push_back(glm::normalize(sphere.positions[t[k]] - c));
+    s.add_instance({.mesh = s.add_mesh(std::move(sphere)), .cast_shadow = sphere_casts_shadow});
+    // A light low in the sky (20 degrees above the horizon) facing the sphere.
+    Light l = test::area_light(1.5f, 0.0f, 300.0f);
+    l.world = glm::rotate(glm::translate(glm::mat4(1.0f), c + 2.5f * glm::vec3(std::sin(tilt), 0.0f, std::cos(tilt))),
+                          tilt, glm::vec3(0, 1, 0));
+    s.add_light(l);
+    return s;
+  };
+  const Scene s = scene(true);
   render::RenderSettings rs{.method = render::Method::Adaptive, .light_samples = 256, .shadow_map_size = 512};
   rs.want_normal = true;
   rs.device = render::Backend::Gpu;
@@ -213,6 +217,19 @@ TEST_F(BackendGLTest, ASmoothLowPolySphereIsShadedByItsFacetsOnBothBackends) {
   int hard_off = 0;
   for (size_t i = 0; i < hard_cpu.visibility.size(); ++i) hard_off += hard_gpu.visibility[i] != hard_cpu.visibility[i];
   EXPECT_LE(hard_off, int(k.visibility.size() / 200));
+  // A sphere that casts no shadow does not shadow itself, facets included.
+  const Scene unshadowing = scene(false);
+  for (const render::Backend b : {render::Backend::Gpu, render::Backend::Cpu}) {
+    rs.method = render::Method::Adaptive;
+    rs.device = b;
+    const auto u = device.render(unshadowing, side_camera(96), rs);
+    float darkest = 1.0f;
+    for (size_t i = 0; i < u.visibility.size(); ++i) {
+      const bool sphere = k.normal[3 * i + 2] < 0.99f && std::abs(k.normal[3 * i]) + std::abs(k.normal[3 * i + 1]) > 0.0f;
+      if (sphere && ref.visibility[i] > 0.05f && ref.visibility[i] < 0.95f) darkest = std::min(darkest, u.visibility[i]);
+    }
+    EXPECT_GT(darkest, 0.999f) << render::to_string(b);
+  }
   ASSERT_GT(band, 20);
   // REFERENCE's 256 samples and its own map-sampled self-shadowing.
   EXPECT_LT(band_error / band, 0.05) << band << " band pixels";
