@@ -23,9 +23,7 @@ double gbp06_visibility(const ShadowMapData& sm, const LightShape& light, const 
   if (k.cls != PixelClass::Penumbra) return k.visibility;
   const LightPlaneMeasure measure = make_measure(r, integral, light);
   const double full = light_measure(light, measure);
-  LightPlaneMeasure unshadowed = measure;  // as contour_visibility: the share of the unshadowed measure
-  unshadowed.facet = glm::dvec3(0.0);
-  const double whole = measure.facet == glm::dvec3(0.0) ? full : light_measure(light, unshadowed);
+  const double whole = unshadowed_measure(light, measure, full);
   if (!(std::abs(whole) > 1e-12)) return 1.0;
   if (!(std::abs(full) > 1e-12)) return 0.0;  // the light is behind the facet
   const glm::dvec2 c = sm.image_coordinates(r.p);

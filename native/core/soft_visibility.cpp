@@ -279,9 +279,7 @@ SsmResult classify(const ShadowMapData& sm, const Hsm& hsm, const LightShape& li
 double facet_visibility(const LightShape& light, const Receiver& r, Integral integral) {
   const LightPlaneMeasure m = make_measure(r, integral, light);
   if (m.facet == glm::dvec3(0.0)) return 1.0;
-  LightPlaneMeasure whole = m;
-  whole.facet = glm::dvec3(0.0);
-  const double above = light_measure(light, m), all = light_measure(light, whole);
+  const double above = light_measure(light, m), all = unshadowed_measure(light, m, above);
   return std::abs(all) > 1e-12 ? std::clamp(above / all, 0.0, 1.0) : 1.0;
 }
 
@@ -305,11 +303,7 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   const ChainIntegral chain(light.round() ? std::span<const glm::dvec2>() : std::span(light.polygon), measure);
   const RoundChain round_chain(light.round() ? light.round_axes : glm::dvec2(0.0), measure);
   const double full = chain.usable() ? chain.light_measure() : light_measure(light, measure);
-  // The unshadowed irradiance's measure, which the visible part's is a share
-  // of: without the facet's plane (the part below it is dark, not absent).
-  LightPlaneMeasure unshadowed = measure;
-  unshadowed.facet = glm::dvec3(0.0);
-  const double whole = measure.facet == glm::dvec3(0.0) ? full : light_measure(light, unshadowed);
+  const double whole = unshadowed_measure(light, measure, full);
   if (!(std::abs(whole) > 1e-12)) return 1.0;  // the light is below the horizon: nothing to shadow
   if (!(std::abs(full) > 1e-12)) return 0.0;   // the light is behind the facet
   const glm::dvec2 c = sm.image_coordinates(r.p);

@@ -12,9 +12,11 @@
 #include "core/radial_integration.h"
 #include "shaders/gpu_types.h"
 
+#include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -66,6 +68,16 @@ struct LightShape {
   glm::dvec2 round_axes{0.0};       // round lights: the ellipse's semi-axes (exact); 0: the polygon
   bool round() const { return round_axes.x > 0.0; }
 };
+
+// Whether the whole light is above the plane through q with normal n, both
+// in the light plane's frame (Receiver::to_plane): a receiver's horizon or
+// its facet's plane.
+inline bool light_above(const LightShape& light, const glm::dvec3& q, const glm::dvec3& n) {
+  if (light.round()) return -std::hypot(n.x * light.round_axes.x, n.y * light.round_axes.y) - glm::dot(n, q) > 0.0;
+  for (const glm::dvec2& v : light.polygon)
+    if (!(n.x * v.x + n.y * v.y - glm::dot(n, q) > 0.0)) return false;
+  return true;
+}
 
 struct Receiver {
   glm::dvec3 p;       // light space

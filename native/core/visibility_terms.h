@@ -4,9 +4,6 @@
 // (baselines.cpp); not part of the core's interface.
 #include "core/soft_visibility.h"
 
-#include <glm/geometric.hpp>
-
-#include <cmath>
 #include <limits>
 
 namespace assm::detail {
@@ -14,15 +11,6 @@ namespace assm::detail {
 inline constexpr float kInf = std::numeric_limits<float>::infinity();
 
 inline double cross(const glm::dvec2& u, const glm::dvec2& v) { return u.x * v.y - u.y * v.x; }
-
-// Whether the whole light is above the plane through q with normal n (both
-// in the light plane's frame).
-inline bool light_above(const LightShape& light, const glm::dvec3& q, const glm::dvec3& n) {
-  if (light.round()) return -std::hypot(n.x * light.round_axes.x, n.y * light.round_axes.y) - glm::dot(n, q) > 0.0;
-  for (const glm::dvec2& v : light.polygon)
-    if (!(n.x * v.x + n.y * v.y - glm::dot(n, q) > 0.0)) return false;
-  return true;
-}
 
 // r's measure of `light`'s visible part: with r's facet plane where the
 // light reaches below it (elsewhere clipping to it changes nothing, and the
@@ -38,6 +26,15 @@ inline LightPlaneMeasure make_measure(const Receiver& r, Integral integral, cons
 
 inline double light_measure(const LightShape& light, const LightPlaneMeasure& m) {
   return light.round() ? round_light_measure(light.round_axes, m) : m(light.polygon);
+}
+
+// The unshadowed measure that `visible`, m's measure of the whole light, is
+// a share of: without the facet's plane (the part below it is dark, not
+// absent).
+inline double unshadowed_measure(const LightShape& light, LightPlaneMeasure m, double visible) {
+  if (m.facet == glm::dvec3(0.0)) return visible;
+  m.facet = glm::dvec3(0.0);
+  return light_measure(light, m);
 }
 
 inline double edge_measure(const glm::dvec2& a, const glm::dvec2& b, const LightShape& light, const LightPlaneMeasure& m) {

@@ -117,13 +117,7 @@ class SoftPixel {
   // measure is positive without computing it (most pixels; the area
   // measure is always the light's area).
   bool light_above_horizon(const Receiver& r) const {
-    if (params_.integral == Integral::Area) return true;
-    const glm::dvec3 q = r.to_plane(r.p), n = r.plane_rot * r.n;
-    if (shape_.round())
-      return -std::hypot(n.x * shape_.round_axes.x, n.y * shape_.round_axes.y) - glm::dot(n, q) > 0.0;
-    for (const glm::dvec2& v : shape_.polygon)
-      if (!(n.x * v.x + n.y * v.y - glm::dot(n, q) > 0.0)) return false;
-    return true;
+    return params_.integral == Integral::Area || light_above(shape_, r.to_plane(r.p), r.plane_rot * r.n);
   }
 
   double light_measure(const Receiver& r) const {
