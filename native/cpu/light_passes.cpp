@@ -186,7 +186,7 @@ void hard_visibility(const GBuffer& g, const gpu::LightParams& light, const Shad
       const glm::vec4 clip = light.shadow_view_proj * glm::vec4(q, 1.0f);
       const glm::vec3 ndc = glm::vec3(clip) / clip.w;
       const float z_p = -(light.shadow_view * glm::vec4(q, 1.0f)).z;
-      const glm::vec3 f = g.facet.empty() ? n : glm::vec3(g.facet[i]);
+      const glm::vec3 f(g.facet[i]);
       if (!render::map_covers(light, pos)) {
         vis = render::uncovered_visibility(light, pos, n);
       } else if (f != n && !(glm::dot(f, to_light) > 0.0f)) {

@@ -188,8 +188,7 @@ SoftCounts soft_visibility(const GBuffer& g, const SoftInputs& in, VBuffer& out,
             const size_t i = size_t(y) * size_t(g.width) + size_t(x);
             const glm::vec4 pos = g.position[i];
             if (pos.w > 0.0f && !render::map_owns(*in.light, glm::vec3(pos))) continue;  // another face's
-            const glm::vec3 facet = g.facet.empty() ? glm::vec3(0.0f) : glm::vec3(g.facet[i]);
-            const Pixel p = pixel.run(x, y, pos, glm::vec3(g.normal[i]), facet);
+            const Pixel p = pixel.run(x, y, pos, glm::vec3(g.normal[i]), glm::vec3(g.facet[i]));
             if (!p.gap) out.v[i] = p.v;
             out.weight[i] = p.weight;
             out.lattice[i] = int16_t(p.lattice);
