@@ -41,7 +41,8 @@ set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python whose ABI the modu
 find_package(Python 3.11 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
 find_package(pybind11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
-find_package(TBB CONFIG REQUIRED)  # oneTBB, the scheduler Blender and Cycles use
+find_package(TBB CONFIG REQUIRED)
+find_package(hwy CONFIG REQUIRED)  # Highway: the contour walk's row test in SIMD  # oneTBB, the scheduler Blender and Cycles use
 
 set(ASSM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(ASSM_WERROR)
@@ -74,6 +75,7 @@ add_library(assm_core STATIC
   native/core/radial_integration.cpp
   native/core/chain_integral.cpp
   native/core/soft_visibility.cpp
+  native/core/occlusion_row.cpp
   native/core/adaptive_visibility.cpp
   native/core/baselines.cpp
   native/core/screen_selection.cpp
@@ -82,7 +84,9 @@ add_library(assm_core STATIC
   native/core/lighting.cpp
   native/render/light_params.cpp)
 target_include_directories(assm_core PUBLIC ${CMAKE_SOURCE_DIR}/native)
-target_link_libraries(assm_core PUBLIC glm::glm)
+target_link_libraries(assm_core PUBLIC glm::glm PRIVATE hwy::hwy)
+# The same single-precision operations on every SIMD target (occlusion_row.h).
+set_source_files_properties(native/core/occlusion_row.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_compile_options(assm_core PRIVATE ${ASSM_WARNINGS})
 
 # Test and benchmark scenes (meshes built in code): not part of the module.
@@ -165,8 +169,10 @@ if(ASSM_BUILD_TESTS)
     tests/cpp/radial_integration_test.cpp
     tests/cpp/chain_integral_test.cpp
     tests/cpp/soft_visibility_test.cpp
+    tests/cpp/occlusion_row_test.cpp
     tests/cpp/screen_selection_test.cpp)
-  target_link_libraries(assm_core_tests PRIVATE assm_core assm_primitives GTest::gtest_main)
+  target_link_libraries(assm_core_tests PRIVATE assm_core assm_primitives hwy::hwy GTest::gtest_main)
+  set_source_files_properties(tests/cpp/occlusion_row_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
   target_compile_options(assm_core_tests PRIVATE ${ASSM_WARNINGS})
   gtest_discover_tests(assm_core_tests)
 

@@ -12,7 +12,7 @@ packages=(
   libglm-dev libopenimageio-dev openimageio-tools python3-openimageio
   pybind11-dev python3-pybind11 python3-dev
   libepoxy-dev libegl-dev libgl1-mesa-dri libegl-mesa0
-  libgtest-dev libtbb-dev
+  libgtest-dev libtbb-dev libhwy-dev
   python3-numpy python3-pytest python3-matplotlib python3-skimage
   xvfb xauth xdotool
 )

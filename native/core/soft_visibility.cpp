@@ -2,6 +2,7 @@
 
 #include "core/chain_integral.h"
 #include "core/contour.h"
+#include "core/occlusion_row.h"
 #include "core/visibility_terms.h"
 
 #include <glm/geometric.hpp>
@@ -32,30 +33,6 @@ glm::vec2 level_bounds(const Hsm& hsm, int l, const KernelBox& k) {
   return b;
 }
 
-// One row of OcclusionTest in float over 64 samples z (a fixed count, so no
-// scalar tail): bit[k] is the test for the sample at x_lo + k texels,
-// unsure[k] whether float's rounding could have decided it
-// (OcclusionTest::row_bits tests those again in double). Cloned for AVX2
-// where the CPU has it: the same IEEE operations (no FMA), so the same bits
-// on every machine.
-struct RowTerms {
-  float kx, a, nz, plane, texel, x_lo, z_limit;
-  bool ortho;
-};
-inline constexpr int kRowSamples = 64;
-[[gnu::target_clones("avx2", "default")]] void row_test(const RowTerms& t, const float* z, std::uint8_t* bit,
-                                                         std::uint8_t* unsure) {
-  const float kx = t.kx, a = t.a, nz = t.nz, plane = t.plane, texel = t.texel, x_lo = t.x_lo, zl = t.z_limit;
-  const float ortho = t.ortho ? 1.0f : 0.0f;
-  for (int k = 0; k < kRowSamples; ++k) {
-    const float x = x_lo + float(k) * texel, s = ortho + (1.0f - ortho) * z[k];
-    const float u = (kx * x + a) * s, w = nz * z[k], v = u - w - plane;
-    const bool closer = z[k] < zl;
-    bit[k] = std::uint8_t(closer & (v > 0.0f));
-    unsure[k] = std::uint8_t(closer & (std::fabs(v) <= 1e-4f * (std::fabs(u) + std::fabs(w) + std::fabs(plane))));
-  }
-}
-
 // Receiver::occluded_by for one receiver and map with the receiver's terms
 // hoisted out of the kernel walk (the CPU backend's hot loop): the sample of
 // depth z at texel (i, j), s = (x tan z', y tan z', -z) with z' = z (1 for
@@ -80,9 +57,9 @@ class OcclusionTest {
   }
   double z_limit() const { return z_limit_; }
   // The test's bits for samples (x0 + k, j), k < count <= 64, as bit k.
-  // The row is tested in float, which the compiler vectorises; the samples
-  // whose tangent-plane term is within float's rounding of zero are tested
-  // again in double, so the bits are exactly operator()'s.
+  // The row is tested in float (row_test, in SIMD); the samples whose
+  // tangent-plane term is within float's rounding of zero are tested again
+  // in double, so the bits are exactly operator()'s.
   std::uint64_t row_bits(int x0, int count, int j) const {
     if (unsigned(j) >= unsigned(res_)) return 0u;
     const int lo = std::max(x0, 0), hi = std::min(x0 + count, res_), n = hi - lo;
@@ -90,17 +67,17 @@ class OcclusionTest {
     const float* row = depth_ + size_t(j) * size_t(res_) + lo;
     const RowTerms terms{float(kx_), float(ky_ * ((j + 0.5) * texel_ - 1.0)), float(nz_), float(plane_),
                          float(texel_), float((lo + 0.5) * texel_ - 1.0), z_limit_f_, ortho_};
-    alignas(64) std::uint8_t bit[kRowSamples], unsure[kRowSamples];
+    RowBits row_bits;
     if (lo + kRowSamples <= res_) {
-      row_test(terms, row, bit, unsure);  // samples past n are the row's own: masked off below
+      row_bits = row_test(terms, row);  // samples past n are the row's own: masked off below
     } else {
       alignas(64) float padded[kRowSamples];
       std::copy(row, row + n, padded);
       std::fill(padded + n, padded + kRowSamples, kInf);
-      row_test(terms, padded, bit, unsure);
+      row_bits = row_test(terms, padded);
     }
     const std::uint64_t first_n = n == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << n) - 1u;
-    std::uint64_t bits = pack_bytes(bit) & first_n, recheck = pack_bytes(unsure) & first_n;
+    std::uint64_t bits = row_bits.occluding & first_n, recheck = row_bits.unsure & first_n;
     for (; recheck != 0u; recheck &= recheck - 1u) {
       const int k = std::countr_zero(recheck);
       const std::uint64_t one = std::uint64_t(1) << k;
@@ -119,16 +96,6 @@ class OcclusionTest {
   static float float_above(double v) {
     const float f = float(v);
     return double(f) < v ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
-  }
-  // 64 bytes of 0 or 1 to bits (byte k to bit k), eight per multiply.
-  static std::uint64_t pack_bytes(const std::uint8_t* b) {
-    std::uint64_t bits = 0u;
-    for (int w = 0; w < kRowSamples / 8; ++w) {
-      std::uint64_t b8;
-      std::memcpy(&b8, b + 8 * w, 8);
-      bits |= ((b8 * 0x0102040810204080ull) >> 56) << (8 * w);
-    }
-    return bits;
   }
 };
 

@@ -1,0 +1,60 @@
+// Highway's per-target compilation: this file includes itself once per
+// SIMD target through foreach_target.h (see occlusion_row.h).
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "core/occlusion_row.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include "core/occlusion_row.h"
+
+#include <cstring>
+
+HWY_BEFORE_NAMESPACE();
+namespace assm::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+RowBits RowTest(const RowTerms& t, const float* z) {
+  const hn::ScalableTag<float> d;
+  const size_t n = hn::Lanes(d);
+  const auto kx = hn::Set(d, t.kx), a = hn::Set(d, t.a), nz = hn::Set(d, t.nz), plane = hn::Set(d, t.plane);
+  const auto texel = hn::Set(d, t.texel), x_lo = hn::Set(d, t.x_lo), z_limit = hn::Set(d, t.z_limit);
+  const auto ortho = hn::Set(d, t.ortho ? 1.0f : 0.0f), persp = hn::Set(d, t.ortho ? 0.0f : 1.0f);
+  const auto zero = hn::Zero(d), tolerance = hn::Set(d, 1e-4f), abs_plane = hn::Abs(plane);
+  RowBits out;
+  for (size_t k = 0; k < size_t(kRowSamples); k += n) {
+    const auto zk = hn::LoadU(d, z + k);
+    const auto x = hn::Add(x_lo, hn::Mul(hn::Iota(d, float(k)), texel));
+    const auto s = hn::Add(ortho, hn::Mul(persp, zk));
+    const auto u = hn::Mul(hn::Add(hn::Mul(kx, x), a), s), w = hn::Mul(nz, zk);
+    const auto v = hn::Sub(hn::Sub(u, w), plane);
+    const auto closer = hn::Lt(zk, z_limit);
+    const auto bound = hn::Mul(tolerance, hn::Add(hn::Add(hn::Abs(u), hn::Abs(w)), abs_plane));
+    // StoreMaskBits writes ceil(n / 8) bytes, lane i as bit i.
+    std::uint8_t occ[8] = {}, unsure[8] = {};
+    hn::StoreMaskBits(d, hn::And(closer, hn::Gt(v, zero)), occ);
+    hn::StoreMaskBits(d, hn::And(closer, hn::Le(hn::Abs(v), bound)), unsure);
+    std::uint64_t o = 0, u8 = 0;
+    std::memcpy(&o, occ, sizeof(o));
+    std::memcpy(&u8, unsure, sizeof(u8));
+    out.occluding |= o << k;
+    out.unsure |= u8 << k;
+  }
+  return out;
+}
+
+const char* TargetName() { return hwy::TargetName(HWY_TARGET); }
+
+}  // namespace assm::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace assm {
+HWY_EXPORT(RowTest);
+HWY_EXPORT(TargetName);
+
+RowBits row_test(const RowTerms& terms, const float* z) { return HWY_DYNAMIC_DISPATCH(RowTest)(terms, z); }
+
+const char* row_test_target() { return HWY_DYNAMIC_DISPATCH(TargetName)(); }
+
+}  // namespace assm
+#endif

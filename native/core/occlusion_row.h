@@ -1,0 +1,35 @@
+#pragma once
+// The innermost test of the contour walk (section 4.1, figure 4): which of
+// 64 consecutive shadow-map samples of one row occlude the receiver. One
+// Highway kernel, dispatched at run time to the widest SIMD the CPU has
+// (SSE4, AVX2, AVX-512), that writes the bits straight from the vector
+// compares. Every target does the same IEEE single-precision operations in
+// the same order (the file is compiled without FMA contraction), so the bits
+// do not depend on the machine.
+#include <cstdint>
+
+namespace assm {
+
+inline constexpr int kRowSamples = 64;
+
+// The receiver's terms of Receiver::occluded_by in float (OcclusionTest in
+// soft_visibility.cpp): the sample of depth z at NDC x = x_lo + k texel
+// (and the row's y folded into `a`) occludes when z < z_limit and
+// (kx x + a) z' - nz z > plane, z' = z (1 for an orthographic map).
+struct RowTerms {
+  float kx, a, nz, plane, texel, x_lo, z_limit;
+  bool ortho;
+};
+
+struct RowBits {
+  std::uint64_t occluding = 0;  // bit k: sample x_lo + k occludes (in float)
+  std::uint64_t unsure = 0;     // bit k: float's rounding could have decided it
+};
+
+// z: kRowSamples depths.
+RowBits row_test(const RowTerms& terms, const float* z);
+
+// The name of the SIMD target row_test runs on (Highway's, e.g. "AVX2").
+const char* row_test_target();
+
+}  // namespace assm
