@@ -32,21 +32,27 @@ double polygon_projected_solid_angle(std::span<const glm::dvec3> vertices,
   if (vertices.size() + 1 > static_cast<size_t>(kMaxPolygonVertices))
     throw std::invalid_argument("polygon has too many vertices");
   std::array<glm::dvec3, kMaxPolygonVertices> rel;  // written before read: no zeroing per call
-  for (size_t i = 0; i < vertices.size(); ++i) rel[i] = vertices[i] - p;
+  bool above = true;  // the whole polygon above the horizon (most receivers): nothing to clip
+  for (size_t i = 0; i < vertices.size(); ++i) {
+    rel[i] = vertices[i] - p;
+    above = above && glm::dot(n, rel[i]) >= 0.0;
+  }
   std::array<glm::dvec3, kMaxPolygonVertices> clipped;
-  const int m = clip_polygon_to_horizon(std::span(rel.data(), vertices.size()), n, clipped);
+  const int m = above ? int(vertices.size())
+                      : clip_polygon_to_horizon(std::span(rel.data(), vertices.size()), n, clipped);
   if (m < 3) return 0.0;
+  const glm::dvec3* poly = above ? rel.data() : clipped.data();
   // Lambert: E/L = 1/2 * sum_i theta_i * (n . Gamma_i), Gamma_i the unit
-  // normal of the plane through the eye and edge i, theta_i the edge's angle.
+  // normal of the plane through the eye and edge i, theta_i the edge's
+  // angle: atan2(|a x b|, a . b), which needs neither a nor b of unit length.
   double sum = 0.0;
   for (int i = 0; i < m; ++i) {
-    const glm::dvec3 a = glm::normalize(clipped[static_cast<size_t>(i)]);
-    const glm::dvec3 b = glm::normalize(clipped[static_cast<size_t>((i + 1) % m)]);
+    const glm::dvec3& a = poly[i];
+    const glm::dvec3& b = poly[i + 1 < m ? i + 1 : 0];
     const glm::dvec3 c = glm::cross(a, b);
     const double len = glm::length(c);
-    if (len < 1e-300) continue;
-    const double theta = std::atan2(len, glm::dot(a, b));
-    sum += theta * glm::dot(n, c / len);
+    if (!(len > 1e-300)) continue;
+    sum += std::atan2(len, glm::dot(a, b)) * (glm::dot(n, c) / len);
   }
   return 0.5 * std::abs(sum);
 }
