@@ -76,6 +76,7 @@ add_library(assm_core STATIC
   native/core/chain_integral.cpp
   native/core/soft_visibility.cpp
   native/core/occlusion_row.cpp
+  native/core/light_wedges.cpp
   native/core/adaptive_visibility.cpp
   native/core/baselines.cpp
   native/core/screen_selection.cpp
@@ -170,6 +171,7 @@ if(ASSM_BUILD_TESTS)
     tests/cpp/chain_integral_test.cpp
     tests/cpp/soft_visibility_test.cpp
     tests/cpp/occlusion_row_test.cpp
+    tests/cpp/light_wedges_test.cpp
     tests/cpp/screen_selection_test.cpp)
   target_link_libraries(assm_core_tests PRIVATE assm_core assm_primitives hwy::hwy GTest::gtest_main)
   set_source_files_properties(tests/cpp/occlusion_row_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

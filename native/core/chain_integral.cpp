@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace assm {
 namespace {
@@ -47,14 +48,24 @@ double ChainIntegral::g(const glm::dvec2& x, int k) const {
 }
 
 double ChainIntegral::edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end, bool b_end) const {
-  const bool ia = inside(a), ib = inside(b);
+  // Which of the light's sides each end is beyond (bit k: outside side k's
+  // half-plane). An edge with both ends beyond one side misses the convex
+  // light and adds nothing (the walk skips most such edges before lifting
+  // them, core/light_wedges.h).
+  const size_t n = light_.size();
+  std::uint32_t out_a = 0u, out_b = 0u;
+  for (size_t k = 0; k < n; ++k) {
+    out_a |= std::uint32_t(side_[k].x * a.y - side_[k].y * a.x < offset_[k]) << k;
+    out_b |= std::uint32_t(side_[k].x * b.y - side_[k].y * b.x < offset_[k]) << k;
+  }
+  if ((out_a & out_b) != 0u) return 0.0;
+  const bool ia = out_a == 0u, ib = out_b == 0u;
   glm::dvec2 u = a, v = b;
   if (!ia || !ib) {
     // The part of the edge inside the light (Cyrus-Beck); an end point
     // inside stays itself, so that its neighbour's G still cancels.
     const glm::dvec2 d = b - a;
     double t0 = 0.0, t1 = 1.0;
-    const size_t n = light_.size();
     for (size_t k = 0; k < n; ++k) {
       const glm::dvec2 e = side_[k];
       const double fa = cross2(e, a) - offset_[k], fd = cross2(e, d);
@@ -82,12 +93,12 @@ double ChainIntegral::edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end,
     // The wedge's border crosses corner 0's ray when it runs from a later
     // sector to an earlier one; for an edge in line with the centre the
     // sign of the sweep is rounding, and the sectors' order decides.
-    const int n = int(light_.size());
+    const int corners = int(n);
     const double sweep = cross2(u, v);
     const bool ccw = std::abs(sweep) > 1e-12 * glm::length(u) * glm::length(v) ? sweep > 0.0
-                                                                              : (kv - ku + n) % n == 1;
-    if (ccw && kv < ku) sum -= border_[size_t(n)];
-    if (!ccw && kv > ku) sum += border_[size_t(n)];
+                                                                              : (kv - ku + corners) % corners == 1;
+    if (ccw && kv < ku) sum -= border_[n];
+    if (!ccw && kv > ku) sum += border_[n];
   }
   if (!ib || b_end) sum += g(v, kv);
   if (!ia || a_end) sum -= g(u, ku);

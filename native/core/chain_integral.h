@@ -45,12 +45,6 @@ class ChainIntegral {
 
  private:
   static constexpr size_t kMaxCorners = kMaxClipVertices;
-  // Inline: twice per edge, the CPU backend's innermost tests.
-  bool inside(const glm::dvec2& x) const {
-    for (size_t k = 0; k < light_.size(); ++k)
-      if (side_[k].x * x.y - side_[k].y * x.x < offset_[k]) return false;
-    return true;
-  }
   int sector(const glm::dvec2& x) const {  // the border edge the ray through x meets
     const size_t n = light_.size();
     for (size_t k = 0; k < n; ++k) {

@@ -2,6 +2,7 @@
 
 #include "core/chain_integral.h"
 #include "core/contour.h"
+#include "core/light_wedges.h"
 #include "core/occlusion_row.h"
 #include "core/visibility_terms.h"
 
@@ -107,28 +108,36 @@ unsigned block_mask(const ShadowMapData& sm, const Receiver& r, int i, int j) {
 // Block rows per band that the walk skips by the HSM at once.
 inline constexpr int kBand = 8;
 
-// True when the samples [lo, hi] (inclusive, texels of HSM level `level`)
-// all fail OcclusionTest or all pass it, from the bounds of HSM level
-// level + 3 (8x8 texels each) that cover them.
-bool uniform_samples(const Hsm& hsm, int level, const OcclusionTest& occludes, glm::ivec2 lo, glm::ivec2 hi) {
+// The depth bounds of HSM level level + 3 (8x8 texels each) over the
+// samples [lo, hi] (inclusive, texels of HSM level `level`).
+struct BandDepths {
+  float lo_z = kInf, hi_z = -kInf;
+};
+BandDepths band_depths(const Hsm& hsm, int level, glm::ivec2 lo, glm::ivec2 hi) {
   const int l = std::min(level + 3, hsm.top()), d = l - level, n = hsm.size[size_t(l)];
   const glm::ivec2 a = glm::max(lo >> d, glm::ivec2(0)), b = glm::min(hi >> d, glm::ivec2(n - 1));
-  float lo_z = kInf, hi_z = -kInf;
+  BandDepths out;
   // Samples outside the map are +inf: never occluding.
-  if ((lo >> d) != a || (hi >> d) != b) hi_z = kInf;
+  if ((lo >> d) != a || (hi >> d) != b) out.hi_z = kInf;
   const std::vector<glm::vec2>& texels = hsm.level[size_t(l)];
   for (int j = a.y; j <= b.y; ++j)
     for (int i = a.x; i <= b.x; ++i) {
       const glm::vec2 v = texels[size_t(j) * size_t(n) + size_t(i)];
-      lo_z = std::min(lo_z, v.x);
-      hi_z = std::max(hi_z, v.y);
+      out.lo_z = std::min(out.lo_z, v.x);
+      out.hi_z = std::max(out.hi_z, v.y);
     }
-  if (!(lo_z < occludes.z_limit())) return true;   // no sample closer than p: every bit 0
-  if (!(hi_z < occludes.z_limit())) return false;  // some sample is not closer
+  return out;
+}
+
+// True when the samples [lo, hi] all fail OcclusionTest or all pass it,
+// from their depth bounds.
+bool uniform_samples(const OcclusionTest& occludes, const BandDepths& z, glm::ivec2 lo, glm::ivec2 hi) {
+  if (!(z.lo_z < occludes.z_limit())) return true;   // no sample closer than p: every bit 0
+  if (!(z.hi_z < occludes.z_limit())) return false;  // some sample is not closer
   // Every sample above p's tangent plane too (every bit 1): n.(s - p) is
   // multilinear in x, y and depth, so the box's 8 corners bound it.
   for (int k = 0; k < 8; ++k)
-    if (!occludes.above((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi_z : lo_z)) return false;
+    if (!occludes.above((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? z.hi_z : z.lo_z)) return false;
   return true;
 }
 
@@ -300,6 +309,15 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   // a strip's sample rows, then only the blocks whose four samples disagree
   // (the others have no contour edge, figure 4).
   const OcclusionTest occludes(sm, r);
+  const LightWedges wedges(sm, light, r);
+  // Every contour end of the samples [lo, hi] is lifted at an occluder's
+  // depth: where all of them lift beyond one side of the light, none of
+  // their edges reaches it (core/light_wedges.h).
+  const auto misses_light = [&](glm::ivec2 lo, glm::ivec2 hi, const BandDepths& z) {
+    const auto ndc = [&](int i) { return (i + 0.5) * ndc_per_texel - 1.0; };
+    return z.lo_z < occludes.z_limit() &&
+           wedges.box_misses_light(ndc(lo.x), ndc(hi.x), ndc(lo.y), ndc(hi.y), z.lo_z, occludes.z_limit());
+  };
   const auto chain_end = [&](int i, int j, int side) {
     return (side == kLeft && i == bi0) || (side == kRight && i == bi1) || (side == kBottom && j == bj0) ||
            (side == kTop && j == bj1);
@@ -327,7 +345,12 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
     // or all occluding have no mixed block: their rows are not tested.
     for (int jb = bj0; jb <= bj1; jb += kBand) {
       const int je = std::min(jb + kBand - 1, bj1);
-      if (hsm && uniform_samples(*hsm, level, occludes, {x0, jb}, {x0 + blocks, je + 1})) continue;
+      if (hsm) {
+        const glm::ivec2 lo(x0, jb), hi(x0 + blocks, je + 1);
+        const BandDepths z = band_depths(*hsm, level, lo, hi);
+        if (uniform_samples(occludes, z, lo, hi)) continue;
+        if (misses_light(lo, hi, z)) continue;
+      }
       std::uint64_t lower = occludes.row_bits(x0, blocks + 1, jb);
       for (int j = jb; j <= je; ++j) {
         const std::uint64_t upper = occludes.row_bits(x0, blocks + 1, j + 1);

@@ -1,0 +1,77 @@
+#include "core/light_wedges.h"
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include <cmath>
+
+namespace assm {
+namespace {
+
+double cross2(const glm::dvec2& u, const glm::dvec2& v) { return u.x * v.y - u.y * v.x; }
+
+}  // namespace
+
+LightWedges::LightWedges(const ShadowMapData& sm, const LightShape& light, const Receiver& r)
+    : ortho_(sm.orthographic) {
+  // The light's outline in its plane's frame: the polygon, or the box
+  // around a round light (an edge beyond a side of the box misses the ellipse).
+  std::array<glm::dvec2, kMaxSides> corners;
+  int n = 0;
+  if (light.round()) {
+    const glm::dvec2 a = light.round_axes;
+    corners[0] = {-a.x, -a.y}, corners[1] = {a.x, -a.y}, corners[2] = {a.x, a.y}, corners[3] = {-a.x, a.y};
+    n = 4;
+  } else {
+    if (light.polygon.size() < 3 || light.polygon.size() > size_t(kMaxSides)) return;
+    for (const glm::dvec2& c : light.polygon) corners[size_t(n++)] = c;
+  }
+  // In the plane's frame x = R (s - O), a point lifts to
+  //   q = p2 + (x2 - p2) k,  k = -p.z / (x.z - p.z),
+  // which is on p's far side from the plane when m = (x.z - p.z) sgn > 0,
+  // sgn = sign(-p.z). For a side's line g(q) = a.q - off (affine), m g(q) =
+  // g(p2) (x.z - p.z) sgn + |p.z| a.(x2 - p2): affine in x, so a plane.
+  const glm::dvec3 p = r.to_plane(r.p);
+  if (!(std::abs(p.z) > 0.0)) return;
+  const double sgn = p.z < 0.0 ? 1.0 : -1.0, apz = std::abs(p.z);
+  const glm::dmat3 rt = glm::transpose(r.plane_rot);
+  const double tan = sm.tan_half;
+  // A plane w.x + c in the plane's frame as a function of the sample.
+  const auto at_sample = [&](const glm::dvec3& w, double c) {
+    const glm::dvec3 ws = rt * w;  // w.(R (s - O)) = (R^T w).s - (R^T w).O
+    return Plane{ws.x * tan, ws.y * tan, -ws.z, c - glm::dot(ws, r.plane_origin)};
+  };
+  towards_light_ = at_sample({0.0, 0.0, sgn}, -p.z * sgn);
+  for (int k = 0; k < n; ++k) {
+    const glm::dvec2 c0 = corners[size_t(k)], e = corners[size_t((k + 1) % n)] - c0;
+    const glm::dvec2 a(-e.y, e.x);  // g(q) = cross2(e, q - c0) = a.q - a.c0
+    const double off = glm::dot(a, c0);
+    if (!(std::abs(off) > 0.0)) continue;  // the centre on the side's line: no outside to tell
+    const double o = -off > 0.0 ? 1.0 : -1.0;  // the centre (q = 0) is inside: o g(q) > 0 there
+    const double gp = cross2(e, glm::dvec2(p) - c0);
+    const glm::dvec3 w = o * glm::dvec3(apz * a.x, apz * a.y, gp * sgn);
+    const double c = o * (-gp * sgn * p.z - apz * glm::dot(a, glm::dvec2(p)));
+    beyond_[size_t(sides_++)] = at_sample(w, c);
+  }
+  usable_ = sides_ > 0;
+}
+
+bool LightWedges::all_below(const Plane& q, double x0, double x1, double y0, double y1, double z0, double z1,
+                            double sign) const {
+  for (int k = 0; k < 8; ++k) {
+    const double x = (k & 1) ? x1 : x0, y = (k & 2) ? y1 : y0, z = (k & 4) ? z1 : z0;
+    const double v = (q.a * x + q.b * y) * (ortho_ ? 1.0 : z) + q.c * z + q.d;
+    if (!(sign * v < 0.0)) return false;
+  }
+  return true;
+}
+
+bool LightWedges::box_misses_light(double x0, double x1, double y0, double y1, double z0, double z1) const {
+  if (!usable_) return false;
+  if (!all_below(towards_light_, x0, x1, y0, y1, z0, z1, -1.0)) return false;  // some point not towards the light
+  for (int k = 0; k < sides_; ++k)
+    if (all_below(beyond_[size_t(k)], x0, x1, y0, y1, z0, z1, 1.0)) return true;
+  return false;
+}
+
+}  // namespace assm

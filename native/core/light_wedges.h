@@ -1,0 +1,46 @@
+#pragma once
+// Section 4.2's back-projection as half-spaces: the plane through the
+// receiver p and one side of the light splits light space in two, and a
+// point between p and the light plane lifts (back-projects from p) beyond
+// that side exactly when it lies on the far side of the plane. A contour
+// edge whose two ends both lift beyond one side of the (convex) light misses
+// it and adds nothing to the radial integration, whatever the measure.
+//
+// Most of a kernel's contour edges are such: the kernel is sized by z_min
+// (eq. 1), and occluder texels nearer p lift outside the light. The walk
+// tests whole bands of blocks at once: each plane's value at a map sample
+// (x, y in NDC, depth z) is multilinear in x, y and z, so the 8 corners of
+// the band's box (its samples' NDC range and its occluders' depth range)
+// bound it.
+#include "core/soft_visibility.h"
+
+#include <array>
+
+namespace assm {
+
+class LightWedges {
+ public:
+  // For receiver r on map sm (any HSM level: only its projection is read).
+  LightWedges(const ShadowMapData& sm, const LightShape& light, const Receiver& r);
+  // True when every point of the box [x0, x1] x [y0, y1] (NDC) x [z0, z1]
+  // (depth) lifts beyond one side of the light, so that no contour edge
+  // with ends in the box (at occluder depths in [z0, z1]) reaches it.
+  bool box_misses_light(double x0, double x1, double y0, double y1, double z0, double z1) const;
+
+ private:
+  // value(x, y, z) = (a x + b y) z' + c z + d, z' = z (1 for an orthographic
+  // map): a plane's signed value at the map sample of NDC (x, y), depth z.
+  struct Plane {
+    double a = 0.0, b = 0.0, c = 0.0, d = 0.0;
+  };
+  static constexpr int kMaxSides = 32;
+  bool ortho_ = false;
+  bool usable_ = false;
+  Plane towards_light_;  // > 0: between p and the light plane (where the half-spaces hold)
+  std::array<Plane, kMaxSides> beyond_{};  // < 0: lifts beyond side k
+  int sides_ = 0;
+
+  bool all_below(const Plane& q, double x0, double x1, double y0, double y1, double z0, double z1, double sign) const;
+};
+
+}  // namespace assm
