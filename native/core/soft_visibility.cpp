@@ -141,6 +141,25 @@ bool uniform_samples(const OcclusionTest& occludes, const BandDepths& z, glm::iv
   return true;
 }
 
+// A polygon light clipped by the facet's plane (LightPlaneMeasure::facet)
+// is the convex polygon of the light above it, whose measure without the
+// facet is the clipped measure. Where it still holds the light centre well
+// inside, the radial integration and its chain sums apply to it as to any
+// light (section 4.2): true, and the polygon in `out`.
+bool facet_clipped_light(const LightShape& light, const LightPlaneMeasure& m, ClipPolygon& out) {
+  if (m.facet == glm::dvec3(0.0) || light.round() || light.polygon.size() + 1 > kMaxClipVertices) return false;
+  // Above the facet's plane on the light plane: f.x x + f.y y >= f.q.
+  const glm::dvec2 f(m.facet);
+  const double c = glm::dot(m.facet, m.receiver), len = glm::length(f);
+  const double margin = 1e-3 * std::max(light.half_extent.x, light.half_extent.y);
+  if (!(len > 0.0) || !(-c / len > margin)) return false;  // the centre is not well above the plane
+  ClipPolygon in;
+  for (const glm::dvec2& v : light.polygon) in.push(v);
+  // clip_half_plane keeps cross(e, x - p) >= 0, that is f.(x - p) >= 0.
+  clip_half_plane(in, f * (c / (len * len)), glm::dvec2(f.y, -f.x), out);
+  return out.n >= 3;
+}
+
 // Texel of sample k of the block whose lower-left sample is (i, j).
 glm::ivec2 block_texel(int i, int j, int k) { return {i + ((k == 1 || k == 2) ? 1 : 0), j + (k >= 2 ? 1 : 0)}; }
 
@@ -276,7 +295,14 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   // (core/chain_integral.h): a vertex on a side inside the kernel is shared
   // by two edges, so only those on the kernel's border are ends.
   // The chain's border terms are then the light's measure too.
-  const ChainIntegral chain(light.round() ? std::span<const glm::dvec2>() : std::span(light.polygon), measure);
+  ClipPolygon above_facet;
+  const bool facet_chain = facet_clipped_light(light, measure, above_facet);
+  LightPlaneMeasure chain_measure = measure;
+  if (facet_chain) chain_measure.facet = glm::dvec3(0.0);
+  const ChainIntegral chain(facet_chain    ? above_facet.span()
+                            : light.round() ? std::span<const glm::dvec2>()
+                                            : std::span(light.polygon),
+                            chain_measure);
   const RoundChain round_chain(light.round() ? light.round_axes : glm::dvec2(0.0), measure);
   const double full = chain.usable() ? chain.light_measure() : light_measure(light, measure);
   const double whole = unshadowed_measure(light, measure, full);
