@@ -37,52 +37,69 @@ void discontinuity_mask(const std::vector<float>& depth, const std::vector<float
   const int kx[3][3] = {{-1, 0, 1}, {-2, 0, 2}, {-1, 0, 1}};
   std::vector<uint8_t>& edge = b.edge;
   edge.resize(size_t(w) * size_t(h));
-  bands([&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y)
-      for (int x = 0; x < w; ++x) {
-        const size_t c = at(x, y);
-        const bool covered = depth[c] > 0.0f;
-        bool mixed = false;
-        double gz[2] = {0, 0}, gn[2][3] = {{0, 0, 0}, {0, 0, 0}};
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            const size_t k = at(x + dx, y + dy);
-            mixed |= (depth[k] > 0.0f) != covered;
-            const double wx = kx[dy + 1][dx + 1], wy = kx[dx + 1][dy + 1];
-            gz[0] += wx * depth[k];
-            gz[1] += wy * depth[k];
-            for (int ch = 0; ch < 3; ++ch) {
-              gn[0][ch] += wx * normal[3 * k + size_t(ch)];
-              gn[1][ch] += wy * normal[3 * k + size_t(ch)];
-            }
-          }
-        bool e = mixed;
-        if (covered && !mixed) {
-          const double dz = std::sqrt(gz[0] * gz[0] + gz[1] * gz[1]) / 8.0;
-          double dn2 = 0.0;
-          for (int ch = 0; ch < 3; ++ch) dn2 += gn[0][ch] * gn[0][ch] + gn[1][ch] * gn[1][ch];
-          e = dz > ASSM_SOBEL_DEPTH * depth[c] || std::sqrt(dn2) / 8.0 > ASSM_SOBEL_NORMAL;
+  // The pixel's edge flag from its 3x3 neighbours k(dx, dy) (clamped at
+  // the border); the same sums in the same order wherever it is.
+  const auto sobel = [&](size_t c, const auto& k) {
+    const bool covered = depth[c] > 0.0f;
+    bool mixed = false;
+    double gz[2] = {0, 0}, gn[2][3] = {{0, 0, 0}, {0, 0, 0}};
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const size_t q = k(dx, dy);
+        mixed |= (depth[q] > 0.0f) != covered;
+        const double wx = kx[dy + 1][dx + 1], wy = kx[dx + 1][dy + 1];
+        gz[0] += wx * depth[q];
+        gz[1] += wy * depth[q];
+        for (int ch = 0; ch < 3; ++ch) {
+          gn[0][ch] += wx * normal[3 * q + size_t(ch)];
+          gn[1][ch] += wy * normal[3 * q + size_t(ch)];
         }
-        edge[c] = e;
       }
+    if (!covered || mixed) return mixed;
+    const double dz = std::sqrt(gz[0] * gz[0] + gz[1] * gz[1]) / 8.0;
+    double dn2 = 0.0;
+    for (int ch = 0; ch < 3; ++ch) dn2 += gn[0][ch] * gn[0][ch] + gn[1][ch] * gn[1][ch];
+    return dz > ASSM_SOBEL_DEPTH * depth[c] || std::sqrt(dn2) / 8.0 > ASSM_SOBEL_NORMAL;
+  };
+  bands([&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const bool inner_row = y > 0 && y < h - 1;
+      for (int x = 0; x < w; ++x) {
+        const size_t c = size_t(y) * size_t(w) + size_t(x);
+        if (inner_row && x > 0 && x < w - 1) {
+          const ptrdiff_t row = ptrdiff_t(w);
+          edge[c] = sobel(c, [&](int dx, int dy) { return size_t(ptrdiff_t(c) + dy * row + dx); });
+        } else {
+          edge[c] = sobel(c, [&](int dx, int dy) { return at(x + dx, y + dy); });
+        }
+      }
+    }
   });
-  // Widen: separable max over a square of half width `radius`.
+  // Widen: separable max over a square of half width `radius`, as ORs of
+  // whole shifted rows (which the compiler vectorises).
   std::vector<uint8_t>&tmp = b.tmp, &out = b.mask;
   tmp.resize(edge.size());
   out.resize(edge.size());
   bands([&](int y0, int y1) {
-    std::fill(tmp.begin() + long(size_t(y0) * size_t(w)), tmp.begin() + long(size_t(y1) * size_t(w)), uint8_t(0));
-    std::fill(out.begin() + long(size_t(y0) * size_t(w)), out.begin() + long(size_t(y1) * size_t(w)), uint8_t(0));
-    for (int y = y0; y < y1; ++y)
-      for (int x = 0; x < w; ++x)
-        for (int d = -radius; d <= radius && !tmp[at(x, y)]; ++d)
-          if (x + d >= 0 && x + d < w) tmp[at(x, y)] = edge[at(x + d, y)];
+    for (int y = y0; y < y1; ++y) {
+      uint8_t* t = tmp.data() + size_t(y) * size_t(w);
+      const uint8_t* e = edge.data() + size_t(y) * size_t(w);
+      std::fill(t, t + w, uint8_t(0));
+      for (int d = -radius; d <= radius; ++d) {
+        const int x0 = std::max(0, -d), x1 = std::min(w, w - d);  // x + d inside the row
+        for (int x = x0; x < x1; ++x) t[x] |= e[x + d];
+      }
+    }
   });
   bands([&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y)
-      for (int x = 0; x < w; ++x)
-        for (int d = -radius; d <= radius && !out[at(x, y)]; ++d)
-          if (y + d >= 0 && y + d < h) out[at(x, y)] = tmp[at(x, y + d)];
+    for (int y = y0; y < y1; ++y) {
+      uint8_t* o = out.data() + size_t(y) * size_t(w);
+      std::fill(o, o + w, uint8_t(0));
+      for (int yy = std::max(0, y - radius); yy <= std::min(h - 1, y + radius); ++yy) {
+        const uint8_t* t = tmp.data() + size_t(yy) * size_t(w);
+        for (int x = 0; x < w; ++x) o[x] |= t[x];
+      }
+    }
   });
 }
 
