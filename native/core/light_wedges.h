@@ -12,6 +12,7 @@
 // (x, y in NDC, depth z) is multilinear in x, y and z, so the 8 corners of
 // the band's box (its samples' NDC range and its occluders' depth range)
 // bound it.
+#include "core/radial_integration.h"
 #include "core/soft_visibility.h"
 
 #include <array>
@@ -33,7 +34,7 @@ class LightWedges {
   struct Plane {
     double a = 0.0, b = 0.0, c = 0.0, d = 0.0;
   };
-  static constexpr int kMaxSides = 32;
+  static constexpr int kMaxSides = int(kMaxClipVertices);  // a light polygon's corners at most
   bool ortho_ = false;
   bool usable_ = false;
   Plane towards_light_;  // > 0: between p and the light plane (where the half-spaces hold)
