@@ -1,5 +1,6 @@
 // The CPU backend's passes other than the soft visibility: HSM, receiver
 // window, discontinuity buffer, hard shadows and shading.
+#include "core/large_buffer.h"
 #include "core/lighting.h"
 #include "core/screen_selection.h"
 #include "cpu/passes.h"
@@ -31,6 +32,10 @@ void for_each_pixel(const GBuffer& g, const TileRunner& run, const FrameToken& t
 }  // namespace
 
 void VBuffer::clear(size_t pixels, bool debug_too) {
+  reserve_large(v, pixels);
+  reserve_large(weight, pixels);
+  reserve_large(lattice, pixels);
+  if (debug_too) reserve_large(debug, pixels);
   v.assign(pixels, 1.0f);
   weight.assign(pixels, 1.0f);
   lattice.assign(pixels, int16_t(ASSM_NO_LATTICE));
@@ -38,6 +43,8 @@ void VBuffer::clear(size_t pixels, bool debug_too) {
 }
 
 void ShadeBuffers::clear(size_t pixels) {
+  reserve_large(radiance, pixels);
+  reserve_large(weights, pixels);
   radiance.assign(pixels, glm::vec4(0.0f));
   weights.assign(pixels, glm::vec2(0.0f));
 }
@@ -86,7 +93,8 @@ void build_hierarchy(ShadowMapHierarchy& h, bool levels, const TileRunner& run, 
     hsm = Hsm{};
     for (int n = r;; n = (n + 1) / 2) {
       hsm.size.push_back(n);
-      hsm.level.emplace_back(size_t(n) * size_t(n));
+      reserve_large(hsm.level.emplace_back(), size_t(n) * size_t(n));
+      hsm.level.back().resize(size_t(n) * size_t(n));
       if (n == 1) break;
     }
   }
@@ -105,6 +113,7 @@ void build_hierarchy(ShadowMapHierarchy& h, bool levels, const TileRunner& run, 
   h.levels[0].resolution = r;
   h.levels[0].tan_half = h.map.tan_half;
   h.levels[0].orthographic = h.map.orthographic;
+  reserve_large(h.levels[0].depth, h.map.depth.size());
   h.levels[0].depth = h.map.depth;  // level 0 is the map itself (a copy into a kept buffer)
   for (int l = 1; l <= hsm.top(); ++l) {
     ShadowMapData& m = h.levels[size_t(l)];
@@ -112,6 +121,7 @@ void build_hierarchy(ShadowMapHierarchy& h, bool levels, const TileRunner& run, 
     m.resolution = n;
     m.tan_half = h.map.tan_half;
     m.orthographic = h.map.orthographic;
+    reserve_large(m.depth, size_t(n) * size_t(n));
     m.depth.resize(size_t(n) * size_t(n));
     run.for_each(
         n,
@@ -151,6 +161,8 @@ ReceiverWindow receiver_window(const GBuffer& g, const ShadowFrustum& view, cons
 
 const std::vector<uint8_t>& DiscontinuityPass::execute(const GBuffer& g, const glm::mat4& view, int radius,
                                                        const TileRunner& run, const FrameToken& token) {
+  reserve_large(depth_, g.pixels());
+  reserve_large(normal_, 3 * g.pixels());
   depth_.resize(g.pixels());
   normal_.resize(3 * g.pixels());
   const auto rows = [&](int n, const std::function<void(int, int)>& f) { run.for_each(n, f, token); };

@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 
+#include "core/large_buffer.h"
 #include "core/light_frustum.h"
 #include "core/light_split.h"
 #include "core/shadow_fit.h"
@@ -233,11 +234,15 @@ void Renderer::finish(Frame& f) {
   r.gpu_ms = timers_.collect();
   r.stage_ms = timers_.take_stage_ms();
 
-  r.combined.resize(4 * n);
-  r.visibility.resize(n);
-  if (s.want_depth) r.depth.resize(n);
-  if (s.want_position) r.position.resize(3 * n);
-  if (s.want_normal) r.normal.resize(3 * n);
+  const auto image = [](std::vector<float>& v, size_t size) {
+    reserve_large(v, size);
+    v.resize(size);
+  };
+  image(r.combined, 4 * n);
+  image(r.visibility, n);
+  if (s.want_depth) image(r.depth, n);
+  if (s.want_position) image(r.position, 3 * n);
+  if (s.want_normal) image(r.normal, 3 * n);
   size_t covered = 0;
   for (size_t i = 0; i < n; ++i) {
     const float coverage = position[i].w;

@@ -2,6 +2,7 @@
 // The state of one frame that the renderer's stages share (renderer.cpp,
 // renderer_light.cpp, and the techniques of renderer_gpu.cpp and
 // renderer_cpu.cpp): settings resolved once per frame.
+#include "core/large_buffer.h"
 #include "render/renderer.h"
 #include "render/stage_timers.h"
 
@@ -89,7 +90,9 @@ void flip_rows(std::vector<T>& data, size_t width, size_t height, size_t channel
 
 template <class T>
 void read_texture(const gl::Texture2D& t, GLenum format, int channels, std::vector<T>& out) {
-  out.resize(size_t(t.width()) * size_t(t.height()) * size_t(channels) * sizeof(float) / sizeof(T));
+  const size_t n = size_t(t.width()) * size_t(t.height()) * size_t(channels) * sizeof(float) / sizeof(T);
+  reserve_large(out, n);
+  out.resize(n);
   glGetTextureImage(t.id(), 0, format, GL_FLOAT, GLsizei(out.size() * sizeof(T)), out.data());
 }
 

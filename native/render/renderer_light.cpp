@@ -1,6 +1,7 @@
 // One light of the frame: its parts (section 8), each part's views and
 // visibility technique, the shading of its visibility, and the light's own
 // Visibility pass.
+#include "core/large_buffer.h"
 #include "core/light_frustum.h"
 #include "core/light_split.h"
 #include "core/shadow_fit.h"
@@ -102,10 +103,12 @@ void Renderer::light_visibility(Frame& f, bool split) {
     std::vector<glm::vec2> gpu_weights;
     if (!f.cpu) read_texture(light_shade_.weights(), GL_RG, 2, gpu_weights);
     const std::vector<glm::vec2>& weights = f.cpu ? light_shade_cpu_.weights : gpu_weights;
+    reserve_large(v, weights.size());
     v.resize(weights.size());
     for (size_t i = 0; i < v.size(); ++i)
       v[i] = weights[i].y > 0.0f ? std::min(weights[i].x / weights[i].y, 1.0f) : 1.0f;
   } else if (f.cpu) {
+    reserve_large(v, v_cpu_.v.size());
     v = v_cpu_.v;
   } else {
     read_texture(*v_gl_, GL_RED, 1, v);
