@@ -53,7 +53,6 @@ LightWedges::LightWedges(const ShadowMapData& sm, const LightShape& light, const
     const double c = o * (-gp * sgn * p.z - apz * glm::dot(a, glm::dvec2(p)));
     beyond_[size_t(sides_++)] = at_sample(w, c);
   }
-  usable_ = sides_ > 0;
 }
 
 bool LightWedges::all_below(const Plane& q, double x0, double x1, double y0, double y1, double z0, double z1,
@@ -67,7 +66,7 @@ bool LightWedges::all_below(const Plane& q, double x0, double x1, double y0, dou
 }
 
 bool LightWedges::box_misses_light(double x0, double x1, double y0, double y1, double z0, double z1) const {
-  if (!usable_) return false;
+  if (sides_ == 0) return false;  // no light outline to tell by
   if (!all_below(towards_light_, x0, x1, y0, y1, z0, z1, -1.0)) return false;  // some point not towards the light
   for (int k = 0; k < sides_; ++k)
     if (all_below(beyond_[size_t(k)], x0, x1, y0, y1, z0, z1, 1.0)) return true;

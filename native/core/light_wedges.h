@@ -36,7 +36,6 @@ class LightWedges {
   };
   static constexpr int kMaxSides = int(kMaxClipVertices);  // a light polygon's corners at most
   bool ortho_ = false;
-  bool usable_ = false;
   Plane towards_light_;  // > 0: between p and the light plane (where the half-spaces hold)
   std::array<Plane, kMaxSides> beyond_{};  // < 0: lifts beyond side k
   int sides_ = 0;
