@@ -28,8 +28,14 @@ double gbp06_visibility(const ShadowMapData& sm, const LightShape& light, const 
   if (!(std::abs(full) > 1e-12)) return 0.0;  // the light is behind the facet
   const glm::dvec2 c = sm.image_coordinates(r.p);
   const glm::dvec2 h = k.kernel_half;
-  const int i0 = int(std::floor(c.x - h.x)), i1 = int(std::floor(c.x + h.x));
-  const int j0 = int(std::floor(c.y - h.y)), j1 = int(std::floor(c.y + h.y));
+  // Only the kernel's texels inside the map can occlude (a kernel far wider
+  // than the map walks no more than the map).
+  const double last = sm.resolution - 1.0;
+  const auto texel_range = [&](double lo, double hi) {
+    return glm::ivec2(int(std::clamp(std::floor(lo), 0.0, last + 1.0)), int(std::clamp(std::floor(hi), -1.0, last)));
+  };
+  const glm::ivec2 ti = texel_range(c.x - h.x, c.x + h.x), tj = texel_range(c.y - h.y, c.y + h.y);
+  const int i0 = ti.x, i1 = ti.y, j0 = tj.x, j1 = tj.y;
   // Back-projected border of texel column/row u at depth z (x or y) onto
   // a light plane parallel to the map's (area and sun lights).
   const glm::dvec3 pp = r.to_plane(r.p);
@@ -84,13 +90,15 @@ double pcss_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShape
   if (!(z_min < zp - r.bias)) return 1.0;
   const glm::dvec2 c = sm.image_coordinates(r.p);
   const auto grid = [&](const glm::dvec2& half, int cap, auto&& visit) {
-    const int nx = std::clamp(int(std::ceil(2.0 * half.x)) + 1, 1, cap);
-    const int ny = std::clamp(int(std::ceil(2.0 * half.y)) + 1, 1, cap);
+    // Clamped as doubles: a kernel far wider than the map must not overflow int.
+    const int nx = int(std::clamp(std::ceil(2.0 * half.x) + 1.0, 1.0, double(cap)));
+    const int ny = int(std::clamp(std::ceil(2.0 * half.y) + 1.0, 1.0, double(cap)));
+    const auto texel = [&](double u) { return int(std::clamp(std::floor(u), -1.0, double(sm.resolution))); };
     for (int b = 0; b < ny; ++b)
       for (int a = 0; a < nx; ++a) {
         const double u = c.x + (nx > 1 ? (2.0 * a / (nx - 1) - 1.0) * half.x : 0.0);
         const double v = c.y + (ny > 1 ? (2.0 * b / (ny - 1) - 1.0) * half.y : 0.0);
-        visit(int(std::floor(u)), int(std::floor(v)));
+        visit(texel(u), texel(v));  // outside the map: +inf
       }
   };
   const KernelBox search = kernel_box(sm, light, r, z_min);

@@ -1,6 +1,8 @@
 #include "core/contour.h"
-
 #include "shaders/contour_table.h"
+
+#include <bit>
+#include <cstdint>
 
 namespace assm {
 namespace {
@@ -43,6 +45,22 @@ bool inside_contour(unsigned mask, float t, const glm::vec2& q) {
   for (int i = 0; i < n; ++i)
     if (cross2(e[size_t(i)].b - e[size_t(i)].a, q - e[size_t(i)].a) < 0.0f) return true;
   return false;
+}
+
+const ContourRules& contour_rules(float t) {
+  // Two slots: a light's walks alternate between its t and 1 where levels blend.
+  thread_local std::array<ContourRules, 2> cache{};
+  thread_local std::array<bool, 2> filled{};
+  thread_local int next = 0;
+  for (int s = 0; s < 2; ++s)
+    if (filled[size_t(s)] && std::bit_cast<std::uint32_t>(cache[size_t(s)].t) == std::bit_cast<std::uint32_t>(t))
+      return cache[size_t(s)];
+  ContourRules& r = cache[size_t(next)];
+  filled[size_t(next)] = true;
+  next ^= 1;
+  r.t = t;
+  for (unsigned m = 0; m < 16u; ++m) r.count[m] = contour_edges(m, t, r.edges[m]);
+  return r;
 }
 
 }  // namespace assm

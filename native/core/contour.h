@@ -24,6 +24,16 @@ glm::vec2 block_sample_centre(int k);
 // The edges (0, 1 or 2) of mask m (bit k: sample k occludes) for t in [-1, 1].
 int contour_edges(unsigned mask, float t, std::array<ContourEdge, 2>& out);
 
+// contour_edges of all 16 masks for one t, the walk's table: built once per
+// thread for each t in use (a light's t at level 0, 1 at coarser levels),
+// not once per kernel.
+struct ContourRules {
+  float t = 0.0f;
+  std::array<std::array<ContourEdge, 2>, 16> edges{};
+  std::array<int, 16> count{};
+};
+const ContourRules& contour_rules(float t);
+
 // Figure 5b: whether the block-local point q lies inside the occluder
 // contour of mask m (on the right of an edge; mask 0xF: always).
 bool inside_contour(unsigned mask, float t, const glm::vec2& q);

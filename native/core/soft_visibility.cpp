@@ -19,18 +19,38 @@ namespace assm {
 using namespace detail;
 namespace {
 
-// Min and max depth over the texels of HSM level l covering the box.
+// Min and max depth over the texels of HSM level l covering the box. Texels
+// outside the map are (+inf, +inf): only the range inside is read, so a
+// kernel far wider than the map (an occluder almost at the light, eq. 1's
+// 1 / z_min) costs no more than the whole level.
 glm::vec2 level_bounds(const Hsm& hsm, int l, const KernelBox& k) {
   const double s = 1.0 / double(1 << l);  // exact: a power of two
-  const int i0 = int(std::floor((k.centre.x - k.half.x) * s)), i1 = int(std::floor((k.centre.x + k.half.x) * s));
-  const int j0 = int(std::floor((k.centre.y - k.half.y) * s)), j1 = int(std::floor((k.centre.y + k.half.y) * s));
+  const int n = hsm.size[size_t(l)];
+  // floor, of a value clamped to [-1, n] first (int() truncates toward 0).
+  const auto texel = [n](double x) {
+    if (!(x > -1.0)) return -1;  // NaN too
+    if (!(x < double(n))) return n;
+    const int i = int(x);
+    return i - int(x < double(i));
+  };
+  const int i0 = texel((k.centre.x - k.half.x) * s), i1 = texel((k.centre.x + k.half.x) * s);
+  const int j0 = texel((k.centre.y - k.half.y) * s), j1 = texel((k.centre.y + k.half.y) * s);
   glm::vec2 b(kInf, -kInf);
-  for (int j = j0; j <= j1; ++j)
-    for (int i = i0; i <= i1; ++i) {
-      const glm::vec2 v = hsm.at(l, i, j);
+  if (i0 < 0 || j0 < 0 || i1 >= n || j1 >= n) b.y = kInf;  // the box reaches outside
+  const std::vector<glm::vec2>& level = hsm.level[size_t(l)];
+  for (int j = std::max(j0, 0); j <= std::min(j1, n - 1); ++j)
+    for (int i = std::max(i0, 0); i <= std::min(i1, n - 1); ++i) {
+      const glm::vec2 v = level[size_t(j) * size_t(n) + size_t(i)];
       b = {std::min(b.x, v.x), std::max(b.y, v.y)};
     }
   return b;
+}
+
+// floor(log2(w)) clamped to [0, top], from w's exponent bits (w >= 1).
+int kernel_level(double w, int top) {
+  const double m = std::max(w, 1.0);
+  if (!(m < std::numeric_limits<double>::infinity())) return m == m ? top : 0;  // as ilogb: inf, NaN
+  return std::min(int(std::bit_cast<std::uint64_t>(m) >> 52) - 1023, top);
 }
 
 // Receiver::occluded_by for one receiver and map with the receiver's terms
@@ -244,22 +264,22 @@ SsmResult classify(const ShadowMapData& sm, const Hsm& hsm, const LightShape& li
   const double zp = -r.p.z;
   double z_min = hsm.at(hsm.top(), 0, 0).x;
   if (!(z_min < zp - r.bias)) return res;  // nothing closer to the light: lit
+  const KernelSizer kernel(sm, light, r);
   glm::vec2 bounds(float(z_min), kInf);
   for (int it = 0; it < ASSM_KERNEL_REFINEMENTS; ++it) {
-    const KernelBox k = kernel_box(sm, light, r, z_min);
+    const KernelBox k = kernel.box(z_min);
     res.kernel_half = k.half;
-    const double w = 2.0 * std::max(k.half.x, k.half.y);
-    res.level = std::clamp(std::ilogb(std::max(w, 1.0)), 0, hsm.top());  // floor(log2(w))
+    res.level = kernel_level(2.0 * std::max(k.half.x, k.half.y), hsm.top());  // floor(log2(w))
     bounds = level_bounds(hsm, res.level, k);
     if (!(bounds.x < zp - r.bias)) return res;  // lit
     if (!(bounds.x > z_min)) break;             // converged
     z_min = bounds.x;
   }
-  res.kernel_half = kernel_box(sm, light, r, z_min).half;
+  res.kernel_half = kernel.half(z_min);
   // Umbra needs every sample to occlude. The HSM bounds only see depths, so
   // the four samples around p' must also pass the tangent-plane test: on a
   // receiver sloped away from the light its own samples are closer than p.
-  const glm::dvec2 c = sm.image_coordinates(r.p);
+  const glm::dvec2 c = kernel.centre();
   const int i0 = int(std::floor(c.x - 0.5)), j0 = int(std::floor(c.y - 0.5));
   if (bounds.y < zp - r.bias && block_mask(sm, r, i0, j0) == 15u) {
     res.cls = PixelClass::Umbra;
@@ -315,9 +335,19 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   const bool centre_occluded = inside_contour(block_mask(sm, r, i0, j0), t, glm::vec2(q));
   double visible = centre_occluded ? 0.0 : full;
 
+  // The kernel's blocks, those whose samples all lie outside the map (+inf,
+  // never occluding: no contour) left out, so that a kernel far wider than
+  // the map (an occluder almost at the light) walks no more than the map.
+  // Block i's samples are i and i + 1. A left-out side holds no contour
+  // vertex, so the chain ends (chain_end) are unchanged.
   const glm::dvec2 h = kernel_half;
-  const int bi0 = int(std::ceil(c.x - h.x - 1.5)), bi1 = int(std::floor(c.x + h.x - 0.5));
-  const int bj0 = int(std::ceil(c.y - h.y - 1.5)), bj1 = int(std::floor(c.y + h.y - 0.5));
+  const double lo_block = -1.0, hi_block = sm.resolution - 1.0;
+  const auto block_range = [&](double lo, double hi) {
+    return glm::ivec2(int(std::clamp(std::ceil(lo), lo_block, hi_block + 1.0)),
+                      int(std::clamp(std::floor(hi), lo_block - 1.0, hi_block)));
+  };
+  const glm::ivec2 bi = block_range(c.x - h.x - 1.5, c.x + h.x - 0.5), bj = block_range(c.y - h.y - 1.5, c.y + h.y - 0.5);
+  const int bi0 = bi.x, bi1 = bi.y, bj0 = bj.x, bj1 = bj.y;
   int count = 0;
   const glm::dvec3 p_plane = r.to_plane(r.p);
   const double ndc_per_texel = 2.0 / sm.resolution;
@@ -347,15 +377,31 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
     return (side == kLeft && i == bi0) || (side == kRight && i == bi1) || (side == kBottom && j == bj0) ||
            (side == kTop && j == bj1);
   };
-  // Each mask's edges for this t, once per walk.
-  std::array<std::array<ContourEdge, 2>, 16> rules;
-  std::array<int, 16> rule_edges;
-  for (unsigned m = 0; m < 16u; ++m) rule_edges[m] = contour_edges(m, t, rules[m]);
-  const auto block = [&](int i, int j, unsigned mask) {
-    const int n = rule_edges[mask];
+  const ContourRules& rules = contour_rules(t);
+  // A contour vertex on a side two blocks share ends an edge of one and
+  // starts an edge of the other, lifted with the same sample (the chain
+  // sums rely on it): a block keeps the lifts of its top and right sides
+  // for the block above and the block to its right, by the strip's column.
+  struct SideLift {
+    glm::dvec2 at;
+    int row = std::numeric_limits<int>::min();  // the block row that lifted it
+  };
+  std::array<SideLift, 64> top{};  // by column: the top side's vertex
+  SideLift right;                  // the last block's right side
+  int right_column = -1;
+  const auto block = [&](int i, int j, int column, unsigned mask) {
+    const auto end = [&](const glm::vec2& local, int holder, int side) {
+      if (side == kBottom && top[size_t(column)].row == j - 1) return top[size_t(column)].at;
+      if (side == kLeft && right.row == j && right_column == column - 1) return right.at;
+      const glm::dvec2 x = lift(i, j, local, holder);
+      if (side == kTop) top[size_t(column)] = {x, j};
+      if (side == kRight) right = {x, j}, right_column = column;
+      return x;
+    };
+    const int n = rules.count[mask];
     for (int e = 0; e < n; ++e) {
-      const ContourEdge& ce = rules[mask][size_t(e)];
-      const glm::dvec2 a = lift(i, j, ce.a, ce.holder_a), b = lift(i, j, ce.b, ce.holder_b);
+      const ContourEdge& ce = rules.edges[mask][size_t(e)];
+      const glm::dvec2 a = end(ce.a, ce.holder_a, ce.side_a), b = end(ce.b, ce.holder_b, ce.side_b);
       const bool a_end = chain_end(i, j, ce.side_a), b_end = chain_end(i, j, ce.side_b);
       visible += chain.usable()         ? chain.edge(a, b, a_end, b_end)
                  : round_chain.usable() ? round_chain.edge(a, b, a_end, b_end)
@@ -365,6 +411,8 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   };
   for (int x0 = bi0; x0 <= bi1; x0 += 63) {
     const int blocks = std::min(63, bi1 - x0 + 1);
+    top.fill(SideLift{});  // a new strip: its columns are other blocks
+    right = SideLift{};
     const std::uint64_t valid = (std::uint64_t(1) << blocks) - 1u;
     // Bands of kBand block rows whose samples the HSM shows all unoccluded
     // or all occluding have no mixed block: their rows are not tested.
@@ -386,7 +434,7 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
           mixed &= mixed - 1u;
           const unsigned mask = unsigned(lower >> b & 1u) | unsigned(lower >> (b + 1) & 1u) << 1 |
                                 unsigned(upper >> (b + 1) & 1u) << 2 | unsigned(upper >> b & 1u) << 3;
-          block(x0 + b, j, mask);
+          block(x0 + b, j, b, mask);
         }
         lower = upper;
       }

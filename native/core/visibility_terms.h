@@ -57,12 +57,32 @@ struct KernelBox {
   glm::dvec2 centre, half;  // texel units
 };
 
+// Eq. (1)'s kernel at receiver r for any z_min, with the terms that do not
+// depend on z_min computed once (classify() refines z_min up to
+// ASSM_KERNEL_REFINEMENTS times per pixel). Evaluated in kernel_width's
+// order, so the half widths are its bits.
+class KernelSizer {
+ public:
+  KernelSizer(const ShadowMapData& sm, const LightShape& light, const Receiver& r)
+      : centre_(sm.image_coordinates(r.p)),
+        per_depth_(2.0 * light.half_extent.x * sm.resolution / (2.0 * sm.tan_half),
+                   2.0 * light.half_extent.y * sm.resolution / (2.0 * sm.tan_half)),
+        zp_(-r.p.z), inv_zp_(1.0 / zp_), half_scale_(0.5 * r.kernel_scale), orthographic_(sm.orthographic) {}
+  glm::dvec2 centre() const { return centre_; }
+  glm::dvec2 half(double z_min) const {
+    const double depth = orthographic_ ? zp_ - z_min : 1.0 / z_min - inv_zp_;
+    return {half_scale_ * (per_depth_.x * depth), half_scale_ * (per_depth_.y * depth)};
+  }
+  KernelBox box(double z_min) const { return {centre_, half(z_min)}; }
+
+ private:
+  glm::dvec2 centre_, per_depth_;
+  double zp_, inv_zp_, half_scale_;
+  bool orthographic_;
+};
+
 inline KernelBox kernel_box(const ShadowMapData& sm, const LightShape& light, const Receiver& r, double z_min) {
-  const double zp = -r.p.z;
-  const double s = r.kernel_scale;
-  return {sm.image_coordinates(r.p),
-          {0.5 * s * kernel_width(2.0 * light.half_extent.x, z_min, zp, sm.resolution, sm.tan_half, sm.orthographic),
-           0.5 * s * kernel_width(2.0 * light.half_extent.y, z_min, zp, sm.resolution, sm.tan_half, sm.orthographic)}};
+  return KernelSizer(sm, light, r).box(z_min);
 }
 
 }  // namespace assm::detail

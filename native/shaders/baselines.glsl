@@ -14,7 +14,8 @@ float gbp_border(Receiver r, float u, float z, int axis) {
 // filling) to `occluded`, from sample `cursor` on; true when done.
 bool gbp06_resume(Receiver r, vec2 h, int integral, inout float occluded_measure, inout int cursor, int budget) {
   vec2 c = image_coords(r, r.p);
-  KernelWalk k = kernel_walk(ivec2(floor(c - h)), ivec2(floor(c + h)));
+  // Only the kernel's texels inside the map can occlude.
+  KernelWalk k = kernel_walk(ivec2(clamp(floor(c - h), 0.0, r.res)), ivec2(clamp(floor(c + h), -1.0, r.res - 1.0)));
   int total = k.tiles.x * k.tiles.y * 64;
   while (cursor < total) {
     if (g_iter > budget) return false;

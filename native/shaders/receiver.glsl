@@ -143,8 +143,10 @@ vec2 back_project(Receiver r, vec3 x) {
 // directional one (the penumbra grows as tan * (z_p - z_occ)).
 float depth_term(Receiver r, float z) { return r.ortho ? -z : 1.0 / z; }
 
+int hsm_size(Receiver r, int l) { return max(int(r.res0) >> l, 1); }
+
 vec2 hsm_at(Receiver r, int l, ivec2 t) {
-  ivec2 n = max(ivec2(int(r.res0)) >> l, ivec2(1));
+  ivec2 n = ivec2(hsm_size(r, l));
   if (any(lessThan(t, ivec2(0))) || any(greaterThanEqual(t, n))) return vec2(INF);
   return hsm_fetch(t, l);
 }

@@ -162,10 +162,17 @@ vec2 kernel_half(Receiver r, float z_min) {
   return vec2(light.half_x, light.half_y) * r.kscale * (depth_term(r, z_min) - depth_term(r, zp)) * r.res / (2.0 * r.tan);
 }
 
+// Texels outside the map are (+inf, +inf): only the range inside is read,
+// so a kernel far wider than the map (an occluder almost at the light)
+// costs no more than the whole level.
 vec2 level_bounds(Receiver r, int l, vec2 c, vec2 h) {
   float s = exp2(float(l));
-  ivec2 lo = ivec2(floor((c - h) / s)), hi = ivec2(floor((c + h) / s));
+  int n = hsm_size(r, l);
+  ivec2 lo = ivec2(clamp(floor((c - h) / s), -1.0, float(n))), hi = ivec2(clamp(floor((c + h) / s), -1.0, float(n)));
   vec2 b = vec2(INF, -INF);
+  if (any(lessThan(lo, ivec2(0))) || any(greaterThanEqual(hi, ivec2(n)))) b.y = INF;
+  lo = max(lo, ivec2(0));
+  hi = min(hi, ivec2(n - 1));
   for (int j = lo.y; j <= hi.y; ++j)
     for (int i = lo.x; i <= hi.x; ++i) {
       ++g_iter;

@@ -214,6 +214,34 @@ TEST(SoftVisibilityTest, TiltedReceiverDoesNotShadowItself) {
   EXPECT_EQ(pcss_visibility(sm, h, light, r), 1.0);
 }
 
+TEST(SoftVisibilityTest, AnOccluderAtTheLightKeepsTheKernelWithinTheMap) {
+  // One sample almost at the light: eq. (1)'s kernel is billions of texels
+  // wide. Classification, the contour walk and the baselines must still
+  // read only the map (a walk of the whole kernel would never end), and
+  // give what they give on a kernel of the map's own size.
+  Synthetic syn(256, 0.5);
+  syn.sm.depth[size_t(40) * 256 + 200] = 1e-7f;
+  syn.hsm = build_hsm(syn.sm);
+  const Receiver r = syn.receiver({0.6, 0.6});
+  const SsmResult k = classify(syn.sm, syn.hsm, syn.light, r);
+  ASSERT_EQ(k.cls, PixelClass::Penumbra);
+  EXPECT_EQ(k.level, syn.hsm.top());
+  EXPECT_GT(k.kernel_half.x, 1e8);
+  const SsmResult ssm = ssm_visibility(syn.sm, syn.hsm, syn.light, r, 0.0f, Integral::Weighted);
+  // The same walk over a kernel just wider than the map.
+  const double whole_map = contour_visibility(syn.sm, syn.light, r, glm::dvec2(600.0), 0.0f, Integral::Weighted);
+  EXPECT_EQ(ssm.visibility, whole_map);
+  EXPECT_GE(ssm.visibility, 0.0);
+  EXPECT_LE(ssm.visibility, 1.0);
+  const double gbp = gbp06_visibility(syn.sm, syn.light, r, Integral::Weighted, k);
+  SsmResult map_sized = k;
+  map_sized.kernel_half = glm::dvec2(600.0);
+  EXPECT_EQ(gbp, gbp06_visibility(syn.sm, syn.light, r, Integral::Weighted, map_sized));
+  const double pcss = pcss_visibility(syn.sm, syn.hsm, syn.light, r);
+  EXPECT_GE(pcss, 0.0);
+  EXPECT_LE(pcss, 1.0);
+}
+
 }  // namespace
 
 namespace {
