@@ -212,8 +212,22 @@ void reduce_hsm_rows(Hsm& h, int l, int j0, int j1) {
   const int n = h.size[size_t(l)], below = h.size[size_t(l) - 1];
   const std::vector<glm::vec2>& src = h.level[size_t(l) - 1];
   std::vector<glm::vec2>& dst = h.level[size_t(l)];
-  for (int j = j0; j < j1; ++j)
-    for (int i = 0; i < n; ++i) {
+  // Texels whose four children all exist (every one of a power-of-two
+  // map's) take the branch-free loop; the last column and row of an odd
+  // level below have fewer.
+  const int whole_i = below / 2, whole_j = below / 2;
+  for (int j = j0; j < j1; ++j) {
+    int i = 0;
+    if (j < whole_j) {
+      const glm::vec2* r0 = src.data() + size_t(2 * j) * size_t(below);
+      const glm::vec2* r1 = r0 + below;
+      glm::vec2* out = dst.data() + size_t(j) * size_t(n);
+      for (; i < whole_i; ++i) {
+        const glm::vec2 a = r0[2 * i], b = r0[2 * i + 1], c = r1[2 * i], d = r1[2 * i + 1];
+        out[i] = {std::min(std::min(a.x, b.x), std::min(c.x, d.x)), std::max(std::max(a.y, b.y), std::max(c.y, d.y))};
+      }
+    }
+    for (; i < n; ++i) {
       glm::vec2 b(kInf, -kInf);
       for (int dj = 0; dj < 2; ++dj)
         for (int di = 0; di < 2; ++di) {
@@ -224,6 +238,7 @@ void reduce_hsm_rows(Hsm& h, int l, int j0, int j1) {
         }
       dst[size_t(j) * size_t(n) + size_t(i)] = b;
     }
+  }
 }
 
 Hsm build_hsm(const ShadowMapData& sm) {

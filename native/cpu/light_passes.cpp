@@ -98,35 +98,40 @@ void build_hierarchy(ShadowMapHierarchy& h, bool levels, const TileRunner& run, 
       if (n == 1) break;
     }
   }
+  // Section 5.1 reads coarse levels as maps of their min depths: each is
+  // written by the same pass that reduces its level, while its rows are in
+  // the cache (level 0 is the map itself, copied into a kept buffer).
+  if (levels) {
+    h.levels.resize(hsm.size.size());
+    for (int l = 0; l <= hsm.top(); ++l) {
+      ShadowMapData& m = h.levels[size_t(l)];
+      const int n = hsm.size[size_t(l)];
+      m.resolution = n;
+      m.tan_half = h.map.tan_half;
+      m.orthographic = h.map.orthographic;
+      reserve_large(m.depth, size_t(n) * size_t(n));
+      m.depth.resize(size_t(n) * size_t(n));
+    }
+  }
   run.for_each(
       r,
       [&](int j0, int j1) {
-        for (size_t k = size_t(j0) * size_t(r); k < size_t(j1) * size_t(r); ++k)
-          hsm.level[0][k] = glm::vec2(h.map.depth[k]);
+        const size_t k0 = size_t(j0) * size_t(r), k1 = size_t(j1) * size_t(r);
+        for (size_t k = k0; k < k1; ++k) hsm.level[0][k] = glm::vec2(h.map.depth[k]);
+        if (levels) std::copy(h.map.depth.begin() + std::ptrdiff_t(k0), h.map.depth.begin() + std::ptrdiff_t(k1),
+                              h.levels[0].depth.begin() + std::ptrdiff_t(k0));
       },
       token);
-  for (int l = 1; l <= hsm.top(); ++l)
-    run.for_each(hsm.size[size_t(l)], [&](int j0, int j1) { reduce_hsm_rows(hsm, l, j0, j1); }, token);
-  if (!levels) return;
-  // Section 5.1 reads coarse levels as maps of their min depths.
-  h.levels.resize(hsm.size.size());
-  h.levels[0].resolution = r;
-  h.levels[0].tan_half = h.map.tan_half;
-  h.levels[0].orthographic = h.map.orthographic;
-  reserve_large(h.levels[0].depth, h.map.depth.size());
-  h.levels[0].depth = h.map.depth;  // level 0 is the map itself (a copy into a kept buffer)
   for (int l = 1; l <= hsm.top(); ++l) {
-    ShadowMapData& m = h.levels[size_t(l)];
-    const int n = hsm.size[size_t(l)];
-    m.resolution = n;
-    m.tan_half = h.map.tan_half;
-    m.orthographic = h.map.orthographic;
-    reserve_large(m.depth, size_t(n) * size_t(n));
-    m.depth.resize(size_t(n) * size_t(n));
+    const size_t n = size_t(hsm.size[size_t(l)]);
     run.for_each(
-        n,
+        int(n),
         [&](int j0, int j1) {
-          for (size_t k = size_t(j0) * size_t(n); k < size_t(j1) * size_t(n); ++k) m.depth[k] = hsm.level[size_t(l)][k].x;
+          reduce_hsm_rows(hsm, l, j0, j1);
+          if (!levels) return;
+          const std::vector<glm::vec2>& src = hsm.level[size_t(l)];
+          std::vector<float>& dst = h.levels[size_t(l)].depth;
+          for (size_t k = size_t(j0) * n; k < size_t(j1) * n; ++k) dst[k] = src[k].x;
         },
         token);
   }
