@@ -1,4 +1,5 @@
 #include "core/chain_integral.h"
+#include "core/polygon_irradiance.h"
 
 #include <glm/geometric.hpp>
 
@@ -37,7 +38,7 @@ double ChainIntegral::term(const glm::dvec2& u, const glm::dvec2& v) const {
   const glm::dvec3 c = glm::cross(a, b);
   const double len = glm::length(c);
   if (!(len > 1e-300)) return 0.0;
-  return 0.5 * std::atan2(len, glm::dot(a, b)) * glm::dot(measure_.normal, c) / len;
+  return 0.5 * angle_over_sine(len, glm::dot(a, b)) * glm::dot(measure_.normal, c);
 }
 
 double ChainIntegral::g(const glm::dvec2& x, int k) const {
@@ -119,7 +120,7 @@ double RoundChain::term(const glm::dvec2& u, const glm::dvec2& v) const {
   const glm::dvec3 c = glm::cross(a, b);
   const double len = glm::length(c);
   if (!(len > 1e-300)) return 0.0;
-  return 0.5 * std::atan2(len, glm::dot(a, b)) * glm::dot(measure_.normal, c) / len;
+  return 0.5 * angle_over_sine(len, glm::dot(a, b)) * glm::dot(measure_.normal, c);
 }
 
 double RoundChain::ray(const glm::dvec2& x) const {

@@ -52,7 +52,7 @@ double polygon_projected_solid_angle(std::span<const glm::dvec3> vertices,
     const glm::dvec3 c = glm::cross(a, b);
     const double len = glm::length(c);
     if (!(len > 1e-300)) continue;
-    sum += std::atan2(len, glm::dot(a, b)) * (glm::dot(n, c) / len);
+    sum += angle_over_sine(len, glm::dot(a, b)) * glm::dot(n, c);
   }
   return 0.5 * std::abs(sum);
 }

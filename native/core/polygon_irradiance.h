@@ -4,6 +4,8 @@
 // native/shaders/lighting.glsl; this one is the CPU reference for tests and for
 // the CPU visibility reference of later stages.
 #include <glm/vec3.hpp>
+
+#include <cmath>
 #include <span>
 
 namespace assm {
@@ -11,6 +13,21 @@ namespace assm {
 // Largest polygon handled: area-light shapes are at most kEllipseVertices
 // corners; clipping to the horizon adds at most one.
 inline constexpr int kMaxPolygonVertices = 24;
+
+// Lambert's edge factor: the angle atan2(s, c) between two directions, over
+// s = |a x b| (c = a . b), s > 0. A contour edge subtends a small angle (a
+// texel of the map seen from the receiver), so below 1/16 rad the series
+// atan(x) / x = 1 - x^2/3 + x^4/5 - ... to x^12 (relative error under
+// x^14/15 < 1e-18, within rounding) replaces the libm call.
+inline double angle_over_sine(double s, double c) {
+  if (c > 0.0 && s < 0.0625 * c) {
+    const double x = s / c, x2 = x * x;
+    const double series =
+        1.0 + x2 * (-1.0 / 3.0 + x2 * (1.0 / 5.0 + x2 * (-1.0 / 7.0 + x2 * (1.0 / 9.0 + x2 * (-1.0 / 11.0 + x2 / 13.0)))));
+    return series / c;
+  }
+  return std::atan2(s, c) / s;
+}
 
 // Projected solid angle (sr) of the polygon `vertices` (world space, planar,
 // convex, any winding) seen from point p with unit normal n. Irradiance from

@@ -61,7 +61,7 @@ double LightPlaneMeasure::operator()(std::span<const glm::dvec2> polygon) const 
     const glm::dvec3 c = glm::cross(a, b);
     const double len = glm::length(c);
     if (len < 1e-300) continue;
-    sum += std::atan2(len, glm::dot(a, b)) * glm::dot(normal, c / len);
+    sum += angle_over_sine(len, glm::dot(a, b)) * glm::dot(normal, c);
   }
   return 0.5 * sum;
 }
