@@ -2,6 +2,7 @@
 // continuous level lambda of eq. (3) and the blending of two HSM levels).
 // The GLSL twin is in native/shaders/soft_visibility.glsl.
 #include "core/soft_visibility.h"
+#include "core/visibility_terms.h"
 
 #include <glm/geometric.hpp>
 
@@ -9,6 +10,7 @@
 #include <cmath>
 
 namespace assm {
+using detail::kernel_level;
 
 std::vector<ShadowMapData> hsm_level_maps(const ShadowMapData& sm, const Hsm& hsm) {
   std::vector<ShadowMapData> maps;
@@ -31,29 +33,34 @@ Receiver receiver_at_level(const Receiver& r, int level) {
 }
 
 double occluder_depth(const ShadowMapData& sm, const Hsm& hsm, const Receiver& r, double kernel, double tk) {
-  const int top = hsm.top();
   const double zp = -r.p.z;
   // The level the conservative kernel selects (eq. 2 with the min-depth kernel).
-  const int l0 = std::clamp(std::ilogb(std::max(kernel / tk, 1.0)), 0, top);  // floor(log2)
+  const int l0 = kernel_level(kernel / tk, hsm.top());  // floor(log2)
   // An occluder texel is one that occludes p at that level (occluded_by with
   // the level's texels and bias, as the contour walk reads it): a coarse
   // min depth also holds p's own surface across 2^l0 texels, nearer to the
   // light than p wherever the surface slopes, and counting it would put
   // z_occ at the receiver (eq. 4's penumbra near 0, lambda too fine).
-  ShadowMapData level;
-  level.resolution = hsm.size[size_t(l0)];
-  level.tan_half = sm.tan_half;
-  level.orthographic = sm.orthographic;
-  const Receiver rl = receiver_at_level(r, l0);
-  const glm::dvec2 c = level.image_coordinates(r.p) - 0.5;
+  // ShadowMapData's image_coordinates and sample_position at that level.
+  const int res = hsm.size[size_t(l0)];
+  const double bias = receiver_at_level(r, l0).bias;
+  const double zi = sm.orthographic ? 1.0 : zp;
+  const glm::dvec2 c = glm::dvec2((r.p.x / (sm.tan_half * zi) + 1.0) * 0.5 * res,
+                                  (r.p.y / (sm.tan_half * zi) + 1.0) * 0.5 * res) -
+                       0.5;
   const glm::dvec2 f = c - glm::floor(c);
+  const int ci = int(std::floor(c.x)), cj = int(std::floor(c.y));
   double sum = 0.0, weight = 0.0;
   for (int dj = 0; dj < 2; ++dj)
     for (int di = 0; di < 2; ++di) {
-      const int i = int(std::floor(c.x)) + di, j = int(std::floor(c.y)) + dj;
+      const int i = ci + di, j = cj + dj;
       const float z = hsm.at(l0, i, j).x;
       const double w = (di ? f.x : 1.0 - f.x) * (dj ? f.y : 1.0 - f.y);
-      if (w > 0.0 && z < zp - rl.bias && glm::dot(rl.n, level.sample_position(i, j, z) - rl.p) > rl.bias) {
+      if (!(w > 0.0 && z < zp - bias)) continue;
+      const double x = (i + 0.5) / res * 2.0 - 1.0, y = (j + 0.5) / res * 2.0 - 1.0;
+      const double sz = sm.orthographic ? 1.0 : double(z);
+      const glm::dvec3 sample(x * sm.tan_half * sz, y * sm.tan_half * sz, -double(z));
+      if (glm::dot(r.n, sample - r.p) > bias) {
         sum += w * z;
         weight += w;
       }

@@ -46,13 +46,6 @@ glm::vec2 level_bounds(const Hsm& hsm, int l, const KernelBox& k) {
   return b;
 }
 
-// floor(log2(w)) clamped to [0, top], from w's exponent bits (w >= 1).
-int kernel_level(double w, int top) {
-  const double m = std::max(w, 1.0);
-  if (!(m < std::numeric_limits<double>::infinity())) return m == m ? top : 0;  // as ilogb: inf, NaN
-  return std::min(int(std::bit_cast<std::uint64_t>(m) >> 52) - 1023, top);
-}
-
 // Receiver::occluded_by for one receiver and map with the receiver's terms
 // hoisted out of the kernel walk (the CPU backend's hot loop): the sample of
 // depth z at texel (i, j), s = (x tan z', y tan z', -z) with z' = z (1 for

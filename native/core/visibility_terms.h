@@ -4,6 +4,9 @@
 // (baselines.cpp); not part of the core's interface.
 #include "core/soft_visibility.h"
 
+#include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <limits>
 
 namespace assm::detail {
@@ -51,6 +54,14 @@ inline glm::dvec2 back_project(const Receiver& r, const glm::dvec3& p_plane, con
 }
 inline glm::dvec2 back_project(const Receiver& r, const glm::dvec3& x_light) {
   return back_project(r, r.to_plane(r.p), x_light);
+}
+
+// floor(log2(w)) clamped to [0, top] (eq. 2's level), from the exponent
+// bits of max(w, 1): as std::ilogb, inf gives top and NaN 0.
+inline int kernel_level(double w, int top) {
+  const double m = std::max(w, 1.0);
+  if (!(m < std::numeric_limits<double>::infinity())) return m == m ? top : 0;
+  return std::min(int(std::bit_cast<std::uint64_t>(m) >> 52) - 1023, top);
 }
 
 struct KernelBox {
