@@ -421,6 +421,8 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
     const int blocks = std::min(63, bi1 - x0 + 1);
     top.fill(SideLift{});  // a new strip: its columns are other blocks
     right = SideLift{};
+    int last_row = std::numeric_limits<int>::min();  // the sample row last tested, and its bits
+    std::uint64_t last_bits = 0u;
     const std::uint64_t valid = (std::uint64_t(1) << blocks) - 1u;
     // Bands of kBand block rows whose samples the HSM shows all unoccluded
     // or all occluding have no mixed block: their rows are not tested.
@@ -432,7 +434,9 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
         if (uniform_samples(occludes, z, lo, hi)) continue;
         if (misses_light(lo, hi, z)) continue;
       }
-      std::uint64_t lower = occludes.row_bits(x0, blocks + 1, jb);
+      // The band's first row is the last one of the band before when that
+      // was walked.
+      std::uint64_t lower = last_row == jb ? last_bits : occludes.row_bits(x0, blocks + 1, jb);
       for (int j = jb; j <= je; ++j) {
         const std::uint64_t upper = occludes.row_bits(x0, blocks + 1, j + 1);
         // Block b's samples are bits b, b + 1 of the lower and upper rows.
@@ -446,6 +450,8 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
         }
         lower = upper;
       }
+      last_row = je + 1;
+      last_bits = lower;
     }
   }
   if (edge_count) *edge_count = count;
