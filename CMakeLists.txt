@@ -162,6 +162,7 @@ if(ASSM_BUILD_TESTS)
   add_executable(assm_core_tests
     tests/cpp/polygon_irradiance_test.cpp
     tests/cpp/light_units_test.cpp
+    tests/cpp/lighting_test.cpp
     tests/cpp/light_frustum_test.cpp
     tests/cpp/shadow_fit_test.cpp
     tests/cpp/light_split_test.cpp

@@ -103,11 +103,24 @@ glm::vec3 unshadowed_irradiance(const gpu::LightParams& L, const glm::vec3& p, c
   if (type == ASSM_LIGHT_AREA) return e * float(area_light_projected_solid_angle(L, p, n));
   if (type == ASSM_LIGHT_SUN) return e * std::max(glm::dot(n, -glm::vec3(L.direction_shape)), 0.0f);
   // Point and spot: intensity / d^2 with the receiver's cosine; with a
-  // radius, the disk through the centre facing the receiver over a fixed
-  // spiral of ASSM_DISK_SAMPLES points (as Cycles 3.4 samples it).
+  // radius, the disk through the centre facing the receiver (as Cycles 3.4
+  // samples it): in closed form for a point light above the horizon, else
+  // over a fixed spiral of ASSM_DISK_SAMPLES points (a spot's cone is
+  // evaluated from each of them).
   const glm::vec3 c(L.position_type);
   const float r = L.emission.w;
   float f = 0.0f;
+  if (r > 0.0f && type == ASSM_LIGHT_POINT) {
+    // The disk facing p subtends the cone of sin(alpha)^2 = r^2 / (D^2 + r^2),
+    // whose projected solid angle is pi sin(alpha)^2 cos(theta) while the
+    // whole cone is above the horizon (cos(theta) >= sin(alpha)): the
+    // disk's integral exactly, f = cos(theta) / (D^2 + r^2), where the
+    // spiral only approximates it.
+    const glm::vec3 d = c - p;
+    const float dist2 = std::max(glm::dot(d, d), 1e-12f), cone2 = dist2 + r * r;
+    const float cos_t = glm::dot(n, d) / std::sqrt(dist2);
+    if (cos_t > 0.0f && cos_t * cos_t * cone2 >= r * r) return e * (cos_t / cone2);
+  }
   if (r > 0.0f) {
     const glm::vec3 nd = glm::normalize(p - c);
     const glm::vec3 t1 = glm::normalize(std::abs(nd.x) < 0.9f ? glm::cross(nd, glm::vec3(1, 0, 0))

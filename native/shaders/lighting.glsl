@@ -97,6 +97,14 @@ vec3 unshadowed_irradiance(LightParams L, vec3 p, vec3 n) {
   vec3 c = L.position_type.xyz;
   float r = L.emission.w;
   float f = 0.0;
+  if (r > 0.0 && type == ASSM_LIGHT_POINT) {
+    // The disk's integral exactly while its cone is above the horizon:
+    // pi sin(alpha)^2 cos(theta) / (pi r^2) (core/lighting.cpp).
+    vec3 d = c - p;
+    float dist2 = max(dot(d, d), 1e-12), cone2 = dist2 + r * r;
+    float cos_t = dot(n, d) * inversesqrt(dist2);
+    if (cos_t > 0.0 && cos_t * cos_t * cone2 >= r * r) return e * (cos_t / cone2);
+  }
   if (r > 0.0) {
     vec3 nd = normalize(p - c);
     vec3 t1 = normalize(abs(nd.x) < 0.9 ? cross(nd, vec3(1.0, 0.0, 0.0)) : cross(nd, vec3(0.0, 1.0, 0.0)));

@@ -1,0 +1,64 @@
+// The unshadowed irradiance of core/lighting.h against numerical integrals
+// of the same emitters (no GL needed).
+#include "core/lighting.h"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace {
+
+using namespace assm;
+
+// A point light of radius r at the origin, intensity 1: what Cycles 3.4
+// samples, the disk through the centre facing the receiver with radiance
+// 1 / (pi r^2), integrated on a fine polar grid (cos at the receiver and at
+// the disk over the squared distance).
+double disk_integral(float r, const glm::dvec3& p, const glm::dvec3& n) {
+  const glm::dvec3 nd = glm::normalize(p);
+  const glm::dvec3 t1 = glm::normalize(glm::cross(nd, std::abs(nd.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
+  const glm::dvec3 t2 = glm::cross(nd, t1);
+  constexpr int kRings = 400, kSectors = 400;
+  double sum = 0.0;
+  for (int i = 0; i < kRings; ++i)
+    for (int k = 0; k < kSectors; ++k) {
+      const double rho = r * (i + 0.5) / kRings, phi = 2.0 * std::numbers::pi * (k + 0.5) / kSectors;
+      const double area = r * double(r) / kRings * 2.0 * std::numbers::pi / kSectors * (i + 0.5) / kRings;
+      const glm::dvec3 d = rho * (std::cos(phi) * t1 + std::sin(phi) * t2) - p;
+      const double dist2 = glm::dot(d, d);
+      const glm::dvec3 l = d / std::sqrt(dist2);
+      sum += std::max(glm::dot(n, l), 0.0) * std::max(glm::dot(nd, -l), 0.0) / dist2 * area;
+    }
+  return sum / (std::numbers::pi * r * r);
+}
+
+TEST(LightingTest, APointLightsDiskIsIntegratedExactlyAboveTheHorizon) {
+  gpu::LightParams L{};
+  L.position_type = glm::vec4(0.0f, 0.0f, 0.0f, float(ASSM_LIGHT_POINT));
+  L.emission = glm::vec4(1.0f, 1.0f, 1.0f, 0.25f);
+  int above = 0, crossing = 0;
+  for (double dist : {0.4, 1.0, 3.0})
+    for (double tilt : {0.0, 0.5, 1.0, 1.3, 1.45}) {
+      // The receiver below the light, its normal tilted from the light's direction.
+      const glm::dvec3 p(0.3 * dist, -0.2 * dist, -dist);
+      const glm::dvec3 to_light = glm::normalize(-p);
+      const glm::dvec3 side = glm::normalize(glm::cross(to_light, glm::dvec3(0, 1, 0)));
+      const glm::dvec3 n = std::cos(tilt) * to_light + std::sin(tilt) * side;
+      const double sin_alpha = 0.25 / std::sqrt(glm::dot(p, p) + 0.0625);
+      const double expected = disk_integral(0.25f, p, n);
+      const double got = unshadowed_irradiance(L, glm::vec3(p), glm::vec3(n)).x;
+      if (std::cos(tilt) > sin_alpha + 1e-3) {
+        ++above;  // closed form: the integral itself
+        EXPECT_NEAR(got, expected, 2e-4 * expected) << dist << " " << tilt;
+      } else {
+        ++crossing;  // the cone crosses the horizon: the spiral's quadrature
+        EXPECT_NEAR(got, expected, 0.05 * expected + 1e-4) << dist << " " << tilt;
+      }
+    }
+  EXPECT_GT(above, 5);
+  EXPECT_GT(crossing, 1);
+}
+
+}  // namespace
