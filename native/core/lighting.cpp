@@ -95,6 +95,44 @@ float spot_attenuation(const gpu::LightParams& L, const glm::vec3& to_receiver) 
   return t < L.spot_blend ? c * smoothstep01(t / L.spot_blend) : c;
 }
 
+// The disk of radius r through the centre c facing p, as Cycles 3.4 samples
+// a point or spot light with a radius (radiance I / (pi r^2)), integrated
+// exactly where that can be done: the disk subtends the cone around u (p
+// to c) of sin^2 alpha = r^2 / (D^2 + r^2), and while the whole cone is
+// above p's horizon (n.u >= sin alpha)
+//   point: f = (1 / (pi r^2)) int_cone n.w dw = n.u / (D^2 + r^2);
+//   spot, where every direction of the cone is past the spot's blend (its
+//   attenuation is then the cosine -a.w): f = (1 / (pi r^2)) int_cone
+//   (n.w)(-a.w) dw = -n^T M a / (pi r^2), with the cone's second moment
+//   M = P_xx (I - u u^T) + P_zz u u^T, P_zz = 2 pi (1 - cos^3 alpha) / 3,
+//   P_xx = pi (2 - 3 cos alpha + cos^3 alpha) / 3, written with
+//   1 - cos alpha = sin^2 alpha / (1 + cos alpha) to keep float's digits.
+// 0 where the whole cone is outside the spot; -1 where the cone crosses the
+// horizon or the spot's blend: the spiral then.
+float disk_cone_irradiance(const gpu::LightParams& L, int type, const glm::vec3& c, float r, const glm::vec3& p,
+                           const glm::vec3& n) {
+  const glm::vec3 d = c - p;
+  const float dist2 = std::max(glm::dot(d, d), 1e-12f), cone2 = dist2 + r * r;
+  const float inv_dist = 1.0f / std::sqrt(dist2);
+  const glm::vec3 u = d * inv_dist;
+  const float nu = glm::dot(n, u);
+  const float sin2 = r * r / cone2, cos_a = std::sqrt(dist2 / cone2), sin_a = std::sqrt(sin2);
+  const glm::vec3 a(L.direction_shape);
+  const float cos_b = -glm::dot(a, u), sin_b = std::sqrt(std::max(1.0f - cos_b * cos_b, 0.0f));
+  // A spot whose greatest cosine over the cone, cos(beta - alpha), is at
+  // its edge or outside lights no direction of it, above the horizon or not.
+  if (type == ASSM_LIGHT_SPOT && cos_b < cos_a && cos_b * cos_a + sin_b * sin_a <= L.spot_cos) return 0.0f;
+  if (!(nu > 0.0f && nu * nu * cone2 >= r * r)) return -1.0f;  // cos theta >= sin alpha
+  if (type == ASSM_LIGHT_POINT) return nu / cone2;
+  if (type != ASSM_LIGHT_SPOT) return -1.0f;
+  // The cone's least spot cosine, cos(beta + alpha), past the blend.
+  if (!(cos_b * cos_a - sin_b * sin_a >= L.spot_cos + L.spot_blend) || !(cos_b > 0.0f)) return -1.0f;
+  const float omc = sin2 / (1.0f + cos_a);  // 1 - cos alpha
+  const float au = -cos_b, na = glm::dot(n, a);
+  const float pxx = omc * omc * (2.0f + cos_a), pzz = 2.0f * omc * (1.0f + cos_a + cos_a * cos_a);
+  return -(pxx * (na - nu * au) + pzz * nu * au) / (3.0f * r * r);
+}
+
 }  // namespace
 
 glm::vec3 unshadowed_irradiance(const gpu::LightParams& L, const glm::vec3& p, const glm::vec3& n) {
@@ -104,22 +142,15 @@ glm::vec3 unshadowed_irradiance(const gpu::LightParams& L, const glm::vec3& p, c
   if (type == ASSM_LIGHT_SUN) return e * std::max(glm::dot(n, -glm::vec3(L.direction_shape)), 0.0f);
   // Point and spot: intensity / d^2 with the receiver's cosine; with a
   // radius, the disk through the centre facing the receiver (as Cycles 3.4
-  // samples it): in closed form for a point light above the horizon, else
-  // over a fixed spiral of ASSM_DISK_SAMPLES points (a spot's cone is
-  // evaluated from each of them).
+  // samples it): in closed form where disk_cone_irradiance can, else over a
+  // fixed spiral of ASSM_DISK_SAMPLES points (a spot's cone is evaluated
+  // from each of them).
   const glm::vec3 c(L.position_type);
   const float r = L.emission.w;
   float f = 0.0f;
-  if (r > 0.0f && type == ASSM_LIGHT_POINT) {
-    // The disk facing p subtends the cone of sin(alpha)^2 = r^2 / (D^2 + r^2),
-    // whose projected solid angle is pi sin(alpha)^2 cos(theta) while the
-    // whole cone is above the horizon (cos(theta) >= sin(alpha)): the
-    // disk's integral exactly, f = cos(theta) / (D^2 + r^2), where the
-    // spiral only approximates it.
-    const glm::vec3 d = c - p;
-    const float dist2 = std::max(glm::dot(d, d), 1e-12f), cone2 = dist2 + r * r;
-    const float cos_t = glm::dot(n, d) / std::sqrt(dist2);
-    if (cos_t > 0.0f && cos_t * cos_t * cone2 >= r * r) return e * (cos_t / cone2);
+  if (r > 0.0f) {
+    const float closed = disk_cone_irradiance(L, type, c, r, p, n);
+    if (closed >= 0.0f) return e * closed;
   }
   if (r > 0.0f) {
     const glm::vec3 nd = glm::normalize(p - c);

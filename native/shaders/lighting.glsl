@@ -83,6 +83,28 @@ float spot_attenuation(LightParams L, vec3 to_receiver) {
   return t < L.spot_blend ? c * smoothstep(0.0, 1.0, t / L.spot_blend) : c;
 }
 
+// The disk of a point or spot light with a radius integrated exactly where
+// its cone is above the horizon (and, for a spot, past the blend; 0 wholly
+// outside the spot): -1 elsewhere. The derivation is in core/lighting.cpp's twin.
+float disk_cone_irradiance(LightParams L, int type, vec3 c, float r, vec3 p, vec3 n) {
+  vec3 d = c - p;
+  float dist2 = max(dot(d, d), 1e-12), cone2 = dist2 + r * r;
+  vec3 u = d * inversesqrt(dist2);
+  float nu = dot(n, u);
+  float sin2 = r * r / cone2, cos_a = sqrt(dist2 / cone2), sin_a = sqrt(sin2);
+  vec3 a = L.direction_shape.xyz;
+  float cos_b = -dot(a, u), sin_b = sqrt(max(1.0 - cos_b * cos_b, 0.0));
+  if (type == ASSM_LIGHT_SPOT && cos_b < cos_a && cos_b * cos_a + sin_b * sin_a <= L.spot_cos) return 0.0;  // outside
+  if (!(nu > 0.0 && nu * nu * cone2 >= r * r)) return -1.0;
+  if (type == ASSM_LIGHT_POINT) return nu / cone2;
+  if (type != ASSM_LIGHT_SPOT) return -1.0;
+  if (!(cos_b * cos_a - sin_b * sin_a >= L.spot_cos + L.spot_blend) || !(cos_b > 0.0)) return -1.0;
+  float omc = sin2 / (1.0 + cos_a);
+  float au = -cos_b, na = dot(n, a);
+  float pxx = omc * omc * (2.0 + cos_a), pzz = 2.0 * omc * (1.0 + cos_a + cos_a * cos_a);
+  return -(pxx * (na - nu * au) + pzz * nu * au) / (3.0 * r * r);
+}
+
 // RGB irradiance (W/m^2) from the light, ignoring occlusion.
 vec3 unshadowed_irradiance(LightParams L, vec3 p, vec3 n) {
   int type = int(L.position_type.w);
@@ -97,13 +119,9 @@ vec3 unshadowed_irradiance(LightParams L, vec3 p, vec3 n) {
   vec3 c = L.position_type.xyz;
   float r = L.emission.w;
   float f = 0.0;
-  if (r > 0.0 && type == ASSM_LIGHT_POINT) {
-    // The disk's integral exactly while its cone is above the horizon:
-    // pi sin(alpha)^2 cos(theta) / (pi r^2) (core/lighting.cpp).
-    vec3 d = c - p;
-    float dist2 = max(dot(d, d), 1e-12), cone2 = dist2 + r * r;
-    float cos_t = dot(n, d) * inversesqrt(dist2);
-    if (cos_t > 0.0 && cos_t * cos_t * cone2 >= r * r) return e * (cos_t / cone2);
+  if (r > 0.0) {
+    float closed = disk_cone_irradiance(L, type, c, r, p, n);
+    if (closed >= 0.0) return e * closed;
   }
   if (r > 0.0) {
     vec3 nd = normalize(p - c);

@@ -16,11 +16,26 @@ using namespace assm;
 // samples, the disk through the centre facing the receiver with radiance
 // 1 / (pi r^2), integrated on a fine polar grid (cos at the receiver and at
 // the disk over the squared distance).
-double disk_integral(float r, const glm::dvec3& p, const glm::dvec3& n) {
+// With `spot`, Cycles' spot attenuation of each disk point's direction to
+// the receiver: its cosine to the axis a, smoothed over the blend.
+struct Spot {
+  glm::dvec3 a{0.0};
+  double cos_half = -2.0, blend = 0.0;
+  double operator()(const glm::dvec3& to_receiver) const {
+    if (cos_half < -1.0) return 1.0;
+    const double c = glm::dot(to_receiver, a), t = c - cos_half;
+    if (t <= 0.0) return 0.0;
+    if (t >= blend) return c;
+    const double x = t / blend;
+    return c * x * x * (3.0 - 2.0 * x);
+  }
+};
+
+double disk_integral(float r, const glm::dvec3& p, const glm::dvec3& n, const Spot& spot = {}) {
   const glm::dvec3 nd = glm::normalize(p);
   const glm::dvec3 t1 = glm::normalize(glm::cross(nd, std::abs(nd.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
   const glm::dvec3 t2 = glm::cross(nd, t1);
-  constexpr int kRings = 400, kSectors = 400;
+  constexpr int kRings = 300, kSectors = 300;
   double sum = 0.0;
   for (int i = 0; i < kRings; ++i)
     for (int k = 0; k < kSectors; ++k) {
@@ -29,7 +44,7 @@ double disk_integral(float r, const glm::dvec3& p, const glm::dvec3& n) {
       const glm::dvec3 d = rho * (std::cos(phi) * t1 + std::sin(phi) * t2) - p;
       const double dist2 = glm::dot(d, d);
       const glm::dvec3 l = d / std::sqrt(dist2);
-      sum += std::max(glm::dot(n, l), 0.0) * std::max(glm::dot(nd, -l), 0.0) / dist2 * area;
+      sum += std::max(glm::dot(n, l), 0.0) * std::max(glm::dot(nd, -l), 0.0) / dist2 * spot(-l) * area;
     }
   return sum / (std::numbers::pi * r * r);
 }
@@ -59,6 +74,45 @@ TEST(LightingTest, APointLightsDiskIsIntegratedExactlyAboveTheHorizon) {
     }
   EXPECT_GT(above, 5);
   EXPECT_GT(crossing, 1);
+}
+
+TEST(LightingTest, ASpotsDiskIsIntegratedExactlyWithinItsCone) {
+  // A spot of radius 0.2 pointing down, half angle 40 degrees, blend 0.05
+  // in cosine: receivers on the axis, off it, near the edge and past it.
+  gpu::LightParams L{};
+  L.position_type = glm::vec4(0.0f, 0.0f, 0.0f, float(ASSM_LIGHT_SPOT));
+  L.emission = glm::vec4(1.0f, 1.0f, 1.0f, 0.2f);
+  L.direction_shape = glm::vec4(0.0f, 0.0f, -1.0f, 0.0f);
+  L.spot_cos = float(std::cos(0.698));
+  L.spot_blend = 0.05f;
+  const Spot spot{{0.0, 0.0, -1.0}, std::cos(0.698), 0.05};
+  int closed = 0, sampled = 0, outside = 0;
+  for (double off : {0.0, 0.3, 0.6, 0.8, 0.9, 1.5, 3.0})
+    for (double tilt : {0.0, 0.4, 1.0}) {
+      const glm::dvec3 p(off * 1.5, 0.1, -1.5);
+      const glm::dvec3 to_light = glm::normalize(-p);
+      const glm::dvec3 side = glm::normalize(glm::cross(to_light, glm::dvec3(0, 1, 0)));
+      const glm::dvec3 n = std::cos(tilt) * to_light + std::sin(tilt) * side;
+      const double expected = disk_integral(0.2f, p, n, spot);
+      const double got = unshadowed_irradiance(L, glm::vec3(p), glm::vec3(n)).x;
+      // Inside the spot past the blend by the cone's half angle, above the horizon.
+      const double d2 = glm::dot(p, p), sin_a = 0.2 / std::sqrt(d2 + 0.04);
+      const double beta = std::acos(glm::dot(glm::normalize(p), spot.a)), alpha = std::asin(sin_a);
+      if (beta > alpha && std::cos(beta - alpha) < spot.cos_half - 1e-3) {
+        ++outside;  // no direction of the disk's cone is lit
+        EXPECT_EQ(expected, 0.0);
+        EXPECT_EQ(got, 0.0);
+      } else if (std::cos(beta + alpha) > spot.cos_half + spot.blend + 1e-3 && std::cos(tilt) > sin_a + 1e-3) {
+        ++closed;
+        EXPECT_NEAR(got, expected, 3e-4 * expected) << off << " " << tilt;
+      } else {
+        ++sampled;
+        EXPECT_NEAR(got, expected, 0.05 * expected + 2e-3) << off << " " << tilt;
+      }
+    }
+  EXPECT_GT(closed, 5);
+  EXPECT_GT(sampled, 1);
+  EXPECT_GT(outside, 1);
 }
 
 }  // namespace
