@@ -43,6 +43,28 @@ struct EllipseCircle {
 };
 const EllipseCircle kCircle;
 
+// A disk light's projected solid angle where the whole disk is above the
+// receiver's horizon: n . F, F = int omega d(omega) its vector irradiance.
+// For the disk of radius R about the axis z (the emission direction) and a
+// receiver at height h and offset f (|f| = rho) from the axis,
+//   F = -pi R^2 / (Q (S + Q)) (2 h f + (S + Q - 2 rho^2) z),
+//   S = h^2 + rho^2 + R^2, Q = sqrt((h^2 + (rho - R)^2) (h^2 + (rho + R)^2)),
+// the classic disk view factors written without cancellation (on the axis
+// F = -pi sin^2(alpha) z). -1 where the disk reaches below the horizon.
+double disk_projected_solid_angle(const glm::dvec3& centre, const glm::dvec3& z, double radius, const glm::dvec3& p,
+                                  const glm::dvec3& n) {
+  const double nz = glm::dot(n, z);
+  if (glm::dot(n, centre - p) < radius * glm::length(n - nz * z)) return -1.0;
+  const glm::dvec3 w = p - centre;
+  const double h = glm::dot(w, z);
+  const glm::dvec3 f = w - h * z;
+  const double rho2 = glm::dot(f, f), rho = std::sqrt(rho2), r2 = radius * radius, h2 = h * h;
+  const double s = h2 + rho2 + r2;
+  const double q = std::sqrt((h2 + (rho - radius) * (rho - radius)) * (h2 + (rho + radius) * (rho + radius)));
+  const double k = -std::numbers::pi * r2 / (q * (s + q));
+  return k * (2.0 * h * glm::dot(n, f) + (s + q - 2.0 * rho2) * nz);
+}
+
 double area_light_projected_solid_angle(const gpu::LightParams& L, const glm::vec3& p, const glm::vec3& n) {
   const glm::vec3 centre(L.position_type);
   // One-sided emitter: nothing behind the light's plane receives light.
@@ -58,6 +80,11 @@ double area_light_projected_solid_angle(const gpu::LightParams& L, const glm::ve
     const double cos_r = std::max(glm::dot(glm::dvec3(n), l), 0.0);
     const double cos_l = std::max(-glm::dot(glm::dvec3(L.direction_shape), l), 0.0);
     return area * cos_l * cos_r / (dist * dist);
+  }
+  if (ellipse && L.axis_u.w == L.axis_v.w) {  // a disk: exact while above the horizon
+    const double e = disk_projected_solid_angle(glm::dvec3(centre), glm::dvec3(L.direction_shape), double(L.axis_u.w),
+                                                glm::dvec3(p), glm::dvec3(n));
+    if (e >= 0.0) return e;
   }
   std::array<glm::dvec3, ASSM_ELLIPSE_VERTICES> poly;
   size_t count = 4;

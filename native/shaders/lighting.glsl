@@ -37,6 +37,22 @@ float polygon_projected_solid_angle(inout vec3 v[ASSM_MAX_POLY], int count, vec3
   return 0.5 * abs(sum);
 }
 
+// A disk light's projected solid angle n . F where the whole disk is above
+// the horizon, F its vector irradiance (core/lighting.cpp has the formula);
+// -1 where it reaches below.
+float disk_projected_solid_angle(vec3 centre, vec3 z, float radius, vec3 p, vec3 n) {
+  float nz = dot(n, z);
+  if (dot(n, centre - p) < radius * length(n - nz * z)) return -1.0;
+  vec3 w = p - centre;
+  float h = dot(w, z);
+  vec3 f = w - h * z;
+  float rho2 = dot(f, f), rho = sqrt(rho2), r2 = radius * radius, h2 = h * h;
+  float s = h2 + rho2 + r2;
+  float q = sqrt((h2 + (rho - radius) * (rho - radius)) * (h2 + (rho + radius) * (rho + radius)));
+  float k = -PI * r2 / (q * (s + q));
+  return k * (2.0 * h * dot(n, f) + (s + q - 2.0 * rho2) * nz);
+}
+
 float area_light_projected_solid_angle(LightParams L, vec3 p, vec3 n) {
   vec3 centre = L.position_type.xyz;
   // One-sided emitter: nothing behind the light's plane receives light.
@@ -51,6 +67,10 @@ float area_light_projected_solid_angle(LightParams L, vec3 p, vec3 n) {
     float area = L.axis_u.w * L.axis_v.w * (ellipse ? PI : 4.0);
     vec3 l = d / dist;
     return area * max(-dot(L.direction_shape.xyz, l), 0.0) * max(dot(n, l), 0.0) / (dist * dist);
+  }
+  if (ellipse && L.axis_u.w == L.axis_v.w) {  // a disk: exact while above the horizon
+    float e = disk_projected_solid_angle(centre, L.direction_shape.xyz, L.axis_u.w, p, n);
+    if (e >= 0.0) return e;
   }
   vec3 poly[ASSM_MAX_POLY];
   int count;

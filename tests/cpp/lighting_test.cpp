@@ -115,4 +115,51 @@ TEST(LightingTest, ASpotsDiskIsIntegratedExactlyWithinItsCone) {
   EXPECT_GT(outside, 1);
 }
 
+TEST(LightingTest, ADiskLightIsIntegratedExactlyAboveTheHorizon) {
+  // A disk area light of radius 0.5 at the origin emitting down (-z), unit
+  // radiance: its projected solid angle against a polar-grid integral of
+  // the disk, for receivers on and off the axis, tilted, near and far.
+  gpu::LightParams L{};
+  L.position_type = glm::vec4(0.0f, 0.0f, 0.0f, float(ASSM_LIGHT_AREA));
+  L.emission = glm::vec4(1.0f, 1.0f, 1.0f, 0.0f);
+  L.direction_shape = glm::vec4(0.0f, 0.0f, -1.0f, float(ASSM_SHAPE_ELLIPSE));
+  L.axis_u = glm::vec4(1.0f, 0.0f, 0.0f, 0.5f);
+  L.axis_v = glm::vec4(0.0f, 1.0f, 0.0f, 0.5f);
+  const auto integral = [](const glm::dvec3& p, const glm::dvec3& n) {
+    constexpr int kRings = 300, kSectors = 300;
+    double sum = 0.0;
+    for (int i = 0; i < kRings; ++i)
+      for (int k = 0; k < kSectors; ++k) {
+        const double rho = 0.5 * (i + 0.5) / kRings, phi = 2.0 * std::numbers::pi * (k + 0.5) / kSectors;
+        const double area = 0.25 / kRings * 2.0 * std::numbers::pi / kSectors * (i + 0.5) / kRings;
+        const glm::dvec3 d = glm::dvec3(rho * std::cos(phi), rho * std::sin(phi), 0.0) - p;
+        const double dist2 = glm::dot(d, d);
+        const glm::dvec3 l = d / std::sqrt(dist2);
+        sum += std::max(glm::dot(n, l), 0.0) * std::max(l.z, 0.0) / dist2 * area;  // the disk emits along -z: cos (-z).(-l)
+      }
+    return sum;
+  };
+  int exact = 0, clipped = 0;
+  for (const glm::dvec3& p : {glm::dvec3(0.0, 0.0, -1.0), glm::dvec3(0.3, 0.1, -0.4), glm::dvec3(1.2, -0.5, -0.8),
+                              glm::dvec3(3.0, 2.0, -1.0), glm::dvec3(0.1, 0.0, -0.05)})
+    for (double tilt : {0.0, 0.6, 1.2}) {
+      const glm::dvec3 to_light = glm::normalize(-p);
+      const glm::dvec3 side = glm::normalize(glm::cross(to_light, glm::dvec3(0, 1, 0)));
+      const glm::dvec3 n = std::cos(tilt) * to_light + std::sin(tilt) * side;
+      const double expected = integral(p, n);
+      const double got = unshadowed_irradiance(L, glm::vec3(p), glm::vec3(n)).x;
+      // The disk's lowest point against the horizon.
+      const double nz = n.z, low = glm::dot(n, -p) - 0.5 * glm::length(n - nz * glm::dvec3(0, 0, 1));
+      if (low > 1e-3) {
+        ++exact;
+        EXPECT_NEAR(got, expected, 8e-6 * expected) << p.x << " " << p.z << " " << tilt;  // the polygon: 5e-5
+      } else {
+        ++clipped;  // the polygon of the disk's area, clipped to the horizon
+        EXPECT_NEAR(got, expected, 0.02 * expected + 1e-4) << p.x << " " << p.z << " " << tilt;
+      }
+    }
+  EXPECT_GT(exact, 5);
+  EXPECT_GT(clipped, 1);
+}
+
 }  // namespace
