@@ -12,6 +12,22 @@ namespace {
 
 using namespace assm;
 
+// A light of unit emission at the origin (w: the radius of a point or spot).
+gpu::LightParams light_at_origin(int type, float w, const glm::vec4& direction_shape) {
+  gpu::LightParams L{};
+  L.position_type = glm::vec4(0.0f, 0.0f, 0.0f, float(type));
+  L.emission = glm::vec4(1.0f, 1.0f, 1.0f, w);
+  L.direction_shape = direction_shape;
+  return L;
+}
+
+// The unit normal at p tilted by `tilt` radians from the direction to the origin.
+glm::dvec3 tilted_from_light(const glm::dvec3& p, double tilt) {
+  const glm::dvec3 to_light = glm::normalize(-p);
+  const glm::dvec3 side = glm::normalize(glm::cross(to_light, glm::dvec3(0, 1, 0)));
+  return std::cos(tilt) * to_light + std::sin(tilt) * side;
+}
+
 // A point light of radius r at the origin, intensity 1: what Cycles 3.4
 // samples, the disk through the centre facing the receiver with radiance
 // 1 / (pi r^2), integrated on a fine polar grid (cos at the receiver and at
@@ -50,17 +66,13 @@ double disk_integral(float r, const glm::dvec3& p, const glm::dvec3& n, const Sp
 }
 
 TEST(LightingTest, APointLightsDiskIsIntegratedExactlyAboveTheHorizon) {
-  gpu::LightParams L{};
-  L.position_type = glm::vec4(0.0f, 0.0f, 0.0f, float(ASSM_LIGHT_POINT));
-  L.emission = glm::vec4(1.0f, 1.0f, 1.0f, 0.25f);
+  const gpu::LightParams L = light_at_origin(ASSM_LIGHT_POINT, 0.25f, glm::vec4(0.0f));
   int above = 0, crossing = 0;
   for (double dist : {0.4, 1.0, 3.0})
     for (double tilt : {0.0, 0.5, 1.0, 1.3, 1.45}) {
       // The receiver below the light, its normal tilted from the light's direction.
       const glm::dvec3 p(0.3 * dist, -0.2 * dist, -dist);
-      const glm::dvec3 to_light = glm::normalize(-p);
-      const glm::dvec3 side = glm::normalize(glm::cross(to_light, glm::dvec3(0, 1, 0)));
-      const glm::dvec3 n = std::cos(tilt) * to_light + std::sin(tilt) * side;
+      const glm::dvec3 n = tilted_from_light(p, tilt);
       const double sin_alpha = 0.25 / std::sqrt(glm::dot(p, p) + 0.0625);
       const double expected = disk_integral(0.25f, p, n);
       const double got = unshadowed_irradiance(L, glm::vec3(p), glm::vec3(n)).x;
@@ -79,10 +91,7 @@ TEST(LightingTest, APointLightsDiskIsIntegratedExactlyAboveTheHorizon) {
 TEST(LightingTest, ASpotsDiskIsIntegratedExactlyWithinItsCone) {
   // A spot of radius 0.2 pointing down, half angle 40 degrees, blend 0.05
   // in cosine: receivers on the axis, off it, near the edge and past it.
-  gpu::LightParams L{};
-  L.position_type = glm::vec4(0.0f, 0.0f, 0.0f, float(ASSM_LIGHT_SPOT));
-  L.emission = glm::vec4(1.0f, 1.0f, 1.0f, 0.2f);
-  L.direction_shape = glm::vec4(0.0f, 0.0f, -1.0f, 0.0f);
+  gpu::LightParams L = light_at_origin(ASSM_LIGHT_SPOT, 0.2f, glm::vec4(0.0f, 0.0f, -1.0f, 0.0f));
   L.spot_cos = float(std::cos(0.698));
   L.spot_blend = 0.05f;
   const Spot spot{{0.0, 0.0, -1.0}, std::cos(0.698), 0.05};
@@ -90,9 +99,7 @@ TEST(LightingTest, ASpotsDiskIsIntegratedExactlyWithinItsCone) {
   for (double off : {0.0, 0.3, 0.6, 0.8, 0.9, 1.5, 3.0})
     for (double tilt : {0.0, 0.4, 1.0}) {
       const glm::dvec3 p(off * 1.5, 0.1, -1.5);
-      const glm::dvec3 to_light = glm::normalize(-p);
-      const glm::dvec3 side = glm::normalize(glm::cross(to_light, glm::dvec3(0, 1, 0)));
-      const glm::dvec3 n = std::cos(tilt) * to_light + std::sin(tilt) * side;
+      const glm::dvec3 n = tilted_from_light(p, tilt);
       const double expected = disk_integral(0.2f, p, n, spot);
       const double got = unshadowed_irradiance(L, glm::vec3(p), glm::vec3(n)).x;
       // Inside the spot past the blend by the cone's half angle, above the horizon.
@@ -119,10 +126,7 @@ TEST(LightingTest, ADiskLightIsIntegratedExactlyAboveTheHorizon) {
   // A disk area light of radius 0.5 at the origin emitting down (-z), unit
   // radiance: its projected solid angle against a polar-grid integral of
   // the disk, for receivers on and off the axis, tilted, near and far.
-  gpu::LightParams L{};
-  L.position_type = glm::vec4(0.0f, 0.0f, 0.0f, float(ASSM_LIGHT_AREA));
-  L.emission = glm::vec4(1.0f, 1.0f, 1.0f, 0.0f);
-  L.direction_shape = glm::vec4(0.0f, 0.0f, -1.0f, float(ASSM_SHAPE_ELLIPSE));
+  gpu::LightParams L = light_at_origin(ASSM_LIGHT_AREA, 0.0f, glm::vec4(0.0f, 0.0f, -1.0f, float(ASSM_SHAPE_ELLIPSE)));
   L.axis_u = glm::vec4(1.0f, 0.0f, 0.0f, 0.5f);
   L.axis_v = glm::vec4(0.0f, 1.0f, 0.0f, 0.5f);
   const auto integral = [](const glm::dvec3& p, const glm::dvec3& n) {
@@ -143,9 +147,7 @@ TEST(LightingTest, ADiskLightIsIntegratedExactlyAboveTheHorizon) {
   for (const glm::dvec3& p : {glm::dvec3(0.0, 0.0, -1.0), glm::dvec3(0.3, 0.1, -0.4), glm::dvec3(1.2, -0.5, -0.8),
                               glm::dvec3(3.0, 2.0, -1.0), glm::dvec3(0.1, 0.0, -0.05)})
     for (double tilt : {0.0, 0.6, 1.2}) {
-      const glm::dvec3 to_light = glm::normalize(-p);
-      const glm::dvec3 side = glm::normalize(glm::cross(to_light, glm::dvec3(0, 1, 0)));
-      const glm::dvec3 n = std::cos(tilt) * to_light + std::sin(tilt) * side;
+      const glm::dvec3 n = tilted_from_light(p, tilt);
       const double expected = integral(p, n);
       const double got = unshadowed_irradiance(L, glm::vec3(p), glm::vec3(n)).x;
       // The disk's lowest point against the horizon.
