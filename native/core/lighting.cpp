@@ -151,7 +151,8 @@ float disk_cone_irradiance(const gpu::LightParams& L, int type, const glm::vec3&
   if (type == ASSM_LIGHT_SPOT && cos_b < cos_a && cos_b * cos_a + sin_b * sin_a <= L.spot_cos) return 0.0f;
   if (!(nu > 0.0f && nu * nu * cone2 >= r * r)) return -1.0f;  // cos theta >= sin alpha
   if (type == ASSM_LIGHT_POINT) return nu / cone2;
-  if (type != ASSM_LIGHT_SPOT) return -1.0f;
+  // (A cone so narrow that float's sin^2 alpha underflows is the spiral's.)
+  if (type != ASSM_LIGHT_SPOT || !(sin2 > 1e-12f)) return -1.0f;
   // The cone's least spot cosine, cos(beta + alpha), past the blend.
   if (!(cos_b * cos_a - sin_b * sin_a >= L.spot_cos + L.spot_blend) || !(cos_b > 0.0f)) return -1.0f;
   const float omc = sin2 / (1.0f + cos_a);  // 1 - cos alpha

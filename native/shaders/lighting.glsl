@@ -117,7 +117,7 @@ float disk_cone_irradiance(LightParams L, int type, vec3 c, float r, vec3 p, vec
   if (type == ASSM_LIGHT_SPOT && cos_b < cos_a && cos_b * cos_a + sin_b * sin_a <= L.spot_cos) return 0.0;  // outside
   if (!(nu > 0.0 && nu * nu * cone2 >= r * r)) return -1.0;
   if (type == ASSM_LIGHT_POINT) return nu / cone2;
-  if (type != ASSM_LIGHT_SPOT) return -1.0;
+  if (type != ASSM_LIGHT_SPOT || !(sin2 > 1e-12)) return -1.0;  // a cone too narrow for float: the spiral
   if (!(cos_b * cos_a - sin_b * sin_a >= L.spot_cos + L.spot_blend) || !(cos_b > 0.0)) return -1.0;
   float omc = sin2 / (1.0 + cos_a);
   float au = -cos_b, na = dot(n, a);

@@ -120,6 +120,11 @@ TEST(LightingTest, ASpotsDiskIsIntegratedExactlyWithinItsCone) {
   EXPECT_GT(closed, 5);
   EXPECT_GT(sampled, 1);
   EXPECT_GT(outside, 1);
+  // A radius so small that float's sin^2 alpha underflows: the point limit,
+  // intensity cos / d^2 times the spot's cosine, not 0.
+  L.emission.w = 1e-22f;
+  const glm::vec3 below(0.0f, 0.0f, -2.0f), up(0.0f, 0.0f, 1.0f);
+  EXPECT_NEAR(unshadowed_irradiance(L, below, up).x, 0.25f, 1e-5f);
 }
 
 TEST(LightingTest, ADiskLightIsIntegratedExactlyAboveTheHorizon) {
