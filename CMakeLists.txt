@@ -74,6 +74,7 @@ add_library(assm_core STATIC
   native/core/contour.cpp
   native/core/radial_integration.cpp
   native/core/chain_integral.cpp
+  native/core/hsm.cpp
   native/core/soft_visibility.cpp
   native/core/occlusion_row.cpp
   native/core/light_wedges.cpp
