@@ -26,9 +26,11 @@ std::vector<ShadowMapData> hsm_level_maps(const ShadowMapData& sm, const Hsm& hs
   return maps;
 }
 
+double level_bias(double bias, int level) { return level > 0 ? bias * std::ldexp(ASSM_LEVEL_BIAS, level) : bias; }
+
 Receiver receiver_at_level(const Receiver& r, int level) {
   Receiver rl = r;
-  if (level > 0) rl.bias = r.bias * std::ldexp(ASSM_LEVEL_BIAS, level);
+  rl.bias = level_bias(r.bias, level);
   return rl;
 }
 
@@ -43,7 +45,7 @@ double occluder_depth(const ShadowMapData& sm, const Hsm& hsm, const Receiver& r
   // z_occ at the receiver (eq. 4's penumbra near 0, lambda too fine).
   // ShadowMapData's image_coordinates and sample_position at that level.
   const int res = hsm.size[size_t(l0)];
-  const double bias = receiver_at_level(r, l0).bias;
+  const double bias = level_bias(r.bias, l0);
   const double zi = sm.orthographic ? 1.0 : zp;
   const glm::dvec2 c = glm::dvec2((r.p.x / (sm.tan_half * zi) + 1.0) * 0.5 * res,
                                   (r.p.y / (sm.tan_half * zi) + 1.0) * 0.5 * res) -

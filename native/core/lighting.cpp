@@ -140,19 +140,19 @@ float disk_cone_irradiance(const gpu::LightParams& L, int type, const glm::vec3&
                            const glm::vec3& n) {
   const glm::vec3 d = c - p;
   const float dist2 = std::max(glm::dot(d, d), 1e-12f), cone2 = dist2 + r * r;
-  const float inv_dist = 1.0f / std::sqrt(dist2);
-  const glm::vec3 u = d * inv_dist;
+  const glm::vec3 u = d / std::sqrt(dist2);
   const float nu = glm::dot(n, u);
+  const bool above = nu > 0.0f && nu * nu * cone2 >= r * r;  // cos theta >= sin alpha
+  if (type == ASSM_LIGHT_POINT) return above ? nu / cone2 : -1.0f;
+  if (type != ASSM_LIGHT_SPOT) return -1.0f;
   const float sin2 = r * r / cone2, cos_a = std::sqrt(dist2 / cone2), sin_a = std::sqrt(sin2);
   const glm::vec3 a(L.direction_shape);
   const float cos_b = -glm::dot(a, u), sin_b = std::sqrt(std::max(1.0f - cos_b * cos_b, 0.0f));
   // A spot whose greatest cosine over the cone, cos(beta - alpha), is at
   // its edge or outside lights no direction of it, above the horizon or not.
-  if (type == ASSM_LIGHT_SPOT && cos_b < cos_a && cos_b * cos_a + sin_b * sin_a <= L.spot_cos) return 0.0f;
-  if (!(nu > 0.0f && nu * nu * cone2 >= r * r)) return -1.0f;  // cos theta >= sin alpha
-  if (type == ASSM_LIGHT_POINT) return nu / cone2;
+  if (cos_b < cos_a && cos_b * cos_a + sin_b * sin_a <= L.spot_cos) return 0.0f;
   // (A cone so narrow that float's sin^2 alpha underflows is the spiral's.)
-  if (type != ASSM_LIGHT_SPOT || !(sin2 > 1e-12f)) return -1.0f;
+  if (!above || !(sin2 > 1e-12f)) return -1.0f;
   // The cone's least spot cosine, cos(beta + alpha), past the blend.
   if (!(cos_b * cos_a - sin_b * sin_a >= L.spot_cos + L.spot_blend) || !(cos_b > 0.0f)) return -1.0f;
   const float omc = sin2 / (1.0f + cos_a);  // 1 - cos alpha

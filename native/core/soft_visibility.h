@@ -191,6 +191,7 @@ double adaptive_blend(const std::vector<ShadowMapData>& levels, const Hsm& hsm, 
 // The receiver as seen by HSM level `level`: the depth bias grows with the
 // level's texel size (its samples are the min over 2^level texels).
 Receiver receiver_at_level(const Receiver& r, int level);
+double level_bias(double bias, int level);  // its bias
 
 // [GBP06]: every occluding sample of the kernel back-projected as a
 // quadrilateral parallel to the light, extended to its occluding neighbours

@@ -111,13 +111,14 @@ float disk_cone_irradiance(LightParams L, int type, vec3 c, float r, vec3 p, vec
   float dist2 = max(dot(d, d), 1e-12), cone2 = dist2 + r * r;
   vec3 u = d * inversesqrt(dist2);
   float nu = dot(n, u);
+  bool above = nu > 0.0 && nu * nu * cone2 >= r * r;
+  if (type == ASSM_LIGHT_POINT) return above ? nu / cone2 : -1.0;
+  if (type != ASSM_LIGHT_SPOT) return -1.0;
   float sin2 = r * r / cone2, cos_a = sqrt(dist2 / cone2), sin_a = sqrt(sin2);
   vec3 a = L.direction_shape.xyz;
   float cos_b = -dot(a, u), sin_b = sqrt(max(1.0 - cos_b * cos_b, 0.0));
-  if (type == ASSM_LIGHT_SPOT && cos_b < cos_a && cos_b * cos_a + sin_b * sin_a <= L.spot_cos) return 0.0;  // outside
-  if (!(nu > 0.0 && nu * nu * cone2 >= r * r)) return -1.0;
-  if (type == ASSM_LIGHT_POINT) return nu / cone2;
-  if (type != ASSM_LIGHT_SPOT || !(sin2 > 1e-12)) return -1.0;  // a cone too narrow for float: the spiral
+  if (cos_b < cos_a && cos_b * cos_a + sin_b * sin_a <= L.spot_cos) return 0.0;  // outside the spot
+  if (!above || !(sin2 > 1e-12)) return -1.0;  // a cone too narrow for float: the spiral
   if (!(cos_b * cos_a - sin_b * sin_a >= L.spot_cos + L.spot_blend) || !(cos_b > 0.0)) return -1.0;
   float omc = sin2 / (1.0 + cos_a);
   float au = -cos_b, na = dot(n, a);
