@@ -43,13 +43,9 @@ double occluder_depth(const ShadowMapData& sm, const Hsm& hsm, const Receiver& r
   // min depth also holds p's own surface across 2^l0 texels, nearer to the
   // light than p wherever the surface slopes, and counting it would put
   // z_occ at the receiver (eq. 4's penumbra near 0, lambda too fine).
-  // ShadowMapData's image_coordinates and sample_position at that level.
   const int res = hsm.size[size_t(l0)];
   const double bias = level_bias(r.bias, l0);
-  const double zi = sm.orthographic ? 1.0 : zp;
-  const glm::dvec2 c = glm::dvec2((r.p.x / (sm.tan_half * zi) + 1.0) * 0.5 * res,
-                                  (r.p.y / (sm.tan_half * zi) + 1.0) * 0.5 * res) -
-                       0.5;
+  const glm::dvec2 c = detail::map_image_coordinates(res, sm.tan_half, sm.orthographic, r.p) - 0.5;
   const glm::dvec2 f = c - glm::floor(c);
   const int ci = int(std::floor(c.x)), cj = int(std::floor(c.y));
   double sum = 0.0, weight = 0.0;
@@ -59,9 +55,7 @@ double occluder_depth(const ShadowMapData& sm, const Hsm& hsm, const Receiver& r
       const float z = hsm.at(l0, i, j).x;
       const double w = (di ? f.x : 1.0 - f.x) * (dj ? f.y : 1.0 - f.y);
       if (!(w > 0.0 && z < zp - bias)) continue;
-      const double x = (i + 0.5) / res * 2.0 - 1.0, y = (j + 0.5) / res * 2.0 - 1.0;
-      const double sz = sm.orthographic ? 1.0 : double(z);
-      const glm::dvec3 sample(x * sm.tan_half * sz, y * sm.tan_half * sz, -double(z));
+      const glm::dvec3 sample = detail::map_sample_position(res, sm.tan_half, sm.orthographic, i, j, z);
       if (glm::dot(r.n, sample - r.p) > bias) {
         sum += w * z;
         weight += w;

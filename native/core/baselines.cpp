@@ -30,9 +30,9 @@ double gbp06_visibility(const ShadowMapData& sm, const LightShape& light, const 
   const glm::dvec2 h = k.kernel_half;
   // Only the kernel's texels inside the map can occlude (a kernel far wider
   // than the map walks no more than the map).
-  const double last = sm.resolution - 1.0;
+  const int last = sm.resolution - 1;
   const auto texel_range = [&](double lo, double hi) {
-    return glm::ivec2(int(std::clamp(std::floor(lo), 0.0, last + 1.0)), int(std::clamp(std::floor(hi), -1.0, last)));
+    return glm::ivec2(floor_clamped(lo, 0, last + 1), floor_clamped(hi, -1, last));
   };
   const glm::ivec2 ti = texel_range(c.x - h.x, c.x + h.x), tj = texel_range(c.y - h.y, c.y + h.y);
   const int i0 = ti.x, i1 = ti.y, j0 = tj.x, j1 = tj.y;
@@ -93,7 +93,7 @@ double pcss_visibility(const ShadowMapData& sm, const Hsm& hsm, const LightShape
     // Clamped as doubles: a kernel far wider than the map must not overflow int.
     const int nx = int(std::clamp(std::ceil(2.0 * half.x) + 1.0, 1.0, double(cap)));
     const int ny = int(std::clamp(std::ceil(2.0 * half.y) + 1.0, 1.0, double(cap)));
-    const auto texel = [&](double u) { return int(std::clamp(std::floor(u), -1.0, double(sm.resolution))); };
+    const auto texel = [&](double u) { return floor_clamped(u, -1, sm.resolution); };
     for (int b = 0; b < ny; ++b)
       for (int a = 0; a < nx; ++a) {
         const double u = c.x + (nx > 1 ? (2.0 * a / (nx - 1) - 1.0) * half.x : 0.0);

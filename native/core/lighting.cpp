@@ -179,8 +179,6 @@ glm::vec3 unshadowed_irradiance(const gpu::LightParams& L, const glm::vec3& p, c
   if (r > 0.0f) {
     const float closed = disk_cone_irradiance(L, type, c, r, p, n);
     if (closed >= 0.0f) return e * closed;
-  }
-  if (r > 0.0f) {
     const glm::vec3 nd = glm::normalize(p - c);
     const glm::vec3 t1 = glm::normalize(std::abs(nd.x) < 0.9f ? glm::cross(nd, glm::vec3(1, 0, 0))
                                                               : glm::cross(nd, glm::vec3(0, 1, 0)));

@@ -26,13 +26,7 @@ namespace {
 glm::vec2 level_bounds(const Hsm& hsm, int l, const KernelBox& k) {
   const double s = 1.0 / double(1 << l);  // exact: a power of two
   const int n = hsm.size[size_t(l)];
-  // floor, of a value clamped to [-1, n] first (int() truncates toward 0).
-  const auto texel = [n](double x) {
-    if (!(x > -1.0)) return -1;  // NaN too
-    if (!(x < double(n))) return n;
-    const int i = int(x);
-    return i - int(x < double(i));
-  };
+  const auto texel = [n](double x) { return floor_clamped(x, -1, n); };  // -1 and n: outside
   const int i0 = texel((k.centre.x - k.half.x) * s), i1 = texel((k.centre.x + k.half.x) * s);
   const int j0 = texel((k.centre.y - k.half.y) * s), j1 = texel((k.centre.y + k.half.y) * s);
   glm::vec2 b(kInf, -kInf);
@@ -178,14 +172,11 @@ glm::ivec2 block_texel(int i, int j, int k) { return {i + ((k == 1 || k == 2) ? 
 }  // namespace
 
 glm::dvec3 ShadowMapData::sample_position(int i, int j, double z) const {
-  const double x = (i + 0.5) / resolution * 2.0 - 1.0, y = (j + 0.5) / resolution * 2.0 - 1.0;
-  const double s = orthographic ? 1.0 : z;
-  return {x * tan_half * s, y * tan_half * s, -z};
+  return map_sample_position(resolution, tan_half, orthographic, i, j, z);
 }
 
 glm::dvec2 ShadowMapData::image_coordinates(const glm::dvec3& p) const {
-  const double z = orthographic ? 1.0 : -p.z;
-  return {(p.x / (tan_half * z) + 1.0) * 0.5 * resolution, (p.y / (tan_half * z) + 1.0) * 0.5 * resolution};
+  return map_image_coordinates(resolution, tan_half, orthographic, p);
 }
 
 double kernel_width(double light_width, double z_min, double z_p, int resolution, double tan_half,
@@ -297,10 +288,9 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   // Block i's samples are i and i + 1. A left-out side holds no contour
   // vertex, so the chain ends (chain_end) are unchanged.
   const glm::dvec2 h = kernel_half;
-  const double lo_block = -1.0, hi_block = sm.resolution - 1.0;
+  const int lo_block = -1, hi_block = sm.resolution - 1;
   const auto block_range = [&](double lo, double hi) {
-    return glm::ivec2(int(std::clamp(std::ceil(lo), lo_block, hi_block + 1.0)),
-                      int(std::clamp(std::floor(hi), lo_block - 1.0, hi_block)));
+    return glm::ivec2(ceil_clamped(lo, lo_block, hi_block + 1), floor_clamped(hi, lo_block - 1, hi_block));
   };
   const glm::ivec2 bi = block_range(c.x - h.x - 1.5, c.x + h.x - 0.5), bj = block_range(c.y - h.y - 1.5, c.y + h.y - 0.5);
   const int bi0 = bi.x, bi1 = bi.y, bj0 = bj.x, bj1 = bj.y;

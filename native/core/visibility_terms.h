@@ -56,6 +56,30 @@ inline glm::dvec2 back_project(const Receiver& r, const glm::dvec3& x_light) {
   return back_project(r, r.to_plane(r.p), x_light);
 }
 
+// ShadowMapData's sample_position and image_coordinates for a map of the
+// given resolution and frustum (a level of the HSM, whose depths are not
+// copied into a ShadowMapData).
+inline glm::dvec3 map_sample_position(int resolution, double tan_half, bool orthographic, int i, int j, double z) {
+  const double x = (i + 0.5) / resolution * 2.0 - 1.0, y = (j + 0.5) / resolution * 2.0 - 1.0;
+  const double s = orthographic ? 1.0 : z;
+  return {x * tan_half * s, y * tan_half * s, -z};
+}
+inline glm::dvec2 map_image_coordinates(int resolution, double tan_half, bool orthographic, const glm::dvec3& p) {
+  const double z = orthographic ? 1.0 : -p.z;
+  return {(p.x / (tan_half * z) + 1.0) * 0.5 * resolution, (p.y / (tan_half * z) + 1.0) * 0.5 * resolution};
+}
+
+// floor(x) clamped to [lo, hi] (NaN gives lo), converted to int only once
+// in range: kernel boxes can be far wider than any map (eq. 1's 1 / z_min),
+// and their texel ranges are clamped to it before they become indices.
+inline int floor_clamped(double x, int lo, int hi) {
+  if (!(x > double(lo))) return lo;
+  if (!(x < double(hi))) return hi;
+  const int i = int(x);  // truncates toward 0
+  return i - int(x < double(i));
+}
+inline int ceil_clamped(double x, int lo, int hi) { return -floor_clamped(-x, -hi, -lo); }
+
 // floor(log2(w)) clamped to [0, top] (eq. 2's level), from the exponent
 // bits of max(w, 1): as std::ilogb, inf gives top and NaN 0.
 inline int kernel_level(double w, int top) {

@@ -143,8 +143,6 @@ vec3 unshadowed_irradiance(LightParams L, vec3 p, vec3 n) {
   if (r > 0.0) {
     float closed = disk_cone_irradiance(L, type, c, r, p, n);
     if (closed >= 0.0) return e * closed;
-  }
-  if (r > 0.0) {
     vec3 nd = normalize(p - c);
     vec3 t1 = normalize(abs(nd.x) < 0.9 ? cross(nd, vec3(1.0, 0.0, 0.0)) : cross(nd, vec3(0.0, 1.0, 0.0)));
     vec3 t2 = cross(nd, t1);
