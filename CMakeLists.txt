@@ -77,6 +77,7 @@ add_library(assm_core STATIC
   native/core/hsm.cpp
   native/core/soft_visibility.cpp
   native/core/occlusion_row.cpp
+  native/core/lambert_sum.cpp
   native/core/light_wedges.cpp
   native/core/adaptive_visibility.cpp
   native/core/baselines.cpp

@@ -1,5 +1,7 @@
 #include "core/polygon_irradiance.h"
 
+#include "core/lambert_sum.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -44,16 +46,10 @@ double polygon_projected_solid_angle(std::span<const glm::dvec3> vertices,
   const glm::dvec3* poly = above ? rel.data() : clipped.data();
   // Lambert: E/L = 1/2 * sum_i theta_i * (n . Gamma_i), Gamma_i the unit
   // normal of the plane through the eye and edge i, theta_i the edge's
-  // angle: atan2(|a x b|, a . b), which needs neither a nor b of unit length.
-  double sum = 0.0;
-  for (int i = 0; i < m; ++i) {
-    const glm::dvec3& a = poly[i];
-    const glm::dvec3& b = poly[i + 1 < m ? i + 1 : 0];
-    const glm::dvec3 c = glm::cross(a, b);
-    const double len = glm::length(c);
-    if (!(len > 1e-300)) continue;
-    sum += angle_over_sine(len, glm::dot(a, b)) * glm::dot(n, c);
-  }
+  // angle (core/lambert_sum.h).
+  LambertEdges edges;
+  for (int i = 0; i < m; ++i) edges.push(poly[i], poly[i + 1 < m ? i + 1 : 0], n);
+  const double sum = lambert_sum(edges);
   return 0.5 * std::abs(sum);
 }
 

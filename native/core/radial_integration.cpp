@@ -1,5 +1,6 @@
 #include "core/radial_integration.h"
 
+#include "core/lambert_sum.h"
 #include "core/polygon_irradiance.h"
 
 #include <glm/geometric.hpp>
@@ -54,15 +55,10 @@ double LightPlaneMeasure::operator()(std::span<const glm::dvec2> polygon) const 
     std::copy_n(clipped.begin(), m, rel.begin());
     m = clip_polygon_to_horizon(std::span(rel.data(), size_t(m)), facet, clipped);
   }
-  for (int i = 0; i < m; ++i) clipped[size_t(i)] = glm::normalize(clipped[size_t(i)]);  // once per vertex
-  double sum = 0.0;
-  for (int i = 0; i < m; ++i) {
-    const glm::dvec3 a = clipped[size_t(i)], b = clipped[size_t(i + 1 < m ? i + 1 : 0)];
-    const glm::dvec3 c = glm::cross(a, b);
-    const double len = glm::length(c);
-    if (len < 1e-300) continue;
-    sum += angle_over_sine(len, glm::dot(a, b)) * glm::dot(normal, c);
-  }
+  static_assert(rel.size() <= size_t(kMaxLambertEdges));
+  LambertEdges edges;
+  for (int i = 0; i < m; ++i) edges.push(clipped[size_t(i)], clipped[size_t(i + 1 < m ? i + 1 : 0)], normal);
+  const double sum = lambert_sum(edges);
   return 0.5 * sum;
 }
 

@@ -1,4 +1,5 @@
 // Lambert's polygon formula against numerical integration (no GL needed).
+#include "core/lambert_sum.h"
 #include "core/polygon_irradiance.h"
 
 #include <glm/geometric.hpp>
@@ -80,6 +81,35 @@ TEST(PolygonIrradianceTest, WindingDoesNotMatter) {
   const glm::dvec3 n = glm::normalize(glm::dvec3(0.3, 0.1, 1));
   EXPECT_DOUBLE_EQ(assm::polygon_projected_solid_angle(ccw, {0, 0, 0}, n),
                    assm::polygon_projected_solid_angle(cw, {0, 0, 0}, n));
+}
+
+// The SIMD sum against libm's atan2, edge by edge: angles from a hair above
+// 0 to a hair below pi (both sides of the octant switches), every count of
+// edges up to the largest (the padded tail), edges in line left out.
+TEST(PolygonIrradianceTest, LambertSumMatchesLibmEdgeByEdge) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const glm::dvec3 normal = glm::normalize(glm::dvec3(0.2, -0.4, 1.0));
+  for (int n = 0; n <= assm::kMaxLambertEdges; ++n) {
+    assm::LambertEdges edges;
+    double expected = 0.0, scale = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double angle = std::numbers::pi * std::pow(10.0, -6.0 * std::abs(U(rng)));  // 1e-6 pi .. pi
+      const double theta = (i % 2 ? angle : std::numbers::pi - angle);
+      const glm::dvec3 a = glm::normalize(glm::dvec3(U(rng), U(rng), U(rng))) * (0.5 + std::abs(U(rng)));
+      glm::dvec3 ortho = glm::cross(a, glm::dvec3(U(rng), U(rng), U(rng)));
+      ortho = glm::normalize(ortho);
+      const glm::dvec3 b = (std::cos(theta) * glm::normalize(a) + std::sin(theta) * ortho) * (0.5 + std::abs(U(rng)));
+      const glm::dvec3 x = glm::cross(a, b);
+      const double s = glm::length(x);
+      edges.push(a, b, normal);
+      expected += std::atan2(s, glm::dot(a, b)) / s * glm::dot(normal, x);
+      scale += std::abs(std::atan2(s, glm::dot(a, b)) / s * glm::dot(normal, x));
+    }
+    edges.push(glm::dvec3(1, 2, 3), glm::dvec3(2, 4, 6), normal);  // in line: nothing
+    ASSERT_EQ(edges.n, n);
+    EXPECT_NEAR(assm::lambert_sum(edges), expected, 1e-14 * scale + 1e-300) << n << " edges";
+  }
 }
 
 }  // namespace
