@@ -16,7 +16,14 @@ short sequences in its own Blender process (tools/stability_render.py):
   found in frame f through this engine's Depth pass and the cameras, and
   frame f's visibility read there bilinearly (where its four pixels hold
   the same surface): the same measures, with the resampling's own error
-  (HARD's column shows it).
+  (HARD's column shows it). A second table takes the same measure of each
+  engine's error against REFERENCE (1024 hard shadow maps of the whole
+  scene, the same light samples each frame: a deterministic image that
+  does not move with the camera): |(v - ref)(f+1) - (v - ref)(f)|, read the
+  same way. Detail that both render, such as the steps from facet to facet
+  of a low-poly surface under grazing light, cancels with its resampling;
+  what remains is how much the engine's error moves in the orbit. Left out
+  with --no-reference (REFERENCE takes about 15 s a frame at 256^2 here).
 - light: the camera still, the first light moving slowly and growing. The
   right answer changes smoothly, so the measure is the second difference in
   time |v(f+1) - 2 v(f) + v(f-1)|: its mean per frame, and the largest
@@ -45,11 +52,14 @@ from assm_tools.renders import blender_command
 # label: (engine, method or samples)
 ENGINES = {"ADAPTIVE": ("ADAPTIVE_SSM", "ADAPTIVE"), "HARD": ("ADAPTIVE_SSM", "HARD"),
            "SSM": ("ADAPTIVE_SSM", "SSM"), "NONE": ("ADAPTIVE_SSM", "NONE"),
+           "REFERENCE": ("ADAPTIVE_SSM", "REFERENCE"),
            "C16": ("CYCLES", 16), "C1024": ("CYCLES", 1024), "E16": ("EEVEE", 16)}
 # Engines that are another with settings of their own: ADAPTIVE computing
 # every penumbra pixel (section 5.2 off), what the measure gives without
 # the sparse sampling and its reconstruction.
-VARIANTS = {"ADAPTIVE_ALL": ("ADAPTIVE", ["screen_adaptive=False"])}
+# REFERENCE's maps cover the whole scene, so that they stay still while the
+# camera orbits.
+VARIANTS = {"ADAPTIVE_ALL": ("ADAPTIVE", ["screen_adaptive=False"]), "REFERENCE": ("REFERENCE", ["fit_to_view=False"])}
 ENGINES.update({name: ENGINES[base] for name, (base, _) in VARIANTS.items()})
 
 
@@ -143,6 +153,11 @@ def orbit_metrics(vs, depths, cameras):
             "max": float(d.max()), "per_pair_mean": per_pair, "compared": int(d.size)}
 
 
+def against(vs, ref):
+    """Each frame's error against the reference, on the receivers both see."""
+    return [(v - r, m & mr) for (v, m), (r, mr) in zip(vs, ref)]
+
+
 def light_metrics(vs):
     series, pooled = [], []
     for (a, ma), (b, mb), (c, mc) in zip(vs, vs[1:], vs[2:]):
@@ -171,7 +186,7 @@ def plot(metrics, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    modes = [m for m in ("pan", "orbit", "light") if m in metrics]
+    modes = [m for m in ("pan", "orbit", "orbit_error", "light") if m in metrics]
     fig, axes = plt.subplots(1, len(modes), figsize=(5 * len(modes), 3.2), squeeze=False)
     for ax, mode in zip(axes[0], modes):
         key = "per_frame_mean" if mode == "light" else "per_pair_mean"
@@ -217,6 +232,12 @@ this page by its `--markdown` (or `--from-json` with a run's metrics.json).
   each facet has its own share of the light, so visibility steps from facet
   to facet, and every engine that renders those steps, Cycles too, changes
   there under the orbit.
+- The orbit's second table compares each engine's error against
+  REFERENCE (1024 hard shadow maps of the whole scene, the same light
+  samples every frame, maps that stay still while the camera moves) from
+  frame to frame, read the same way: detail that the engine and REFERENCE
+  both render, such as those facet steps, cancels with its resampling, and
+  what is left is how much the engine's error moves with the camera.
 - Cycles renders each frame with a new seed, so Cycles-1024's row is its
   noise floor; EEVEE is deterministic from frame to frame.
 - ADAPTIVE_ALL is ADAPTIVE computing every penumbra pixel (section 5.2
@@ -233,8 +254,9 @@ def write_markdown(m, path):
                                   f"{m['frames']} frames.", ""]
     titles = {"pan": "Orthographic pan by one pixel a frame: |change| of visibility at the same receivers",
               "orbit": "Perspective orbit by 0.25 degrees a frame, reprojected: |change| at the same receivers",
+              "orbit_error": "The same orbit: |change| of each engine's error against REFERENCE, reprojected",
               "light": "Light moving and growing: |second difference| of visibility in time"}
-    for mode in ("pan", "orbit", "light"):
+    for mode in ("pan", "orbit", "orbit_error", "light"):
         if mode not in m:
             continue
         lines += [f"**{titles[mode]}**", ""]
@@ -263,6 +285,8 @@ def main():
     ap.add_argument("--resolution", type=int, default=256)
     ap.add_argument("--engines", default="ADAPTIVE,ADAPTIVE_ALL,HARD,C16,C1024,E16")
     ap.add_argument("--modes", default="pan,orbit,light")
+    ap.add_argument("--no-reference", action="store_true",
+                    help="leave out the orbit's REFERENCE renders and its table of errors against them")
     ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                     help="an add-on setting for this engine's renders (scene.adaptive_ssm.NAME = VALUE)")
     ap.add_argument("--markdown", help="also write the tables as Markdown to this file")
@@ -284,7 +308,8 @@ def main():
                "command": "tools/stability.sh " + " ".join(sys.argv[1:])}
     for mode in a.modes.split(","):
         dirs = {}
-        for label in ["NONE"] + [x for x in labels if x != "NONE"]:
+        extra = ["REFERENCE"] if mode == "orbit" and not a.no_reference and "REFERENCE" not in labels else []
+        for label in ["NONE"] + [x for x in labels if x != "NONE"] + extra:
             dirs[label] = os.path.join(out, mode, label)
             print(f"{mode}: {label} ...", flush=True)
             render_sequence(scene, label, mode, a, dirs[label])
@@ -306,8 +331,14 @@ def main():
             if mode == "pan" and label == "ADAPTIVE":
                 m["worst_pair"] = worst_pair(vs, os.path.join(out, "worst_pair.png"))
             metrics[mode][label] = m
+        if mode == "orbit" and "REFERENCE" in dirs:
+            ref = visibilities("REFERENCE", frames(dirs["REFERENCE"], a.frames), unshadowed)
+            metrics["orbit_error"] = {}
+            for label in [x for x in labels if x != "REFERENCE"]:
+                vs = visibilities(label, frames(dirs[label], a.frames), unshadowed)
+                metrics["orbit_error"][label] = orbit_metrics(against(vs, ref), depths, cameras)
     json.dump(metrics, open(os.path.join(out, "metrics.json"), "w"), indent=2)
-    plot({k: v for k, v in metrics.items() if k in ("pan", "orbit", "light")}, os.path.join(out, "stability.png"))
+    plot({k: v for k, v in metrics.items() if k in ("pan", "orbit", "orbit_error", "light")}, os.path.join(out, "stability.png"))
     print(f"{name}, {a.resolution}^2, {a.frames} frames")
     if "pan" in metrics:
         print(f"pan by 1 px/frame ({a.frames - 1} pairs): |change| of visibility at the same receivers")
@@ -317,6 +348,10 @@ def main():
     if "orbit" in metrics:
         print(f"orbit by 0.25 degrees/frame ({a.frames - 1} pairs): |change| at the same receivers, reprojected")
         for label, m in metrics["orbit"].items():
+            print(f"  {label:9s} mean {m['mean']:.5f}  p99 {m['p99']:.4f}  max {m['max']:.3f}")
+    if "orbit_error" in metrics:
+        print(f"orbit, the error against REFERENCE: its |change|, reprojected")
+        for label, m in metrics["orbit_error"].items():
             print(f"  {label:9s} mean {m['mean']:.5f}  p99 {m['p99']:.4f}  max {m['max']:.3f}")
     if "light" in metrics:
         print(f"light move ({a.frames - 2} triples): |second difference| in time")
