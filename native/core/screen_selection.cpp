@@ -33,32 +33,33 @@ void discontinuity_mask(const std::vector<float>& depth, const std::vector<float
     else f(0, h);
   };
   const auto at = [&](int x, int y) { return size_t(std::clamp(y, 0, h - 1)) * size_t(w) + size_t(std::clamp(x, 0, w - 1)); };
-  // Sobel weights of the 3x3 neighbours for d/dx; d/dy is its transpose.
-  const int kx[3][3] = {{-1, 0, 1}, {-2, 0, 2}, {-1, 0, 1}};
   std::vector<uint8_t>& edge = b.edge;
   edge.resize(size_t(w) * size_t(h));
   // The pixel's edge flag from its 3x3 neighbours k(dx, dy) (clamped at
-  // the border); the same sums in the same order wherever it is.
+  // the border): Sobel's d/dx, (1 2 1) down the columns x + 1 and x - 1,
+  // and d/dy, its transpose, of the depth and the normal's three channels
+  // (the taps of weight 0 left out); the same sums in the same order
+  // wherever it is.
   const auto sobel = [&](size_t c, const auto& k) {
     const bool covered = depth[c] > 0.0f;
     bool mixed = false;
-    double gz[2] = {0, 0}, gn[2][3] = {{0, 0, 0}, {0, 0, 0}};
+    size_t q[3][3];  // q[dy + 1][dx + 1]
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
-        const size_t q = k(dx, dy);
-        mixed |= (depth[q] > 0.0f) != covered;
-        const double wx = kx[dy + 1][dx + 1], wy = kx[dx + 1][dy + 1];
-        gz[0] += wx * depth[q];
-        gz[1] += wy * depth[q];
-        for (int ch = 0; ch < 3; ++ch) {
-          gn[0][ch] += wx * normal[3 * q + size_t(ch)];
-          gn[1][ch] += wy * normal[3 * q + size_t(ch)];
-        }
+        q[dy + 1][dx + 1] = k(dx, dy);
+        mixed |= (depth[q[dy + 1][dx + 1]] > 0.0f) != covered;
       }
     if (!covered || mixed) return mixed;
-    const double dz = std::sqrt(gz[0] * gz[0] + gz[1] * gz[1]) / 8.0;
+    const auto gradient = [&](const auto& v) {
+      const double gx = (double(v(q[0][2])) - double(v(q[0][0]))) + 2.0 * (double(v(q[1][2])) - double(v(q[1][0]))) +
+                        (double(v(q[2][2])) - double(v(q[2][0])));
+      const double gy = (double(v(q[2][0])) - double(v(q[0][0]))) + 2.0 * (double(v(q[2][1])) - double(v(q[0][1]))) +
+                        (double(v(q[2][2])) - double(v(q[0][2])));
+      return gx * gx + gy * gy;
+    };
+    const double dz = std::sqrt(gradient([&](size_t i) { return depth[i]; })) / 8.0;
     double dn2 = 0.0;
-    for (int ch = 0; ch < 3; ++ch) dn2 += gn[0][ch] * gn[0][ch] + gn[1][ch] * gn[1][ch];
+    for (size_t ch = 0; ch < 3; ++ch) dn2 += gradient([&](size_t i) { return normal[3 * i + ch]; });
     return dz > ASSM_SOBEL_DEPTH * depth[c] || std::sqrt(dn2) / 8.0 > ASSM_SOBEL_NORMAL;
   };
   bands([&](int y0, int y1) {
