@@ -7,8 +7,8 @@
 Renders every bundled scene at RESOLUTION^2 with the engine's default
 settings (2048^2 maps, automatic light split) on each backend and with
 Cycles (direct light only, tools/lib/assm_tools/render_setup.py) at a few sample counts,
-each once warm (shader compilation and scene sync excluded), in its own
-Blender process. Visibility RMSE is measured against a Cycles reference at
+warm (shader compilation and scene sync excluded), each in its own Blender
+process: this engine's time is the median of 3 renders, Cycles' one render. Visibility RMSE is measured against a Cycles reference at
 --reference-samples of the same image (the ratio of its render with and
 without shadows; cached in out/cache/bench_device), over the pixels the
 light reaches and away from geometric edges (tools/lib/assm_tools/imaging.py). A GPU
@@ -59,7 +59,7 @@ def main():
     os.makedirs(images, exist_ok=True)
     spp = [int(s) for s in a.cycles_samples.split(",") if s]
     print(f"{a.resolution}x{a.resolution}, engine defaults, {a.method}; visibility RMSE against Cycles at "
-          f"{a.reference_samples} samples; times of one warm render each", flush=True)
+          f"{a.reference_samples} samples; times of warm renders: this engine's the median of 3, Cycles' one", flush=True)
     header = ["CPU s", "GPU s"] + [f"C{n} s" for n in spp] + [f"CPU/C{spp[0]}", f"GPU/C{spp[0]}", "CPU/GPU"] + \
              ["CPU vis", "GPU vis"] + [f"C{n} vis" for n in spp]
     print(f"{'scene':16s}" + "".join(f"{h:>10s}" for h in header), flush=True)
@@ -84,7 +84,7 @@ def main():
         for device in ("CPU", "GPU"):
             path = os.path.join(images, f"{name}_{device}.exr")
             rec = render(scene, path, "ADAPTIVE_SSM", timeout=a.gpu_budget if device == "GPU" else None,
-                         method=a.method, device=device, resolution=res, warm=True)
+                         method=a.method, device=device, resolution=res, warm=True, repeats=3)
             if rec is None:
                 row[device] = None
                 continue
@@ -120,23 +120,28 @@ def main():
 
 
 def scaling(a, names, scenes_dir, res):
-    """The CPU backend with 1 and with 2 render threads, each warm."""
+    """The CPU backend with 1 and with 2 render threads: three rounds that
+    alternate the two (this machine's speed drifts over seconds), each a
+    warm render in its own Blender process; the medians' ratio."""
     images = os.path.join(a.out, "images")
     os.makedirs(images, exist_ok=True)
     print(f"CPU backend, {res[0]}x{res[1]}, engine defaults, {a.method}: time with 1 thread / with 2, of the "
           "engine's frame (native render and passes written) and of Blender's whole F12 render (EXR file "
-          "and Blender's own work included, which do not use the render threads)", flush=True)
+          "and Blender's own work included, which do not use the render threads); medians of 3 warm renders "
+          "each, the two thread counts alternating", flush=True)
     print(f"{'scene':16s} {'frame':>7s} {'F12':>7s}", flush=True)
     for name in names:
         scene = os.path.join(scenes_dir, name + ".blend")
-        frame, whole = {}, {}
-        for n in (1, 2):
-            path = os.path.join(images, f"{name}_CPU_threads{n}.exr")
-            rec = render(scene, path, "ADAPTIVE_SSM", method=a.method, device="CPU", resolution=res, warm=True,
-                         threads=n)
-            whole[n] = rec["seconds"]
-            frame[n] = rec.get("stats", {}).get("render_seconds", rec["seconds"])
-        print(f"{name:16s} {frame[1] / frame[2]:6.2f}x {whole[1] / whole[2]:6.2f}x", flush=True)
+        frame, whole = {1: [], 2: []}, {1: [], 2: []}
+        for _ in range(3):
+            for n in (1, 2):
+                path = os.path.join(images, f"{name}_CPU_threads{n}.exr")
+                rec = render(scene, path, "ADAPTIVE_SSM", method=a.method, device="CPU", resolution=res, warm=True,
+                             threads=n)
+                whole[n].append(rec["seconds"])
+                frame[n].append(rec.get("stats", {}).get("render_seconds", rec["seconds"]))
+        f, w = ({n: float(np.median(v[n])) for n in v} for v in (frame, whole))
+        print(f"{name:16s} {f[1] / f[2]:6.2f}x {w[1] / w[2]:6.2f}x", flush=True)
 
 
 def write_markdown(rows, path, origin):

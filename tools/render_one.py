@@ -3,16 +3,19 @@
     blender -b SCENE.blend --python tools/render_one.py -- --engine CYCLES|EEVEE|ADAPTIVE_SSM \\
         --out OUT.exr [--samples N] [--method M] [--no-shadows] [--scale PERCENT] \\
         [--shadow-map-size N] [--light-samples N] [--device AUTO|GPU|CPU] [--resolution W H] [--warm]
-        [--threads N]
+        [--threads N] [--repeats N]
 
 Writes OUT.exr (multilayer for ADAPTIVE_SSM: Combined and Visibility) and
 OUT.json with the render's wall seconds (Blender's start-up excluded) and,
 for this engine, its stats. --warm renders once before the timed render
-(shader compilation, uploads and scene sync excluded from the time).
+(shader compilation, uploads and scene sync excluded from the time);
+--repeats N times N renders and records the median (this engine's
+render_seconds too), each one's time in seconds_each.
 """
 import argparse
 import json
 import os
+import statistics
 import sys
 import time
 
@@ -32,6 +35,7 @@ ap.add_argument("--light-samples", type=int)
 ap.add_argument("--device", choices=["AUTO", "GPU", "CPU"])
 ap.add_argument("--resolution", type=int, nargs=2)
 ap.add_argument("--warm", action="store_true")
+ap.add_argument("--repeats", type=int, default=1, help="timed renders; the record holds their median")
 ap.add_argument("--threads", type=int, help="Blender's render threads (Performance > Threads, fixed)")
 a = ap.parse_args(sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else [])
 
@@ -59,12 +63,16 @@ if a.threads:
     sc.render.threads = a.threads
 if a.warm:
     bpy.ops.render.render(write_still=False)
-start = time.perf_counter()
-bpy.ops.render.render(write_still=True)
-seconds = time.perf_counter() - start
+seconds, stats = [], []
+for _ in range(max(1, a.repeats)):
+    start = time.perf_counter()
+    bpy.ops.render.render(write_still=True)
+    seconds.append(time.perf_counter() - start)
+    if a.engine == "ADAPTIVE_SSM" and os.path.exists(stats_path):
+        stats.append(json.load(open(stats_path)))
 if not os.path.exists(a.out):
     sys.exit(f"{a.engine} wrote no image")
-record = {"engine": a.engine, "seconds": seconds, "samples": a.samples}
-if a.engine == "ADAPTIVE_SSM" and os.path.exists(stats_path):
-    record["stats"] = json.load(open(stats_path))
+record = {"engine": a.engine, "seconds": statistics.median(seconds), "seconds_each": seconds, "samples": a.samples}
+if stats:
+    record["stats"] = dict(stats[-1], render_seconds=statistics.median(s["render_seconds"] for s in stats))
 json.dump(record, open(a.out + ".json", "w"), indent=2)
