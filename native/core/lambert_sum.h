@@ -6,8 +6,10 @@
 // The shading's polygons and the light's measure on the contour walk's light
 // plane subtend wide angles, where libm's atan2 was most of their cost; the
 // edges of one polygon go through Highway's atan a vector at a time (3 ulp,
-// dispatched at run time to the widest target the CPU has). The contour's
-// own edges subtend about a texel and keep angle_over_sine's series.
+// dispatched at run time to the widest target the CPU has; the last bits
+// follow the target's fused multiply-adds, and nothing is decided on them:
+// these sums are irradiances, continuous in the scene). The contour's own
+// edges subtend about a texel and keep angle_over_sine's series.
 #include <glm/vec3.hpp>
 
 #include <array>

@@ -47,6 +47,7 @@ double polygon_projected_solid_angle(std::span<const glm::dvec3> vertices,
   // Lambert: E/L = 1/2 * sum_i theta_i * (n . Gamma_i), Gamma_i the unit
   // normal of the plane through the eye and edge i, theta_i the edge's
   // angle (core/lambert_sum.h).
+  static_assert(kMaxPolygonVertices <= kMaxLambertEdges);
   LambertEdges edges;
   for (int i = 0; i < m; ++i) edges.push(poly[i], poly[i + 1 < m ? i + 1 : 0], n);
   const double sum = lambert_sum(edges);
