@@ -10,6 +10,23 @@
 #include <numbers>
 
 namespace assm {
+namespace {
+
+// floor(x) as an int, equal to int(std::floor(x)) wherever that fits
+// (|x| <= 1e9); beyond, and for NaN, a value as far out, which every
+// caller's range or cell test then rejects. On x86-64's baseline (no
+// SSE4.1 rounding) std::floor on a float is a longer sequence, a third of
+// lattice_value's samples in a profile; and converting an out-of-range
+// float to int is undefined.
+int floor_int(float x) {
+  if (!(x >= -1e9f)) return -1000000000;
+  if (!(x <= 1e9f)) return 1000000000;
+  const int i = int(x);  // toward zero: one less below zero unless whole
+  return i - int(float(i) > x);
+}
+glm::ivec2 floor_int(const glm::vec2& v) { return {floor_int(v.x), floor_int(v.y)}; }
+
+}  // namespace
 
 SurfaceLattice::SurfaceLattice(int code, const glm::vec3& n) : k(code) {
   if (dense()) return;
@@ -21,7 +38,7 @@ SurfaceLattice::SurfaceLattice(int code, const glm::vec3& n) : k(code) {
   v = (a + 2) % 3;
 }
 
-glm::ivec2 SurfaceLattice::cell_of(const glm::vec3& x) const { return glm::ivec2(glm::floor(coords(x) / cell)); }
+glm::ivec2 SurfaceLattice::cell_of(const glm::vec3& x) const { return floor_int(coords(x) / cell); }
 
 glm::vec3 SurfaceLattice::centre_on_plane(glm::ivec2 c, const glm::vec3& x, const glm::vec3& n) const {
   const glm::vec2 uv = coords(x);
@@ -39,7 +56,7 @@ SurfaceLattice::Surrounding SurfaceLattice::surrounding(const glm::vec3& x) cons
   // lie on the integers.
   const glm::vec2 p = coords(x) / cell - 0.5f;
   const glm::vec2 q = checker ? glm::vec2(p.x + p.y, p.x - p.y) * 0.5f : p;
-  const glm::vec2 q0 = glm::floor(q), f = q - q0;
+  const glm::vec2 q0(floor_int(q)), f = q - q0;
   Surrounding s;
   for (int i = 0; i < 4; ++i) {
     const glm::ivec2 d(i & 1, i >> 1);
@@ -82,7 +99,7 @@ SurfaceLattice surface_lattice(float s_scr, float s_min, int h, const glm::vec3&
 bool pixel_of(const glm::vec3& y, const gpu::FrameParams& frame, glm::ivec2& px) {
   const glm::vec4 clip = frame.view_proj * glm::vec4(y, 1.0f);
   if (!(clip.w > 0.0f)) return false;
-  px = glm::ivec2(glm::floor((glm::vec2(clip) / clip.w * 0.5f + 0.5f) * glm::vec2(frame.size)));
+  px = floor_int((glm::vec2(clip) / clip.w * 0.5f + 0.5f) * glm::vec2(frame.size));
   return true;
 }
 
@@ -140,7 +157,7 @@ bool lattice_value(const LatticeImage& im, int k, int i, int j, float& value) {
     const glm::vec2 d = (glm::vec2(c) + 0.5f) * l.cell - uv;
     const glm::vec4 clip = cx + d.x * cu + d.y * cv;
     if (!(clip.w > 0.0f)) return false;
-    const glm::ivec2 px(glm::floor((glm::vec2(clip) / clip.w * 0.5f + 0.5f) * size));
+    const glm::ivec2 px = floor_int((glm::vec2(clip) / clip.w * 0.5f + 0.5f) * size);
     if (!in_image(px, *im.frame)) return false;
     const size_t o = size_t(px.y) * size_t(w) + size_t(px.x);
     if (!((*im.weight)[o] >= 1.0f)) return false;
@@ -150,7 +167,7 @@ bool lattice_value(const LatticeImage& im, int k, int i, int j, float& value) {
     const glm::vec3 no((*im.normal)[o]);
     const float ya = x[l.a] - (n[l.u] * d.x + n[l.v] * d.y) * inv_na;
     const float cos_no = glm::dot(no, n);  // > |no| |n| / 2: within 60 degrees
-    if (!(xo.w > 0.0f) || glm::ivec2(glm::floor(l.coords(glm::vec3(xo)) * inv_cell)) != c ||
+    if (!(xo.w > 0.0f) || floor_int(l.coords(glm::vec3(xo)) * inv_cell) != c ||
         !(std::abs(xo[l.a] - ya) <= l.cell) || !(cos_no > 0.0f && 4.0f * cos_no * cos_no > glm::dot(no, no) * n2))
       return false;
     sum += around.weight[s] * (*im.v)[o];
