@@ -8,6 +8,12 @@ project(adaptive_ssm LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# The static libraries end up inside the Python module: their symbols stay
+# hidden there, so that calls within the module bind locally and the
+# compiler may inline them (a default-visibility function in position-
+# independent code could be interposed, which rules both out).
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
