@@ -302,8 +302,9 @@ def main():
     out = a.out or os.path.join(ROOT, "out", "stability", name)
     labels = [x for x in a.engines.split(",") if x]
     unknown = [x for x in labels if x not in ENGINES]
-    if unknown or a.frames < 3:
-        sys.exit(f"unknown engines {unknown} (known: {', '.join(ENGINES)})" if unknown else "--frames: at least 3")
+    if unknown or not labels or a.frames < 3:
+        sys.exit(f"unknown engines {unknown} (known: {', '.join(ENGINES)})" if unknown
+                 else "--engines: at least one" if not labels else "--frames: at least 3")
     metrics = {"scene": name, "frames": a.frames, "resolution": a.resolution,
                "command": "tools/stability.sh " + " ".join(sys.argv[1:])}
     for mode in a.modes.split(","):
@@ -314,14 +315,15 @@ def main():
             print(f"{mode}: {label} ...", flush=True)
             render_sequence(scene, label, mode, a, dirs[label])
         unshadowed = frames(dirs["NONE"], a.frames)
+        if mode == "orbit":
+            depths = [layers["Depth"][..., 0] for layers in unshadowed]
+            cameras = json.load(open(os.path.join(dirs["NONE"], "sequence.json")))["cameras"]
         metrics[mode] = {}
         for label in labels:
             vs = visibilities(label, frames(dirs[label], a.frames), unshadowed)
             if mode == "pan":
                 m = pan_metrics(vs)
             elif mode == "orbit":
-                depths = [layers["Depth"][..., 0] for layers in unshadowed]
-                cameras = json.load(open(os.path.join(dirs["NONE"], "sequence.json")))["cameras"]
                 m = orbit_metrics(vs, depths, cameras)
             else:
                 m = light_metrics(vs)

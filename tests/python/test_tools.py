@@ -81,4 +81,10 @@ def test_stability_measures_a_pan_and_a_light_move(tmp_path):
     assert 0.0 < m["pan"]["ADAPTIVE"]["computed_share"] <= 1.0
     # ADAPTIVE_ALL computes every penumbra pixel: the same pass, 5.2 off.
     assert m["pan"]["ADAPTIVE_ALL"]["pairs"] == 2 and "computed_share" not in m["pan"]["ADAPTIVE_ALL"]
+    # The orbit's errors against REFERENCE: REFERENCE's own is 0, so it has
+    # no row; the others' change measures how their error moves.
+    assert "REFERENCE" not in m["orbit_error"]
+    for label in ("ADAPTIVE", "HARD", "C16"):
+        r = m["orbit_error"][label]
+        assert r["pairs"] == 2 and r["compared"] > 0 and 0.0 <= r["mean"] <= r["max"] <= 1.0
     assert (out / "stability.png").stat().st_size > 0 and (out / "worst_pair.png").stat().st_size > 0
