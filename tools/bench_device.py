@@ -8,7 +8,8 @@ Renders every bundled scene at RESOLUTION^2 with the engine's default
 settings (2048^2 maps, automatic light split) on each backend and with
 Cycles (direct light only, tools/lib/assm_tools/render_setup.py) at a few sample counts,
 warm (shader compilation and scene sync excluded), each in its own Blender
-process: this engine's time is the median of 3 renders, Cycles' one render. Visibility RMSE is measured against a Cycles reference at
+process: this engine's time is the median of 3 renders, Cycles' one
+render. Visibility RMSE is measured against a Cycles reference at
 --reference-samples of the same image (the ratio of its render with and
 without shadows; cached in out/cache/bench_device), over the pixels the
 light reaches and away from geometric edges (tools/lib/assm_tools/imaging.py). A GPU

@@ -97,8 +97,7 @@ TEST(PolygonIrradianceTest, LambertSumMatchesLibmEdgeByEdge) {
       const double angle = std::numbers::pi * std::pow(10.0, -6.0 * std::abs(U(rng)));  // 1e-6 pi .. pi
       const double theta = (i % 2 ? angle : std::numbers::pi - angle);
       const glm::dvec3 a = glm::normalize(glm::dvec3(U(rng), U(rng), U(rng))) * (0.5 + std::abs(U(rng)));
-      glm::dvec3 ortho = glm::cross(a, glm::dvec3(U(rng), U(rng), U(rng)));
-      ortho = glm::normalize(ortho);
+      const glm::dvec3 ortho = glm::normalize(glm::cross(a, glm::dvec3(U(rng), U(rng), U(rng))));
       const glm::dvec3 b = (std::cos(theta) * glm::normalize(a) + std::sin(theta) * ortho) * (0.5 + std::abs(U(rng)));
       const glm::dvec3 x = glm::cross(a, b);
       const double s = glm::length(x);
