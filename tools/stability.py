@@ -319,8 +319,9 @@ def main():
             depths = [layers["Depth"][..., 0] for layers in unshadowed]
             cameras = json.load(open(os.path.join(dirs["NONE"], "sequence.json")))["cameras"]
         metrics[mode] = {}
+        seen = {}  # label: its frames' visibilities, read once
         for label in labels:
-            vs = visibilities(label, frames(dirs[label], a.frames), unshadowed)
+            vs = seen[label] = visibilities(label, frames(dirs[label], a.frames), unshadowed)
             if mode == "pan":
                 m = pan_metrics(vs)
             elif mode == "orbit":
@@ -334,11 +335,10 @@ def main():
                 m["worst_pair"] = worst_pair(vs, os.path.join(out, "worst_pair.png"))
             metrics[mode][label] = m
         if mode == "orbit" and "REFERENCE" in dirs:
-            ref = visibilities("REFERENCE", frames(dirs["REFERENCE"], a.frames), unshadowed)
+            ref = seen.get("REFERENCE") or visibilities("REFERENCE", frames(dirs["REFERENCE"], a.frames), unshadowed)
             metrics["orbit_error"] = {}
             for label in [x for x in labels if x != "REFERENCE"]:
-                vs = visibilities(label, frames(dirs[label], a.frames), unshadowed)
-                metrics["orbit_error"][label] = orbit_metrics(against(vs, ref), depths, cameras)
+                metrics["orbit_error"][label] = orbit_metrics(against(seen[label], ref), depths, cameras)
     json.dump(metrics, open(os.path.join(out, "metrics.json"), "w"), indent=2)
     plot({k: v for k, v in metrics.items() if k in ("pan", "orbit", "orbit_error", "light")}, os.path.join(out, "stability.png"))
     print(f"{name}, {a.resolution}^2, {a.frames} frames")
