@@ -22,8 +22,11 @@ short sequences in its own Blender process (tools/stability_render.py):
   does not move with the camera): |(v - ref)(f+1) - (v - ref)(f)|, read the
   same way. Detail that both render, such as the steps from facet to facet
   of a low-poly surface under grazing light, cancels with its resampling;
-  what remains is how much the engine's error moves in the orbit. Left out
-  with --no-reference (REFERENCE takes about 15 s a frame at 256^2 here).
+  what remains is how much the engine's error moves in the orbit. A third
+  table takes the first measure only where it reads REFERENCE itself to
+  within 0.005 (REFERENCE does not move, so its change is the measure's own
+  error there), with the share of receivers kept. Both are left out with
+  --no-reference (REFERENCE takes about 15 s a frame at 256^2 here).
 - light: the camera still, the first light moving slowly and growing. The
   right answer changes smoothly, so the measure is the second difference in
   time |v(f+1) - 2 v(f) + v(f-1)|: its mean per frame, and the largest
@@ -59,6 +62,9 @@ ENGINES = {"ADAPTIVE": ("ADAPTIVE_SSM", "ADAPTIVE"), "HARD": ("ADAPTIVE_SSM", "H
 # the sparse sampling and its reconstruction.
 # REFERENCE's maps cover the whole scene, so that they stay still while the
 # camera orbits.
+# The orbit's third table: receivers where the measure reads REFERENCE to
+# within this (the goals' 99th percentile of change).
+RESOLVED = 0.005
 VARIANTS = {"ADAPTIVE_ALL": ("ADAPTIVE", ["screen_adaptive=False"]), "REFERENCE": ("REFERENCE", ["fit_to_view=False"])}
 ENGINES.update({name: ENGINES[base] for name, (base, _) in VARIANTS.items()})
 
@@ -127,10 +133,11 @@ def reproject(depth, cam_to, cam_from, w, h):
     return x, y, z
 
 
-def orbit_metrics(vs, depths, cameras):
-    """Frame f+1's receivers back in frame f: bilinear visibility there,
-    where all four neighbours hold the same surface (depths within 1%)."""
-    per_pair, pooled = [], []
+def orbit_changes(vs, depths, cameras):
+    """Per frame pair: |change| at frame f+1's receivers, with frame f's
+    visibility read bilinearly there, and where that reading holds (all
+    four neighbours the same surface: depths within 1%)."""
+    pairs = []
     for f in range(len(vs) - 1):
         (a, ma), (b, mb) = vs[f], vs[f + 1]
         h, w = a.shape
@@ -145,12 +152,35 @@ def orbit_metrics(vs, depths, cameras):
                 yy, xx = y0c + dy, x0c + dx
                 ok &= ma[yy, xx] & (np.abs(depths[f][yy, xx] - z) < 0.01 * z)
                 va += (fx if dx else 1 - fx) * (fy if dy else 1 - fy) * a[yy, xx]
-        d = np.abs(b - va)[ok]
+        pairs.append((np.abs(b - va), ok))
+    return pairs
+
+
+def orbit_metrics(vs, depths, cameras, resolved=None):
+    """orbit_changes' measures; with `resolved` (a mask per pair), only
+    where it holds."""
+    per_pair, pooled, held = [], [], 0
+    for k, (change, ok) in enumerate(orbit_changes(vs, depths, cameras)):
+        keep = ok & resolved[k] if resolved is not None else ok
+        d = change[keep]
+        held += int(ok.sum())
         per_pair.append(float(d.mean()) if d.size else 0.0)
         pooled.append(d)
-    d = np.concatenate(pooled) if pooled else np.zeros(1)
+    d = np.concatenate(pooled) if pooled else np.zeros(0)
+    if not d.size:
+        d = np.zeros(1)
     return {"pairs": len(per_pair), "mean": float(d.mean()), "p99": float(np.percentile(d, 99)),
-            "max": float(d.max()), "per_pair_mean": per_pair, "compared": int(d.size)}
+            "max": float(d.max()), "per_pair_mean": per_pair, "compared": int(d.size),
+            "compared_share": float(sum(x.size for x in pooled) / held) if held else 0.0}
+
+
+def resolved_receivers(ref, depths, cameras, tolerance):
+    """Where the orbit's reading resolves REFERENCE to `tolerance`: REFERENCE
+    does not move with the camera, so its own |change| there is the
+    measure's error (resampling, and the pixel's surface point moving within
+    a pixel), which every engine's change includes where its image is as
+    steep or as curved."""
+    return [ok & (change <= tolerance) for change, ok in orbit_changes(ref, depths, cameras)]
 
 
 def against(vs, ref):
@@ -186,7 +216,7 @@ def plot(metrics, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    modes = [m for m in ("pan", "orbit", "orbit_error", "light") if m in metrics]
+    modes = [m for m in ("pan", "orbit", "orbit_error", "orbit_resolved", "light") if m in metrics]
     fig, axes = plt.subplots(1, len(modes), figsize=(5 * len(modes), 3.2), squeeze=False)
     for ax, mode in zip(axes[0], modes):
         key = "per_frame_mean" if mode == "light" else "per_pair_mean"
@@ -238,6 +268,11 @@ this page by its `--markdown` (or `--from-json` with a run's metrics.json).
   frame to frame, read the same way: detail that the engine and REFERENCE
   both render, such as those facet steps, cancels with its resampling, and
   what is left is how much the engine's error moves with the camera.
+- The orbit's third table keeps the receivers where the measure reads
+  REFERENCE to within 0.005: REFERENCE does not move with the camera, so
+  its own change is the measure's error. Where REFERENCE is steep or
+  curved within a pixel (the contact shadows, the facet steps) the measure
+  cannot tell an engine's change below that error; elsewhere it can.
 - Cycles renders each frame with a new seed, so Cycles-1024's row is its
   noise floor; EEVEE is deterministic from frame to frame.
 - ADAPTIVE_ALL is ADAPTIVE computing every penumbra pixel (section 5.2
@@ -255,8 +290,10 @@ def write_markdown(m, path):
     titles = {"pan": "Orthographic pan by one pixel a frame: |change| of visibility at the same receivers",
               "orbit": "Perspective orbit by 0.25 degrees a frame, reprojected: |change| at the same receivers",
               "orbit_error": "The same orbit: |change| of each engine's error against REFERENCE, reprojected",
+              "orbit_resolved": "The same orbit: |change| where the reprojection reads REFERENCE to within "
+                                f"{RESOLVED} (the share of receivers kept in the last column)",
               "light": "Light moving and growing: |second difference| of visibility in time"}
-    for mode in ("pan", "orbit", "orbit_error", "light"):
+    for mode in ("pan", "orbit", "orbit_error", "orbit_resolved", "light"):
         if mode not in m:
             continue
         lines += [f"**{titles[mode]}**", ""]
@@ -267,10 +304,12 @@ def write_markdown(m, path):
                 spike = f"{r['spike_over_median']:.2f}" if r["spike_over_median"] is not None else "-"
                 lines.append(f"| {label} | {r['triples']} | {r['mean']:.5f} | {r['p99']:.4f} | {spike} |")
         else:
-            lines += ["| engine | frame pairs | mean | 99th percentile | max | computed pixels |",
+            last = "receivers kept" if mode == "orbit_resolved" else "computed pixels"
+            lines += [f"| engine | frame pairs | mean | 99th percentile | max | {last} |",
                       "|---|---|---|---|---|---|"]
             for label, r in m[mode].items():
-                share = f"{r['computed_share']:.1%}" if "computed_share" in r else "-"
+                key = "compared_share" if mode == "orbit_resolved" else "computed_share"
+                share = f"{r[key]:.1%}" if key in r else "-"
                 lines.append(f"| {label} | {r['pairs']} | {r['mean']:.5f} | {r['p99']:.4f} | {r['max']:.3f} | {share} |")
         lines.append("")
     with open(path, "w") as f:
@@ -339,8 +378,11 @@ def main():
             metrics["orbit_error"] = {}
             for label in [x for x in labels if x != "REFERENCE"]:
                 metrics["orbit_error"][label] = orbit_metrics(against(seen[label], ref), depths, cameras)
+            resolved = resolved_receivers(ref, depths, cameras, RESOLVED)
+            metrics["orbit_resolved"] = {label: orbit_metrics(seen[label], depths, cameras, resolved)
+                                         for label in labels if label != "REFERENCE"}
     json.dump(metrics, open(os.path.join(out, "metrics.json"), "w"), indent=2)
-    plot({k: v for k, v in metrics.items() if k in ("pan", "orbit", "orbit_error", "light")}, os.path.join(out, "stability.png"))
+    plot({k: v for k, v in metrics.items() if k in ("pan", "orbit", "orbit_error", "orbit_resolved", "light")}, os.path.join(out, "stability.png"))
     print(f"{name}, {a.resolution}^2, {a.frames} frames")
     if "pan" in metrics:
         print(f"pan by 1 px/frame ({a.frames - 1} pairs): |change| of visibility at the same receivers")
@@ -355,6 +397,11 @@ def main():
         print(f"orbit, the error against REFERENCE: its |change|, reprojected")
         for label, m in metrics["orbit_error"].items():
             print(f"  {label:9s} mean {m['mean']:.5f}  p99 {m['p99']:.4f}  max {m['max']:.3f}")
+    if "orbit_resolved" in metrics:
+        print(f"orbit, where the reprojection reads REFERENCE to within {RESOLVED}: |change|")
+        for label, m in metrics["orbit_resolved"].items():
+            print(f"  {label:9s} mean {m['mean']:.5f}  p99 {m['p99']:.4f}  max {m['max']:.3f}  "
+                  f"kept {m['compared_share']:.1%}")
     if "light" in metrics:
         print(f"light move ({a.frames - 2} triples): |second difference| in time")
         for label, m in metrics["light"].items():

@@ -88,3 +88,42 @@ def test_stability_measures_a_pan_and_a_light_move(tmp_path):
         r = m["orbit_error"][label]
         assert r["pairs"] == 2 and r["compared"] > 0 and 0.0 <= r["mean"] <= r["max"] <= 1.0
     assert (out / "stability.png").stat().st_size > 0 and (out / "worst_pair.png").stat().st_size > 0
+    # Where the reading resolves REFERENCE: a subset of the orbit's receivers.
+    for label in ("ADAPTIVE", "HARD", "C16"):
+        r, whole = m["orbit_resolved"][label], m["orbit"][label]
+        assert 0 < r["compared"] <= whole["compared"] and 0.0 < r["compared_share"] <= 1.0
+        assert r["max"] <= whole["max"] + 1e-9
+    assert "REFERENCE" not in m["orbit_resolved"]
+
+
+def _stability_module():
+    import importlib
+    import sys
+    for path in (os.path.join(ROOT, "tools"), os.path.join(ROOT, "tools", "lib")):
+        if path not in sys.path:
+            sys.path.insert(0, path)
+    return importlib.import_module("stability")
+
+
+def test_orbit_resolved_receivers_leave_out_where_reference_moves():
+    """A still camera: the reading is exact, so REFERENCE's change is its
+    own, and the receivers where it changes are left out of the measure."""
+    import numpy as np
+    s = _stability_module()
+    h, w = 6, 8
+    proj = np.array([[1.0, 0, 0, 0], [0, 1.0, 0, 0], [0, 0, -1.0, -0.2], [0, 0, -1.0, 0]])
+    cameras = [{"projection": proj.tolist(), "world": np.eye(4).tolist()}] * 2
+    depths = [np.full((h, w), 5.0)] * 2
+    seen = np.ones((h, w), bool)
+    ref = [(np.full((h, w), 0.5), seen), (np.full((h, w), 0.5), seen)]
+    ref[1][0][2, 3] = 0.6  # the measure's error at one receiver
+    engine = [(np.full((h, w), 0.4), seen), (np.full((h, w), 0.4), seen)]
+    engine[1][0][2, 3] = 0.5
+    engine[1][0][4, 5] = 0.41
+    resolved = s.resolved_receivers(ref, depths, cameras, s.RESOLVED)
+    assert not resolved[0][2, 3] and resolved[0][4, 5]
+    everywhere = s.orbit_metrics(engine, depths, cameras)
+    kept = s.orbit_metrics(engine, depths, cameras, resolved)
+    assert abs(everywhere["max"] - 0.1) < 1e-9 and abs(kept["max"] - 0.01) < 1e-9
+    assert kept["compared"] == everywhere["compared"] - 1
+    assert abs(kept["compared_share"] - kept["compared"] / everywhere["compared"]) < 1e-12
