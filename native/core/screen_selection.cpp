@@ -19,6 +19,39 @@ double penumbra_screen_size(double s_obj, double eta, double z_pe, double n_dot_
   return eta * s_obj * n_dot_v / z_pe;
 }
 
+void window_minimum(const std::vector<float>& in, int w, int h, int radius, std::vector<float>& tmp,
+                    std::vector<float>& out, const RowBands& rows) {
+  const auto bands = [&](const std::function<void(int, int)>& f) {
+    if (rows) rows(h, f);
+    else f(0, h);
+  };
+  tmp.resize(in.size());
+  out.resize(in.size());
+  // Separable: along the rows, then down the columns (min is exact, so the
+  // result is the square's minimum whatever the order).
+  bands([&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const float* a = in.data() + size_t(y) * size_t(w);
+      float* t = tmp.data() + size_t(y) * size_t(w);
+      std::copy_n(a, size_t(w), t);
+      for (int d = -radius; d <= radius; ++d) {
+        const int x0 = std::max(0, -d), x1 = std::min(w, w - d);  // x + d inside the row
+        for (int x = x0; x < x1; ++x) t[x] = std::min(t[x], a[x + d]);
+      }
+    }
+  });
+  bands([&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      float* o = out.data() + size_t(y) * size_t(w);
+      std::copy_n(tmp.data() + size_t(y) * size_t(w), size_t(w), o);
+      for (int q = std::max(0, y - radius); q <= std::min(h - 1, y + radius); ++q) {
+        const float* t = tmp.data() + size_t(q) * size_t(w);
+        for (int x = 0; x < w; ++x) o[x] = std::min(o[x], t[x]);
+      }
+    }
+  });
+}
+
 std::vector<uint8_t> discontinuity_mask(const std::vector<float>& depth, const std::vector<float>& normal,
                                         int w, int h, int radius, const RowBands& rows) {
   DiscontinuityBuffers b;

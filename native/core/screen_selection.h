@@ -31,10 +31,23 @@ double penumbra_screen_size(double s_obj, double eta, double z_pe, double n_dot_
 // Eq. (6)'s pattern on the surface, and its reconstruction there:
 // core/surface_lattice.h.
 
-// Section 5.2: "the discontinuity lines are increased such that their width
-// is greater than the maximum allowed pixel spacing", the pattern width h:
-// a square of half width h / 2 makes lines 2 (h / 2) + 1 = h + 1 wide.
-inline int discontinuity_radius(int pattern_size) { return pattern_size / 2; }
+// The s_scr that eq. (6) reads at each pixel: the smallest of eq. (5)'s
+// within the square of half width `radius` around it (the discontinuity
+// buffer's, discontinuity_radius), +inf where there is none. A rebuilt pixel
+// reads samples up to a lattice spacing away, so its spacing must suit the
+// narrowest penumbra near it: where z_occ changes within a few pixels (one
+// occluder's penumbra ending inside another's), a pixel's own s_scr follows
+// the farther occluder while its visibility is as steep as the nearer one's,
+// and reconstructing it there errs by up to 0.06 and moves with the camera.
+// `in` and `out` are w x h, row-major (`out` may be `in`); `rows` as
+// discontinuity_mask's.
+using RowBands = std::function<void(int n, const std::function<void(int, int)>& f)>;
+void window_minimum(const std::vector<float>& in, int w, int h, int radius, std::vector<float>& tmp,
+                    std::vector<float>& out, const RowBands& rows = {});
+
+// The discontinuity buffer's widening, and the window of window_minimum
+// (ASSM_DISCONTINUITY_RADIUS: why there).
+inline int discontinuity_radius(int pattern_size) { return ASSM_DISCONTINUITY_RADIUS(pattern_size); }
 
 // The discontinuity buffer: a thresholded Sobel filter on the camera depth
 // (relative change per pixel > ASSM_SOBEL_DEPTH) and normals (change per
@@ -43,7 +56,6 @@ inline int discontinuity_radius(int pattern_size) { return pattern_size / 2; }
 // Arrays are row-major, row 0 at the bottom; depth <= 0 means no surface.
 // `rows(n, f)` runs f(begin, end) over [0, n) (the default in one call;
 // the CPU backend spreads the bands over its threads).
-using RowBands = std::function<void(int n, const std::function<void(int, int)>& f)>;
 std::vector<uint8_t> discontinuity_mask(const std::vector<float>& depth, const std::vector<float>& normal,
                                         int width, int height, int radius, const RowBands& rows = {});
 // The same into `mask`, with `edge` and `tmp` as scratch: buffers a caller

@@ -6,6 +6,7 @@
 #include "core/soft_visibility.h"
 #include "shaders/gpu_types.h"
 
+#include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
 #include <cstdint>
@@ -30,12 +31,25 @@ struct ShadowMapHierarchy {
   std::vector<ShadowMapData> levels;  // level 0 included; empty unless built with levels
 };
 
+// An ADAPTIVE penumbra pixel between section 5.2's two steps: its kernel
+// (section 3) and level (5.1); its s_scr (eq. 5) goes to VBuffer::s_window.
+struct PenumbraEstimate {
+  glm::dvec2 kernel_half{0.0};
+  double lambda = 0.0;
+  int level = 0;
+};
+
 // Per-pixel buffers of one light's visibility (the GPU's VisibilityBuffers).
 struct VBuffer {
   std::vector<float> v;       // visibility factor
   std::vector<float> weight;  // 1 known, 0 a gap to reconstruct
   std::vector<int16_t> lattice;  // section 5.2's surface lattice code (core/surface_lattice.h)
   std::vector<glm::vec4> debug;  // class, lambda, kernel width, computed (on request)
+  // Section 5.2's scratch, kept from frame to frame: the estimates, and
+  // s_scr as the smallest around each pixel (and its row pass).
+  std::vector<PenumbraEstimate> estimate;  // where pending
+  std::vector<uint8_t> pending;            // 1: the second step remains
+  std::vector<float> s_window, s_rows;
   // Before a light's first map: visibility 1, weight 1, no debug values.
   void clear(size_t pixels, bool debug_too);
 };

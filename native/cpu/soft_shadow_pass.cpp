@@ -1,6 +1,7 @@
 // Sections 3, 4, 5.1 and 5.2 per pixel on the CPU: the twin of
 // penumbra_selection.comp followed by soft_visibility.comp, as one pass
 // (the CPU needs no packed list: the tile scheduler balances the work).
+#include "core/large_buffer.h"
 #include "core/screen_selection.h"
 #include "cpu/passes.h"
 #include "render/light_params.h"
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 
 namespace assm::cpu {
 namespace {
@@ -26,7 +28,7 @@ struct Pixel {
   float v = 1.0f;
   float weight = 1.0f;
   glm::vec4 debug{0.0f};
-  bool computed = false, gap = false;
+  bool computed = false, gap = false, pending = false;
   int lattice = ASSM_NO_LATTICE;  // section 5.2's surface lattice through the pixel
 };
 
@@ -38,8 +40,12 @@ class SoftPixel {
     params_ = {tk_, light_.blend_width, light_.contour_t, Integral(int(light_.integral))};
   }
 
-  // penumbra_selection.comp's select_pixel, then the visibility.
-  Pixel run(int x, int y, const glm::vec4& pos, const glm::vec3& nw, const glm::vec3& fw) const {
+  // penumbra_selection.comp's select_pixel, then the visibility; for
+  // ADAPTIVE with section 5.2 (`est` given) a penumbra pixel stops before
+  // the selection, its estimate in `est` and `s_scr` and px.pending set: finish() then
+  // takes it on once every pixel's s_scr is known.
+  Pixel run(int x, int y, const glm::vec4& pos, const glm::vec3& nw, const glm::vec3& fw,
+            PenumbraEstimate* est = nullptr, float* s_scr = nullptr) const {
     Pixel px;
     if (!(pos.w > 0.0f && light_.shadowed > 0.0f)) return px;
     if (!render::map_covers(light_, glm::vec3(pos))) {
@@ -63,35 +69,59 @@ class SoftPixel {
     }
     if (!light_above_horizon(r) && !(std::abs(light_measure(r)) > 1e-12)) return px;  // below the horizon
     px.debug.w = 1.0f;
-    AdaptiveResult level;
     if (in_.method == ASSM_METHOD_ADAPTIVE) {
-      level = adaptive_level(sm_, hsm_, shape_, r, k, tk_);
+      const AdaptiveResult level = adaptive_level(sm_, hsm_, shape_, r, k, tk_);
       px.debug.y = float(level.lambda);
-      const SurfaceSelection sel = select(x, y, pos, nw, r, k, level.z_occ);
-      px.lattice = sel.k;
-      if (!sel.computed) {
-        px.debug.w = 0.0f;
-        px.weight = 0.0f;
-        px.gap = true;
+      if (est) {
+        *est = {k.kernel_half, level.lambda, k.level};
+        *s_scr = penumbra_size(pos, nw, r, k, level.z_occ);
+        px.pending = true;
         return px;
       }
-      if (sel.at != glm::vec3(pos) && sample_at(sel.at, nw, fw, px)) return px;
+      return finish_adaptive(x, y, pos, nw, fw, &r, k, level.lambda, kInf, px);
     }
     px.computed = true;
     const Integral integral = params_.integral;
-    double v = 1.0;
-    if (in_.method == ASSM_METHOD_ADAPTIVE) {
-      v = adaptive_blend(in_.map->levels, hsm_, shape_, r, k, level.lambda, params_);
-    } else if (in_.method == ASSM_METHOD_GBP06) {
-      v = gbp06_visibility(sm_, shape_, r, integral, k);
-    } else {
-      v = contour_visibility(sm_, shape_, r, k.kernel_half, params_.t, integral, nullptr, &hsm_, 0);
-    }
-    px.v = float(v);
+    px.v = float(in_.method == ASSM_METHOD_GBP06
+                     ? gbp06_visibility(sm_, shape_, r, integral, k)
+                     : contour_visibility(sm_, shape_, r, k.kernel_half, params_.t, integral, nullptr, &hsm_, 0));
     return px;
   }
 
+  // A pending pixel of run(): section 5.2's selection with `s_scr` (its own
+  // or a smaller one near it), then its visibility. `px` holds run()'s debug.
+  Pixel finish(int x, int y, const glm::vec4& pos, const glm::vec3& nw, const glm::vec3& fw,
+               const PenumbraEstimate& est, float s_scr, Pixel px) const {
+    px.pending = false;
+    SsmResult k;
+    k.cls = PixelClass::Penumbra;
+    k.kernel_half = est.kernel_half;
+    k.level = est.level;
+    return finish_adaptive(x, y, pos, nw, fw, nullptr, k, est.lambda, s_scr, px);
+  }
+
  private:
+  static constexpr float kInf = std::numeric_limits<float>::infinity();
+
+  // Section 5.2's selection and the visibility of a classified penumbra
+  // pixel; its receiver `r` built here if null (a gap needs none).
+  Pixel finish_adaptive(int x, int y, const glm::vec4& pos, const glm::vec3& nw, const glm::vec3& fw,
+                        const Receiver* r, const SsmResult& k, double lambda, float s_scr, Pixel px) const {
+    const SurfaceSelection sel = select(x, y, pos, nw, s_scr);
+    px.lattice = sel.k;
+    if (!sel.computed) {
+      px.debug.w = 0.0f;
+      px.weight = 0.0f;
+      px.gap = true;
+      return px;
+    }
+    if (sel.at != glm::vec3(pos) && sample_at(sel.at, nw, fw, px)) return px;
+    px.computed = true;
+    const Receiver own = r ? Receiver{} : render::light_space_receiver(light_, glm::vec3(pos), nw, fw);
+    px.v = float(adaptive_blend(in_.map->levels, hsm_, shape_, r ? *r : own, k, lambda, params_));
+    return px;
+  }
+
   // ADAPTIVE's visibility at a lattice sample y, its cell's centre on the
   // tangent plane (core/surface_lattice.h), classified again there as it
   // may be lit or in the umbra. False where y is not in the map (the pixel
@@ -125,15 +155,9 @@ class SoftPixel {
     return shape_.round() ? round_light_measure(shape_.round_axes, m) : m(shape_.polygon);
   }
 
-  // Section 5.2, eq. (4)-(6), away from the discontinuity buffer's marks.
-  SurfaceSelection select(int x, int y, const glm::vec4& pos, const glm::vec3& nw, const Receiver& r,
-                          const SsmResult& k, double z_occ) const {
-    SurfaceSelection all;
-    all.at = glm::vec3(pos);
-    const float s_min = light_.s_min;
-    if (!(s_min > 0.0f) || !in_.discontinuity) return all;
-    if ((*in_.discontinuity)[size_t(y) * size_t(in_.frame->size.x) + size_t(x)]) return all;
-    if (near_another_map(x, y, int(light_.pattern_size))) return all;
+  // Eq. (4) and (5): the penumbra's screen size at a penumbra pixel.
+  float penumbra_size(const glm::vec4& pos, const glm::vec3& nw, const Receiver& r, const SsmResult& k,
+                      double z_occ) const {
     // Eq. (4) with the light's smaller width (an underestimate only adds
     // samples); without an occluder texel near p' the kernel's z_min.
     const double zp = -r.p.z, res = sm_.resolution, tan = sm_.tan_half;
@@ -142,8 +166,19 @@ class SoftPixel {
     double s_obj = z_occ > 0.0 ? penumbra_object_size(lw, zp, z_occ) : kernel_penumbra_size(kw, zp, tan, int(res));
     // The sun's penumbra grows as tan * (z_p - z_occ); its map is orthographic.
     if (sm_.orthographic) s_obj = z_occ > 0.0 ? lw * (zp - z_occ) : kw * (2.0 * tan / res);
-    const double s_scr = double(in_.frame->screen.x) * s_obj * view_factor(*in_.frame, glm::vec3(pos), glm::normalize(nw));
-    return select_on_surface(float(s_scr), s_min, int(light_.pattern_size), glm::vec3(pos), glm::normalize(nw),
+    return float(double(in_.frame->screen.x) * s_obj * view_factor(*in_.frame, glm::vec3(pos), glm::normalize(nw)));
+  }
+
+  // Section 5.2's eq. (6) with `s_scr`, away from the discontinuity
+  // buffer's marks (+inf: every pixel computed).
+  SurfaceSelection select(int x, int y, const glm::vec4& pos, const glm::vec3& nw, float s_scr) const {
+    SurfaceSelection all;
+    all.at = glm::vec3(pos);
+    const float s_min = light_.s_min;
+    if (!(s_min > 0.0f) || !in_.discontinuity || !(s_scr < kInf)) return all;
+    if ((*in_.discontinuity)[size_t(y) * size_t(in_.frame->size.x) + size_t(x)]) return all;
+    if (near_another_map(x, y, int(light_.pattern_size))) return all;
+    return select_on_surface(s_scr, s_min, int(light_.pattern_size), glm::vec3(pos), glm::normalize(nw),
                              *in_.frame, x, y);
   }
 
@@ -176,30 +211,74 @@ SoftCounts soft_visibility(const GBuffer& g, const SoftInputs& in, VBuffer& out,
   const SoftPixel pixel(in, g);
   std::atomic<uint64_t> computed{0}, gaps{0};
   const bool debug = !out.debug.empty();
-  run.for_each_tile(
-      g.width, g.height,
-      [&](int x0, int y0, int x1, int y1) {
-        uint64_t c = 0, gp = 0;
-        for (int y = y0; y < y1; ++y)
-          for (int x = x0; x < x1; ++x) {
-            // A wide kernel takes milliseconds: a cancel stops within the
-            // tile (for_each_tile then throws; the tile is discarded).
-            if (token.cancelled()) return;
-            const size_t i = size_t(y) * size_t(g.width) + size_t(x);
-            const glm::vec4 pos = g.position[i];
-            if (pos.w > 0.0f && !render::map_owns(*in.light, glm::vec3(pos))) continue;  // another face's
-            const Pixel p = pixel.run(x, y, pos, glm::vec3(g.normal[i]), glm::vec3(g.facet[i]));
-            if (!p.gap) out.v[i] = p.v;
-            out.weight[i] = p.weight;
-            out.lattice[i] = int16_t(p.lattice);
-            if (debug) out.debug[i] = p.debug;
-            c += p.computed;
-            gp += p.gap;
-          }
-        computed += c;
-        gaps += gp;
-      },
-      token);
+  // Section 5.2 in two steps: every pixel classified and its s_scr
+  // estimated, then the penumbra pixels selected with the smallest s_scr
+  // around them (window_minimum) and computed.
+  const bool two_steps = in.method == ASSM_METHOD_ADAPTIVE && in.discontinuity && in.light->s_min > 0.0f;
+  if (two_steps) {
+    reserve_large(out.estimate, g.pixels());
+    reserve_large(out.pending, g.pixels());
+    reserve_large(out.s_window, g.pixels());
+    reserve_large(out.s_rows, g.pixels());
+    out.estimate.resize(g.pixels());  // read only where pending
+    out.pending.resize(g.pixels());
+    out.s_window.resize(g.pixels());  // the pixels' own s_scr first, then the window's
+  }
+  const auto store = [&](size_t i, const Pixel& p, uint64_t& c, uint64_t& gp) {
+    if (!p.gap) out.v[i] = p.v;
+    out.weight[i] = p.weight;
+    out.lattice[i] = int16_t(p.lattice);
+    if (debug) out.debug[i] = p.debug;
+    c += p.computed;
+    gp += p.gap;
+  };
+  const auto each_pixel = [&](const auto& f) {  // f(i, x, y, computed, gaps), inlined in the tile loop
+    run.for_each_tile(
+        g.width, g.height,
+        [&](int x0, int y0, int x1, int y1) {
+          uint64_t c = 0, gp = 0;
+          for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x) {
+              // A wide kernel takes milliseconds: a cancel stops within the
+              // tile (for_each_tile then throws; the tile is discarded).
+              if (token.cancelled()) return;
+              f(size_t(y) * size_t(g.width) + size_t(x), x, y, c, gp);
+            }
+          computed += c;
+          gaps += gp;
+        },
+        token);
+  };
+  each_pixel([&](size_t i, int x, int y, uint64_t& c, uint64_t& gp) {
+    const glm::vec4 pos = g.position[i];
+    if (two_steps) {
+      out.pending[i] = 0u;
+      out.s_window[i] = std::numeric_limits<float>::infinity();
+    }
+    if (pos.w > 0.0f && !render::map_owns(*in.light, glm::vec3(pos))) return;  // another face's
+    const Pixel p = two_steps ? pixel.run(x, y, pos, glm::vec3(g.normal[i]), glm::vec3(g.facet[i]),
+                                          &out.estimate[i], &out.s_window[i])
+                              : pixel.run(x, y, pos, glm::vec3(g.normal[i]), glm::vec3(g.facet[i]));
+    if (p.pending) {
+      out.pending[i] = 1u;
+      if (debug) out.debug[i] = p.debug;
+      return;
+    }
+    store(i, p, c, gp);
+  });
+  if (!two_steps) return {computed.load(), gaps.load()};
+  const auto rows = [&](int n, const std::function<void(int, int)>& f) { run.for_each(n, f, token); };
+  window_minimum(out.s_window, g.width, g.height, discontinuity_radius(int(in.light->pattern_size)), out.s_rows,
+                 out.s_window, rows);
+  each_pixel([&](size_t i, int x, int y, uint64_t& c, uint64_t& gp) {
+    if (!out.pending[i]) return;
+    const PenumbraEstimate& est = out.estimate[i];
+    Pixel start;
+    if (debug) start.debug = out.debug[i];
+    const glm::vec4 pos = g.position[i];
+    store(i, pixel.finish(x, y, pos, glm::vec3(g.normal[i]), glm::vec3(g.facet[i]), est, out.s_window[i], start),
+          c, gp);
+  });
   return {computed.load(), gaps.load()};
 }
 

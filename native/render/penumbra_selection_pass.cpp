@@ -15,6 +15,7 @@ void VisibilityBuffers::ensure(int w, int h) {
   state = gl::Texture2D(GL_RGBA32F, w, h);
   debug = gl::Texture2D(GL_RGBA32F, w, h);
   sample = gl::Texture2D(GL_RGBA32F, w, h);
+  penumbra_size = gl::Texture2D(GL_R32F, w, h);
 }
 
 void VisibilityBuffers::clear(int w, int h) {
@@ -82,7 +83,10 @@ std::vector<uint32_t> PenumbraList::dense_blocks() const {
   return out;
 }
 
-PenumbraSelectionPass::PenumbraSelectionPass() : dispatch_(gl::make_compute_program("penumbra_dispatch.comp")) {}
+PenumbraSelectionPass::PenumbraSelectionPass()
+    : dispatch_(gl::make_compute_program("penumbra_dispatch.comp")),
+      sizes_(gl::make_compute_program("penumbra_size.comp",
+                                      {{"ASSM_METHOD", std::to_string(ASSM_METHOD_ADAPTIVE)}})) {}
 
 void PenumbraSelectionPass::execute(int method, const gl::Texture2D& position, const gl::Texture2D& normal,
                                     const gl::Texture2D& facet, const gl::Texture2D& shadow_map,
@@ -94,8 +98,15 @@ void PenumbraSelectionPass::execute(int method, const gl::Texture2D& position, c
   list.ensure(w, h);
   list.bind();
   list.reset();
-  glUseProgram(program_object.id());
   bind_receiver_inputs(position, normal, facet, shadow_map, hsm);
+  if (method == ASSM_METHOD_ADAPTIVE) {
+    glUseProgram(sizes_.id());
+    glBindImageTexture(ASSM_IMG_PENUMBRA_SIZE, b.penumbra_size.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+    glDispatchCompute(GLuint(blocks_for(w)), GLuint(blocks_for(h)), 1);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+  }
+  glUseProgram(program_object.id());
+  glBindTextureUnit(ASSM_TEX_PENUMBRA_SIZE, b.penumbra_size.id());
   glBindTextureUnit(ASSM_TEX_DISCONTINUITY, discontinuity.id());
   glBindImageTexture(ASSM_IMG_V_BUFFER, b.v_buffer.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
   glBindImageTexture(ASSM_IMG_STATE, b.state.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
@@ -109,6 +120,7 @@ void PenumbraSelectionPass::execute(int method, const gl::Texture2D& position, c
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
                   GL_TEXTURE_FETCH_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
   glBindTextureUnit(ASSM_TEX_DISCONTINUITY, 0);
+  glBindTextureUnit(ASSM_TEX_PENUMBRA_SIZE, 0);
 }
 
 }  // namespace assm::render

@@ -1,7 +1,8 @@
 #pragma once
 // Classification, view-dependent selection and packing (paper sections 3,
 // 5.2 and 6): the first two of section 6's passes, done with compute-shader
-// atomics per screen block instead of transform feedback.
+// atomics per screen block instead of transform feedback; for ADAPTIVE,
+// penumbra_size.comp first (eq. 5 per pixel, read as the smallest around).
 //   inputs:  G-buffer position and normal, shadow map, HSM, discontinuity
 //            buffer, LightParams and FrameParams (UBOs)
 //   outputs: VisibilityBuffers (v-buffer with the exact lit and umbra values,
@@ -24,6 +25,7 @@ struct VisibilityBuffers {
   gl::Texture2D state;     // RGBA32F: measure, cursor, done, selected
   gl::Texture2D debug;     // RGBA32F: class, lambda, kernel width, computed
   gl::Texture2D sample;    // RGBA32F: xyz where the visibility is evaluated, w the surface lattice (5.2)
+  gl::Texture2D penumbra_size;  // R32F: ADAPTIVE's s_scr of eq. (5) per pixel (penumbra_size.comp)
   void ensure(int width, int height);
   // Before a light's first map: visibility 1, weight 1, no debug values.
   void clear(int width, int height);
@@ -70,7 +72,7 @@ class PenumbraSelectionPass {
 
  private:
   gl::ComputeVariants programs_{"penumbra_selection.comp", "ASSM_METHOD"};
-  gl::Program dispatch_;
+  gl::Program dispatch_, sizes_;
 };
 
 }  // namespace assm::render

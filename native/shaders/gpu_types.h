@@ -81,6 +81,11 @@ using mat4 = glm::mat4;
 // camera depth (relative change) and of the normal (change of the unit vector).
 #define ASSM_SOBEL_DEPTH 0.02
 #define ASSM_SOBEL_NORMAL 0.3
+// Section 5.2: "the discontinuity lines are increased such that their width
+// is greater than the maximum allowed pixel spacing", the pattern width h:
+// a square of half width h / 2 makes lines 2 (h / 2) + 1 = h + 1 wide. The
+// penumbra size eq. (6) reads is the smallest within the same square.
+#define ASSM_DISCONTINUITY_RADIUS(pattern_size) ((pattern_size) / 2)
 // Section 5.2's pull-push: the levels whose grid stays on the world as the
 // camera pans (core/pull_push.h). The largest pattern (16) leaves gaps of up
 // to 15 pixels, which the pull fills by about level log2(16) + 2 = 6.
@@ -133,6 +138,7 @@ using mat4 = glm::mat4;
 #define ASSM_TEX_ALBEDO 6         // G-buffer albedo
 #define ASSM_TEX_WEIGHT 7         // section 5.2's weights, read by surface_reconstruction.comp
 #define ASSM_TEX_FACET 8          // G-buffer facet normal (gbuffer.frag)
+#define ASSM_TEX_PENUMBRA_SIZE 9  // section 5.2's s_scr per pixel (penumbra_size.comp), read by the selection
 // Image units, bound per pass (GL 4.5 guarantees 8): the roles one pass
 // binds together have distinct units.
 #define ASSM_IMG_V_BUFFER 0       // visibility out
@@ -145,6 +151,7 @@ using mat4 = glm::mat4;
 #define ASSM_IMG_RADIANCE 6       // shade.comp's sums
 #define ASSM_IMG_SHADE_WEIGHTS 7  // shadowed and unshadowed irradiance
 #define ASSM_IMG_MARKS 0          // discontinuity.comp's marks out (its only image)
+#define ASSM_IMG_PENUMBRA_SIZE 0  // penumbra_size.comp's s_scr out (its only image)
 #define ASSM_IMG_REFERENCE_SUMS 1 // reference.comp's running sums (beside the v-buffer)
 
 struct FrameParams {

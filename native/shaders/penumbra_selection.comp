@@ -1,7 +1,7 @@
-// Section 6's first two passes, one work group per screen block of
-// ASSM_BLOCK^2 pixels: classify every pixel (section 3), apply the
-// view-dependent selection (section 5.2, eq. 4-6, full sampling on the
-// discontinuity buffer), write the exact v-buffer value of lit and umbra
+// Section 6's first two passes (after penumbra_size.comp for ADAPTIVE), one
+// work group per screen block of ASSM_BLOCK^2 pixels: classify every pixel
+// (section 3), apply the view-dependent selection (section 5.2, eq. 4-6,
+// full sampling on the discontinuity buffer), write the exact v-buffer value of lit and umbra
 // pixels, then pack the selected penumbra pixels: a block with at least
 // ASSM_DENSE_BLOCK_PIXELS of them is listed whole, the others append their
 // pixels to one list (one atomic per block, so each run stays contiguous),
@@ -22,6 +22,7 @@ layout(binding = ASSM_TEX_POSITION) uniform sampler2D g_position;
 layout(binding = ASSM_TEX_NORMAL) uniform sampler2D g_normal;
 layout(binding = ASSM_TEX_FACET) uniform sampler2D g_facet;
 layout(binding = ASSM_TEX_DISCONTINUITY) uniform sampler2D discontinuity;  // R8, 1 near a discontinuity
+layout(binding = ASSM_TEX_PENUMBRA_SIZE) uniform sampler2D penumbra_sizes;  // R32F, ADAPTIVE: s_scr (eq. 5)
 layout(r32f, binding = ASSM_IMG_V_BUFFER) uniform writeonly image2D v_buffer;
 layout(rgba32f, binding = ASSM_IMG_STATE) uniform writeonly image2D state;
 layout(rgba32f, binding = ASSM_IMG_DEBUG) uniform writeonly image2D debug_out;
@@ -32,14 +33,6 @@ shared uint s_count;
 shared uint s_base;
 shared uint s_slot;
 const uint DENSE = 0xFFFFFFFFu;
-
-// Eq. (5)'s camera terms at world point x with normal n: |n . v| / z_pe.
-float view_factor(vec3 x, vec3 n) {
-  bool perspective = frame.camera_pos.w > 0.0;
-  vec3 v = perspective ? normalize(frame.camera_pos.xyz - x) : -frame.camera_dir.xyz;
-  float z_pe = perspective ? -(frame.view * vec4(x, 1.0)).z : 1.0;
-  return abs(dot(n, v)) / z_pe;
-}
 
 // Whether a receiver of another map of this light lies within the pattern
 // width h of pixel px: where two maps meet their estimates differ a little,
@@ -94,16 +87,10 @@ int select_pixel(ivec2 px, out float v, out vec4 dbg, out vec4 sample_at) {
   float z_occ = occluder_depth(r, w, kernel_threshold());
   dbg.y = continuous_level(r, w, kernel_threshold(), z_occ);
   float s_min = light.s_min;
-  if (s_min > 0.0 && texelFetch(discontinuity, px, 0).r == 0.0 && !near_another_map(px, int(light.pattern_size))) {
-    // Eq. (4) with the light's smaller width (an underestimate only adds
-    // samples); where no occluder texel is near p' the kernel's z_min of
-    // eq. (1) stands for z_occ, the closest occluder as in the paper.
-    float zp = -r.p.z, texel = 2.0 * r.tan * (r.ortho ? 1.0 : zp) / r.res;  // at the receiver
-    float s_obj = z_occ > 0.0 ? penumbra_object_size(2.0 * min(light.half_x, light.half_y), zp, z_occ)
-                              : kernel_penumbra_size(2.0 * min(h.x, h.y), zp, r.tan, r.res);
-    // The sun's penumbra grows as tan * (z_p - z_occ); the map is orthographic.
-    if (r.ortho) s_obj = z_occ > 0.0 ? 2.0 * min(light.half_x, light.half_y) * (zp - z_occ) : 2.0 * min(h.x, h.y) * texel;
-    float s_scr = frame.screen.x * s_obj * view_factor(pos.xyz, normalize(nw));
+  // Eq. (4) and (5) as penumbra_size.comp found them, the smallest around px.
+  float s_scr = window_penumbra_size(penumbra_sizes, px);
+  if (s_min > 0.0 && texelFetch(discontinuity, px, 0).r == 0.0 && !near_another_map(px, int(light.pattern_size)) &&
+      s_scr < uintBitsToFloat(0x7F800000u)) {
     vec3 at;
     int k;
     bool computed = select_on_surface(s_scr, s_min, int(light.pattern_size), pos.xyz, normalize(nw), px, at, k);

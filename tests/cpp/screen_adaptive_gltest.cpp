@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <set>
 
@@ -103,35 +104,58 @@ TEST_P(ScreenAdaptiveGLTest, SelectionMatchesEquation6AndThePackedListHoldsExact
   const double eta = 0.5 * H * sc.cam.projection[1][1];
   const gpu::FrameParams frame = render::frame_params(sc.cam);
   const double light_width = 2.0 * std::min(light.half_extent.x, light.half_extent.y);
-  int penumbra = 0, selected = 0, mismatched = 0, near_edges = 0;
+  int penumbra = 0, selected = 0, mismatched = 0, near_edges = 0, narrower = 0;
   std::vector<uint8_t> gpu_selected(size_t(W * H), 0);
+  // Eq. (5) at every penumbra pixel (+inf elsewhere), then eq. (6) with the
+  // smallest within the discontinuity radius around each pixel.
+  constexpr float inf = std::numeric_limits<float>::infinity();
+  std::vector<float> s_scr(size_t(W * H), inf);
+  const auto receiver = [&](int x, int y, glm::vec3& pw, glm::vec3& nw) {
+    const size_t i = gl_index(x, y);
+    pw = {r.position[3 * i], r.position[3 * i + 1], r.position[3 * i + 2]};
+    nw = {r.normal[3 * i], r.normal[3 * i + 1], r.normal[3 * i + 2]};
+    return r.captured.receiver(pw, nw);
+  };
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      glm::vec3 pw, nw;
+      const Receiver rc = receiver(x, y, pw, nw);
+      const SsmResult k = classify(sm, hsm, light, rc);
+      if (k.cls != PixelClass::Penumbra || int(r.debug[4 * gl_index(x, y)]) != 2) continue;
+      const double w = 2.0 * std::max(k.kernel_half.x, k.kernel_half.y);
+      const double z_occ = occluder_depth(sm, hsm, rc, w, s.kernel_threshold);
+      const double s_obj = z_occ > 0.0 ? penumbra_object_size(light_width, -rc.p.z, z_occ)
+                                       : kernel_penumbra_size(2.0 * std::min(k.kernel_half.x, k.kernel_half.y),
+                                                              -rc.p.z, sm.tan_half, sm.resolution);
+      const double n_dot_v = std::abs(glm::normalize(nw).z);  // the camera looks down -Z
+      s_scr[size_t(y * W + x)] = float(penumbra_screen_size(s_obj, eta, 1.0, n_dot_v));
+    }
+  const int radius = discontinuity_radius(s.pattern_size);
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
       const size_t i = gl_index(x, y);
-      const glm::vec3 pw(r.position[3 * i], r.position[3 * i + 1], r.position[3 * i + 2]);
-      const glm::vec3 nw(r.normal[3 * i], r.normal[3 * i + 1], r.normal[3 * i + 2]);
-      const Receiver rc = r.captured.receiver(pw, nw);
-      const SsmResult k = classify(sm, hsm, light, rc);
       const bool gpu = r.debug[4 * i + 3] > 0.5f;
       gpu_selected[size_t(y * W + x)] = gpu;
-      if (k.cls != PixelClass::Penumbra || int(r.debug[4 * i]) != 2) continue;
+      const float own = s_scr[size_t(y * W + x)];
+      if (!(own < inf)) continue;
       ++penumbra;
       selected += gpu;
-      const double w = 2.0 * std::max(k.kernel_half.x, k.kernel_half.y);
-      const double z_occ = occluder_depth(sm, hsm, rc, w, s.kernel_threshold);
+      float around = own;
+      for (int v = std::max(0, y - radius); v <= std::min(H - 1, y + radius); ++v)
+        for (int u = std::max(0, x - radius); u <= std::min(W - 1, x + radius); ++u)
+          around = std::min(around, s_scr[size_t(v * W + u)]);
+      narrower += around < own;
       bool cpu = true;
       if (edges[size_t(y * W + x)]) {
         ++near_edges;
       } else {
-        const double s_obj = z_occ > 0.0 ? penumbra_object_size(light_width, -rc.p.z, z_occ)
-                                         : kernel_penumbra_size(2.0 * std::min(k.kernel_half.x, k.kernel_half.y),
-                                                                -rc.p.z, sm.tan_half, sm.resolution);
-        const double n_dot_v = std::abs(glm::normalize(nw).z);  // the camera looks down -Z
-        cpu = selected_on_surface(float(penumbra_screen_size(s_obj, eta, 1.0, n_dot_v)), s.s_min, s.pattern_size, pw,
-                                  glm::normalize(nw), frame, x, y);
+        glm::vec3 pw, nw;
+        receiver(x, y, pw, nw);
+        cpu = selected_on_surface(around, s.s_min, s.pattern_size, pw, glm::normalize(nw), frame, x, y);
       }
       mismatched += cpu != gpu;
     }
+  EXPECT_GT(narrower, 0);  // the window lowers s_scr where the penumbra narrows
   EXPECT_GT(penumbra, 3000);
   EXPECT_GT(near_edges, 200);
   // The selection skips most of these wide penumbrae...
@@ -195,9 +219,13 @@ TEST_P(ScreenAdaptiveGLTest, ComputedPixelsAreExactAndTheReconstructionStaysClos
   // Computed pixels hold the visibility computed at them: the lattice's
   // cells here (1/8 m, 5 pixels) have their centres on pixel centres, so a
   // sample's cell centre is its pixel's receiver, and the reconstruction
-  // on the surface (core/surface_lattice.h) gives its value back. The
-  // others are reconstructed and stay close to it.
+  // on the surface (core/surface_lattice.h) gives its value back. Where the
+  // penumbra narrows within the discontinuity radius (window_minimum), a
+  // finer lattice is used, whose centres lie within a pixel of their pixels'
+  // receivers: those few hold the visibility a fraction of a pixel away.
+  // The others are reconstructed and stay close to it.
   int computed = 0, off = 0;
+  double worst = 0.0;
   double sq = 0.0;
   int n = 0;
   for (size_t i = 0; i < full.visibility.size(); ++i) {
@@ -206,12 +234,14 @@ TEST_P(ScreenAdaptiveGLTest, ComputedPixelsAreExactAndTheReconstructionStaysClos
     if (sparse.debug[4 * i + 3] > 0.5f) {
       ++computed;
       off += std::abs(d) > 1e-4;
+      worst = std::max(worst, std::abs(d));
     }
     sq += d * d;
     ++n;
   }
   EXPECT_GT(computed, 200);
-  EXPECT_EQ(off, 0);
+  EXPECT_LE(off, computed / 500) << "computed pixels off by over 1e-4";
+  EXPECT_LT(worst, 0.01);
   const double rmse = std::sqrt(sq / n);
   EXPECT_LT(rmse, 0.02) << "over " << n << " penumbra pixels";
   std::printf("reconstruction RMSE over %d penumbra pixels: %.4f (%d computed)\n", n, rmse, computed);

@@ -11,6 +11,8 @@
 #include <algorithm>
 
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <random>
 
 namespace {
@@ -240,6 +242,39 @@ TEST(ScreenSelectionTest, Equations4To6) {
   // at 60 degrees from the view direction half of it.
   EXPECT_DOUBLE_EQ(penumbra_screen_size(0.5, 600.0, 5.0, 1.0), 60.0);
   EXPECT_NEAR(penumbra_screen_size(0.5, 600.0, 5.0, std::cos(M_PI / 3)), 30.0, 1e-9);
+}
+
+TEST(ScreenSelectionTest, TheWindowTakesTheSmallestPenumbraWithinTheRadius) {
+  // Random sizes with +inf gaps, against the square's minimum by brute
+  // force: whole image, in row bands (as the CPU backend runs it), at the
+  // borders, and with the output in place of the input.
+  const int w = 37, h = 23;
+  constexpr float inf = std::numeric_limits<float>::infinity();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(1.0f, 100.0f);
+  std::vector<float> in(size_t(w * h));
+  for (float& v : in) v = u(rng) < 30.0f ? inf : u(rng);
+  for (const int radius : {0, 1, 2, 5}) {
+    std::vector<float> tmp, out, banded, inplace = in;
+    window_minimum(in, w, h, radius, tmp, out);
+    const RowBands bands = [](int n, const std::function<void(int, int)>& f) {
+      for (int y = 0; y < n; y += 4) f(y, std::min(n, y + 4));
+    };
+    window_minimum(in, w, h, radius, tmp, banded, bands);
+    window_minimum(inplace, w, h, radius, tmp, inplace);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        float m = inf;
+        for (int v = std::max(0, y - radius); v <= std::min(h - 1, y + radius); ++v)
+          for (int q = std::max(0, x - radius); q <= std::min(w - 1, x + radius); ++q) m = std::min(m, in[size_t(v * w + q)]);
+        const size_t i = size_t(y * w + x);
+        ASSERT_EQ(out[i], m) << radius << " at " << x << "," << y;
+        ASSERT_EQ(banded[i], m);
+        ASSERT_EQ(inplace[i], m);
+      }
+  }
+  // The window is the discontinuity buffer's.
+  EXPECT_EQ(discontinuity_radius(4), 2);
 }
 
 TEST(DiscontinuityTest, MarksDepthNormalAndCoverageEdgesWidened) {
