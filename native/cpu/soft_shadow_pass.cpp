@@ -1,6 +1,7 @@
 // Sections 3, 4, 5.1 and 5.2 per pixel on the CPU: the twin of
-// penumbra_selection.comp followed by soft_visibility.comp, as one pass
-// (the CPU needs no packed list: the tile scheduler balances the work).
+// penumbra_size.comp, penumbra_selection.comp and soft_visibility.comp, as
+// one pass (the CPU needs no packed list: the tile scheduler balances the
+// work), in two steps where section 5.2 reads s_scr around each pixel.
 #include "core/large_buffer.h"
 #include "core/screen_selection.h"
 #include "cpu/passes.h"
@@ -40,10 +41,10 @@ class SoftPixel {
     params_ = {tk_, light_.blend_width, light_.contour_t, Integral(int(light_.integral))};
   }
 
-  // penumbra_selection.comp's select_pixel, then the visibility; for
+  // penumbra_selection.comp's select_pixel, then the visibility. For
   // ADAPTIVE with section 5.2 (`est` given) a penumbra pixel stops before
-  // the selection, its estimate in `est` and `s_scr` and px.pending set: finish() then
-  // takes it on once every pixel's s_scr is known.
+  // the selection, with its estimate in `est` and `s_scr` and px.pending
+  // set: finish() takes it on once every pixel's s_scr is known.
   Pixel run(int x, int y, const glm::vec4& pos, const glm::vec3& nw, const glm::vec3& fw,
             PenumbraEstimate* est = nullptr, float* s_scr = nullptr) const {
     Pixel px;

@@ -1,11 +1,11 @@
 // Section 6's first two passes (after penumbra_size.comp for ADAPTIVE), one
 // work group per screen block of ASSM_BLOCK^2 pixels: classify every pixel
 // (section 3), apply the view-dependent selection (section 5.2, eq. 4-6,
-// full sampling on the discontinuity buffer), write the exact v-buffer value of lit and umbra
-// pixels, then pack the selected penumbra pixels: a block with at least
-// ASSM_DENSE_BLOCK_PIXELS of them is listed whole, the others append their
-// pixels to one list (one atomic per block, so each run stays contiguous),
-// and blocks without any add nothing.
+// full sampling on the discontinuity buffer), write the exact v-buffer
+// value of lit and umbra pixels, then pack the selected penumbra pixels: a
+// block with at least ASSM_DENSE_BLOCK_PIXELS of them is listed whole, the
+// others append their pixels to one list (one atomic per block, so each
+// run stays contiguous), and blocks without any add nothing.
 //
 // Outputs per pixel: v-buffer (exact values), weight (1 known, 0 a gap for
 // the pull-push), state (w 1 when selected for soft_visibility.comp),
@@ -90,7 +90,7 @@ int select_pixel(ivec2 px, out float v, out vec4 dbg, out vec4 sample_at) {
   // Eq. (4) and (5) as penumbra_size.comp found them, the smallest around px.
   float s_scr = window_penumbra_size(penumbra_sizes, px);
   if (s_min > 0.0 && texelFetch(discontinuity, px, 0).r == 0.0 && !near_another_map(px, int(light.pattern_size)) &&
-      s_scr < uintBitsToFloat(0x7F800000u)) {
+      s_scr < INF) {
     vec3 at;
     int k;
     bool computed = select_on_surface(s_scr, s_min, int(light.pattern_size), pos.xyz, normalize(nw), px, at, k);

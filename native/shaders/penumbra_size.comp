@@ -19,13 +19,13 @@ float penumbra_size_at(ivec2 px) {
   vec3 nw = texelFetch(g_normal, px, 0).xyz;
   vec3 fw = texelFetch(g_facet, px, 0).xyz;
   if (!(light.s_min > 0.0 && pos.w > 0.0 && light.shadowed > 0.0) || !map_owns(pos.xyz) || !map_covers(pos.xyz))
-    return uintBitsToFloat(0x7F800000u);
+    return INF;
   Receiver r = with_facet(receiver_at(pos.xyz, nw), nw, fw);
-  if (!in_front(r)) return uintBitsToFloat(0x7F800000u);
+  if (!in_front(r)) return INF;
   vec2 h;
   int level;
   if (classify(r, h, level) != 2 || !(abs(light_measure(without_facet(r), int(light.integral))) > 1e-12))
-    return uintBitsToFloat(0x7F800000u);
+    return INF;
   float w = 2.0 * max(h.x, h.y);
   return receiver_penumbra_size(r, pos.xyz, nw, h, occluder_depth(r, w, kernel_threshold()));
 }
