@@ -65,6 +65,8 @@ ENGINES = {"ADAPTIVE": ("ADAPTIVE_SSM", "ADAPTIVE"), "HARD": ("ADAPTIVE_SSM", "H
 # The orbit's third table: receivers where the measure reads REFERENCE to
 # within this (the goals' 99th percentile of change).
 RESOLVED = 0.005
+# metrics.json's tables, in the order they are printed and plotted.
+MODES = ("pan", "orbit", "orbit_error", "orbit_resolved", "light")
 VARIANTS = {"ADAPTIVE_ALL": ("ADAPTIVE", ["screen_adaptive=False"]), "REFERENCE": ("REFERENCE", ["fit_to_view=False"])}
 ENGINES.update({name: ENGINES[base] for name, (base, _) in VARIANTS.items()})
 
@@ -133,19 +135,29 @@ def reproject(depth, cam_to, cam_from, w, h):
     return x, y, z
 
 
-def orbit_changes(vs, depths, cameras):
-    """Per frame pair: |change| at frame f+1's receivers, with frame f's
-    visibility read bilinearly there, and where that reading holds (all
-    four neighbours the same surface: depths within 1%)."""
-    pairs = []
-    for f in range(len(vs) - 1):
-        (a, ma), (b, mb) = vs[f], vs[f + 1]
-        h, w = a.shape
+def orbit_readings(depths, cameras):
+    """Per frame pair, where frame f+1's receivers lie in frame f: the
+    bilinear reading's corner pixel and weights, whether it is inside the
+    image, and the receiver's depth in frame f. The same for every engine."""
+    readings = []
+    for f in range(len(depths) - 1):
+        h, w = depths[f].shape
         x, y, z = reproject(depths[f + 1], cameras[f + 1], cameras[f], w, h)
         x0, y0 = np.floor(x).astype(int), np.floor(y).astype(int)
-        ok = mb & (depths[f + 1] < 1e9) & (x0 >= 0) & (y0 >= 0) & (x0 < w - 1) & (y0 < h - 1)
+        inside = (depths[f + 1] < 1e9) & (x0 >= 0) & (y0 >= 0) & (x0 < w - 1) & (y0 < h - 1)
         x0c, y0c = np.clip(x0, 0, w - 2), np.clip(y0, 0, h - 2)
-        fx, fy = x - x0c, y - y0c
+        readings.append((x0c, y0c, x - x0c, y - y0c, inside, z))
+    return readings
+
+
+def orbit_changes(vs, depths, readings):
+    """Per frame pair: |change| at frame f+1's receivers, with frame f's
+    visibility read bilinearly there (orbit_readings), and where that
+    reading holds (all four neighbours the same surface: depths within 1%)."""
+    pairs = []
+    for f, (x0c, y0c, fx, fy, inside, z) in enumerate(readings):
+        (a, ma), (b, mb) = vs[f], vs[f + 1]
+        ok = mb & inside
         va = np.zeros_like(a)
         for dy in (0, 1):
             for dx in (0, 1):
@@ -156,11 +168,11 @@ def orbit_changes(vs, depths, cameras):
     return pairs
 
 
-def orbit_metrics(vs, depths, cameras, resolved=None):
-    """orbit_changes' measures; with `resolved` (a mask per pair), only
-    where it holds."""
+def orbit_metrics(changes, resolved=None):
+    """The measures of orbit_changes' `changes`; with `resolved` (a mask per
+    pair), only where it holds."""
     per_pair, pooled, held = [], [], 0
-    for k, (change, ok) in enumerate(orbit_changes(vs, depths, cameras)):
+    for k, (change, ok) in enumerate(changes):
         keep = ok & resolved[k] if resolved is not None else ok
         d = change[keep]
         held += int(ok.sum())
@@ -174,13 +186,13 @@ def orbit_metrics(vs, depths, cameras, resolved=None):
             "compared_share": float(sum(x.size for x in pooled) / held) if held else 0.0}
 
 
-def resolved_receivers(ref, depths, cameras, tolerance):
-    """Where the orbit's reading resolves REFERENCE to `tolerance`: REFERENCE
-    does not move with the camera, so its own |change| there is the
-    measure's error (resampling, and the pixel's surface point moving within
-    a pixel), which every engine's change includes where its image is as
-    steep or as curved."""
-    return [ok & (change <= tolerance) for change, ok in orbit_changes(ref, depths, cameras)]
+def resolved_receivers(ref_changes, tolerance):
+    """Where the orbit's reading resolves REFERENCE (its orbit_changes) to
+    `tolerance`: REFERENCE does not move with the camera, so its own
+    |change| there is the measure's error (resampling, and the pixel's
+    surface point moving within a pixel), which every engine's change
+    includes where its image is as steep or as curved."""
+    return [ok & (change <= tolerance) for change, ok in ref_changes]
 
 
 def against(vs, ref):
@@ -216,7 +228,7 @@ def plot(metrics, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    modes = [m for m in ("pan", "orbit", "orbit_error", "orbit_resolved", "light") if m in metrics]
+    modes = [m for m in MODES if m in metrics]
     fig, axes = plt.subplots(1, len(modes), figsize=(5 * len(modes), 3.2), squeeze=False)
     for ax, mode in zip(axes[0], modes):
         key = "per_frame_mean" if mode == "light" else "per_pair_mean"
@@ -293,7 +305,7 @@ def write_markdown(m, path):
               "orbit_resolved": "The same orbit: |change| where the reprojection reads REFERENCE to within "
                                 f"{RESOLVED} (the share of receivers kept in the last column)",
               "light": "Light moving and growing: |second difference| of visibility in time"}
-    for mode in ("pan", "orbit", "orbit_error", "orbit_resolved", "light"):
+    for mode in MODES:
         if mode not in m:
             continue
         lines += [f"**{titles[mode]}**", ""]
@@ -357,14 +369,16 @@ def main():
         if mode == "orbit":
             depths = [layers["Depth"][..., 0] for layers in unshadowed]
             cameras = json.load(open(os.path.join(dirs["NONE"], "sequence.json")))["cameras"]
+            readings = orbit_readings(depths, cameras)
         metrics[mode] = {}
-        seen = {}  # label: its frames' visibilities, read once
+        seen, changes = {}, {}  # label: its frames' visibilities, read once; its orbit changes
         for label in labels:
             vs = seen[label] = visibilities(label, frames(dirs[label], a.frames), unshadowed)
             if mode == "pan":
                 m = pan_metrics(vs)
             elif mode == "orbit":
-                m = orbit_metrics(vs, depths, cameras)
+                changes[label] = orbit_changes(vs, depths, readings)
+                m = orbit_metrics(changes[label])
             else:
                 m = light_metrics(vs)
             share = computed_share(dirs[label], a.frames) if label == "ADAPTIVE" else None
@@ -377,12 +391,14 @@ def main():
             ref = seen.get("REFERENCE") or visibilities("REFERENCE", frames(dirs["REFERENCE"], a.frames), unshadowed)
             metrics["orbit_error"] = {}
             for label in [x for x in labels if x != "REFERENCE"]:
-                metrics["orbit_error"][label] = orbit_metrics(against(seen[label], ref), depths, cameras)
-            resolved = resolved_receivers(ref, depths, cameras, RESOLVED)
-            metrics["orbit_resolved"] = {label: orbit_metrics(seen[label], depths, cameras, resolved)
+                metrics["orbit_error"][label] = orbit_metrics(orbit_changes(against(seen[label], ref), depths,
+                                                                            readings))
+            ref_changes = changes.get("REFERENCE") or orbit_changes(ref, depths, readings)
+            resolved = resolved_receivers(ref_changes, RESOLVED)
+            metrics["orbit_resolved"] = {label: orbit_metrics(changes[label], resolved)
                                          for label in labels if label != "REFERENCE"}
     json.dump(metrics, open(os.path.join(out, "metrics.json"), "w"), indent=2)
-    plot({k: v for k, v in metrics.items() if k in ("pan", "orbit", "orbit_error", "orbit_resolved", "light")}, os.path.join(out, "stability.png"))
+    plot({k: v for k, v in metrics.items() if k in MODES}, os.path.join(out, "stability.png"))
     print(f"{name}, {a.resolution}^2, {a.frames} frames")
     if "pan" in metrics:
         print(f"pan by 1 px/frame ({a.frames - 1} pairs): |change| of visibility at the same receivers")

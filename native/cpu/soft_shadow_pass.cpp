@@ -46,7 +46,7 @@ class SoftPixel {
   // the selection, with its estimate in `est` and `s_scr` and px.pending
   // set: finish() takes it on once every pixel's s_scr is known.
   Pixel run(int x, int y, const glm::vec4& pos, const glm::vec3& nw, const glm::vec3& fw,
-            PenumbraEstimate* est = nullptr, float* s_scr = nullptr) const {
+            PenumbraEstimate* est, float* s_scr) const {
     Pixel px;
     if (!(pos.w > 0.0f && light_.shadowed > 0.0f)) return px;
     if (!render::map_covers(light_, glm::vec3(pos))) {
@@ -93,7 +93,6 @@ class SoftPixel {
   // or a smaller one near it), then its visibility. `px` holds run()'s debug.
   Pixel finish(int x, int y, const glm::vec4& pos, const glm::vec3& nw, const glm::vec3& fw,
                const PenumbraEstimate& est, float s_scr, Pixel px) const {
-    px.pending = false;
     SsmResult k;
     k.cls = PixelClass::Penumbra;
     k.kernel_half = est.kernel_half;
@@ -257,9 +256,8 @@ SoftCounts soft_visibility(const GBuffer& g, const SoftInputs& in, VBuffer& out,
       out.s_window[i] = std::numeric_limits<float>::infinity();
     }
     if (pos.w > 0.0f && !render::map_owns(*in.light, glm::vec3(pos))) return;  // another face's
-    const Pixel p = two_steps ? pixel.run(x, y, pos, glm::vec3(g.normal[i]), glm::vec3(g.facet[i]),
-                                          &out.estimate[i], &out.s_window[i])
-                              : pixel.run(x, y, pos, glm::vec3(g.normal[i]), glm::vec3(g.facet[i]));
+    const Pixel p = pixel.run(x, y, pos, glm::vec3(g.normal[i]), glm::vec3(g.facet[i]),
+                              two_steps ? &out.estimate[i] : nullptr, two_steps ? &out.s_window[i] : nullptr);
     if (p.pending) {
       out.pending[i] = 1u;
       if (debug) out.debug[i] = p.debug;

@@ -120,10 +120,12 @@ def test_orbit_resolved_receivers_leave_out_where_reference_moves():
     engine = [(np.full((h, w), 0.4), seen), (np.full((h, w), 0.4), seen)]
     engine[1][0][2, 3] = 0.5
     engine[1][0][4, 5] = 0.41
-    resolved = s.resolved_receivers(ref, depths, cameras, s.RESOLVED)
+    readings = s.orbit_readings(depths, cameras)
+    resolved = s.resolved_receivers(s.orbit_changes(ref, depths, readings), s.RESOLVED)
     assert not resolved[0][2, 3] and resolved[0][4, 5]
-    everywhere = s.orbit_metrics(engine, depths, cameras)
-    kept = s.orbit_metrics(engine, depths, cameras, resolved)
+    changes = s.orbit_changes(engine, depths, readings)
+    everywhere = s.orbit_metrics(changes)
+    kept = s.orbit_metrics(changes, resolved)
     assert abs(everywhere["max"] - 0.1) < 1e-9 and abs(kept["max"] - 0.01) < 1e-9
     assert kept["compared"] == everywhere["compared"] - 1
     assert abs(kept["compared_share"] - kept["compared"] / everywhere["compared"]) < 1e-12
