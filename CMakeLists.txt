@@ -179,6 +179,7 @@ if(ASSM_BUILD_TESTS)
     tests/cpp/radial_integration_test.cpp
     tests/cpp/chain_integral_test.cpp
     tests/cpp/soft_visibility_test.cpp
+    tests/cpp/light_levels_test.cpp
     tests/cpp/occlusion_row_test.cpp
     tests/cpp/light_wedges_test.cpp
     tests/cpp/large_buffer_test.cpp

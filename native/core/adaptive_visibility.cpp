@@ -34,7 +34,7 @@ Receiver receiver_at_level(const Receiver& r, int level) {
   return rl;
 }
 
-double occluder_depth(const ShadowMapData& sm, const Hsm& hsm, const Receiver& r, double kernel, double tk) {
+OccluderDepth occluder_depth(const ShadowMapData& sm, const Hsm& hsm, const Receiver& r, double kernel, double tk) {
   const double zp = -r.p.z;
   // The level the conservative kernel selects (eq. 2 with the min-depth kernel).
   const int l0 = kernel_level(kernel / tk, hsm.top());  // floor(log2)
@@ -61,7 +61,8 @@ double occluder_depth(const ShadowMapData& sm, const Hsm& hsm, const Receiver& r
         weight += w;
       }
     }
-  return weight > 0.0 ? sum / weight : 0.0;
+  if (!(weight > 0.0)) return {};
+  return {sum / weight, std::min(weight, 1.0)};
 }
 
 AdaptiveResult adaptive_level(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light, const Receiver& r,
@@ -72,13 +73,21 @@ AdaptiveResult adaptive_level(const ShadowMapData& sm, const Hsm& hsm, const Lig
   out.kernel = 2.0 * std::max(k.kernel_half.x, k.kernel_half.y);
   if (k.cls != PixelClass::Penumbra) return out;
   const double zp = -r.p.z;
-  const double z_occ = occluder_depth(sm, hsm, r, out.kernel, tk);
-  out.z_occ = z_occ;
-  // w~k of eq. (1) with z_occ; lambda of eq. (3).
-  const double w_smooth = z_occ > 0.0
-                              ? r.kernel_scale * kernel_width(2.0 * std::max(light.half_extent.x, light.half_extent.y),
-                                                              z_occ, zp, sm.resolution, sm.tan_half, sm.orthographic)
-                              : out.kernel;  // no occluder texel near p': the conservative width
+  const OccluderDepth occ = occluder_depth(sm, hsm, r, out.kernel, tk);
+  out.z_occ = occ.z;
+  out.coverage = occ.coverage;
+  // w~k of eq. (1) with z_occ, where the texels over p' occlude it, and the
+  // conservative width where they do not, weighted by their coverage: the
+  // bilinear filtering of section 5.1 with no occluder depth known off the
+  // occluder, continuous as p crosses its outline (counting z_occ as soon
+  // as one texel occludes steps lambda there, by a level where the kernel's
+  // z_min is a nearer occluder). Lambda of eq. (3).
+  double w_smooth = out.kernel;
+  if (occ.z > 0.0)
+    w_smooth = occ.coverage * r.kernel_scale *
+                   kernel_width(2.0 * std::max(light.half_extent.x, light.half_extent.y), occ.z, zp,
+                                sm.resolution, sm.tan_half, sm.orthographic) +
+               (1.0 - occ.coverage) * out.kernel;
   // Held at most ASSM_LEVEL_SLACK levels finer than eq. (2)'s level of the
   // conservative kernel (see continuous_level in soft_visibility.glsl).
   const double lambda = std::max(std::log2(std::max(w_smooth, 1e-9) / tk),

@@ -166,12 +166,19 @@ struct AdaptiveResult {
   double lambda = 0.0;    // eq. (3), the continuous level
   double kernel = 0.0;    // conservative kernel width, level-0 texels
   double z_occ = 0.0;     // the smooth occluder depth (0: no occluder texel near p')
+  double coverage = 0.0;  // its texels' bilinear weight (OccluderDepth)
 };
 
 // Section 5.1's z_occ: bilinear filtering of the occluder depths of the HSM
 // level that the conservative kernel width `kernel` (level-0 texels)
-// selects by eq. (2) with threshold tk; 0 when no occluder texel is near p'.
-double occluder_depth(const ShadowMapData& sm, const Hsm& hsm, const Receiver& r, double kernel, double tk);
+// selects by eq. (2) with threshold tk (z 0 when no occluder texel is near
+// p'), and `coverage`, the bilinear weight of the texels that occlude p:
+// 0 where none does, 1 where all four do, continuous in p between.
+struct OccluderDepth {
+  double z = 0.0;
+  double coverage = 0.0;
+};
+OccluderDepth occluder_depth(const ShadowMapData& sm, const Hsm& hsm, const Receiver& r, double kernel, double tk);
 
 // Section 5.1: the receiver's continuous level lambda = log2(w~k / tk) from
 // the smooth occluder depth z_occ (bilinear filtering of the occluder depths

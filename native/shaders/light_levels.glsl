@@ -4,11 +4,12 @@
 
 // Section 5.1's z_occ: a bilinear filtering of the occluder depths in the
 // HSM level that the conservative kernel width w (level-0 texels) selects by
-// eq. (2); 0 when no occluder texel is near p'. An occluder texel occludes p
-// at that level (occluded(), the level's texels and bias): a coarse min depth
-// also holds p's own sloping surface, which would put z_occ at p. `r` is at
-// level 0.
-float occluder_depth(Receiver r0, float w, float tk) {
+// eq. (2), in x (0 when no occluder texel is near p'), and in y the bilinear
+// weight of the texels that occlude p (core OccluderDepth). An occluder
+// texel occludes p at that level (occluded(), the level's texels and bias):
+// a coarse min depth also holds p's own sloping surface, which would put
+// z_occ at p. `r` is at level 0.
+vec2 occluder_depth(Receiver r0, float w, float tk) {
   int top = hsm_top();
   int l0 = clamp(int(floor(log2(max(w / tk, 1.0)))), 0, top);
   Receiver r = at_level(r0, l0);
@@ -25,7 +26,7 @@ float occluder_depth(Receiver r0, float w, float tk) {
       weight += wk;
     }
   }
-  return weight > 0.0 ? sum / weight : 0.0;
+  return weight > 0.0 ? vec2(sum / weight, min(weight, 1.0)) : vec2(0.0);
 }
 
 // Section 5.1: the continuous level lambda of eq. (3) from z_occ, held at
@@ -34,11 +35,15 @@ float occluder_depth(Receiver r0, float w, float tk) {
 // deeper than the kernel's z_min (a receiver at the foot of a tall
 // occluder), and the finest level would then loop over a kernel of w texels
 // where section 5.2 relies on it being bounded (at most 2^(1 + slack) tk).
-float continuous_level(Receiver r, float w, float tk, float z_occ) {
+// Off the occluder w~k is the conservative w, weighted by the occluder
+// texels' coverage (adaptive_level in core/adaptive_visibility.cpp): lambda
+// is then continuous as p crosses the occluder's outline.
+float continuous_level(Receiver r, float w, float tk, vec2 occ) {
   float w_smooth = w;  // no occluder texel near p': the conservative width
-  if (z_occ > 0.0)
-    w_smooth = 2.0 * max(light.half_x, light.half_y) * r.kscale * (depth_term(r, z_occ) - depth_term(r, -r.p.z)) *
-               r.res / (2.0 * r.tan);
+  if (occ.x > 0.0)
+    w_smooth = occ.y * 2.0 * max(light.half_x, light.half_y) * r.kscale *
+                   (depth_term(r, occ.x) - depth_term(r, -r.p.z)) * r.res / (2.0 * r.tan) +
+               (1.0 - occ.y) * w;
   float lambda = max(log2(max(w_smooth, 1e-9) / tk), log2(max(w, 1e-9) / tk) - ASSM_LEVEL_SLACK);
   return clamp(lambda, 0.0, float(hsm_top()));
 }

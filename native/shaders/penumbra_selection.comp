@@ -84,8 +84,7 @@ int select_pixel(ivec2 px, out float v, out vec4 dbg, out vec4 sample_at) {
   if (!(abs(light_measure(without_facet(r), int(light.integral))) > 1e-12)) return 0;  // light below the horizon
   dbg.w = 1.0;
 #if ASSM_METHOD == ASSM_METHOD_ADAPTIVE
-  float z_occ = occluder_depth(r, w, kernel_threshold());
-  dbg.y = continuous_level(r, w, kernel_threshold(), z_occ);
+  dbg.y = continuous_level(r, w, kernel_threshold(), occluder_depth(r, w, kernel_threshold()));
   float s_min = light.s_min;
   // Eq. (4) and (5) as penumbra_size.comp found them, the smallest around px.
   float s_scr = window_penumbra_size(penumbra_sizes, px);

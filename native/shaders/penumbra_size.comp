@@ -27,7 +27,7 @@ float penumbra_size_at(ivec2 px) {
   if (classify(r, h, level) != 2 || !(abs(light_measure(without_facet(r), int(light.integral))) > 1e-12))
     return INF;
   float w = 2.0 * max(h.x, h.y);
-  return receiver_penumbra_size(r, pos.xyz, nw, h, occluder_depth(r, w, kernel_threshold()));
+  return receiver_penumbra_size(r, pos.xyz, nw, h, occluder_depth(r, w, kernel_threshold()).x);
 }
 
 void main() {

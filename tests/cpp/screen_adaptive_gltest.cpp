@@ -123,7 +123,7 @@ TEST_P(ScreenAdaptiveGLTest, SelectionMatchesEquation6AndThePackedListHoldsExact
       const SsmResult k = classify(sm, hsm, light, rc);
       if (k.cls != PixelClass::Penumbra || int(r.debug[4 * gl_index(x, y)]) != 2) continue;
       const double w = 2.0 * std::max(k.kernel_half.x, k.kernel_half.y);
-      const double z_occ = occluder_depth(sm, hsm, rc, w, s.kernel_threshold);
+      const double z_occ = occluder_depth(sm, hsm, rc, w, s.kernel_threshold).z;
       const double s_obj = z_occ > 0.0 ? penumbra_object_size(light_width, -rc.p.z, z_occ)
                                        : kernel_penumbra_size(2.0 * std::min(k.kernel_half.x, k.kernel_half.y),
                                                               -rc.p.z, sm.tan_half, sm.resolution);
