@@ -32,22 +32,28 @@ double penumbra_screen_size(double s_obj, double eta, double z_pe, double n_dot_
 // core/surface_lattice.h.
 
 // The s_scr that eq. (6) reads at each pixel: the smallest of eq. (5)'s
-// within the square of half width `radius` around it (the discontinuity
-// buffer's, discontinuity_radius), +inf where there is none. A rebuilt pixel
-// reads samples up to a lattice spacing away, so its spacing must suit the
-// narrowest penumbra near it: where z_occ changes within a few pixels (one
-// occluder's penumbra ending inside another's), a pixel's own s_scr follows
-// the farther occluder while its visibility is as steep as the nearer one's,
-// and reconstructing it there errs by up to 0.06 and moves with the camera.
+// within the square of half width `radius` around it
+// (penumbra_window_radius), +inf where there is none. A rebuilt pixel
+// reads samples up to a lattice spacing (at most h) away, so its spacing
+// must suit the narrowest penumbra that near. Where z_occ changes within a
+// few pixels (one occluder's penumbra ending inside another's), a pixel's
+// own s_scr follows the farther occluder while its visibility is as steep
+// as the nearer one's: reconstructing it there erred by up to 0.06 and
+// moved with the camera. Off an occluder's outline (the outer penumbra) no
+// z_occ is known and eq. (4) takes the conservative kernel, which
+// overestimates the penumbra where the kernel's z_min is a nearer
+// occluder: a window of only h / 2 left the lattice there up to 0.035 off
+// at the penumbra's outer edge, where the visibility has a kink.
 // `in` and `out` are w x h, row-major (`out` may be `in`); `rows` as
 // discontinuity_mask's.
 using RowBands = std::function<void(int n, const std::function<void(int, int)>& f)>;
 void window_minimum(const std::vector<float>& in, int w, int h, int radius, std::vector<float>& tmp,
                     std::vector<float>& out, const RowBands& rows = {});
 
-// The discontinuity buffer's widening, and the window of window_minimum
-// (ASSM_DISCONTINUITY_RADIUS: why there).
+// The discontinuity buffer's widening (ASSM_DISCONTINUITY_RADIUS: why
+// there), and the window of window_minimum.
 inline int discontinuity_radius(int pattern_size) { return ASSM_DISCONTINUITY_RADIUS(pattern_size); }
+inline int penumbra_window_radius(int pattern_size) { return ASSM_PENUMBRA_WINDOW_RADIUS(pattern_size); }
 
 // The discontinuity buffer: a thresholded Sobel filter on the camera depth
 // (relative change per pixel > ASSM_SOBEL_DEPTH) and normals (change per

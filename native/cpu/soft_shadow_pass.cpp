@@ -267,7 +267,7 @@ SoftCounts soft_visibility(const GBuffer& g, const SoftInputs& in, VBuffer& out,
   });
   if (!two_steps) return {computed.load(), gaps.load()};
   const auto rows = [&](int n, const std::function<void(int, int)>& f) { run.for_each(n, f, token); };
-  window_minimum(out.s_window, g.width, g.height, discontinuity_radius(int(in.light->pattern_size)), out.s_rows,
+  window_minimum(out.s_window, g.width, g.height, penumbra_window_radius(int(in.light->pattern_size)), out.s_rows,
                  out.s_window, rows);
   each_pixel([&](size_t i, int x, int y, uint64_t& c, uint64_t& gp) {
     if (!out.pending[i]) return;

@@ -83,9 +83,13 @@ using mat4 = glm::mat4;
 #define ASSM_SOBEL_NORMAL 0.3
 // Section 5.2: "the discontinuity lines are increased such that their width
 // is greater than the maximum allowed pixel spacing", the pattern width h:
-// a square of half width h / 2 makes lines 2 (h / 2) + 1 = h + 1 wide. The
-// penumbra size eq. (6) reads is the smallest within the same square.
+// a square of half width h / 2 makes lines 2 (h / 2) + 1 = h + 1 wide.
 #define ASSM_DISCONTINUITY_RADIUS(pattern_size) ((pattern_size) / 2)
+// Section 5.2: the penumbra size eq. (6) reads is the smallest within the
+// square of half width h around the pixel. A pixel rebuilt from its lattice
+// reads samples up to its spacing away, at most h pixels, so that spacing
+// must suit the narrowest penumbra that near (core/screen_selection.h).
+#define ASSM_PENUMBRA_WINDOW_RADIUS(pattern_size) (pattern_size)
 // Section 5.2's pull-push: the levels whose grid stays on the world as the
 // camera pans (core/pull_push.h). The largest pattern (16) leaves gaps of up
 // to 15 pixels, which the pull fills by about level log2(16) + 2 = 6.

@@ -130,7 +130,7 @@ TEST_P(ScreenAdaptiveGLTest, SelectionMatchesEquation6AndThePackedListHoldsExact
       const double n_dot_v = std::abs(glm::normalize(nw).z);  // the camera looks down -Z
       s_scr[size_t(y * W + x)] = float(penumbra_screen_size(s_obj, eta, 1.0, n_dot_v));
     }
-  const int radius = discontinuity_radius(s.pattern_size);
+  const int radius = penumbra_window_radius(s.pattern_size);
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
       const size_t i = gl_index(x, y);

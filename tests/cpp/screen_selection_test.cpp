@@ -273,7 +273,9 @@ TEST(ScreenSelectionTest, TheWindowTakesTheSmallestPenumbraWithinTheRadius) {
         ASSERT_EQ(inplace[i], m);
       }
   }
-  // The window is the discontinuity buffer's.
+  // The window reaches as far as a lattice's widest spacing, the pattern
+  // width; the discontinuity lines are widened by half of it.
+  EXPECT_EQ(penumbra_window_radius(4), 4);
   EXPECT_EQ(discontinuity_radius(4), 2);
 }
 
