@@ -75,7 +75,6 @@ AdaptiveResult adaptive_level(const ShadowMapData& sm, const Hsm& hsm, const Lig
   const double zp = -r.p.z;
   const OccluderDepth occ = occluder_depth(sm, hsm, r, out.kernel, tk);
   out.z_occ = occ.z;
-  out.coverage = occ.coverage;
   // w~k of eq. (1) with z_occ, where the texels over p' occlude it, and the
   // conservative width where they do not, weighted by their coverage: the
   // bilinear filtering of section 5.1 with no occluder depth known off the

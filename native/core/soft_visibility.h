@@ -166,7 +166,6 @@ struct AdaptiveResult {
   double lambda = 0.0;    // eq. (3), the continuous level
   double kernel = 0.0;    // conservative kernel width, level-0 texels
   double z_occ = 0.0;     // the smooth occluder depth (0: no occluder texel near p')
-  double coverage = 0.0;  // its texels' bilinear weight (OccluderDepth)
 };
 
 // Section 5.1's z_occ: bilinear filtering of the occluder depths of the HSM
