@@ -147,6 +147,21 @@ bool uniform_samples(const OcclusionTest& occludes, const BandDepths& z, glm::iv
   return true;
 }
 
+// Whether every sample that the walk reads for the kernel of half size h
+// around c (texels) lies above r's tangent plane, their depths within
+// [z.x, z.y]: n.(s - p) is multilinear in x, y and depth, so the 8 corners
+// of the samples' box bound it (uniform_samples' test, over the kernel).
+bool kernel_above_plane(const ShadowMapData& sm, const Receiver& r, glm::dvec2 c, glm::dvec2 h, glm::vec2 z) {
+  const OcclusionTest occludes(sm, r);
+  const int n = sm.resolution;
+  // contour_visibility's block range; block i holds samples i and i + 1.
+  const glm::ivec2 lo(ceil_clamped(c.x - h.x - 1.5, -1, n), ceil_clamped(c.y - h.y - 1.5, -1, n));
+  const glm::ivec2 hi(floor_clamped(c.x + h.x - 0.5, -2, n - 1) + 1, floor_clamped(c.y + h.y - 0.5, -2, n - 1) + 1);
+  for (int k = 0; k < 8; ++k)
+    if (!occludes.above((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? z.y : z.x)) return false;
+  return true;
+}
+
 // A polygon light clipped by the facet's plane (LightPlaneMeasure::facet)
 // is the convex polygon of the light above it, whose measure without the
 // facet is the clipped measure. Where it still holds the light centre well
@@ -223,12 +238,14 @@ SsmResult classify(const ShadowMapData& sm, const Hsm& hsm, const LightShape& li
     z_min = bounds.x;
   }
   res.kernel_half = kernel.half(z_min);
-  // Umbra needs every sample to occlude. The HSM bounds only see depths, so
-  // the four samples around p' must also pass the tangent-plane test: on a
-  // receiver sloped away from the light its own samples are closer than p.
-  const glm::dvec2 c = kernel.centre();
-  const int i0 = int(std::floor(c.x - 0.5)), j0 = int(std::floor(c.y - 0.5));
-  if (bounds.y < zp - r.bias && block_mask(sm, r, i0, j0) == 15u) {
+  // Umbra needs every sample to occlude, so that the walk would give 0 too.
+  // The HSM bounds only see depths, so the kernel's samples must also pass
+  // the tangent-plane test: on a receiver sloped away from the light the
+  // samples of its own surface are closer than p. Testing only those around
+  // p' called umbra a receiver beside an occluder's contact line, whose
+  // kernel also holds its own surface towards the light, and the
+  // visibility there dropped to 0 from 0.1 as p moved by a texel.
+  if (bounds.y < zp - r.bias && kernel_above_plane(sm, r, kernel.centre(), res.kernel_half, bounds)) {
     res.cls = PixelClass::Umbra;
     res.visibility = 0.0;
   } else {

@@ -182,6 +182,19 @@ vec2 level_bounds(Receiver r, int l, vec2 c, vec2 h) {
   return b;
 }
 
+// Whether every sample that the walk reads for the kernel of half size h
+// around c lies above r's tangent plane, their depths within [z.x, z.y]
+// (core/soft_visibility.cpp's kernel_above_plane): the 8 corners of the
+// samples' box bound n.(s - p), multilinear in x, y and depth.
+bool kernel_above_plane(Receiver r, vec2 c, vec2 h, vec2 z) {
+  vec2 lo = clamp(ceil(c - h - 1.5), -1.0, r.res), hi = clamp(floor(c + h - 0.5), -2.0, r.res - 1.0) + 1.0;
+  for (int k = 0; k < 8; ++k) {
+    vec2 uv = vec2((k & 1) != 0 ? hi.x : lo.x, (k & 2) != 0 ? hi.y : lo.y) + 0.5;
+    if (!(dot(r.n, sample_position(r, uv, (k & 4) != 0 ? z.y : z.x) - r.p) > r.bias)) return false;
+  }
+  return true;
+}
+
 // Returns ASSM class 0 lit, 1 umbra, 2 penumbra; `h` the final kernel half
 // size in texels, `level` the HSM level of the last refinement.
 int classify(Receiver r, out vec2 h, out int level) {
@@ -203,9 +216,10 @@ int classify(Receiver r, out vec2 h, out int level) {
   }
   h = kernel_half(r, z_min);
   // Umbra needs every sample to occlude: the HSM sees depths only, so the
-  // samples around p' must pass the tangent-plane test too (a receiver
-  // sloped away from the light has its own samples closer than p).
-  return b.y < zp - r.bias && block_mask(r, ivec2(floor(c - 0.5))) == 15u ? 1 : 2;
+  // kernel's samples must pass the tangent-plane test too (a receiver
+  // sloped away from the light has the samples of its own surface closer
+  // than p; see core/soft_visibility.cpp's classify).
+  return b.y < zp - r.bias && kernel_above_plane(r, c, h, b) ? 1 : 2;
 }
 
 ivec2 holder_texel(ivec2 t, int k) { return t + ivec2((k == 1 || k == 2) ? 1 : 0, k >= 2 ? 1 : 0); }

@@ -214,6 +214,47 @@ TEST(SoftVisibilityTest, TiltedReceiverDoesNotShadowItself) {
   EXPECT_EQ(pcss_visibility(sm, h, light, r), 1.0);
 }
 
+// A floor sloped away from the light and, from texel column 128 on, an
+// overhang 0.6 above it. Receivers on the floor under the overhang's edge
+// have kernels that hold the overhang (occluding) and, towards the light,
+// the floor (closer than p, but on its tangent plane): the light is seen
+// past the edge until the kernel clears it. Umbra must then mean what the
+// walk would give, 0, and the visibility must not step to 0 from there.
+TEST(SoftVisibilityTest, UmbraOnlyWhereEveryKernelSampleOccludes) {
+  ShadowMapData sm;
+  sm.resolution = 256;
+  const glm::dvec3 n = glm::normalize(glm::dvec3(std::sin(0.7), 0.0, std::cos(0.7)));
+  const glm::dvec3 o(0.0, 0.0, -3.0);
+  const auto floor_at = [&](glm::dvec2 uv) {  // the floor's point seen through texel coordinates uv
+    const glm::dvec3 d(uv.x / 128.0 - 1.0, uv.y / 128.0 - 1.0, -1.0);
+    return d * (glm::dot(n, o) / glm::dot(n, d));
+  };
+  for (int j = 0; j < 256; ++j)
+    for (int i = 0; i < 256; ++i)
+      sm.depth.push_back(float(-floor_at({i + 0.5, j + 0.5}).z - (i >= 128 ? 0.6 : 0.0)));
+  const Hsm hsm = build_hsm(sm);
+  const LightShape light{{{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}}, {0.5, 0.5}};
+  int umbra = 0, seen_past_the_edge = 0;
+  double last = -1.0;
+  for (int k = 0; k <= 120; ++k) {  // from 2 texels before the edge to 22 past it
+    const glm::dvec3 p = floor_at({126.0 + k * 0.2 + 0.013, 100.3});
+    const Receiver r{p, n, 2.0 * -p.z / 256.0};
+    const SsmResult c = classify(sm, hsm, light, r);
+    const double v = contour_visibility(sm, light, r, c.kernel_half, 0.0f, Integral::Weighted, nullptr, &hsm, 0);
+    if (c.cls == PixelClass::Umbra) {
+      ++umbra;
+      EXPECT_EQ(v, 0.0) << "texel " << 126.0 + k * 0.2;
+    } else if (c.cls == PixelClass::Penumbra && k > 15 && v > 0.0) {
+      ++seen_past_the_edge;
+    }
+    const double shown = c.cls == PixelClass::Penumbra ? v : c.cls == PixelClass::Umbra ? 0.0 : 1.0;
+    if (last >= 0.0) { EXPECT_LT(std::abs(shown - last), 0.05) << "texel " << 126.0 + k * 0.2; }
+    last = shown;
+  }
+  EXPECT_GT(umbra, 10);              // the kernel clears the edge
+  EXPECT_GT(seen_past_the_edge, 5);  // and before that the light is seen past it
+}
+
 TEST(SoftVisibilityTest, AnOccluderAtTheLightKeepsTheKernelWithinTheMap) {
   // One sample almost at the light: eq. (1)'s kernel is billions of texels
   // wide. Classification, the contour walk and the baselines must still
