@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <string>
+#include <tuple>
 
 namespace assm::render {
 
@@ -16,6 +17,7 @@ void VisibilityBuffers::ensure(int w, int h) {
   debug = gl::Texture2D(GL_RGBA32F, w, h);
   sample = gl::Texture2D(GL_RGBA32F, w, h);
   penumbra_size = gl::Texture2D(GL_R32F, w, h);
+  penumbra_rows = gl::Texture2D(GL_R32F, w, h);
 }
 
 void VisibilityBuffers::clear(int w, int h) {
@@ -86,7 +88,9 @@ std::vector<uint32_t> PenumbraList::dense_blocks() const {
 PenumbraSelectionPass::PenumbraSelectionPass()
     : dispatch_(gl::make_compute_program("penumbra_dispatch.comp")),
       sizes_(gl::make_compute_program("penumbra_size.comp",
-                                      {{"ASSM_METHOD", std::to_string(ASSM_METHOD_ADAPTIVE)}})) {}
+                                      {{"ASSM_METHOD", std::to_string(ASSM_METHOD_ADAPTIVE)}})),
+      window_rows_(gl::make_compute_program("penumbra_window.comp", {{"ASSM_WINDOW_AXIS", "0"}})),
+      window_columns_(gl::make_compute_program("penumbra_window.comp", {{"ASSM_WINDOW_AXIS", "1"}})) {}
 
 void PenumbraSelectionPass::execute(int method, const gl::Texture2D& position, const gl::Texture2D& normal,
                                     const gl::Texture2D& facet, const gl::Texture2D& shadow_map,
@@ -104,6 +108,16 @@ void PenumbraSelectionPass::execute(int method, const gl::Texture2D& position, c
     glBindImageTexture(ASSM_IMG_PENUMBRA_SIZE, b.penumbra_size.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
     glDispatchCompute(GLuint(blocks_for(w)), GLuint(blocks_for(h)), 1);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+    // The smallest s_scr within the window: rows into penumbra_rows, then
+    // its columns back into penumbra_size.
+    for (const auto& [program, from, to] : {std::tuple(&window_rows_, &b.penumbra_size, &b.penumbra_rows),
+                                            std::tuple(&window_columns_, &b.penumbra_rows, &b.penumbra_size)}) {
+      glUseProgram(program->id());
+      glBindTextureUnit(ASSM_TEX_PENUMBRA_SIZE, from->id());
+      glBindImageTexture(ASSM_IMG_PENUMBRA_SIZE, to->id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+      glDispatchCompute(GLuint(blocks_for(w)), GLuint(blocks_for(h)), 1);
+      glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+    }
   }
   glUseProgram(program_object.id());
   glBindTextureUnit(ASSM_TEX_PENUMBRA_SIZE, b.penumbra_size.id());

@@ -2,7 +2,8 @@
 // Classification, view-dependent selection and packing (paper sections 3,
 // 5.2 and 6): the first two of section 6's passes, done with compute-shader
 // atomics per screen block instead of transform feedback; for ADAPTIVE,
-// penumbra_size.comp first (eq. 5 per pixel, read as the smallest around).
+// penumbra_size.comp first (eq. 5 per pixel), then penumbra_window.comp on
+// rows and columns (the smallest around each pixel).
 //   inputs:  G-buffer position and normal, shadow map, HSM, discontinuity
 //            buffer, LightParams and FrameParams (UBOs)
 //   outputs: VisibilityBuffers (v-buffer with the exact lit and umbra values,
@@ -25,7 +26,8 @@ struct VisibilityBuffers {
   gl::Texture2D state;     // RGBA32F: measure, cursor, done, selected
   gl::Texture2D debug;     // RGBA32F: class, lambda, kernel width, computed
   gl::Texture2D sample;    // RGBA32F: xyz where the visibility is evaluated, w the surface lattice (5.2)
-  gl::Texture2D penumbra_size;  // R32F: ADAPTIVE's s_scr of eq. (5) per pixel (penumbra_size.comp)
+  gl::Texture2D penumbra_size;  // R32F: ADAPTIVE's s_scr of eq. (5) per pixel (penumbra_size.comp), then windowed
+  gl::Texture2D penumbra_rows;  // R32F: penumbra_size's smallest along each row's window (penumbra_window.comp)
   void ensure(int width, int height);
   // Before a light's first map: visibility 1, weight 1, no debug values.
   void clear(int width, int height);
@@ -72,7 +74,7 @@ class PenumbraSelectionPass {
 
  private:
   gl::ComputeVariants programs_{"penumbra_selection.comp", "ASSM_METHOD"};
-  gl::Program dispatch_, sizes_;
+  gl::Program dispatch_, sizes_, window_rows_, window_columns_;
 };
 
 }  // namespace assm::render

@@ -22,7 +22,7 @@ layout(binding = ASSM_TEX_POSITION) uniform sampler2D g_position;
 layout(binding = ASSM_TEX_NORMAL) uniform sampler2D g_normal;
 layout(binding = ASSM_TEX_FACET) uniform sampler2D g_facet;
 layout(binding = ASSM_TEX_DISCONTINUITY) uniform sampler2D discontinuity;  // R8, 1 near a discontinuity
-layout(binding = ASSM_TEX_PENUMBRA_SIZE) uniform sampler2D penumbra_sizes;  // R32F, ADAPTIVE: s_scr (eq. 5)
+layout(binding = ASSM_TEX_PENUMBRA_SIZE) uniform sampler2D penumbra_sizes;  // R32F, ADAPTIVE: s_scr (eq. 5), windowed
 layout(r32f, binding = ASSM_IMG_V_BUFFER) uniform writeonly image2D v_buffer;
 layout(rgba32f, binding = ASSM_IMG_STATE) uniform writeonly image2D state;
 layout(rgba32f, binding = ASSM_IMG_DEBUG) uniform writeonly image2D debug_out;
@@ -86,8 +86,9 @@ int select_pixel(ivec2 px, out float v, out vec4 dbg, out vec4 sample_at) {
 #if ASSM_METHOD == ASSM_METHOD_ADAPTIVE
   dbg.y = continuous_level(r, w, kernel_threshold(), occluder_depth(r, w, kernel_threshold()));
   float s_min = light.s_min;
-  // Eq. (4) and (5) as penumbra_size.comp found them, the smallest around px.
-  float s_scr = window_penumbra_size(penumbra_sizes, px);
+  // Eq. (4) and (5) as penumbra_size.comp found them, the smallest around px
+  // (penumbra_window.comp).
+  float s_scr = texelFetch(penumbra_sizes, px, 0).r;
   if (s_min > 0.0 && texelFetch(discontinuity, px, 0).r == 0.0 && !near_another_map(px, int(light.pattern_size)) &&
       s_scr < INF) {
     vec3 at;

@@ -1,7 +1,7 @@
 // Section 5.2's eq. (4) and (5) at every penumbra pixel of ADAPTIVE, +inf
-// elsewhere: penumbra_selection.comp then reads the smallest around each
-// pixel (screen_selection.glsl's window_penumbra_size; why:
-// core/screen_selection.h's window_minimum). CPU: the first of
+// elsewhere: penumbra_window.comp then takes the smallest around each pixel
+// for penumbra_selection.comp (why: core/screen_selection.h's
+// window_minimum). CPU: the first of
 // cpu/soft_shadow_pass.cpp's two steps.
 #include "common.glsl"
 #include "lighting.glsl"

@@ -40,17 +40,5 @@ float receiver_penumbra_size(Receiver r, vec3 x, vec3 nw, vec2 h, float z_occ) {
   return frame.screen.x * s_obj * view_factor(x, normalize(nw));
 }
 
-// The s_scr eq. (6) reads at px: the smallest of `sizes` (penumbra_size.comp's
-// eq. 5 per pixel, +inf elsewhere) within ASSM_PENUMBRA_WINDOW_RADIUS, as
-// core/screen_selection.h's window_minimum (why: there).
-float window_penumbra_size(sampler2D sizes, ivec2 px) {
-  int radius = ASSM_PENUMBRA_WINDOW_RADIUS(int(light.pattern_size));
-  ivec2 lo = max(px - radius, ivec2(0)), hi = min(px + radius, ivec2(frame.size.xy) - 1);
-  float s = texelFetch(sizes, px, 0).r;
-  for (int y = lo.y; y <= hi.y; ++y)
-    for (int x = lo.x; x <= hi.x; ++x) s = min(s, texelFetch(sizes, ivec2(x, y), 0).r);
-  return s;
-}
-
 // Eq. (6)'s pattern on the surface: surface_lattice.glsl.
 #include "surface_lattice.glsl"
