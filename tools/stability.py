@@ -274,6 +274,8 @@ this page by its `--markdown` (or `--from-json` with a run's metrics.json).
   each facet has its own share of the light, so visibility steps from facet
   to facet, and every engine that renders those steps, Cycles too, changes
   there under the orbit.
+- REFERENCE's row of the orbit's first table is that error alone:
+  REFERENCE does not change with the camera (below).
 - The orbit's second table compares each engine's error against
   REFERENCE (1024 hard shadow maps of the whole scene, the same light
   samples every frame, maps that stay still while the camera moves) from
@@ -394,6 +396,8 @@ def main():
                 metrics["orbit_error"][label] = orbit_metrics(orbit_changes(against(seen[label], ref), depths,
                                                                             readings))
             ref_changes = changes.get("REFERENCE") or orbit_changes(ref, depths, readings)
+            # REFERENCE does not move with the camera: its row is the measure's own error.
+            metrics["orbit"].setdefault("REFERENCE", orbit_metrics(ref_changes))
             resolved = resolved_receivers(ref_changes, RESOLVED)
             metrics["orbit_resolved"] = {label: orbit_metrics(changes[label], resolved)
                                          for label in labels if label != "REFERENCE"}

@@ -94,6 +94,10 @@ def test_stability_measures_a_pan_and_a_light_move(tmp_path):
         assert 0 < r["compared"] <= whole["compared"] and 0.0 < r["compared_share"] <= 1.0
         assert r["max"] <= whole["max"] + 1e-9
     assert "REFERENCE" not in m["orbit_resolved"]
+    # REFERENCE's own change under the orbit is the measure's error, the
+    # floor of every engine's row.
+    floor = m["orbit"]["REFERENCE"]
+    assert floor["pairs"] == 2 and 0.0 <= floor["mean"] <= floor["max"] <= 1.0
 
 
 def _stability_module():
