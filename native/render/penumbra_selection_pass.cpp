@@ -18,6 +18,7 @@ void VisibilityBuffers::ensure(int w, int h) {
   sample = gl::Texture2D(GL_RGBA32F, w, h);
   penumbra_size = gl::Texture2D(GL_R32F, w, h);
   penumbra_rows = gl::Texture2D(GL_R32F, w, h);
+  penumbra_estimate = gl::Texture2D(GL_RGBA32F, w, h);
 }
 
 void VisibilityBuffers::clear(int w, int h) {
@@ -106,6 +107,8 @@ void PenumbraSelectionPass::execute(int method, const gl::Texture2D& position, c
   if (method == ASSM_METHOD_ADAPTIVE) {
     glUseProgram(sizes_.id());
     glBindImageTexture(ASSM_IMG_PENUMBRA_SIZE, b.penumbra_size.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+    glBindImageTexture(ASSM_IMG_PENUMBRA_ESTIMATE, b.penumbra_estimate.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                       GL_RGBA32F);
     glDispatchCompute(GLuint(blocks_for(w)), GLuint(blocks_for(h)), 1);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
     // The smallest s_scr within the window: rows into penumbra_rows, then
@@ -121,6 +124,7 @@ void PenumbraSelectionPass::execute(int method, const gl::Texture2D& position, c
   }
   glUseProgram(program_object.id());
   glBindTextureUnit(ASSM_TEX_PENUMBRA_SIZE, b.penumbra_size.id());
+  glBindTextureUnit(ASSM_TEX_PENUMBRA_ESTIMATE, b.penumbra_estimate.id());
   glBindTextureUnit(ASSM_TEX_DISCONTINUITY, discontinuity.id());
   glBindImageTexture(ASSM_IMG_V_BUFFER, b.v_buffer.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
   glBindImageTexture(ASSM_IMG_STATE, b.state.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
@@ -135,6 +139,7 @@ void PenumbraSelectionPass::execute(int method, const gl::Texture2D& position, c
                   GL_TEXTURE_FETCH_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
   glBindTextureUnit(ASSM_TEX_DISCONTINUITY, 0);
   glBindTextureUnit(ASSM_TEX_PENUMBRA_SIZE, 0);
+  glBindTextureUnit(ASSM_TEX_PENUMBRA_ESTIMATE, 0);
 }
 
 }  // namespace assm::render

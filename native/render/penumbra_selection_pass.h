@@ -2,8 +2,9 @@
 // Classification, view-dependent selection and packing (paper sections 3,
 // 5.2 and 6): the first two of section 6's passes, done with compute-shader
 // atomics per screen block instead of transform feedback; for ADAPTIVE,
-// penumbra_size.comp first (eq. 5 per pixel), then penumbra_window.comp on
-// rows and columns (the smallest around each pixel).
+// penumbra_size.comp first (the classification and eq. 5 per pixel, which
+// the selection reads), then penumbra_window.comp on rows and columns (the
+// smallest s_scr around each pixel).
 //   inputs:  G-buffer position and normal, shadow map, HSM, discontinuity
 //            buffer, LightParams and FrameParams (UBOs)
 //   outputs: VisibilityBuffers (v-buffer with the exact lit and umbra values,
@@ -28,6 +29,7 @@ struct VisibilityBuffers {
   gl::Texture2D sample;    // RGBA32F: xyz where the visibility is evaluated, w the surface lattice (5.2)
   gl::Texture2D penumbra_size;  // R32F: ADAPTIVE's s_scr of eq. (5) per pixel (penumbra_size.comp), then windowed
   gl::Texture2D penumbra_rows;  // R32F: penumbra_size's smallest along each row's window (penumbra_window.comp)
+  gl::Texture2D penumbra_estimate;  // RGBA32F: ADAPTIVE's class, kernel half size and lambda (penumbra_size.comp)
   void ensure(int width, int height);
   // Before a light's first map: visibility 1, weight 1, no debug values.
   void clear(int width, int height);

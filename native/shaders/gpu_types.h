@@ -143,6 +143,7 @@ using mat4 = glm::mat4;
 #define ASSM_TEX_WEIGHT 7         // section 5.2's weights, read by surface_reconstruction.comp
 #define ASSM_TEX_FACET 8          // G-buffer facet normal (gbuffer.frag)
 #define ASSM_TEX_PENUMBRA_SIZE 9  // section 5.2's s_scr per pixel (penumbra_size.comp), read by the selection
+#define ASSM_TEX_PENUMBRA_ESTIMATE 10  // ADAPTIVE's class, kernel and lambda per pixel (penumbra_size.comp)
 // Image units, bound per pass (GL 4.5 guarantees 8): the roles one pass
 // binds together have distinct units.
 #define ASSM_IMG_V_BUFFER 0       // visibility out
@@ -155,7 +156,8 @@ using mat4 = glm::mat4;
 #define ASSM_IMG_RADIANCE 6       // shade.comp's sums
 #define ASSM_IMG_SHADE_WEIGHTS 7  // shadowed and unshadowed irradiance
 #define ASSM_IMG_MARKS 0          // discontinuity.comp's marks out (its only image)
-#define ASSM_IMG_PENUMBRA_SIZE 0  // penumbra_size.comp's s_scr out (its only image)
+#define ASSM_IMG_PENUMBRA_SIZE 0  // penumbra_size.comp's s_scr out
+#define ASSM_IMG_PENUMBRA_ESTIMATE 1  // and its class, kernel half size and lambda
 #define ASSM_IMG_REFERENCE_SUMS 1 // reference.comp's running sums (beside the v-buffer)
 
 struct FrameParams {

@@ -23,6 +23,7 @@ layout(binding = ASSM_TEX_NORMAL) uniform sampler2D g_normal;
 layout(binding = ASSM_TEX_FACET) uniform sampler2D g_facet;
 layout(binding = ASSM_TEX_DISCONTINUITY) uniform sampler2D discontinuity;  // R8, 1 near a discontinuity
 layout(binding = ASSM_TEX_PENUMBRA_SIZE) uniform sampler2D penumbra_sizes;  // R32F, ADAPTIVE: s_scr (eq. 5), windowed
+layout(binding = ASSM_TEX_PENUMBRA_ESTIMATE) uniform sampler2D estimates;   // RGBA32F, ADAPTIVE: class, h, lambda
 layout(r32f, binding = ASSM_IMG_V_BUFFER) uniform writeonly image2D v_buffer;
 layout(rgba32f, binding = ASSM_IMG_STATE) uniform writeonly image2D state;
 layout(rgba32f, binding = ASSM_IMG_DEBUG) uniform writeonly image2D debug_out;
@@ -74,7 +75,13 @@ int select_pixel(ivec2 px, out float v, out vec4 dbg, out vec4 sample_at) {
 #else
   vec2 h;
   int level;
+#if ASSM_METHOD == ASSM_METHOD_ADAPTIVE
+  vec4 estimate = texelFetch(estimates, px, 0);  // penumbra_size.comp classified r
+  int cls = int(estimate.x);
+  h = estimate.yz;
+#else
   int cls = classify(r, h, level);
+#endif
   float w = 2.0 * max(h.x, h.y);
   dbg = vec4(float(cls), 0.0, w, 0.0);
   if (cls != 2) {
@@ -84,7 +91,7 @@ int select_pixel(ivec2 px, out float v, out vec4 dbg, out vec4 sample_at) {
   if (!(abs(light_measure(without_facet(r), int(light.integral))) > 1e-12)) return 0;  // light below the horizon
   dbg.w = 1.0;
 #if ASSM_METHOD == ASSM_METHOD_ADAPTIVE
-  dbg.y = continuous_level(r, w, kernel_threshold(), occluder_depth(r, w, kernel_threshold()));
+  dbg.y = estimate.w;
   float s_min = light.s_min;
   // Eq. (4) and (5) as penumbra_size.comp found them, the smallest around px
   // (penumbra_window.comp).
