@@ -16,6 +16,7 @@ void VisibilityBuffers::ensure(int w, int h) {
   state = gl::Texture2D(GL_RGBA32F, w, h);
   debug = gl::Texture2D(GL_RGBA32F, w, h);
   sample = gl::Texture2D(GL_RGBA32F, w, h);
+  kernel = gl::Texture2D(GL_RG32F, w, h);
   penumbra_size = gl::Texture2D(GL_R32F, w, h);
   penumbra_rows = gl::Texture2D(GL_R32F, w, h);
   penumbra_estimate = gl::Texture2D(GL_RGBA32F, w, h);
@@ -131,6 +132,7 @@ void PenumbraSelectionPass::execute(int method, const gl::Texture2D& position, c
   glBindImageTexture(ASSM_IMG_DEBUG, b.debug.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   glBindImageTexture(ASSM_IMG_WEIGHT, b.weight.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
   glBindImageTexture(ASSM_IMG_SAMPLE, b.sample.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+  glBindImageTexture(ASSM_IMG_KERNEL, b.kernel.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG32F);
   glDispatchCompute(GLuint(blocks_for(w)), GLuint(blocks_for(h)), 1);
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
   glUseProgram(dispatch_.id());

@@ -27,6 +27,7 @@ struct VisibilityBuffers {
   gl::Texture2D state;     // RGBA32F: measure, cursor, done, selected
   gl::Texture2D debug;     // RGBA32F: class, lambda, kernel width, computed
   gl::Texture2D sample;    // RGBA32F: xyz where the visibility is evaluated, w the surface lattice (5.2)
+  gl::Texture2D kernel;    // RG32F: eq. (1)'s kernel half size there, of the selected pixels
   gl::Texture2D penumbra_size;  // R32F: ADAPTIVE's s_scr of eq. (5) per pixel (penumbra_size.comp), then windowed
   gl::Texture2D penumbra_rows;  // R32F: penumbra_size's smallest along each row's window (penumbra_window.comp)
   gl::Texture2D penumbra_estimate;  // RGBA32F: ADAPTIVE's class, kernel half size and lambda (penumbra_size.comp)

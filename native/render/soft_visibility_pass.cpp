@@ -26,6 +26,7 @@ void SoftVisibilityPass::execute(int method, const gl::Texture2D& position, cons
   glBindImageTexture(ASSM_IMG_STATE, b.state.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
   glBindImageTexture(ASSM_IMG_DEBUG, b.debug.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA32F);
   glBindImageTexture(ASSM_IMG_SAMPLE, b.sample.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA32F);
+  glBindImageTexture(ASSM_IMG_KERNEL, b.kernel.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RG32F);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ASSM_SSBO_UNFINISHED, unfinished_.id());
   list.bind();
   passes_ = 0;

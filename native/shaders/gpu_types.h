@@ -153,6 +153,7 @@ using mat4 = glm::mat4;
 #define ASSM_IMG_FINER 4          // a pyramid's finer level (HSM, pull-push)
 #define ASSM_IMG_SAMPLE 4         // xyz where a pixel's visibility is evaluated, w its surface lattice
 #define ASSM_IMG_COARSER 5        // its coarser level
+#define ASSM_IMG_KERNEL 5         // eq. (1)'s kernel half size where a selected pixel is evaluated
 #define ASSM_IMG_RADIANCE 6       // shade.comp's sums
 #define ASSM_IMG_SHADE_WEIGHTS 7  // shadowed and unshadowed irradiance
 #define ASSM_IMG_MARKS 0          // discontinuity.comp's marks out (its only image)

@@ -29,6 +29,7 @@ layout(rgba32f, binding = ASSM_IMG_STATE) uniform writeonly image2D state;
 layout(rgba32f, binding = ASSM_IMG_DEBUG) uniform writeonly image2D debug_out;
 layout(r32f, binding = ASSM_IMG_WEIGHT) uniform writeonly image2D weight;
 layout(rgba32f, binding = ASSM_IMG_SAMPLE) uniform writeonly image2D sample_out;
+layout(rg32f, binding = ASSM_IMG_KERNEL) uniform writeonly image2D kernel_out;  // for soft_visibility.comp
 
 shared uint s_count;
 shared uint s_base;
@@ -52,11 +53,13 @@ bool near_another_map(ivec2 px, int h) {
   return false;
 }
 
-// Returns 0 for an exact pixel (v set), 1 for a selected one, 2 for a gap,
-// 3 for a pixel another map of this light shades (its buffers untouched).
-int select_pixel(ivec2 px, out float v, out vec4 dbg, out vec4 sample_at) {
+// Returns 0 for an exact pixel (v set), 1 for a selected one (`kernel` its
+// kernel half size where sample_at evaluates it), 2 for a gap, 3 for a
+// pixel another map of this light shades (its buffers untouched).
+int select_pixel(ivec2 px, out float v, out vec4 dbg, out vec4 sample_at, out vec2 kernel) {
   v = 1.0;
   dbg = vec4(0.0);
+  kernel = vec2(0.0);
   vec4 pos = texelFetch(g_position, px, 0);
   vec3 nw = texelFetch(g_normal, px, 0).xyz;
   vec3 fw = texelFetch(g_facet, px, 0).xyz;
@@ -121,6 +124,7 @@ int select_pixel(ivec2 px, out float v, out vec4 dbg, out vec4 sample_at) {
     }
   }
 #endif
+  kernel = h;
   return 1;
 #endif
 }
@@ -137,8 +141,10 @@ void main() {
   if (inside) {
     float v;
     vec4 dbg, sample_at;
-    kind = select_pixel(px, v, dbg, sample_at);
+    vec2 kernel;
+    kind = select_pixel(px, v, dbg, sample_at, kernel);
     if (kind == 0) imageStore(v_buffer, px, vec4(v));
+    if (kind == 1) imageStore(kernel_out, px, vec4(kernel, 0.0, 0.0));
     if (kind != 3) {
       imageStore(weight, px, vec4(kind == 2 ? 0.0 : 1.0));
       imageStore(debug_out, px, dbg);

@@ -21,6 +21,7 @@ layout(r32f, binding = ASSM_IMG_V_BUFFER) uniform image2D v_buffer;
 layout(rgba32f, binding = ASSM_IMG_STATE) uniform image2D state;  // x measure, y cursor, z done, w selected
 layout(rgba32f, binding = ASSM_IMG_DEBUG) uniform readonly image2D selection_debug;  // class, lambda, kernel, computed
 layout(rgba32f, binding = ASSM_IMG_SAMPLE) uniform readonly image2D sample_at;  // xyz where to evaluate
+layout(rg32f, binding = ASSM_IMG_KERNEL) uniform readonly image2D kernels;      // eq. (1)'s half size there
 layout(std430, binding = ASSM_SSBO_UNFINISHED) buffer Counters {
   uint unfinished;    // pixels that need another dispatch
   uint blend_pixels;  // ADAPTIVE: pixels that stage 1 blends
@@ -63,10 +64,7 @@ void main() {
 #if ASSM_METHOD == ASSM_METHOD_PCSS
   finish(px, pcss_visibility(r) * facet_visibility(r, integral));
 #else
-  // The selection's classification, again: it is deterministic and cheap.
-  vec2 h;
-  int level;
-  classify(r, h, level);
+  vec2 h = imageLoad(kernels, px).xy;  // as the selection classified r
 #if ASSM_METHOD == ASSM_METHOD_ADAPTIVE
   float lambda = imageLoad(selection_debug, px).y;  // eq. (3), as the selection computed it
   int la, lb;
