@@ -1,7 +1,8 @@
 // Section 6's first two passes (after penumbra_size.comp for ADAPTIVE), one
 // work group per screen block of ASSM_BLOCK^2 pixels: classify every pixel
-// (section 3), apply the view-dependent selection (section 5.2, eq. 4-6,
-// full sampling on the discontinuity buffer), write the exact v-buffer
+// (section 3; ADAPTIVE reads penumbra_size.comp's class), apply the
+// view-dependent selection (section 5.2, eq. 4-6, full sampling on the
+// discontinuity buffer), write the exact v-buffer
 // value of lit and umbra pixels, then pack the selected penumbra pixels: a
 // block with at least ASSM_DENSE_BLOCK_PIXELS of them is listed whole, the
 // others append their pixels to one list (one atomic per block, so each

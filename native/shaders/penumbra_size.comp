@@ -1,4 +1,5 @@
-// Section 5.2's eq. (4) and (5) at every penumbra pixel of ADAPTIVE, +inf
+// ADAPTIVE's classification (section 3) and lambda (section 5.1) of every
+// receiver, and section 5.2's eq. (4) and (5) at every penumbra pixel, +inf
 // elsewhere: penumbra_window.comp then takes the smallest around each pixel
 // for penumbra_selection.comp (why: core/screen_selection.h's
 // window_minimum). CPU: the first of
