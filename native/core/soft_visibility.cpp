@@ -63,6 +63,14 @@ class OcclusionTest {
     return (kx_ * x + ky_ * y) * (ortho_ ? 1.0 : z) - nz_ * z > plane_;
   }
   double z_limit() const { return z_limit_; }
+  // Whether every sample of texels [lo, hi] at a depth within [z_lo, z_hi]
+  // is above p's tangent plane: n.(s - p) is multilinear in x, y and depth,
+  // so the box's 8 corners bound it.
+  bool box_above(glm::ivec2 lo, glm::ivec2 hi, double z_lo, double z_hi) const {
+    for (int k = 0; k < 8; ++k)
+      if (!above((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? z_hi : z_lo)) return false;
+    return true;
+  }
   // The test's bits for samples (x0 + k, j), k < count <= 64, as bit k.
   // The row is tested in float (row_test, in SIMD); the samples whose
   // tangent-plane term is within float's rounding of zero are tested again
@@ -140,26 +148,18 @@ BandDepths band_depths(const Hsm& hsm, int level, glm::ivec2 lo, glm::ivec2 hi) 
 bool uniform_samples(const OcclusionTest& occludes, const BandDepths& z, glm::ivec2 lo, glm::ivec2 hi) {
   if (!(z.lo_z < occludes.z_limit())) return true;   // no sample closer than p: every bit 0
   if (!(z.hi_z < occludes.z_limit())) return false;  // some sample is not closer
-  // Every sample above p's tangent plane too (every bit 1): n.(s - p) is
-  // multilinear in x, y and depth, so the box's 8 corners bound it.
-  for (int k = 0; k < 8; ++k)
-    if (!occludes.above((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? z.hi_z : z.lo_z)) return false;
-  return true;
+  return occludes.box_above(lo, hi, z.lo_z, z.hi_z);  // every sample above p's tangent plane too: every bit 1
 }
 
 // Whether every sample that the walk reads for the kernel of half size h
 // around c (texels) lies above r's tangent plane, their depths within
-// [z.x, z.y]: n.(s - p) is multilinear in x, y and depth, so the 8 corners
-// of the samples' box bound it (uniform_samples' test, over the kernel).
+// [z.x, z.y] (uniform_samples' test, over the kernel).
 bool kernel_above_plane(const ShadowMapData& sm, const Receiver& r, glm::dvec2 c, glm::dvec2 h, glm::vec2 z) {
-  const OcclusionTest occludes(sm, r);
   const int n = sm.resolution;
   // contour_visibility's block range; block i holds samples i and i + 1.
   const glm::ivec2 lo(ceil_clamped(c.x - h.x - 1.5, -1, n), ceil_clamped(c.y - h.y - 1.5, -1, n));
   const glm::ivec2 hi(floor_clamped(c.x + h.x - 0.5, -2, n - 1) + 1, floor_clamped(c.y + h.y - 0.5, -2, n - 1) + 1);
-  for (int k = 0; k < 8; ++k)
-    if (!occludes.above((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? z.y : z.x)) return false;
-  return true;
+  return OcclusionTest(sm, r).box_above(lo, hi, z.x, z.y);
 }
 
 // A polygon light clipped by the facet's plane (LightPlaneMeasure::facet)

@@ -182,17 +182,23 @@ vec2 level_bounds(Receiver r, int l, vec2 c, vec2 h) {
   return b;
 }
 
-// Whether every sample that the walk reads for the kernel of half size h
-// around c lies above r's tangent plane, their depths within [z.x, z.y]
-// (core/soft_visibility.cpp's kernel_above_plane): the 8 corners of the
-// samples' box bound n.(s - p), multilinear in x, y and depth.
-bool kernel_above_plane(Receiver r, vec2 c, vec2 h, vec2 z) {
-  vec2 lo = clamp(ceil(c - h - 1.5), -1.0, r.res), hi = clamp(floor(c + h - 0.5), -2.0, r.res - 1.0) + 1.0;
+// Whether every sample of texels [lo, hi] at a depth within [z.x, z.y] is
+// above r's tangent plane: n.(s - p) is multilinear in x, y and depth, so
+// the box's 8 corners bound it.
+bool box_above_plane(Receiver r, vec2 lo, vec2 hi, vec2 z) {
   for (int k = 0; k < 8; ++k) {
     vec2 uv = vec2((k & 1) != 0 ? hi.x : lo.x, (k & 2) != 0 ? hi.y : lo.y) + 0.5;
     if (!(dot(r.n, sample_position(r, uv, (k & 4) != 0 ? z.y : z.x) - r.p) > r.bias)) return false;
   }
   return true;
+}
+
+// Whether every sample that the walk reads for the kernel of half size h
+// around c lies above r's tangent plane, their depths within [z.x, z.y]
+// (core/soft_visibility.cpp's kernel_above_plane).
+bool kernel_above_plane(Receiver r, vec2 c, vec2 h, vec2 z) {
+  vec2 lo = clamp(ceil(c - h - 1.5), -1.0, r.res), hi = clamp(floor(c + h - 0.5), -2.0, r.res - 1.0) + 1.0;
+  return box_above_plane(r, lo, hi, z);
 }
 
 // Returns ASSM class 0 lit, 1 umbra, 2 penumbra; `h` the final kernel half
@@ -249,13 +255,7 @@ bool tile_is_full(Receiver r, ivec2 t0) {
       vec2 v = hsm_at(r, l, ivec2(i, j));
       b = vec2(min(b.x, v.x), max(b.y, v.y));
     }
-  if (!(b.y < -r.p.z - r.bias)) return false;
-  for (int k = 0; k < 8; ++k) {
-    vec2 uv = vec2(t0 + ivec2((k & 1) * 8, ((k >> 1) & 1) * 8)) + 0.5;
-    float z = (k & 4) != 0 ? b.y : b.x;
-    if (!(dot(r.n, sample_position(r, uv, z) - r.p) > r.bias)) return false;
-  }
-  return true;
+  return b.y < -r.p.z - r.bias && box_above_plane(r, vec2(t0), vec2(t0 + 8), b);
 }
 
 #include "contour_walk.glsl"
