@@ -52,19 +52,31 @@ VARIANTS = {
 SHADOW_STAGES = ("discontinuity", "selection", "visibility", "pull_push")
 
 
-def measure(ctx, scene, camera, kw, repeats, warm_camera=None, out=None):
-    # Warm-up (shader compilation, uploads), on a small image where given.
-    ctx.render(scene, warm_camera or camera, **kw)
-    frames, shadows = [], []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        result = ctx.render(scene, camera, stage_times=True, **kw)
-        frames.append(time.perf_counter() - t0)
-        stage = result["stats"]["stage_ms"]
-        shadows.append(sum(stage.get(k, 0.0) for k in SHADOW_STAGES) / 1e3)
-        if out is not None:
-            out.update(result)
-    return statistics.median(frames), statistics.median(shadows)
+def render_times(ctx, scene, camera, kw):
+    """One frame: its wall seconds and its shadow stages' (stage_times)."""
+    t0 = time.perf_counter()
+    result = ctx.render(scene, camera, stage_times=True, **kw)
+    frame = time.perf_counter() - t0
+    stage = result["stats"]["stage_ms"]
+    return frame, sum(stage.get(k, 0.0) for k in SHADOW_STAGES) / 1e3
+
+
+def measure_rounds(ctx, jobs, repeats, warm_up=True):
+    """Median (frame, shadow) seconds of each job, a dict key -> (scene,
+    camera, kw, warm_camera or None). Each job renders once to warm up
+    (shader compilation, uploads), on its small warm camera where given,
+    unless warm_up is False (the caller has rendered them); then `repeats` rounds render every job once, in an order reversed from
+    round to round, so that this machine's drift over the run (20% over
+    minutes) falls on every job alike instead of on the last ones."""
+    for scene, camera, kw, warm in jobs.values() if warm_up else ():
+        ctx.render(scene, warm or camera, **kw)
+    times = {key: [] for key in jobs}
+    order = list(jobs)
+    for r in range(repeats):
+        for key in (order if r % 2 == 0 else order[::-1]):
+            scene, camera, kw, _ = jobs[key]
+            times[key].append(render_times(ctx, scene, camera, kw))
+    return {key: (statistics.median(f for f, _ in t), statistics.median(s for _, s in t)) for key, t in times.items()}
 
 
 def section5_work(debug):
@@ -114,7 +126,8 @@ def main():
     w, h = a.resolution, a.resolution * 3 // 4
     ctx = session.native_module().Context()
     gpu = gpu_device(ctx)
-    print(f"device: {ctx.gl_renderer} ({'GPU' if gpu else 'CPU rasteriser: ratios only'}); median of {a.repeats}")
+    print(f"device: {ctx.gl_renderer} ({'GPU' if gpu else 'CPU rasteriser: ratios only'}); median of {a.repeats} "
+          "rounds, each rendering every variant of a table once")
 
     if a.only in (None, "scenes"):
         per_scene(ctx, a, w, h, gpu)
@@ -135,8 +148,8 @@ def per_scene(ctx, a, w, h, gpu):
     print(f"{'scene':16s}" + "".join(f"{c:>15s}" for c in cols))
     for name in names:
         scene, camera = exported(name, w, h)
-        t = {v: measure(ctx, scene, camera, dict(kw, shadow_map_size=a.shadow_map_size), a.repeats)
-             for v, kw in VARIANTS.items()}
+        t = measure_rounds(ctx, {v: (scene, camera, dict(kw, shadow_map_size=a.shadow_map_size), None)
+                                 for v, kw in VARIANTS.items()}, a.repeats)
         cells = [t["ADAPTIVE"][1] / t["SSM"][1], t["ADAPTIVE"][1] / t["HARD"][1],
                  t["ADAPTIVE"][0] / t["SSM"][0], t["ADAPTIVE"][0] / t["HARD"][0],
                  t["5.1 only"][0] / t["SSM"][0], t["5.2 only"][0] / t["SSM"][0]]
@@ -154,22 +167,31 @@ def light_size_sweep(ctx, a):
     name = "large_penumbra" if a.quick else "default"
     print(f"\nlight size ({name} scene, {w}x{h}, shadow maps {size}^2, tk {engine_default('kernel_threshold')}, "
           f"s_min {engine_default('s_min')}): frame time / the same method's at the smallest light")
-    rows = {m: [] for m in ("HARD", "SSM", "ADAPTIVE")}
-    work = []
+    # A first pass, one frame each from the smallest light up, decides which
+    # frames fit the budget (the next predicted from the last growth: over
+    # it, this light and the larger ones are skipped, as they only grow) and
+    # counts ADAPTIVE's work; then the timed rounds alternate every light and
+    # method (measure_rounds), without the debug output.
+    methods = ("HARD", "SSM", "ADAPTIVE")
+    first = {m: [] for m in methods}
+    jobs, work = {}, []
     for s in scales:
         scene, camera, warm = exported(name, w, h, s, warm_size=(32, 24))
-        for m, ts in rows.items():
-            # The next frame predicted from the last growth: over the budget,
-            # this light and the larger ones are skipped (they only grow).
+        for m, ts in first.items():
             growth = ts[-1] / ts[-2] if len(ts) > 1 and ts[-1] is not None else 1.0
             if ts and (ts[-1] is None or ts[-1] * max(growth, 1.0) > a.budget):
                 ts.append(None)
                 continue
-            result = {}
-            ts.append(measure(ctx, scene, camera, dict(VARIANTS[m], shadow_map_size=size, debug=True), a.repeats,
-                              warm_camera=warm, out=result)[0])
+            kw = dict(VARIANTS[m], shadow_map_size=size)
+            ctx.render(scene, warm, **kw)
+            t0 = time.perf_counter()
+            result = ctx.render(scene, camera, debug=m == "ADAPTIVE", **kw)
+            ts.append(time.perf_counter() - t0)
             if m == "ADAPTIVE":
                 work.append(section5_work(result["debug"]))
+            jobs[(m, s)] = (scene, camera, kw, None)
+    t = measure_rounds(ctx, jobs, a.repeats, warm_up=False)
+    rows = {m: [t[(m, s)][0] if (m, s) in t else None for s in scales] for m in methods}
     print(f"{'method':10s}" + "".join(f"{str(s) + 'x':>10s}" for s in scales))
     for m, ts in rows.items():
         print(f"{m:10s}" + "".join(f"{t / ts[0]:9.2f}x" if t is not None else f"{'> budget':>10s}" for t in ts))
@@ -188,10 +210,11 @@ def light_split(ctx, a, w, h):
     scene, camera = exported("large_penumbra", w, h)
     print(f"\nlight split (large_penumbra, {w}x{h}, shadow maps {a.shadow_map_size}^2): frame time with the "
           "automatic split / with one map per light")
+    t = measure_rounds(ctx, {(m, split): (scene, camera, dict(method=m, light_split=split,
+                                                               shadow_map_size=a.shadow_map_size), None)
+                             for m in ("SSM", "ADAPTIVE") for split in (1, 0)}, a.repeats)
     for m in ("SSM", "ADAPTIVE"):
-        one = measure(ctx, scene, camera, dict(method=m, light_split=1, shadow_map_size=a.shadow_map_size), a.repeats)[0]
-        auto = measure(ctx, scene, camera, dict(method=m, light_split=0, shadow_map_size=a.shadow_map_size), a.repeats)[0]
-        print(f"{m:10s}{auto / one:9.2f}x")
+        print(f"{m:10s}{t[(m, 0)][0] / t[(m, 1)][0]:9.2f}x")
 
 
 def gpu_device(ctx):
