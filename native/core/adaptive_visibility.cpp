@@ -44,7 +44,8 @@ OccluderDepth occluder_depth(const ShadowMapData& sm, const Hsm& hsm, const Rece
   // light than p wherever the surface slopes, and counting it would put
   // z_occ at the receiver (eq. 4's penumbra near 0, lambda too fine).
   const int res = hsm.size[size_t(l0)];
-  const double bias = level_bias(r.bias, l0);
+  const Receiver rl = receiver_at_level(r, l0);
+  const double bias = rl.bias;
   const glm::dvec2 c = detail::map_image_coordinates(res, sm.tan_half, sm.orthographic, r.p) - 0.5;
   const glm::dvec2 f = c - glm::floor(c);
   const int ci = int(std::floor(c.x)), cj = int(std::floor(c.y));
@@ -56,7 +57,7 @@ OccluderDepth occluder_depth(const ShadowMapData& sm, const Hsm& hsm, const Rece
       const double w = (di ? f.x : 1.0 - f.x) * (dj ? f.y : 1.0 - f.y);
       if (!(w > 0.0 && z < zp - bias)) continue;
       const glm::dvec3 sample = detail::map_sample_position(res, sm.tan_half, sm.orthographic, i, j, z);
-      if (glm::dot(r.n, sample - r.p) > bias) {
+      if (rl.above_planes(sample - r.p)) {
         sum += w * z;
         weight += w;
       }

@@ -13,26 +13,41 @@ HWY_BEFORE_NAMESPACE();
 namespace assm::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-RowBits RowTest(const RowTerms& t, const float* z) {
+// Each plane's signed distance v (positive: above) and the rounding bound
+// within which float may have decided its sign.
+template <class D, class V>
+void PlaneTerms(D d, const RowPlane& p, V x, V s, V zk, V& v, V& bound) {
+  const auto u = hn::Mul(hn::Add(hn::Mul(hn::Set(d, p.kx), x), hn::Set(d, p.a)), s);
+  const auto w = hn::Mul(hn::Set(d, p.nz), zk), plane = hn::Set(d, p.plane);
+  v = hn::Sub(hn::Sub(u, w), plane);
+  bound = hn::Mul(hn::Set(d, 1e-4f), hn::Add(hn::Add(hn::Abs(u), hn::Abs(w)), hn::Abs(plane)));
+}
+
+template <bool kFacet>
+RowBits RowTestPlanes(const RowTerms& t, const float* z) {
   const hn::ScalableTag<float> d;
   const size_t n = hn::Lanes(d);
-  const auto kx = hn::Set(d, t.kx), a = hn::Set(d, t.a), nz = hn::Set(d, t.nz), plane = hn::Set(d, t.plane);
   const auto texel = hn::Set(d, t.texel), x_lo = hn::Set(d, t.x_lo), z_limit = hn::Set(d, t.z_limit);
   const auto ortho = hn::Set(d, t.ortho ? 1.0f : 0.0f), persp = hn::Set(d, t.ortho ? 0.0f : 1.0f);
-  const auto zero = hn::Zero(d), tolerance = hn::Set(d, 1e-4f), abs_plane = hn::Abs(plane);
+  const auto zero = hn::Zero(d);
   RowBits out;
   for (size_t k = 0; k < size_t(kRowSamples); k += n) {
     const auto zk = hn::LoadU(d, z + k);
     const auto x = hn::Add(x_lo, hn::Mul(hn::Iota(d, float(k)), texel));
     const auto s = hn::Add(ortho, hn::Mul(persp, zk));
-    const auto u = hn::Mul(hn::Add(hn::Mul(kx, x), a), s), w = hn::Mul(nz, zk);
-    const auto v = hn::Sub(hn::Sub(u, w), plane);
+    auto v = zero, bound = zero;
+    PlaneTerms(d, t.tangent, x, s, zk, v, bound);
+    auto above = hn::Gt(v, zero), near = hn::Le(hn::Abs(v), bound);
+    if constexpr (kFacet) {
+      PlaneTerms(d, t.facet, x, s, zk, v, bound);
+      above = hn::And(above, hn::Gt(v, zero));
+      near = hn::Or(near, hn::Le(hn::Abs(v), bound));
+    }
     const auto closer = hn::Lt(zk, z_limit);
-    const auto bound = hn::Mul(tolerance, hn::Add(hn::Add(hn::Abs(u), hn::Abs(w)), abs_plane));
     // StoreMaskBits writes ceil(n / 8) bytes, lane i as bit i.
     std::uint8_t occ[8] = {}, unsure[8] = {};
-    hn::StoreMaskBits(d, hn::And(closer, hn::Gt(v, zero)), occ);
-    hn::StoreMaskBits(d, hn::And(closer, hn::Le(hn::Abs(v), bound)), unsure);
+    hn::StoreMaskBits(d, hn::And(closer, above), occ);
+    hn::StoreMaskBits(d, hn::And(closer, near), unsure);
     std::uint64_t o = 0, u8 = 0;
     std::memcpy(&o, occ, sizeof(o));
     std::memcpy(&u8, unsure, sizeof(u8));
@@ -40,6 +55,10 @@ RowBits RowTest(const RowTerms& t, const float* z) {
     out.unsure |= u8 << k;
   }
   return out;
+}
+
+RowBits RowTest(const RowTerms& t, const float* z) {
+  return t.has_facet ? RowTestPlanes<true>(t, z) : RowTestPlanes<false>(t, z);
 }
 
 const char* TargetName() { return hwy::TargetName(HWY_TARGET); }

@@ -12,18 +12,27 @@ namespace assm {
 
 inline constexpr int kRowSamples = 64;
 
-// The receiver's terms of Receiver::occluded_by in float (OcclusionTest in
+// One plane of Receiver::occluded_by in float (OcclusionTest in
 // soft_visibility.cpp): the sample of depth z at NDC x = x_lo + k texel
-// (and the row's y folded into `a`) occludes when z < z_limit and
+// (and the row's y folded into `a`) is above it when
 // (kx x + a) z' - nz z > plane, z' = z (1 for an orthographic map).
+struct RowPlane {
+  float kx, a, nz, plane;
+};
+
+// The sample occludes when z < z_limit and it is above the tangent plane,
+// and above the facet's where has_facet.
 struct RowTerms {
-  float kx, a, nz, plane, texel, x_lo, z_limit;
+  RowPlane tangent;
+  float texel, x_lo, z_limit;
   bool ortho;
+  RowPlane facet{};
+  bool has_facet = false;
 };
 
 struct RowBits {
   std::uint64_t occluding = 0;  // bit k: sample x_lo + k occludes (in float)
-  std::uint64_t unsure = 0;     // bit k: float's rounding could have decided it
+  std::uint64_t unsure = 0;     // bit k: float's rounding could have decided it (either plane)
 };
 
 // z: kRowSamples depths.

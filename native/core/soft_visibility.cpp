@@ -44,28 +44,31 @@ glm::vec2 level_bounds(const Hsm& hsm, int l, const KernelBox& k) {
 // hoisted out of the kernel walk (the CPU backend's hot loop): the sample of
 // depth z at texel (i, j), s = (x tan z', y tan z', -z) with z' = z (1 for
 // an orthographic map), occludes p when z < z_p - bias and n.(s - p) > bias,
-// that is (n_x tan x + n_y tan y) z' - n_z z > bias + n.p.
+// that is (n_x tan x + n_y tan y) z' - n_z z > bias + n.p, and the same
+// with the facet's normal where p has one.
 class OcclusionTest {
  public:
   OcclusionTest(const ShadowMapData& sm, const Receiver& r)
       : depth_(sm.depth.data()), res_(sm.resolution), ortho_(sm.orthographic), z_limit_(-r.p.z - r.bias),
-        kx_(r.n.x * sm.tan_half), ky_(r.n.y * sm.tan_half), nz_(r.n.z), plane_(r.bias + glm::dot(r.n, r.p)),
-        texel_(2.0 / sm.resolution), z_limit_f_(float_above(z_limit_)) {}
+        tangent_(sm, r, r.n), facet_(sm, r, r.facet), has_facet_(r.has_facet()), texel_(2.0 / sm.resolution),
+        z_limit_f_(float_above(z_limit_)) {}
   bool operator()(int i, int j) const {
     if (unsigned(i) >= unsigned(res_) || unsigned(j) >= unsigned(res_)) return false;  // +inf outside
     const double z = depth_[size_t(j) * size_t(res_) + size_t(i)];
     if (!(z < z_limit_)) return false;
     return above(i, j, z);
   }
-  // Whether the sample of texel (i, j) at depth z is above p's tangent plane.
+  // Whether the sample of texel (i, j) at depth z is above p's tangent plane
+  // and, where p has one, its facet's.
   bool above(int i, int j, double z) const {
     const double x = (i + 0.5) * texel_ - 1.0, y = (j + 0.5) * texel_ - 1.0;  // NDC of the texel centre
-    return (kx_ * x + ky_ * y) * (ortho_ ? 1.0 : z) - nz_ * z > plane_;
+    const double zs = ortho_ ? 1.0 : z;
+    return tangent_.above(x, y, z, zs) && (!has_facet_ || facet_.above(x, y, z, zs));
   }
   double z_limit() const { return z_limit_; }
   // Whether every sample of texels [lo, hi] at a depth within [z_lo, z_hi]
-  // is above p's tangent plane: n.(s - p) is multilinear in x, y and depth,
-  // so the box's 8 corners bound it.
+  // is above p's planes: n.(s - p) is multilinear in x, y and depth, so
+  // the box's 8 corners bound it (for the facet's plane too).
   bool box_above(glm::ivec2 lo, glm::ivec2 hi, double z_lo, double z_hi) const {
     for (int k = 0; k < 8; ++k)
       if (!above((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? z_hi : z_lo)) return false;
@@ -80,8 +83,9 @@ class OcclusionTest {
     const int lo = std::max(x0, 0), hi = std::min(x0 + count, res_), n = hi - lo;
     if (n <= 0) return 0u;
     const float* row = depth_ + size_t(j) * size_t(res_) + lo;
-    const RowTerms terms{float(kx_), float(ky_ * ((j + 0.5) * texel_ - 1.0)), float(nz_), float(plane_),
-                         float(texel_), float((lo + 0.5) * texel_ - 1.0), z_limit_f_, ortho_};
+    const double y = (j + 0.5) * texel_ - 1.0;
+    RowTerms terms{tangent_.row(y), float(texel_), float((lo + 0.5) * texel_ - 1.0), z_limit_f_, ortho_};
+    if (has_facet_) terms.facet = facet_.row(y), terms.has_facet = true;
     RowBits row_bits;
     if (lo + kRowSamples <= res_) {
       row_bits = row_test(terms, row);  // samples past n are the row's own: masked off below
@@ -102,10 +106,23 @@ class OcclusionTest {
   }
 
  private:
+  // m.(s - p) > bias for the plane of normal m through p, as
+  // (m_x tan x + m_y tan y) z' - m_z z > bias + m.p.
+  struct Plane {
+    Plane(const ShadowMapData& sm, const Receiver& r, const glm::dvec3& m)
+        : kx(m.x * sm.tan_half), ky(m.y * sm.tan_half), nz(m.z), plane(r.bias + glm::dot(m, r.p)) {}
+    bool above(double x, double y, double z, double zs) const { return (kx * x + ky * y) * zs - nz * z > plane; }
+    RowPlane row(double y) const { return {float(kx), float(ky * y), float(nz), float(plane)}; }
+    double kx, ky, nz, plane;
+  };
+
   const float* depth_;
   int res_;
   bool ortho_;
-  double z_limit_, kx_, ky_, nz_, plane_, texel_;
+  double z_limit_;
+  Plane tangent_, facet_;
+  bool has_facet_;
+  double texel_;
   float z_limit_f_;  // the least float >= z_limit_: z < it exactly when z < z_limit_
 
   static float float_above(double v) {
@@ -152,7 +169,7 @@ bool uniform_samples(const OcclusionTest& occludes, const BandDepths& z, glm::iv
 }
 
 // Whether every sample that the walk reads for the kernel of half size h
-// around c (texels) lies above r's tangent plane, their depths within
+// around c (texels) lies above r's planes, their depths within
 // [z.x, z.y] (uniform_samples' test, over the kernel).
 bool kernel_above_plane(const ShadowMapData& sm, const Receiver& r, glm::dvec2 c, glm::dvec2 h, glm::vec2 z) {
   const int n = sm.resolution;
@@ -218,7 +235,7 @@ void Receiver::set_light_plane(int plane) {
 bool Receiver::occluded_by(const ShadowMapData& sm, int i, int j) const {
   const float z = sm.at(i, j);
   if (!(z < -p.z - bias)) return false;
-  return glm::dot(n, sm.sample_position(i, j, z) - p) > bias;
+  return above_planes(sm.sample_position(i, j, z) - p);
 }
 
 SsmResult classify(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light, const Receiver& r) {

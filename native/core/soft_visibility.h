@@ -102,8 +102,19 @@ struct Receiver {
   glm::dvec3 to_plane(const glm::dvec3& x) const { return plane_rot * (x - plane_origin); }
   // A sample occludes p when it is closer to the light than p and above p's
   // tangent plane: points below it cannot block any part of the light that p
-  // sees, which removes self-shadowing of planar and convex receivers.
+  // sees, which removes self-shadowing of planar and convex receivers. Where
+  // p has a facet, the sample must be above the facet's plane too: a ray
+  // from p through a point below that plane reaches the light below it,
+  // which the measure leaves out already (make_measure). Testing the
+  // smooth normal's plane alone counted the mesh's own next facet, beside
+  // p and above that plane, as an occluder a texel away, whose contour the
+  // back-projection magnifies (REFERENCE tests both planes too).
   bool occluded_by(const ShadowMapData& sm, int i, int j) const;
+  // The two planes' test of a sample at s - p = d (occluded_by's, without
+  // the depth test).
+  bool above_planes(const glm::dvec3& d) const {
+    return glm::dot(n, d) > bias && (!has_facet() || glm::dot(facet, d) > bias);
+  }
 };
 
 // Depth bias of the soft methods, in metres: `scale` shadow-map texels at the

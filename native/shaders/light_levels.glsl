@@ -21,7 +21,7 @@ vec2 occluder_depth(Receiver r0, float w, float tk) {
     ivec2 t = i0 + ivec2(k & 1, k >> 1);
     float z = hsm_at(r, l0, t).x;
     float wk = ((k & 1) == 1 ? f.x : 1.0 - f.x) * ((k >> 1) == 1 ? f.y : 1.0 - f.y);
-    if (wk > 0.0 && z < -r.p.z - r.bias && dot(r.n, sample_position(r, vec2(t) + 0.5, z) - r.p) > r.bias) {
+    if (wk > 0.0 && z < -r.p.z - r.bias && above_planes(r, sample_position(r, vec2(t) + 0.5, z))) {
       sum += wk * z;
       weight += wk;
     }

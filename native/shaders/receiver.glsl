@@ -19,8 +19,8 @@ struct Receiver {
   vec3 np;
   // The facet's normal (light space, and in that frame), whether p has one
   // and whether its plane clips the light (Receiver::facet in
-  // core/soft_visibility.h; set by with_facet()). Only REFERENCE tests
-  // occluders against the facet's plane (reference.comp).
+  // core/soft_visibility.h; set by with_facet()). Occluders are tested
+  // against the facet's plane too (above_planes).
   vec3 fl;
   vec3 fp;
   bool has_facet;
@@ -120,12 +120,19 @@ vec3 sample_position(Receiver r, vec2 texel_coords, float z) {
   return vec3(ndc * r.tan * (r.ortho ? 1.0 : z), -z);
 }
 
-// Closer to the light than p and above p's tangent plane (see
+// Whether the sample s is above p's tangent plane and, where p has one,
+// its facet's plane (core/soft_visibility.h Receiver::above_planes).
+bool above_planes(Receiver r, vec3 s) {
+  vec3 d = s - r.p;
+  return dot(r.n, d) > r.bias && (!r.has_facet || dot(r.fl, d) > r.bias);
+}
+
+// Closer to the light than p and above p's planes (see
 // core/soft_visibility.h Receiver::occluded_by).
 bool occluded(Receiver r, ivec2 t) {
   float z = depth_at(r, t);
   if (!(z < -r.p.z - r.bias)) return false;
-  return dot(r.n, sample_position(r, vec2(t) + 0.5, z) - r.p) > r.bias;
+  return above_planes(r, sample_position(r, vec2(t) + 0.5, z));
 }
 
 // The texel coordinates of light-space point p in r's map (at its level).

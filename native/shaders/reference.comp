@@ -40,13 +40,10 @@ void main() {
     Receiver r = with_facet(receiver_at(pos.xyz, n), n, texelFetch(g_facet, px, 0).xyz);
     vec2 uv = image_coords(r, r.p);
     if (in_front(r) && all(greaterThanEqual(uv, vec2(0.0))) && all(lessThan(uv, vec2(r.res)))) {
-      ivec2 t = ivec2(floor(uv));
       // The texel p projects to is often the mesh's own next facet, above
-      // the tangent plane but below the facet's: it can hide no light that
-      // reaches p. (The soft methods need no such test: what those samples
-      // hide is below the facet's plane, which their measure clips.)
-      bool below_facet = r.has_facet && !(dot(r.fl, sample_position(r, vec2(t) + 0.5, depth_at(r, t)) - r.p) > r.bias);
-      visible = occluded(r, t) && !below_facet ? 0.0 : 1.0;
+      // the tangent plane but below the facet's: occluded() leaves it out,
+      // as it can hide no light that reaches p.
+      visible = occluded(r, ivec2(floor(uv))) ? 0.0 : 1.0;
     }
   }
   vec2 a = imageLoad(accum, px).xy;

@@ -183,12 +183,12 @@ vec2 level_bounds(Receiver r, int l, vec2 c, vec2 h) {
 }
 
 // Whether every sample of texels [lo, hi] at a depth within [z.x, z.y] is
-// above r's tangent plane: n.(s - p) is multilinear in x, y and depth, so
-// the box's 8 corners bound it.
+// above r's planes: n.(s - p) is multilinear in x, y and depth, so the
+// box's 8 corners bound it (for the facet's plane too).
 bool box_above_plane(Receiver r, vec2 lo, vec2 hi, vec2 z) {
   for (int k = 0; k < 8; ++k) {
     vec2 uv = vec2((k & 1) != 0 ? hi.x : lo.x, (k & 2) != 0 ? hi.y : lo.y) + 0.5;
-    if (!(dot(r.n, sample_position(r, uv, (k & 4) != 0 ? z.y : z.x) - r.p) > r.bias)) return false;
+    if (!above_planes(r, sample_position(r, uv, (k & 4) != 0 ? z.y : z.x))) return false;
   }
   return true;
 }

@@ -1,6 +1,7 @@
 // The contour walk's SIMD row test (core/occlusion_row.h) on every SIMD
 // target this CPU has: the same bits as the scalar single-precision test,
-// so the walk's result does not depend on the machine.
+// with the tangent plane alone and with a facet's plane too, so the walk's
+// result does not depend on the machine.
 #include "core/occlusion_row.h"
 
 #include <gtest/gtest.h>
@@ -18,13 +19,26 @@ RowBits scalar_row(const RowTerms& t, const float* z) {
   const float ortho = t.ortho ? 1.0f : 0.0f, persp = t.ortho ? 0.0f : 1.0f;
   for (int k = 0; k < kRowSamples; ++k) {
     const float x = t.x_lo + float(k) * t.texel, s = ortho + persp * z[k];
-    const float u = (t.kx * x + t.a) * s, w = t.nz * z[k], v = u - w - t.plane;
+    bool above = true, near = false;
+    for (const RowPlane* p : {&t.tangent, t.has_facet ? &t.facet : nullptr}) {
+      if (!p) continue;
+      const float u = (p->kx * x + p->a) * s, w = p->nz * z[k], v = u - w - p->plane;
+      const float bound = 1e-4f * (std::fabs(u) + std::fabs(w) + std::fabs(p->plane));
+      above = above && v > 0.0f;
+      near = near || std::fabs(v) <= bound;
+    }
     const bool closer = z[k] < t.z_limit;
-    const float bound = 1e-4f * (std::fabs(u) + std::fabs(w) + std::fabs(t.plane));
-    if (closer && v > 0.0f) out.occluding |= std::uint64_t(1) << k;
-    if (closer && std::fabs(v) <= bound) out.unsure |= std::uint64_t(1) << k;
+    if (closer && above) out.occluding |= std::uint64_t(1) << k;
+    if (closer && near) out.unsure |= std::uint64_t(1) << k;
   }
   return out;
+}
+
+// A plane through sample k of the row (its neighbours near the boundary).
+RowPlane plane_through(RowPlane p, const RowTerms& t, const float* z, int k) {
+  const float xm = t.x_lo + float(k) * t.texel, sm = t.ortho ? 1.0f : z[k];
+  p.plane = (p.kx * xm + p.a) * sm - p.nz * z[k];
+  return p;
 }
 
 TEST(OcclusionRowTest, EverySimdTargetGivesTheScalarBits) {
@@ -32,7 +46,7 @@ TEST(OcclusionRowTest, EverySimdTargetGivesTheScalarBits) {
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f), depth(0.5f, 20.0f);
   const std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
   ASSERT_FALSE(targets.empty());
-  int occluding = 0, clear = 0, unsure = 0;
+  int occluding = 0, clear = 0, unsure = 0, facet_cleared = 0;
   for (const int64_t target : targets) {
     hwy::SetSupportedTargetsForTest(target);
     EXPECT_STREQ(row_test_target(), hwy::TargetName(target));
@@ -40,26 +54,36 @@ TEST(OcclusionRowTest, EverySimdTargetGivesTheScalarBits) {
     for (int row = 0; row < 400; ++row) {
       const bool ortho = row % 4 == 0;
       const float texel = 2.0f / 2048.0f;
-      // A plane through a receiver near the row: about half the samples on each side.
-      const RowTerms t{unit(rows), unit(rows), -std::abs(unit(rows)) - 0.1f, 0.0f, texel,
-                       unit(rows), depth(rows), ortho};
-      RowTerms terms = t;
+      const RowPlane tangent{unit(rows), unit(rows), -std::abs(unit(rows)) - 0.1f, 0.0f};
+      RowTerms terms{tangent, texel, unit(rows), depth(rows), ortho};
       alignas(64) float z[kRowSamples];
       for (float& d : z) d = depth(rows);
       if (row % 7 == 0) z[row % kRowSamples] = INFINITY;  // outside the map
-      // A plane through the middle sample: its neighbours are near the boundary.
-      const float xm = t.x_lo + 32.0f * texel, sm = ortho ? 1.0f : z[32];
-      terms.plane = (t.kx * xm + t.a) * sm - t.nz * z[32];
+      // A plane through the middle sample; every other row a facet's plane
+      // too, tilted from it and through a sample further on.
+      terms.tangent = plane_through(tangent, terms, z, 32);
+      if (row % 2 == 1) {
+        const RowPlane tilt{tangent.kx + 0.3f * unit(rows), tangent.a + 0.3f * unit(rows), tangent.nz, 0.0f};
+        terms.facet = plane_through(tilt, terms, z, 40);
+        terms.has_facet = true;
+      }
       const RowBits got = row_test(terms, z), want = scalar_row(terms, z);
       EXPECT_EQ(got.occluding, want.occluding) << hwy::TargetName(target) << " row " << row;
       EXPECT_EQ(got.unsure, want.unsure) << hwy::TargetName(target) << " row " << row;
+      if (terms.has_facet) {
+        RowTerms tangent_only = terms;
+        tangent_only.has_facet = false;
+        facet_cleared += std::popcount(row_test(tangent_only, z).occluding & ~got.occluding);
+      }
       occluding += std::popcount(got.occluding);
       clear += kRowSamples - std::popcount(got.occluding);
       unsure += std::popcount(got.unsure);
     }
   }
   hwy::SetSupportedTargetsForTest(0);
-  // The rows test both outcomes, and the boundary (the samples at the plane).
+  // The rows test both outcomes, and the boundary (the samples at the plane),
+  // and the facet's plane clears samples above the tangent plane.
+  EXPECT_GT(facet_cleared, 1000);
   EXPECT_GT(occluding, 1000);
   EXPECT_GT(clear, 1000);
   EXPECT_GT(unsure, 0);

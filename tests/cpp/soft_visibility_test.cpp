@@ -148,9 +148,13 @@ TEST(SoftVisibilityTest, TheLightBehindTheFacetsPlaneIsNotVisible) {
         EXPECT_NEAR(ssm.visibility, e, 3e-3) << "x " << r.p.x << (disk ? " disk" : " square");
         EXPECT_NEAR(facet_visibility(syn.light, r, Integral::Weighted), e, 3e-3);
       } else {
+        // The facet's plane cuts the occluder here: the samples below it
+        // are left out (Receiver::occluded_by), and the contour along the
+        // cut, within half a texel of it, lands beside the clipped light's
+        // edge instead of on it (up to 0.025 of the light).
         shadowed += unclipped - e > 0.05;
-        EXPECT_NEAR(ssm.visibility, e, 0.01) << "x " << r.p.x << (disk ? " disk" : " square");
-        EXPECT_NEAR(gbp, e, 0.02) << "x " << r.p.x << (disk ? " disk" : " square");
+        EXPECT_NEAR(ssm.visibility, e, 0.03) << "x " << r.p.x << (disk ? " disk" : " square");
+        EXPECT_NEAR(gbp, e, 0.03) << "x " << r.p.x << (disk ? " disk" : " square");
       }
       // Without a facet (the shading normal's own plane) nothing changes.
       r.facet = glm::dvec3(0.0);
@@ -253,6 +257,47 @@ TEST(SoftVisibilityTest, UmbraOnlyWhereEveryKernelSampleOccludes) {
   }
   EXPECT_GT(umbra, 10);              // the kernel clears the edge
   EXPECT_GT(seen_past_the_edge, 5);  // and before that the light is seen past it
+}
+
+// A convex ridge of two facets, nothing above it, and receivers on the
+// steep facet rising towards the ridge (63 degrees from the light's axis)
+// with the smooth (vertex-averaged) normal of a low-poly mesh. Between p
+// and the ridge the facet is closer to the light than p and above the
+// smooth normal's tangent plane, but on the facet's own plane: it hides
+// nothing p's facet sees, so every method gives the unshadowed value.
+// Without the facet's plane test the facet shadowed itself: its contour
+// lies texels from p, and the back-projection magnifies its half-texel
+// steps across the light.
+TEST(SoftVisibilityTest, AReceiversOwnFacetDoesNotShadowIt) {
+  ShadowMapData sm;
+  sm.resolution = 256;
+  const glm::dvec3 na = glm::normalize(glm::dvec3(-2.0, 0.0, 1.0)), nb = glm::normalize(glm::dvec3(0.6, 0.0, 1.0));
+  const glm::dvec3 ridge(0.3, 0.0, -3.0);
+  const auto on_facet = [&](const glm::dvec3& n, const glm::dvec3& d) { return d * (glm::dot(n, ridge) / glm::dot(n, d)); };
+  for (int j = 0; j < 256; ++j)
+    for (int i = 0; i < 256; ++i) {
+      const glm::dvec3 d = sm.sample_position(i, j, 1.0);
+      // The farther of the two planes from the light: a roof, convex.
+      sm.depth.push_back(float(std::max(-on_facet(na, d).z, -on_facet(nb, d).z)));
+    }
+  const Hsm hsm = build_hsm(sm);
+  const std::vector<ShadowMapData> levels = hsm_level_maps(sm, hsm);
+  const LightShape light{{{-1.5, -1.5}, {1.5, -1.5}, {1.5, 1.5}, {-1.5, 1.5}}, {1.5, 1.5}};
+  AdaptiveParams params;
+  params.tk = 8.0;  // coarse levels too
+  double worst_without = 1.0;
+  for (double dx = 0.05; dx <= 0.5; dx += 0.05) {
+    const glm::dvec3 p = on_facet(na, glm::normalize(glm::dvec3(ridge.x - dx, 0.01, -3.0)));
+    Receiver r{p, glm::normalize(na + nb), 2.0 * -p.z / 256.0};
+    r.facet = na;
+    const double lit = facet_visibility(light, r, Integral::Weighted);
+    EXPECT_NEAR(ssm_visibility(sm, hsm, light, r, 0.0f, Integral::Weighted).visibility, lit, 1e-6) << dx;
+    EXPECT_NEAR(adaptive_visibility(levels, hsm, light, r, params).visibility, lit, 1e-6) << dx;
+    EXPECT_NEAR(gbp06_visibility(sm, hsm, light, r, Integral::Weighted), lit, 1e-6) << dx;
+    r.facet = glm::dvec3(0.0);  // the smooth normal's plane alone
+    worst_without = std::min(worst_without, ssm_visibility(sm, hsm, light, r, 0.0f, Integral::Weighted).visibility);
+  }
+  EXPECT_LT(worst_without, 0.9);  // the facet then shadows itself
 }
 
 TEST(SoftVisibilityTest, AnOccluderAtTheLightKeepsTheKernelWithinTheMap) {
