@@ -92,7 +92,10 @@ struct Receiver {
   // The unit normal of the facet p lies on (light space) where it differs
   // from the shading normal n (smooth shading), else 0. Light below the
   // facet's plane reaches the facet's back, not p: it is not counted
-  // visible (make_measure), while n still weighs what is (Lambert's cosine).
+  // visible (make_measure), while n still weighs what is (Lambert's cosine),
+  // and samples below the facet's plane do not occlude (occluded_by). Set
+  // for the irradiance measure only (light_space_receiver), the one that
+  // clips the light to that plane.
   glm::dvec3 facet{0.0};
   bool has_facet() const { return facet != glm::dvec3(0.0); }
   // ASSM_PLANE_SPHERE: the disk through the centre facing p (point and spot

@@ -159,7 +159,9 @@ Receiver light_space_receiver(const gpu::LightParams& p, const glm::vec3& world,
   Receiver r;
   r.p = glm::dvec3(p.shadow_view * glm::vec4(world, 1.0f));
   r.n = glm::normalize(glm::dvec3(glm::mat3(p.shadow_view) * normal));
-  if (facet != normal && facet != glm::vec3(0.0f))
+  // Only the irradiance measure clips the light to the facet's plane, so
+  // only there does the facet decide what occludes (Receiver::facet).
+  if (facet != normal && facet != glm::vec3(0.0f) && int(p.integral) == ASSM_INTEGRAL_WEIGHTED)
     r.facet = glm::normalize(glm::dvec3(glm::mat3(p.shadow_view) * facet));
   const bool ortho = p.orthographic > 0.0f;
   r.bias = soft_shadow_bias(p.bias_scale, p.frustum_tan, int(p.map_resolution), ortho ? 1.0 : std::max(-r.p.z, 0.0));

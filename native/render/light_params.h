@@ -35,7 +35,8 @@ LightShape light_shape(const gpu::LightParams& p);
 
 // A receiver at world point `world` with world shading normal `normal` and
 // facet normal `facet` (the G-buffer's; equal to `normal`, or 0, where the
-// two agree) in the light space of `p`'s shadow map, with the depth bias and
+// two agree; kept only for the irradiance measure, Receiver::facet) in the
+// light space of `p`'s shadow map, with the depth bias and
 // back-projection plane the GLSL's receiver_at() computes.
 Receiver light_space_receiver(const gpu::LightParams& p, const glm::vec3& world, const glm::vec3& normal,
                               const glm::vec3& facet = glm::vec3(0.0f));

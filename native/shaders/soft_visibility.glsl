@@ -30,11 +30,12 @@ layout(binding = ASSM_TEX_HSM) uniform sampler2D hsm;         // RG32F (min, max
 // Light below the plane of the triangle p lies on reaches the triangle's
 // back: where the facet differs from the shading normal (smooth shading)
 // and the light reaches below its plane, polygon_measure clips to it.
+// Only that measure clips, so only with it does the facet decide what
+// occludes (above_planes).
 Receiver with_facet(Receiver r, vec3 normal, vec3 facet) {
-  if (facet == normal || facet == vec3(0.0)) return r;
+  if (facet == normal || facet == vec3(0.0) || int(light.integral) != ASSM_INTEGRAL_WEIGHTED) return r;
   r.fl = normalize(mat3(light.shadow_view) * facet);
   r.has_facet = true;
-  if (int(light.integral) != ASSM_INTEGRAL_WEIGHTED) return r;
   vec3 f = r.M * r.fl;
   float h = dot(f, r.pp);
   bool above = true;
