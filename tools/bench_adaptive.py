@@ -63,19 +63,18 @@ def render_times(ctx, scene, camera, kw):
 
 def measure_rounds(ctx, jobs, repeats, warm_up=True):
     """Median (frame, shadow) seconds of each job, a dict key -> (scene,
-    camera, kw, warm_camera or None). Each job renders once to warm up
-    (shader compilation, uploads), on its small warm camera where given,
-    unless warm_up is False (the caller has rendered them); then `repeats` rounds render every job once, in an order reversed from
-    round to round, so that this machine's drift over the run (20% over
-    minutes) falls on every job alike instead of on the last ones."""
-    for scene, camera, kw, warm in jobs.values() if warm_up else ():
-        ctx.render(scene, warm or camera, **kw)
+    camera, kw). Each job renders once to warm up (shader compilation,
+    uploads) unless warm_up is False (the caller has rendered them); then
+    `repeats` rounds render every job once, in an order reversed from round
+    to round, so that this machine's drift over the run (20% over minutes)
+    falls on every job alike instead of on the last ones."""
+    for scene, camera, kw in jobs.values() if warm_up else ():
+        ctx.render(scene, camera, **kw)
     times = {key: [] for key in jobs}
     order = list(jobs)
     for r in range(repeats):
         for key in (order if r % 2 == 0 else order[::-1]):
-            scene, camera, kw, _ = jobs[key]
-            times[key].append(render_times(ctx, scene, camera, kw))
+            times[key].append(render_times(ctx, *jobs[key]))
     return {key: (statistics.median(f for f, _ in t), statistics.median(s for _, s in t)) for key, t in times.items()}
 
 
@@ -148,7 +147,7 @@ def per_scene(ctx, a, w, h, gpu):
     print(f"{'scene':16s}" + "".join(f"{c:>15s}" for c in cols))
     for name in names:
         scene, camera = exported(name, w, h)
-        t = measure_rounds(ctx, {v: (scene, camera, dict(kw, shadow_map_size=a.shadow_map_size), None)
+        t = measure_rounds(ctx, {v: (scene, camera, dict(kw, shadow_map_size=a.shadow_map_size))
                                  for v, kw in VARIANTS.items()}, a.repeats)
         cells = [t["ADAPTIVE"][1] / t["SSM"][1], t["ADAPTIVE"][1] / t["HARD"][1],
                  t["ADAPTIVE"][0] / t["SSM"][0], t["ADAPTIVE"][0] / t["HARD"][0],
@@ -189,7 +188,7 @@ def light_size_sweep(ctx, a):
             ts.append(time.perf_counter() - t0)
             if m == "ADAPTIVE":
                 work.append(section5_work(result["debug"]))
-            jobs[(m, s)] = (scene, camera, kw, None)
+            jobs[(m, s)] = (scene, camera, kw)
     t = measure_rounds(ctx, jobs, a.repeats, warm_up=False)
     rows = {m: [t[(m, s)][0] if (m, s) in t else None for s in scales] for m in methods}
     print(f"{'method':10s}" + "".join(f"{str(s) + 'x':>10s}" for s in scales))
@@ -211,7 +210,7 @@ def light_split(ctx, a, w, h):
     print(f"\nlight split (large_penumbra, {w}x{h}, shadow maps {a.shadow_map_size}^2): frame time with the "
           "automatic split / with one map per light")
     t = measure_rounds(ctx, {(m, split): (scene, camera, dict(method=m, light_split=split,
-                                                               shadow_map_size=a.shadow_map_size), None)
+                                                               shadow_map_size=a.shadow_map_size))
                              for m in ("SSM", "ADAPTIVE") for split in (1, 0)}, a.repeats)
     for m in ("SSM", "ADAPTIVE"):
         print(f"{m:10s}{t[(m, 0)][0] / t[(m, 1)][0]:9.2f}x")
