@@ -165,7 +165,7 @@ BandDepths band_depths(const Hsm& hsm, int level, glm::ivec2 lo, glm::ivec2 hi) 
 bool uniform_samples(const OcclusionTest& occludes, const BandDepths& z, glm::ivec2 lo, glm::ivec2 hi) {
   if (!(z.lo_z < occludes.z_limit())) return true;   // no sample closer than p: every bit 0
   if (!(z.hi_z < occludes.z_limit())) return false;  // some sample is not closer
-  return occludes.box_above(lo, hi, z.lo_z, z.hi_z);  // every sample above p's tangent plane too: every bit 1
+  return occludes.box_above(lo, hi, z.lo_z, z.hi_z);  // every sample above p's planes too: every bit 1
 }
 
 // Whether every sample that the walk reads for the kernel of half size h
