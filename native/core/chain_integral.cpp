@@ -36,9 +36,9 @@ double ChainIntegral::term(const glm::dvec2& u, const glm::dvec2& v) const {
   // (LightPlaneMeasure's, without normalising: neither depends on lengths).
   const glm::dvec3 a = glm::dvec3(u, 0.0) - measure_.receiver, b = glm::dvec3(v, 0.0) - measure_.receiver;
   const glm::dvec3 c = glm::cross(a, b);
-  const double len = glm::length(c);
-  if (!(len > 1e-300)) return 0.0;
-  return 0.5 * angle_over_sine(len, glm::dot(a, b)) * glm::dot(measure_.normal, c);
+  const double len2 = glm::dot(c, c);
+  if (!(len2 > 0.0)) return 0.0;
+  return 0.5 * angle_over_sine_squared(len2, glm::dot(a, b)) * glm::dot(measure_.normal, c);
 }
 
 double ChainIntegral::g(const glm::dvec2& x, int k) const {
@@ -118,9 +118,9 @@ double RoundChain::term(const glm::dvec2& u, const glm::dvec2& v) const {
   // ChainIntegral::term of the light-plane points.
   const glm::dvec3 a = glm::dvec3(u * axes_, 0.0) - measure_.receiver, b = glm::dvec3(v * axes_, 0.0) - measure_.receiver;
   const glm::dvec3 c = glm::cross(a, b);
-  const double len = glm::length(c);
-  if (!(len > 1e-300)) return 0.0;
-  return 0.5 * angle_over_sine(len, glm::dot(a, b)) * glm::dot(measure_.normal, c);
+  const double len2 = glm::dot(c, c);
+  if (!(len2 > 0.0)) return 0.0;
+  return 0.5 * angle_over_sine_squared(len2, glm::dot(a, b)) * glm::dot(measure_.normal, c);
 }
 
 double RoundChain::ray(const glm::dvec2& x) const {
