@@ -7,6 +7,7 @@
 
 #include "core/occlusion_row.h"
 
+#include <algorithm>
 #include <cstring>
 
 HWY_BEFORE_NAMESPACE();
@@ -31,7 +32,8 @@ RowBits RowTestPlanes(const RowTerms& t, const float* z) {
   const auto ortho = hn::Set(d, t.ortho ? 1.0f : 0.0f), persp = hn::Set(d, t.ortho ? 0.0f : 1.0f);
   const auto zero = hn::Zero(d);
   RowBits out;
-  for (size_t k = 0; k < size_t(kRowSamples); k += n) {
+  const size_t count = size_t(std::clamp(t.count, 0, kRowSamples));
+  for (size_t k = 0; k < count; k += n) {
     const auto zk = hn::LoadU(d, z + k);
     const auto x = hn::Add(x_lo, hn::Mul(hn::Iota(d, float(k)), texel));
     const auto s = hn::Add(ortho, hn::Mul(persp, zk));

@@ -28,6 +28,10 @@ struct RowTerms {
   bool ortho;
   RowPlane facet{};
   bool has_facet = false;
+  // Samples wanted (a kernel's row is often shorter than 64): whole
+  // vectors of lanes past them are not tested (their bits are 0), so z
+  // needs them only up to the end of the vector holding the last.
+  int count = kRowSamples;
 };
 
 struct RowBits {

@@ -86,6 +86,7 @@ class OcclusionTest {
     const double y = (j + 0.5) * texel_ - 1.0;
     RowTerms terms{tangent_.row(y), float(texel_), float((lo + 0.5) * texel_ - 1.0), z_limit_f_, ortho_};
     if (has_facet_) terms.facet = facet_.row(y), terms.has_facet = true;
+    terms.count = n;
     RowBits row_bits;
     if (lo + kRowSamples <= res_) {
       row_bits = row_test(terms, row);  // samples past n are the row's own: masked off below

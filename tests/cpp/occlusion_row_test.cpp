@@ -89,5 +89,35 @@ TEST(OcclusionRowTest, EverySimdTargetGivesTheScalarBits) {
   EXPECT_GT(unsure, 0);
 }
 
+// A row cut short (RowTerms::count, the kernel's width) gives the full
+// row's bits on its samples, on every target.
+TEST(OcclusionRowTest, AShortRowGivesTheFullRowsBits) {
+  std::mt19937 rows(5);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f), depth(0.5f, 20.0f);
+  int compared = 0;
+  for (const int64_t target : hwy::SupportedAndGeneratedTargets()) {
+    hwy::SetSupportedTargetsForTest(target);
+    for (int row = 0; row < 100; ++row) {
+      RowTerms terms{{unit(rows), unit(rows), -std::abs(unit(rows)) - 0.1f, 0.0f}, 2.0f / 2048.0f, unit(rows), 10.0f,
+                     false};
+      alignas(64) float z[kRowSamples];
+      for (float& d : z) d = depth(rows);
+      terms.tangent = plane_through(terms.tangent, terms, z, row % kRowSamples);
+      const RowBits full = row_test(terms, z);
+      for (const int count : {1, 7, 8, 9, 17, 33, 44, 63}) {
+        terms.count = count;
+        const RowBits cut = row_test(terms, z);
+        const std::uint64_t mask = (std::uint64_t(1) << count) - 1u;
+        EXPECT_EQ(cut.occluding & mask, full.occluding & mask) << hwy::TargetName(target) << " count " << count;
+        EXPECT_EQ(cut.unsure & mask, full.unsure & mask) << hwy::TargetName(target) << " count " << count;
+        compared += std::popcount(full.occluding & mask);
+      }
+      terms.count = kRowSamples;
+    }
+  }
+  hwy::SetSupportedTargetsForTest(0);
+  EXPECT_GT(compared, 1000);  // the rows hold occluding samples to compare
+}
+
 }  // namespace
 }  // namespace assm
