@@ -111,4 +111,24 @@ TEST(PolygonIrradianceTest, LambertSumMatchesLibmEdgeByEdge) {
   }
 }
 
+// Lambert's edge factor from |a x b| and from |a x b|^2 (the walk's edges):
+// libm's atan2(s, c) / s to rounding, on both sides of the series' switch
+// at 1/16 rad and for angles up to nearly pi.
+TEST(PolygonIrradianceTest, EdgeFactorFromTheSquaredSineMatchesLibm) {
+  int series = 0, libm = 0;
+  for (int k = 0; k <= 2000; ++k) {
+    const double angle = std::numbers::pi * std::pow(10.0, -7.0 + 7.0 * k / 2000.0) * 0.999;  // 1e-7 pi .. pi
+    for (const double length : {1e-3, 1.0, 40.0}) {
+      const double s = std::sin(angle) * length, c = std::cos(angle) * length;
+      if (!(s > 0.0)) continue;
+      const double want = std::atan2(s, c) / s;
+      EXPECT_NEAR(assm::angle_over_sine(s, c), want, 1e-14 * std::abs(want)) << angle;
+      EXPECT_NEAR(assm::angle_over_sine_squared(s * s, c), want, 1e-14 * std::abs(want)) << angle;
+      (c > 0.0 && s < 0.0625 * c ? series : libm) += 1;
+    }
+  }
+  EXPECT_GT(series, 1000);  // both branches are tested
+  EXPECT_GT(libm, 1000);
+}
+
 }  // namespace
