@@ -12,6 +12,18 @@ namespace {
 
 double cross2(const glm::dvec2& u, const glm::dvec2& v) { return u.x * v.y - u.y * v.x; }
 
+// Lambert's term of the edge from u to v on the light plane, seen from the
+// receiver: the angle it subtends times the cosine of its plane's normal
+// with the receiver's (LightPlaneMeasure's, without normalising: neither
+// depends on lengths).
+double lambert_term(const glm::dvec2& u, const glm::dvec2& v, const LightPlaneMeasure& m) {
+  const glm::dvec3 a = glm::dvec3(u, 0.0) - m.receiver, b = glm::dvec3(v, 0.0) - m.receiver;
+  const glm::dvec3 c = glm::cross(a, b);
+  const double len2 = glm::dot(c, c);
+  if (!(len2 > 0.0)) return 0.0;
+  return 0.5 * angle_over_sine_squared(len2, glm::dot(a, b)) * glm::dot(m.normal, c);
+}
+
 }  // namespace
 
 ChainIntegral::ChainIntegral(std::span<const glm::dvec2> light, const LightPlaneMeasure& measure)
@@ -31,14 +43,7 @@ ChainIntegral::ChainIntegral(std::span<const glm::dvec2> light, const LightPlane
 
 double ChainIntegral::term(const glm::dvec2& u, const glm::dvec2& v) const {
   if (measure_.integral == Integral::Area) return 0.5 * cross2(u, v);
-  // Lambert's term of the edge seen from the receiver: the angle it
-  // subtends times the cosine of its plane's normal with the receiver's
-  // (LightPlaneMeasure's, without normalising: neither depends on lengths).
-  const glm::dvec3 a = glm::dvec3(u, 0.0) - measure_.receiver, b = glm::dvec3(v, 0.0) - measure_.receiver;
-  const glm::dvec3 c = glm::cross(a, b);
-  const double len2 = glm::dot(c, c);
-  if (!(len2 > 0.0)) return 0.0;
-  return 0.5 * angle_over_sine_squared(len2, glm::dot(a, b)) * glm::dot(measure_.normal, c);
+  return lambert_term(u, v, measure_);
 }
 
 double ChainIntegral::g(const glm::dvec2& x, int k) const {
@@ -115,12 +120,7 @@ RoundChain::RoundChain(const glm::dvec2& axes, const LightPlaneMeasure& measure)
 }
 
 double RoundChain::term(const glm::dvec2& u, const glm::dvec2& v) const {
-  // ChainIntegral::term of the light-plane points.
-  const glm::dvec3 a = glm::dvec3(u * axes_, 0.0) - measure_.receiver, b = glm::dvec3(v * axes_, 0.0) - measure_.receiver;
-  const glm::dvec3 c = glm::cross(a, b);
-  const double len2 = glm::dot(c, c);
-  if (!(len2 > 0.0)) return 0.0;
-  return 0.5 * angle_over_sine_squared(len2, glm::dot(a, b)) * glm::dot(measure_.normal, c);
+  return lambert_term(u * axes_, v * axes_, measure_);  // the unit disk's points on the ellipse
 }
 
 double RoundChain::ray(const glm::dvec2& x) const {
