@@ -9,7 +9,7 @@
 // dispatched at run time to the widest target the CPU has; the last bits
 // follow the target's fused multiply-adds, and nothing is decided on them:
 // these sums are irradiances, continuous in the scene). The contour's own
-// edges subtend about a texel and keep angle_over_sine's series.
+// edges subtend about a texel and keep angle_over_sine_squared's series.
 #include <glm/vec3.hpp>
 
 #include <array>

@@ -15,26 +15,17 @@ namespace assm {
 inline constexpr int kMaxPolygonVertices = 24;
 
 // Lambert's edge factor: the angle atan2(s, c) between two directions, over
-// s = |a x b| (c = a . b), s > 0. A contour edge subtends a small angle (a
-// texel of the map seen from the receiver), so below 1/16 rad the series
-// atan(x) / x = 1 - x^2/3 + x^4/5 - ... to x^12 (relative error under
-// x^14/15 < 1e-18, within rounding) replaces the libm call.
-inline double atan_ratio_series(double x2) {  // atan(x) / x from x^2, x < 1/16
-  return 1.0 + x2 * (-1.0 / 3.0 + x2 * (1.0 / 5.0 + x2 * (-1.0 / 7.0 + x2 * (1.0 / 9.0 + x2 * (-1.0 / 11.0 + x2 / 13.0)))));
-}
-inline double angle_over_sine(double s, double c) {
-  if (c > 0.0 && s < 0.0625 * c) {
-    const double x = s / c;
-    return atan_ratio_series(x * x) / c;
-  }
-  return std::atan2(s, c) / s;
-}
-
-// The same from s^2 = |a x b|^2: the series reads only x^2, so the walk's
-// edge terms (core/chain_integral.cpp), which nearly all take it, need no
-// square root.
+// s = |a x b| (c = a . b), s > 0, from s^2. A contour edge subtends a small
+// angle (a texel of the map seen from the receiver), so below 1/16 rad the
+// series atan(x) / x = 1 - x^2/3 + x^4/5 - ... to x^12 (relative error
+// under x^14/15 < 1e-18, within rounding) replaces the libm call; it reads
+// only x^2, so the walk's edge terms (core/chain_integral.cpp), which
+// nearly all take it, need no square root.
 inline double angle_over_sine_squared(double s2, double c) {
-  if (c > 0.0 && s2 < 0.00390625 * c * c) return atan_ratio_series(s2 / (c * c)) / c;  // s < c / 16
+  if (c > 0.0 && s2 < 0.00390625 * c * c) {  // s < c / 16
+    const double x2 = s2 / (c * c);
+    return (1.0 + x2 * (-1.0 / 3.0 + x2 * (1.0 / 5.0 + x2 * (-1.0 / 7.0 + x2 * (1.0 / 9.0 + x2 * (-1.0 / 11.0 + x2 / 13.0)))))) / c;
+  }
   const double s = std::sqrt(s2);
   return std::atan2(s, c) / s;
 }

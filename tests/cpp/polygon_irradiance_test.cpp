@@ -111,8 +111,8 @@ TEST(PolygonIrradianceTest, LambertSumMatchesLibmEdgeByEdge) {
   }
 }
 
-// Lambert's edge factor from |a x b| and from |a x b|^2 (the walk's edges):
-// libm's atan2(s, c) / s to rounding, on both sides of the series' switch
+// Lambert's edge factor from |a x b|^2 (the walk's edges): libm's
+// atan2(s, c) / s to rounding, on both sides of the series' switch
 // at 1/16 rad and for angles up to nearly pi.
 TEST(PolygonIrradianceTest, EdgeFactorFromTheSquaredSineMatchesLibm) {
   int series = 0, libm = 0;
@@ -122,7 +122,6 @@ TEST(PolygonIrradianceTest, EdgeFactorFromTheSquaredSineMatchesLibm) {
       const double s = std::sin(angle) * length, c = std::cos(angle) * length;
       if (!(s > 0.0)) continue;
       const double want = std::atan2(s, c) / s;
-      EXPECT_NEAR(assm::angle_over_sine(s, c), want, 1e-14 * std::abs(want)) << angle;
       EXPECT_NEAR(assm::angle_over_sine_squared(s * s, c), want, 1e-14 * std::abs(want)) << angle;
       (c > 0.0 && s < 0.0625 * c ? series : libm) += 1;
     }
