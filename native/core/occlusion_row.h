@@ -6,6 +6,7 @@
 // compares. Every target does the same IEEE single-precision operations in
 // the same order (the file is compiled without FMA contraction), so the bits
 // do not depend on the machine.
+#include <cstddef>
 #include <cstdint>
 
 namespace assm {
@@ -41,6 +42,13 @@ struct RowBits {
 
 // z: kRowSamples depths.
 RowBits row_test(const RowTerms& terms, const float* z);
+
+// row_test on `rows` rows at once (a band of the walk, one dispatch): row r
+// has the depths z + r stride and its planes' a (the row's y folded in)
+// a_tangent[r] and a_facet[r] (read where terms.has_facet); every other
+// term is terms'. out[r]: the bits row_test gives for that row.
+void row_test_rows(const RowTerms& terms, const float* a_tangent, const float* a_facet, const float* z,
+                   size_t stride, int rows, RowBits* out);
 
 // The name of the SIMD target row_test runs on (Highway's, e.g. "AVX2").
 const char* row_test_target();

@@ -3,7 +3,7 @@
 #include "core/chain_integral.h"
 #include "core/contour.h"
 #include "core/light_wedges.h"
-#include "core/occlusion_row.h"
+#include "core/occlusion_test.h"
 #include "core/visibility_terms.h"
 
 #include <glm/geometric.hpp>
@@ -40,105 +40,10 @@ glm::vec2 level_bounds(const Hsm& hsm, int l, const KernelBox& k) {
   return b;
 }
 
-// Receiver::occluded_by for one receiver and map with the receiver's terms
-// hoisted out of the kernel walk (the CPU backend's hot loop): the sample of
-// depth z at texel (i, j), s = (x tan z', y tan z', -z) with z' = z (1 for
-// an orthographic map), occludes p when z < z_p - bias and n.(s - p) > bias,
-// that is (n_x tan x + n_y tan y) z' - n_z z > bias + n.p, and the same
-// with the facet's normal where p has one.
-class OcclusionTest {
- public:
-  OcclusionTest(const ShadowMapData& sm, const Receiver& r)
-      : depth_(sm.depth.data()), res_(sm.resolution), ortho_(sm.orthographic), z_limit_(-r.p.z - r.bias),
-        tangent_(sm, r, r.n), facet_(sm, r, r.facet), has_facet_(r.has_facet()), texel_(2.0 / sm.resolution),
-        z_limit_f_(float_above(z_limit_)) {}
-  bool operator()(int i, int j) const {
-    if (unsigned(i) >= unsigned(res_) || unsigned(j) >= unsigned(res_)) return false;  // +inf outside
-    const double z = depth_[size_t(j) * size_t(res_) + size_t(i)];
-    if (!(z < z_limit_)) return false;
-    return above(i, j, z);
-  }
-  // Whether the sample of texel (i, j) at depth z is above p's tangent plane
-  // and, where p has one, its facet's.
-  bool above(int i, int j, double z) const {
-    const double x = (i + 0.5) * texel_ - 1.0, y = (j + 0.5) * texel_ - 1.0;  // NDC of the texel centre
-    const double zs = ortho_ ? 1.0 : z;
-    return tangent_.above(x, y, z, zs) && (!has_facet_ || facet_.above(x, y, z, zs));
-  }
-  double z_limit() const { return z_limit_; }
-  // Whether every sample of texels [lo, hi] at a depth within [z_lo, z_hi]
-  // is above p's planes: n.(s - p) is multilinear in x, y and depth, so
-  // the box's 8 corners bound it (for the facet's plane too).
-  bool box_above(glm::ivec2 lo, glm::ivec2 hi, double z_lo, double z_hi) const {
-    for (int k = 0; k < 8; ++k)
-      if (!above((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? z_hi : z_lo)) return false;
-    return true;
-  }
-  // The test's bits for samples (x0 + k, j), k < count <= 64, as bit k.
-  // The row is tested in float (row_test, in SIMD); the samples whose
-  // tangent-plane term is within float's rounding of zero are tested again
-  // in double, so the bits are exactly operator()'s.
-  std::uint64_t row_bits(int x0, int count, int j) const {
-    if (unsigned(j) >= unsigned(res_)) return 0u;
-    const int lo = std::max(x0, 0), hi = std::min(x0 + count, res_), n = hi - lo;
-    if (n <= 0) return 0u;
-    const float* row = depth_ + size_t(j) * size_t(res_) + lo;
-    const double y = (j + 0.5) * texel_ - 1.0;
-    RowTerms terms{tangent_.row(y), float(texel_), float((lo + 0.5) * texel_ - 1.0), z_limit_f_, ortho_};
-    if (has_facet_) terms.facet = facet_.row(y), terms.has_facet = true;
-    terms.count = n;
-    RowBits row_bits;
-    if (lo + kRowSamples <= res_) {
-      row_bits = row_test(terms, row);  // samples past n are the row's own: masked off below
-    } else {
-      alignas(64) float padded[kRowSamples];
-      std::copy(row, row + n, padded);
-      std::fill(padded + n, padded + kRowSamples, kInf);
-      row_bits = row_test(terms, padded);
-    }
-    const std::uint64_t first_n = n == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << n) - 1u;
-    std::uint64_t bits = row_bits.occluding & first_n, recheck = row_bits.unsure & first_n;
-    for (; recheck != 0u; recheck &= recheck - 1u) {
-      const int k = std::countr_zero(recheck);
-      const std::uint64_t one = std::uint64_t(1) << k;
-      bits = above(lo + k, j, row[k]) ? bits | one : bits & ~one;
-    }
-    return bits << (lo - x0);
-  }
-
- private:
-  // m.(s - p) > bias for the plane of normal m through p, as
-  // (m_x tan x + m_y tan y) z' - m_z z > bias + m.p.
-  struct Plane {
-    Plane(const ShadowMapData& sm, const Receiver& r, const glm::dvec3& m)
-        : kx(m.x * sm.tan_half), ky(m.y * sm.tan_half), nz(m.z), plane(r.bias + glm::dot(m, r.p)) {}
-    bool above(double x, double y, double z, double zs) const { return (kx * x + ky * y) * zs - nz * z > plane; }
-    RowPlane row(double y) const { return {float(kx), float(ky * y), float(nz), float(plane)}; }
-    double kx, ky, nz, plane;
-  };
-
-  const float* depth_;
-  int res_;
-  bool ortho_;
-  double z_limit_;
-  Plane tangent_, facet_;
-  bool has_facet_;
-  double texel_;
-  float z_limit_f_;  // the least float >= z_limit_: z < it exactly when z < z_limit_
-
-  static float float_above(double v) {
-    const float f = float(v);
-    return double(f) < v ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
-  }
-};
-
 unsigned block_mask(const ShadowMapData& sm, const Receiver& r, int i, int j) {
   return unsigned(r.occluded_by(sm, i, j)) | unsigned(r.occluded_by(sm, i + 1, j)) << 1 |
          unsigned(r.occluded_by(sm, i + 1, j + 1)) << 2 | unsigned(r.occluded_by(sm, i, j + 1)) << 3;
 }
-
-// Block rows per band that the walk skips by the HSM at once.
-inline constexpr int kBand = 8;
 
 // The depth bounds of HSM level level + 3 (8x8 texels each) over the
 // samples [lo, hi] (inclusive, texels of HSM level `level`).
@@ -407,11 +312,15 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
         if (uniform_samples(occludes, z, lo, hi)) continue;
         if (misses_light(lo, hi, z)) continue;
       }
-      // The band's first row is the last one of the band before when that
-      // was walked.
-      std::uint64_t lower = last_row == jb ? last_bits : occludes.row_bits(x0, blocks + 1, jb);
+      // The band's sample rows jb .. je + 1; its first is the last one of
+      // the band before when that was walked.
+      std::array<std::uint64_t, kBand + 1> rows;
+      const bool kept = last_row == jb;
+      if (kept) rows[0] = last_bits;
+      occludes.band_bits(x0, blocks + 1, kept ? jb + 1 : jb, je + 1, rows.data() + (kept ? 1 : 0));
+      std::uint64_t lower = rows[0];
       for (int j = jb; j <= je; ++j) {
-        const std::uint64_t upper = occludes.row_bits(x0, blocks + 1, j + 1);
+        const std::uint64_t upper = rows[size_t(j + 1 - jb)];
         // Block b's samples are bits b, b + 1 of the lower and upper rows.
         std::uint64_t mixed = ((lower ^ (lower >> 1)) | (upper ^ (upper >> 1)) | (lower ^ upper)) & valid;
         while (mixed != 0u) {

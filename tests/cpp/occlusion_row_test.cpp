@@ -119,5 +119,56 @@ TEST(OcclusionRowTest, AShortRowGivesTheFullRowsBits) {
   EXPECT_GT(compared, 1000);  // the rows hold occluding samples to compare
 }
 
+// A band of rows in one call (row_test_rows, the walk's) gives each row the
+// bits row_test gives it alone, its own a terms and depths, on every target.
+TEST(OcclusionRowTest, ABandOfRowsGivesEachRowsBits) {
+  constexpr int kRows = 9, kStride = 80;  // rows of a map wider than 64 samples
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f), depth(0.5f, 20.0f);
+  int compared = 0;
+  for (const int64_t target : hwy::SupportedAndGeneratedTargets()) {
+    hwy::SetSupportedTargetsForTest(target);
+    for (int band = 0; band < 60; ++band) {
+      RowTerms terms{{unit(rng), 0.0f, -std::abs(unit(rng)) - 0.1f, 0.0f}, 2.0f / 2048.0f, unit(rng), 10.0f,
+                     band % 3 == 0};
+      terms.count = 17 + band % 48;
+      if (band % 2 == 1) {
+        terms.facet = {unit(rng), 0.0f, -std::abs(unit(rng)) - 0.1f, 0.0f};
+        terms.has_facet = true;
+      }
+      std::vector<float> z(size_t(kRows) * kStride);
+      for (float& d : z) d = depth(rng);
+      float a_tangent[kRows], a_facet[kRows];
+      for (int r = 0; r < kRows; ++r) {
+        // Planes through a sample of each row, so that rows hold both outcomes.
+        const RowTerms row = [&] {
+          RowTerms t = terms;
+          t.tangent.a = unit(rng);
+          t.tangent = plane_through(t.tangent, t, &z[size_t(r) * kStride], (r * 7) % terms.count);
+          t.facet.a = unit(rng);
+          if (t.has_facet) t.facet.plane = t.tangent.plane - 0.01f;
+          return t;
+        }();
+        a_tangent[r] = row.tangent.a;
+        a_facet[r] = row.facet.a;
+        if (r == 0) terms.tangent.plane = row.tangent.plane, terms.facet.plane = row.facet.plane;
+      }
+      RowBits bits[kRows];
+      row_test_rows(terms, a_tangent, a_facet, z.data(), kStride, kRows, bits);
+      for (int r = 0; r < kRows; ++r) {
+        RowTerms alone = terms;
+        alone.tangent.a = a_tangent[r];
+        alone.facet.a = a_facet[r];
+        const RowBits want = row_test(alone, &z[size_t(r) * kStride]);
+        EXPECT_EQ(bits[r].occluding, want.occluding) << hwy::TargetName(target) << " band " << band << " row " << r;
+        EXPECT_EQ(bits[r].unsure, want.unsure) << hwy::TargetName(target) << " band " << band << " row " << r;
+        compared += std::popcount(want.occluding);
+      }
+    }
+  }
+  hwy::SetSupportedTargetsForTest(0);
+  EXPECT_GT(compared, 1000);  // the rows hold occluding samples to compare
+}
+
 }  // namespace
 }  // namespace assm
