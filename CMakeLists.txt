@@ -195,7 +195,8 @@ if(ASSM_BUILD_TESTS)
     tests/cpp/soft_visibility_gltest.cpp
     tests/cpp/screen_adaptive_gltest.cpp
     tests/cpp/shadow_fit_gltest.cpp
-    tests/cpp/backend_gltest.cpp)
+    tests/cpp/backend_gltest.cpp
+    tests/cpp/cpu_passes_test.cpp)
   target_link_libraries(assm_gl_tests PRIVATE assm_gl assm_primitives OpenImageIO::OpenImageIO GTest::gtest_main)
   target_compile_options(assm_gl_tests PRIVATE ${ASSM_WARNINGS})
   gtest_discover_tests(assm_gl_tests DISCOVERY_TIMEOUT 60)

@@ -135,13 +135,15 @@ SurfaceSelection select_on_surface(float s_scr, float s_min, int h, const glm::v
   return sel;
 }
 
-bool lattice_value(const LatticeImage& im, int k, int i, int j, float& value) {
+LatticeStencil lattice_stencil(const LatticeImage& im, int k, int i, int j) {
   const int w = int(im.frame->size.x);
   const size_t here = size_t(j) * size_t(w) + size_t(i);
   const glm::vec3 x((*im.position)[here]);
   const glm::vec3 n((*im.normal)[here]);  // its length does not matter here
   const SurfaceLattice l(k, n);
   const SurfaceLattice::Surrounding around = l.surrounding(x);
+  LatticeStencil st;
+  st.k = std::int16_t(k);
   // A point of the tangent plane moved by (du, dv) across the dominant
   // axis is clip(x) + du cu + dv cv in clip space: the projection is
   // linear in homogeneous coordinates.
@@ -151,16 +153,14 @@ bool lattice_value(const LatticeImage& im, int k, int i, int j, float& value) {
   const glm::vec4 cu = m[l.u] - (n[l.u] * inv_na) * m[l.a], cv = m[l.v] - (n[l.v] * inv_na) * m[l.a];
   const glm::vec2 uv = l.coords(x), size(im.frame->size);
   const float inv_cell = 1.0f / l.cell, n2 = glm::dot(n, n);
-  float sum = 0.0f;
   for (int s = 0; s < 4; ++s) {
     const glm::ivec2 c = around.cell[s];
     const glm::vec2 d = (glm::vec2(c) + 0.5f) * l.cell - uv;
     const glm::vec4 clip = cx + d.x * cu + d.y * cv;
-    if (!(clip.w > 0.0f)) return false;
+    if (!(clip.w > 0.0f)) return st;
     const glm::ivec2 px = floor_int((glm::vec2(clip) / clip.w * 0.5f + 0.5f) * size);
-    if (!in_image(px, *im.frame)) return false;
+    if (!in_image(px, *im.frame)) return st;
     const size_t o = size_t(px.y) * size_t(w) + size_t(px.x);
-    if (!((*im.weight)[o] >= 1.0f)) return false;
     // The pixel must show this cell of the same surface: not an occluder
     // in front of it, nor a receiver across an edge.
     const glm::vec4 xo = (*im.position)[o];
@@ -169,11 +169,29 @@ bool lattice_value(const LatticeImage& im, int k, int i, int j, float& value) {
     const float cos_no = glm::dot(no, n);  // > |no| |n| / 2: within 60 degrees
     if (!(xo.w > 0.0f) || floor_int(l.coords(glm::vec3(xo)) * inv_cell) != c ||
         !(std::abs(xo[l.a] - ya) <= l.cell) || !(cos_no > 0.0f && 4.0f * cos_no * cos_no > glm::dot(no, no) * n2))
-      return false;
-    sum += around.weight[s] * (*im.v)[o];
+      return st;
+    st.sample[s] = std::uint32_t(o);
+    st.weight[s] = around.weight[s];
+  }
+  st.found = true;
+  return st;
+}
+
+bool stencil_value(const LatticeStencil& st, const std::vector<float>& v, const std::vector<float>& weight,
+                   float& value) {
+  if (!st.found) return false;
+  float sum = 0.0f;
+  for (int s = 0; s < 4; ++s) {
+    const size_t o = st.sample[s];
+    if (!(weight[o] >= 1.0f)) return false;
+    sum += st.weight[s] * v[o];
   }
   value = sum;
   return true;
+}
+
+bool lattice_value(const LatticeImage& im, int k, int i, int j, float& value) {
+  return stencil_value(lattice_stencil(im, k, i, j), *im.v, *im.weight, value);
 }
 
 }  // namespace assm

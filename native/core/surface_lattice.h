@@ -35,6 +35,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <cstdint>
 #include <vector>
 
 namespace assm {
@@ -98,5 +99,23 @@ struct LatticeImage {
   const gpu::FrameParams* frame = nullptr;
 };
 bool lattice_value(const LatticeImage& image, int k, int i, int j, float& value);
+
+// What lattice_value reads for pixel (i, j) of lattice k, found from the
+// G-buffer alone: its four surrounding samples' pixels and bilinear
+// weights, and whether each lies in the image and shows its cell of the
+// same surface. A frame's lights, and a split light's parts, rebuild the
+// same lattices over the same G-buffer, so the CPU backend finds a stencil
+// once a frame; only the samples' values, and which were computed, change.
+struct LatticeStencil {
+  std::int16_t k = ASSM_NO_LATTICE;  // as VBuffer::lattice
+  bool found = false;  // all four samples lie in the image and show their cells
+  std::uint32_t sample[4] = {};  // pixel indices
+  float weight[4] = {};
+};
+LatticeStencil lattice_stencil(const LatticeImage& image, int k, int i, int j);  // reads position and normal
+// lattice_value from the stencil: true with `value` where every sample is
+// known (weight 1); the same value to the bit.
+bool stencil_value(const LatticeStencil& s, const std::vector<float>& v, const std::vector<float>& weight,
+                   float& value);
 
 }  // namespace assm

@@ -55,11 +55,29 @@ void PullPushPass::execute(VBuffer& v, int width, int height, glm::ivec2 origin,
                [&](int rows, const std::function<void(int, int)>& f) { run.for_each(rows, f, token); });
 }
 
-uint64_t SurfaceReconstructionPass::execute(const GBuffer& g, const gpu::FrameParams& frame, VBuffer& v,
+void SurfaceReconstructionPass::begin_frame() {
+  if (++frame_ == 0) {  // wrapped: no stamp may match a frame before
+    std::fill(stamp_.begin(), stamp_.end(), 0u);
+    frame_ = 1;
+  }
+}
+
+uint64_t SurfaceReconstructionPass::execute(const GBuffer& g, const gpu::FrameParams& frame, VBuffer& v, bool keep,
                                            const TileRunner& run, const FrameToken& token) {
   // Reads the samples of `v` and writes the copies, swapped in at the end.
   v_ = v.v;
   weight_ = v.weight;
+  // Kept stencils take 40 bytes a pixel (with their stamps): up to 4M
+  // pixels (168 MB); beyond, each part finds its own.
+  constexpr size_t kMaxKeptPixels = size_t(1) << 22;
+  keep = keep && g.pixels() <= kMaxKeptPixels;
+  if (keep && stamp_.size() != g.pixels()) {
+    reserve_large(stencils_, g.pixels());
+    reserve_large(stamp_, g.pixels());
+    stencils_.assign(g.pixels(), LatticeStencil{});
+    stamp_.assign(g.pixels(), 0u);
+  }
+  const bool kept = stamp_.size() == g.pixels();
   const LatticeImage image{&g.position, &g.normal, &v.v, &v.weight, &frame};
   std::atomic<uint64_t> gaps{0};
   run.for_each_tile(
@@ -70,7 +88,19 @@ uint64_t SurfaceReconstructionPass::execute(const GBuffer& g, const gpu::FramePa
           for (int x = x0; x < x1; ++x) {
             const size_t i = size_t(y) * size_t(g.width) + size_t(x);
             float value = 0.0f;
-            if (v.lattice[i] != ASSM_NO_LATTICE && lattice_value(image, v.lattice[i], x, y, value)) {
+            const int k = v.lattice[i];
+            if (k == ASSM_NO_LATTICE) {
+              left += weight_[i] < 1.0f;
+              continue;
+            }
+            const bool hit = kept && stamp_[i] == frame_ && stencils_[i].k == k;
+            LatticeStencil found;
+            if (!hit) found = lattice_stencil(image, k, x, y);
+            if (!hit && keep) {
+              stencils_[i] = found;
+              stamp_[i] = frame_;
+            }
+            if (stencil_value(hit ? stencils_[i] : found, v.v, v.weight, value)) {
               v_[i] = value;
               weight_[i] = 1.0f;
             }

@@ -7,6 +7,7 @@
 #include "core/frame_control.h"
 #include "core/pull_push.h"
 #include "core/screen_selection.h"
+#include "core/surface_lattice.h"
 #include "core/shadow_fit.h"
 #include "cpu/frame.h"
 #include "cpu/tiles.h"
@@ -35,14 +36,22 @@ class DiscontinuityPass {
 
 // Section 5.2's reconstruction on the surface (surface_lattice.comp): each
 // pixel of a lattice takes the interpolation of its cell's samples where
-// they are all found (core/surface_lattice.h); returns the gaps left.
+// they are all found (core/surface_lattice.h); returns the gaps left. A
+// pixel's stencil (which samples, their weights) depends on the G-buffer
+// and its lattice alone: with `keep` (more parts of a split light follow,
+// section 8, whose pixels mostly keep their lattice) the stencils are kept
+// for the rest of the frame, and any kept one that fits is used.
 class SurfaceReconstructionPass {
  public:
-  uint64_t execute(const GBuffer& g, const gpu::FrameParams& frame, VBuffer& v, const TileRunner& run,
+  void begin_frame();  // after each G-buffer read-back: the kept stencils no longer hold
+  uint64_t execute(const GBuffer& g, const gpu::FrameParams& frame, VBuffer& v, bool keep, const TileRunner& run,
                    const FrameToken& token);
 
  private:
   std::vector<float> v_, weight_;
+  std::vector<LatticeStencil> stencils_;  // by pixel, kept where stamp_ is frame_
+  std::vector<std::uint32_t> stamp_;
+  std::uint32_t frame_ = 1;
 };
 
 // Section 5.2's pull-push (pull_push.comp) of `v`'s gaps (weight 0), each

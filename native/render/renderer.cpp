@@ -197,6 +197,7 @@ void Renderer::gbuffer(Frame& f) {
   const int radius = discontinuity_radius(f.s.pattern_size);
   if (f.cpu) {
     read_gbuffer(f);
+    surface_reconstruction_cpu_.begin_frame();  // a new G-buffer: the lattices' stencils are found again
     shade_cpu_.clear(g_.pixels());
     if (f.screen_adaptive) {
       TimedStage t(timers_, "discontinuity");

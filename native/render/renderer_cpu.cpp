@@ -58,7 +58,7 @@ gpu::LightParams Renderer::soft_cpu(Frame& f, const Part& part) {
   });
   if (f.screen_adaptive && gaps > 0) {
     TimedStage t(timers_, "surface_reconstruction");
-    gaps = surface_reconstruction_cpu_.execute(g_, frame_params_, v_cpu_, *runner_, f.token);
+    gaps = surface_reconstruction_cpu_.execute(g_, frame_params_, v_cpu_, f.parts_follow, *runner_, f.token);
     r.counters["pull_push_pixels"] += double(gaps);
   }
   if (f.screen_adaptive && gaps > 0) {  // nothing skipped: nothing to fill

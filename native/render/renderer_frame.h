@@ -29,6 +29,7 @@ struct Renderer::Frame {
   const gl::Texture2D* discontinuity = nullptr;  // GPU: section 5.2's buffer, or the empty one
   const std::vector<uint8_t>* discontinuity_cpu = nullptr;  // CPU: section 5.2's buffer, null when off
   float part_scale = 1.0f;  // the light's width over its parts' (section 8): divides s_min
+  bool parts_follow = false;  // more parts of the light come after this one (section 8)
   uint32_t shadow_maps = 0, fitted_maps = 0;
   double fit_ratio_sum = 0.0;
 };

@@ -34,6 +34,7 @@ void Renderer::light(Frame& f, size_t li) {
                      (double(li) + double(pi + 1) / double(parts.size())) / lights);
     const PartPlan plan = plan_part(f.s, f.soft, parts[pi]);
     const Part part{parts[pi], li, plan, part_views(f, parts[pi], plan)};
+    f.parts_follow = pi + 1 < parts.size();
     const Technique technique = kTechniques[size_t(part.kind())][f.cpu ? 1 : 0];
     const gpu::LightParams shading = (this->*technique)(f, part);
     f.token.check();
