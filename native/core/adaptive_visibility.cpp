@@ -19,8 +19,9 @@ std::vector<ShadowMapData> hsm_level_maps(const ShadowMapData& sm, const Hsm& hs
     m.resolution = hsm.size[size_t(l)];
     m.tan_half = sm.tan_half;
     m.orthographic = sm.orthographic;
-    m.depth.reserve(hsm.level[size_t(l)].size());
-    for (const glm::vec2& b : hsm.level[size_t(l)]) m.depth.push_back(b.x);
+    const size_t texels = size_t(m.resolution) * size_t(m.resolution);
+    m.depth.reserve(texels);
+    for (size_t k = 0; k < texels; ++k) m.depth.push_back(hsm.texel(l, k).x);
     maps.push_back(std::move(m));
   }
   return maps;

@@ -29,6 +29,32 @@ void reduce_hsm_rows(Hsm& h, int l, int j0, int j1) {
   // map's) take the branch-free loop; the last column and row of an odd
   // level below have fewer.
   const int whole_i = below / 2, whole_j = below / 2;
+  if (l == 1 && h.map_depth) {  // level 0 is the map: each texel's min and max is its depth
+    for (int j = j0; j < j1; ++j) {
+      int i = 0;
+      glm::vec2* out = h.level[1].data() + size_t(j) * size_t(n);
+      if (j < whole_j) {
+        const float* r0 = h.map_depth + size_t(2 * j) * size_t(below);
+        const float* r1 = r0 + below;
+        for (; i < whole_i; ++i) {
+          const float a = r0[2 * i], b = r0[2 * i + 1], c = r1[2 * i], d = r1[2 * i + 1];
+          out[i] = {std::min(std::min(a, b), std::min(c, d)), std::max(std::max(a, b), std::max(c, d))};
+        }
+      }
+      for (; i < n; ++i) {
+        glm::vec2 b(kInf, -kInf);
+        for (int dj = 0; dj < 2; ++dj)
+          for (int di = 0; di < 2; ++di) {
+            const int x = 2 * i + di, y = 2 * j + dj;
+            if (x >= below || y >= below) continue;
+            const float v = h.map_depth[size_t(y) * size_t(below) + size_t(x)];
+            b = {std::min(b.x, v), std::max(b.y, v)};
+          }
+        out[i] = b;
+      }
+    }
+    return;
+  }
   for (int j = j0; j < j1; ++j) {
     int i = 0;
     if (j < whole_j) {

@@ -31,10 +31,9 @@ glm::vec2 level_bounds(const Hsm& hsm, int l, const KernelBox& k) {
   const int j0 = texel((k.centre.y - k.half.y) * s), j1 = texel((k.centre.y + k.half.y) * s);
   glm::vec2 b(kInf, -kInf);
   if (i0 < 0 || j0 < 0 || i1 >= n || j1 >= n) b.y = kInf;  // the box reaches outside
-  const std::vector<glm::vec2>& level = hsm.level[size_t(l)];
   for (int j = std::max(j0, 0); j <= std::min(j1, n - 1); ++j)
     for (int i = std::max(i0, 0); i <= std::min(i1, n - 1); ++i) {
-      const glm::vec2 v = level[size_t(j) * size_t(n) + size_t(i)];
+      const glm::vec2 v = hsm.texel(l, size_t(j) * size_t(n) + size_t(i));
       b = {std::min(b.x, v.x), std::max(b.y, v.y)};
     }
   return b;
@@ -56,10 +55,9 @@ BandDepths band_depths(const Hsm& hsm, int level, glm::ivec2 lo, glm::ivec2 hi) 
   BandDepths out;
   // Samples outside the map are +inf: never occluding.
   if ((lo >> d) != a || (hi >> d) != b) out.hi_z = kInf;
-  const std::vector<glm::vec2>& texels = hsm.level[size_t(l)];
   for (int j = a.y; j <= b.y; ++j)
     for (int i = a.x; i <= b.x; ++i) {
-      const glm::vec2 v = texels[size_t(j) * size_t(n) + size_t(i)];
+      const glm::vec2 v = hsm.texel(l, size_t(j) * size_t(n) + size_t(i));
       out.lo_z = std::min(out.lo_z, v.x);
       out.hi_z = std::max(out.hi_z, v.y);
     }

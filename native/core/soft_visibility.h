@@ -40,11 +40,17 @@ struct ShadowMapData {
 // level holds the min and max of the (up to) 2x2 texels below it.
 struct Hsm {
   std::vector<int> size;  // texels per side of each level
-  std::vector<std::vector<glm::vec2>> level;  // (min, max)
+  std::vector<std::vector<glm::vec2>> level;  // (min, max); level 0 empty where map_depth holds it
+  // Level 0 read from the map's own depths (its min and max are the
+  // depth), not copied: the CPU backend's, set with each build. Null: level[0].
+  const float* map_depth = nullptr;
+  glm::vec2 texel(int l, size_t k) const {  // texel k of level l, row-major
+    return l == 0 && map_depth ? glm::vec2(map_depth[k]) : level[size_t(l)][k];
+  }
   glm::vec2 at(int l, int i, int j) const {  // (+inf, +inf) outside
     const int n = size[size_t(l)];
     if (unsigned(i) >= unsigned(n) || unsigned(j) >= unsigned(n)) return glm::vec2(std::numeric_limits<float>::infinity());
-    return level[size_t(l)][size_t(j) * size_t(n) + size_t(i)];
+    return texel(l, size_t(j) * size_t(n) + size_t(i));
   }
   int top() const { return int(size.size()) - 1; }
 };

@@ -24,11 +24,13 @@ struct GBuffer {
 };
 
 // One light view's shadow map with its min/max HSM (section 3) and, for
-// section 5.1, every level as a map of its min depths.
+// section 5.1, every level as a map of its min depths. The map is level 0
+// of both, read where it was read back, not copied (a 2048^2 map is 16 MB).
 struct ShadowMapHierarchy {
-  ShadowMapData map;
+  std::vector<ShadowMapData> levels = std::vector<ShadowMapData>(1);  // levels past 0 built with levels
   Hsm hsm;
-  std::vector<ShadowMapData> levels;  // level 0 included; empty unless built with levels
+  ShadowMapData& map() { return levels[0]; }
+  const ShadowMapData& map() const { return levels[0]; }
 };
 
 // An ADAPTIVE penumbra pixel between section 5.2's two steps: its kernel

@@ -117,41 +117,38 @@ uint64_t SurfaceReconstructionPass::execute(const GBuffer& g, const gpu::FramePa
 void build_hierarchy(ShadowMapHierarchy& h, bool levels, const TileRunner& run, const FrameToken& token) {
   // The buffers live on from map to map (a 2048^2 HSM is 43 MB): sized
   // once, then filled in place, row bands in parallel.
-  const int r = h.map.resolution;
+  const int r = h.map().resolution;
   Hsm& hsm = h.hsm;
   if (hsm.size.empty() || hsm.size[0] != r) {
     hsm = Hsm{};
     for (int n = r;; n = (n + 1) / 2) {
       hsm.size.push_back(n);
-      reserve_large(hsm.level.emplace_back(), size_t(n) * size_t(n));
-      hsm.level.back().resize(size_t(n) * size_t(n));
+      hsm.level.emplace_back();
+      if (n < r) {  // level 0 is the map's depths
+        reserve_large(hsm.level.back(), size_t(n) * size_t(n));
+        hsm.level.back().resize(size_t(n) * size_t(n));
+      }
       if (n == 1) break;
     }
   }
   // Section 5.1 reads coarse levels as maps of their min depths: each is
   // written by the same pass that reduces its level, while its rows are in
-  // the cache (level 0 is the map itself, copied into a kept buffer).
+  // the cache (level 0 is the map itself).
+  if (levels) h.levels.resize(hsm.size.size());  // moves the map: references to it are taken after
+  const ShadowMapData& map = h.map();
+  hsm.map_depth = map.depth.data();
   if (levels) {
-    h.levels.resize(hsm.size.size());
-    for (int l = 0; l <= hsm.top(); ++l) {
+    for (int l = 1; l <= hsm.top(); ++l) {
       ShadowMapData& m = h.levels[size_t(l)];
       const int n = hsm.size[size_t(l)];
       m.resolution = n;
-      m.tan_half = h.map.tan_half;
-      m.orthographic = h.map.orthographic;
+      m.tan_half = map.tan_half;
+      m.orthographic = map.orthographic;
       reserve_large(m.depth, size_t(n) * size_t(n));
       m.depth.resize(size_t(n) * size_t(n));
     }
   }
-  run.for_each(
-      r,
-      [&](int j0, int j1) {
-        const size_t k0 = size_t(j0) * size_t(r), k1 = size_t(j1) * size_t(r);
-        for (size_t k = k0; k < k1; ++k) hsm.level[0][k] = glm::vec2(h.map.depth[k]);
-        if (levels) std::copy(h.map.depth.begin() + std::ptrdiff_t(k0), h.map.depth.begin() + std::ptrdiff_t(k1),
-                              h.levels[0].depth.begin() + std::ptrdiff_t(k0));
-      },
-      token);
+  token.check();
   for (int l = 1; l <= hsm.top(); ++l) {
     const size_t n = size_t(hsm.size[size_t(l)]);
     run.for_each(

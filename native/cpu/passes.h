@@ -14,7 +14,7 @@
 
 namespace assm::cpu {
 
-// Section 3's min/max HSM of `h.map` (hsm.comp), and with `levels` every
+// Section 3's min/max HSM of `h.map()` (hsm.comp), and with `levels` every
 // level as a map of its min depths (section 5.1).
 void build_hierarchy(ShadowMapHierarchy& h, bool levels, const TileRunner& run, const FrameToken& token);
 

@@ -36,7 +36,7 @@ struct Pixel {
 class SoftPixel {
  public:
   SoftPixel(const SoftInputs& in, const GBuffer& g)
-      : in_(in), g_(g), light_(*in.light), sm_(in.map->map), hsm_(in.map->hsm), shape_(render::light_shape(light_)) {
+      : in_(in), g_(g), light_(*in.light), sm_(in.map->map()), hsm_(in.map->hsm), shape_(render::light_shape(light_)) {
     tk_ = light_.kernel_threshold > 0.0f ? light_.kernel_threshold : 1e30;  // 0: section 5.1 off
     params_ = {tk_, light_.blend_width, light_.contour_t, Integral(int(light_.integral))};
   }

@@ -10,10 +10,11 @@ namespace assm::render {
 
 void Renderer::read_map(Frame& f, const gpu::LightParams& lp, int map_size) {
   TimedStage t(timers_, "readback_map");
-  map_.map.resolution = map_size;
-  map_.map.tan_half = lp.frustum_tan;
-  map_.map.orthographic = lp.orthographic > 0.0f;
-  read_texture(shadow_map_.shadow_map(), GL_RED, 1, map_.map.depth);
+  ShadowMapData& map = map_.map();
+  map.resolution = map_size;
+  map.tan_half = lp.frustum_tan;
+  map.orthographic = lp.orthographic > 0.0f;
+  read_texture(shadow_map_.shadow_map(), GL_RED, 1, map.depth);
   check_gl("the shadow-map read-back");
   f.token.check();
 }
@@ -30,7 +31,7 @@ gpu::LightParams Renderer::hard_cpu(Frame& f, const Part& part) {
   return for_each_map(f, part, size, [&](const gpu::LightParams& lp, const gl::Texture2D&, size_t) {
     read_map(f, lp, size);
     TimedStage t(timers_, "visibility");
-    cpu::hard_visibility(g_, lp, &map_.map, v_cpu_.v, *runner_, f.token);
+    cpu::hard_visibility(g_, lp, &map_.map(), v_cpu_.v, *runner_, f.token);
   });
 }
 
