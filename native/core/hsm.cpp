@@ -21,63 +21,53 @@ Hsm allocate_hsm(const ShadowMapData& sm) {
   return h;
 }
 
-void reduce_hsm_rows(Hsm& h, int l, int j0, int j1) {
+namespace {
+
+// Rows [j0, j1) of level l from the level below, whose texel k has the
+// bounds (lo(k), hi(k)). Texels whose four children all exist (every one
+// of a power-of-two map's) take the branch-free loop; the last column and
+// row of an odd level below have fewer.
+template <class Lo, class Hi>
+void reduce_rows(Hsm& h, int l, int j0, int j1, Lo lo, Hi hi) {
   const int n = h.size[size_t(l)], below = h.size[size_t(l) - 1];
-  const std::vector<glm::vec2>& src = h.level[size_t(l) - 1];
-  std::vector<glm::vec2>& dst = h.level[size_t(l)];
-  // Texels whose four children all exist (every one of a power-of-two
-  // map's) take the branch-free loop; the last column and row of an odd
-  // level below have fewer.
+  glm::vec2* dst = h.level[size_t(l)].data();
   const int whole_i = below / 2, whole_j = below / 2;
-  if (l == 1 && h.map_depth) {  // level 0 is the map: each texel's min and max is its depth
-    for (int j = j0; j < j1; ++j) {
-      int i = 0;
-      glm::vec2* out = h.level[1].data() + size_t(j) * size_t(n);
-      if (j < whole_j) {
-        const float* r0 = h.map_depth + size_t(2 * j) * size_t(below);
-        const float* r1 = r0 + below;
-        for (; i < whole_i; ++i) {
-          const float a = r0[2 * i], b = r0[2 * i + 1], c = r1[2 * i], d = r1[2 * i + 1];
-          out[i] = {std::min(std::min(a, b), std::min(c, d)), std::max(std::max(a, b), std::max(c, d))};
-        }
-      }
-      for (; i < n; ++i) {
-        glm::vec2 b(kInf, -kInf);
-        for (int dj = 0; dj < 2; ++dj)
-          for (int di = 0; di < 2; ++di) {
-            const int x = 2 * i + di, y = 2 * j + dj;
-            if (x >= below || y >= below) continue;
-            const float v = h.map_depth[size_t(y) * size_t(below) + size_t(x)];
-            b = {std::min(b.x, v), std::max(b.y, v)};
-          }
-        out[i] = b;
-      }
-    }
-    return;
-  }
   for (int j = j0; j < j1; ++j) {
     int i = 0;
+    glm::vec2* out = dst + size_t(j) * size_t(n);
     if (j < whole_j) {
-      const glm::vec2* r0 = src.data() + size_t(2 * j) * size_t(below);
-      const glm::vec2* r1 = r0 + below;
-      glm::vec2* out = dst.data() + size_t(j) * size_t(n);
+      const size_t r0 = size_t(2 * j) * size_t(below), r1 = r0 + size_t(below);
       for (; i < whole_i; ++i) {
-        const glm::vec2 a = r0[2 * i], b = r0[2 * i + 1], c = r1[2 * i], d = r1[2 * i + 1];
-        out[i] = {std::min(std::min(a.x, b.x), std::min(c.x, d.x)), std::max(std::max(a.y, b.y), std::max(c.y, d.y))};
+        const size_t a = r0 + size_t(2 * i), b = a + 1, c = r1 + size_t(2 * i), d = c + 1;
+        out[i] = {std::min(std::min(lo(a), lo(b)), std::min(lo(c), lo(d))),
+                  std::max(std::max(hi(a), hi(b)), std::max(hi(c), hi(d)))};
       }
     }
     for (; i < n; ++i) {
-      glm::vec2 b(kInf, -kInf);
+      glm::vec2 bounds(kInf, -kInf);
       for (int dj = 0; dj < 2; ++dj)
         for (int di = 0; di < 2; ++di) {
           const int x = 2 * i + di, y = 2 * j + dj;
           if (x >= below || y >= below) continue;
-          const glm::vec2 v = src[size_t(y) * size_t(below) + size_t(x)];
-          b = {std::min(b.x, v.x), std::max(b.y, v.y)};
+          const size_t k = size_t(y) * size_t(below) + size_t(x);
+          bounds = {std::min(bounds.x, lo(k)), std::max(bounds.y, hi(k))};
         }
-      dst[size_t(j) * size_t(n) + size_t(i)] = b;
+      out[i] = bounds;
     }
   }
+}
+
+}  // namespace
+
+void reduce_hsm_rows(Hsm& h, int l, int j0, int j1) {
+  if (l == 1 && h.map_depth) {  // level 0 is the map: each texel's min and max is its depth
+    const float* z = h.map_depth;
+    const auto depth = [z](size_t k) { return z[k]; };
+    reduce_rows(h, l, j0, j1, depth, depth);
+    return;
+  }
+  const glm::vec2* src = h.level[size_t(l) - 1].data();
+  reduce_rows(h, l, j0, j1, [src](size_t k) { return src[k].x; }, [src](size_t k) { return src[k].y; });
 }
 
 Hsm build_hsm(const ShadowMapData& sm) {

@@ -44,6 +44,34 @@ TEST(SoftVisibilityTest, HsmMatchesBruteForceMinMax) {
       }
 }
 
+// The CPU backend's HSM reads level 0 from the map's own depths
+// (Hsm::map_depth, level[0] left empty): every level, and every texel read
+// through at(), is build_hsm's to the bit, odd sizes included.
+TEST(SoftVisibilityTest, HsmOverTheMapsOwnDepthsMatchesTheCopiedOne) {
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<float> U(0.5f, 9.0f);
+  for (const int r : {37, 64}) {
+    ShadowMapData sm;
+    sm.resolution = r;
+    for (int k = 0; k < r * r; ++k) sm.depth.push_back(k % 13 == 0 ? std::numeric_limits<float>::infinity() : U(rng));
+    const Hsm copied = build_hsm(sm);
+    Hsm direct = allocate_hsm(sm);
+    direct.level[0].clear();
+    direct.map_depth = sm.depth.data();
+    for (int l = 1; l <= direct.top(); ++l) reduce_hsm_rows(direct, l, 0, direct.size[size_t(l)]);
+    for (int l = 0; l <= copied.top(); ++l) {
+      if (l > 0) {
+        EXPECT_EQ(direct.level[size_t(l)], copied.level[size_t(l)]) << r << " level " << l;
+      }
+      for (int j = -1; j <= copied.size[size_t(l)]; ++j) {
+        for (int i = -1; i <= copied.size[size_t(l)]; ++i) {
+          ASSERT_EQ(direct.at(l, i, j), copied.at(l, i, j)) << r << " level " << l;
+        }
+      }
+    }
+  }
+}
+
 // A square occluder (lateral half-size s around oc) whose depth is
 // z_o + g (x - oc.x), over a floor at depth z_f, seen through a frustum of
 // tan 1 at resolution r.
