@@ -41,14 +41,24 @@ RowPlane plane_through(RowPlane p, const RowTerms& t, const float* z, int k) {
   return p;
 }
 
+// f(target) with the row test dispatched to each SIMD target this CPU has
+// and Highway was built for; the usual dispatch restored after.
+template <class F>
+void on_every_target(F&& f) {
+  const std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
+  ASSERT_FALSE(targets.empty());
+  for (const int64_t target : targets) {
+    hwy::SetSupportedTargetsForTest(target);
+    f(target);
+  }
+  hwy::SetSupportedTargetsForTest(0);
+}
+
 TEST(OcclusionRowTest, EverySimdTargetGivesTheScalarBits) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f), depth(0.5f, 20.0f);
-  const std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
-  ASSERT_FALSE(targets.empty());
   int occluding = 0, clear = 0, unsure = 0, facet_cleared = 0;
-  for (const int64_t target : targets) {
-    hwy::SetSupportedTargetsForTest(target);
+  on_every_target([&](int64_t target) {
     EXPECT_STREQ(row_test_target(), hwy::TargetName(target));
     std::mt19937 rows(11);  // the same rows on every target
     for (int row = 0; row < 400; ++row) {
@@ -79,8 +89,7 @@ TEST(OcclusionRowTest, EverySimdTargetGivesTheScalarBits) {
       clear += kRowSamples - std::popcount(got.occluding);
       unsure += std::popcount(got.unsure);
     }
-  }
-  hwy::SetSupportedTargetsForTest(0);
+  });
   // The rows test both outcomes, and the boundary (the samples at the plane),
   // and the facet's plane clears samples above the tangent plane.
   EXPECT_GT(facet_cleared, 1000);
@@ -95,8 +104,7 @@ TEST(OcclusionRowTest, AShortRowGivesTheFullRowsBits) {
   std::mt19937 rows(5);
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f), depth(0.5f, 20.0f);
   int compared = 0;
-  for (const int64_t target : hwy::SupportedAndGeneratedTargets()) {
-    hwy::SetSupportedTargetsForTest(target);
+  on_every_target([&](int64_t target) {
     for (int row = 0; row < 100; ++row) {
       RowTerms terms{{unit(rows), unit(rows), -std::abs(unit(rows)) - 0.1f, 0.0f}, 2.0f / 2048.0f, unit(rows), 10.0f,
                      false};
@@ -114,8 +122,7 @@ TEST(OcclusionRowTest, AShortRowGivesTheFullRowsBits) {
       }
       terms.count = kRowSamples;
     }
-  }
-  hwy::SetSupportedTargetsForTest(0);
+  });
   EXPECT_GT(compared, 1000);  // the rows hold occluding samples to compare
 }
 
@@ -126,8 +133,7 @@ TEST(OcclusionRowTest, ABandOfRowsGivesEachRowsBits) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f), depth(0.5f, 20.0f);
   int compared = 0;
-  for (const int64_t target : hwy::SupportedAndGeneratedTargets()) {
-    hwy::SetSupportedTargetsForTest(target);
+  on_every_target([&](int64_t target) {
     for (int band = 0; band < 60; ++band) {
       RowTerms terms{{unit(rng), 0.0f, -std::abs(unit(rng)) - 0.1f, 0.0f}, 2.0f / 2048.0f, unit(rng), 10.0f,
                      band % 3 == 0};
@@ -165,8 +171,7 @@ TEST(OcclusionRowTest, ABandOfRowsGivesEachRowsBits) {
         compared += std::popcount(want.occluding);
       }
     }
-  }
-  hwy::SetSupportedTargetsForTest(0);
+  });
   EXPECT_GT(compared, 1000);  // the rows hold occluding samples to compare
 }
 
