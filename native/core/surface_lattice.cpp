@@ -153,26 +153,37 @@ LatticeStencil lattice_stencil(const LatticeImage& im, int k, int i, int j) {
   const glm::vec4 cu = m[l.u] - (n[l.u] * inv_na) * m[l.a], cv = m[l.v] - (n[l.v] * inv_na) * m[l.a];
   const glm::vec2 uv = l.coords(x), size(im.frame->size);
   const float inv_cell = 1.0f / l.cell, n2 = glm::dot(n, n);
+  // The four samples' chains (projection, pixel, loads, tests) do not
+  // depend on each other: they run side by side, each test's outcome
+  // gathered into `ok` rather than returned at once, so that they overlap
+  // (the surface reconstruction's time is these chains; the arithmetic is
+  // unchanged).
+  glm::vec2 d[4];
+  glm::ivec2 px[4];
+  bool ok = true;
+  for (int s = 0; s < 4; ++s) {
+    d[s] = (glm::vec2(around.cell[s]) + 0.5f) * l.cell - uv;
+    const glm::vec4 clip = cx + d[s].x * cu + d[s].y * cv;
+    ok &= clip.w > 0.0f;
+    px[s] = floor_int((glm::vec2(clip) / clip.w * 0.5f + 0.5f) * size);
+    ok &= in_image(px[s], *im.frame);
+  }
+  if (!ok) return st;
   for (int s = 0; s < 4; ++s) {
     const glm::ivec2 c = around.cell[s];
-    const glm::vec2 d = (glm::vec2(c) + 0.5f) * l.cell - uv;
-    const glm::vec4 clip = cx + d.x * cu + d.y * cv;
-    if (!(clip.w > 0.0f)) return st;
-    const glm::ivec2 px = floor_int((glm::vec2(clip) / clip.w * 0.5f + 0.5f) * size);
-    if (!in_image(px, *im.frame)) return st;
-    const size_t o = size_t(px.y) * size_t(w) + size_t(px.x);
+    const size_t o = size_t(px[s].y) * size_t(w) + size_t(px[s].x);
     // The pixel must show this cell of the same surface: not an occluder
     // in front of it, nor a receiver across an edge.
     const glm::vec4 xo = (*im.position)[o];
     const glm::vec3 no((*im.normal)[o]);
-    const float ya = x[l.a] - (n[l.u] * d.x + n[l.v] * d.y) * inv_na;
+    const float ya = x[l.a] - (n[l.u] * d[s].x + n[l.v] * d[s].y) * inv_na;
     const float cos_no = glm::dot(no, n);  // > |no| |n| / 2: within 60 degrees
-    if (!(xo.w > 0.0f) || floor_int(l.coords(glm::vec3(xo)) * inv_cell) != c ||
-        !(std::abs(xo[l.a] - ya) <= l.cell) || !(cos_no > 0.0f && 4.0f * cos_no * cos_no > glm::dot(no, no) * n2))
-      return st;
+    ok &= (xo.w > 0.0f) & (floor_int(l.coords(glm::vec3(xo)) * inv_cell) == c) &
+          (std::abs(xo[l.a] - ya) <= l.cell) & (cos_no > 0.0f) & (4.0f * cos_no * cos_no > glm::dot(no, no) * n2);
     st.sample[s] = std::uint32_t(o);
     st.weight[s] = around.weight[s];
   }
+  if (!ok) return LatticeStencil{std::int16_t(k)};
   st.found = true;
   return st;
 }
