@@ -61,6 +61,21 @@ def test_bench_adaptive_prints_the_light_size_sweep_and_section5_work():
         assert 0 < int(done) <= int(pen) and float(kernel) > 0
 
 
+def test_backends_renders_random_scenes_on_both_backends():
+    # Four random scenes (a sun, a point light with a radius, an ellipse and
+    # a disk; HARD and ADAPTIVE): each agrees between the backends and
+    # between thread counts, and a scene's seed renders it again.
+    cmd = [os.path.join(ROOT, "tools", "backends.sh"), "--first", "2", "--count", "4"]
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stdout + p.stderr
+    rows = [line for line in p.stdout.splitlines() if re.match(r" *\d+ [A-Z]", line)]
+    assert [int(r.split()[0]) for r in rows] == [2, 3, 4, 5]
+    assert all(" ok" in r for r in rows), p.stdout
+    assert "0 of 4 scenes flagged" in p.stdout
+    again = subprocess.run(cmd[:1] + ["--first", "3", "--count", "1"], capture_output=True, text=True, timeout=600)
+    assert again.returncode == 0 and rows[1].split("}")[0] in again.stdout  # the same method, map and light
+
+
 def test_stability_measures_a_pan_and_a_light_move(tmp_path):
     out = tmp_path / "stab"
     p = subprocess.run([os.path.join(ROOT, "tools", "stability.sh"), "contact", str(out),
