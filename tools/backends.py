@@ -18,24 +18,35 @@ from adaptive_ssm import _native as native
 
 
 def look_at(eye, target, up=(0, 0, 1)):
-    eye, target, up = map(lambda v: np.array(v, np.float64), (eye, target, up))
-    f = target - eye; f /= np.linalg.norm(f)
-    if abs(np.dot(f, up)) > 0.99: up = np.array([0, 1, 0.0])
-    s = np.cross(f, up); s /= np.linalg.norm(s); u = np.cross(s, f)
-    m = np.eye(4); m[0, :3] = s; m[1, :3] = u; m[2, :3] = -f
+    """The view matrix (row-major) of an eye looking at target."""
+    eye, target, up = (np.array(v, np.float64) for v in (eye, target, up))
+    f = (target - eye) / np.linalg.norm(target - eye)
+    if abs(np.dot(f, up)) > 0.99:
+        up = np.array([0.0, 1.0, 0.0])
+    s = np.cross(f, up)
+    s /= np.linalg.norm(s)
+    m = np.eye(4)
+    m[0, :3], m[1, :3], m[2, :3] = s, np.cross(s, f), -f
     m[:3, 3] = -m[:3, :3] @ eye
     return m.astype(np.float32)
 
+
 def perspective(fov, aspect, n=0.1, f=100.0):
     t = 1 / math.tan(fov / 2)
-    return np.array([[t / aspect, 0, 0, 0], [0, t, 0, 0], [0, 0, (f + n) / (n - f), 2 * f * n / (n - f)], [0, 0, -1, 0]], np.float32)
+    return np.array([[t / aspect, 0, 0, 0], [0, t, 0, 0], [0, 0, (f + n) / (n - f), 2 * f * n / (n - f)],
+                     [0, 0, -1, 0]], np.float32)
+
 
 def box():
+    """The cube [-1, 1]^3."""
     p = np.array([[x, y, z] for z in (-1, 1) for y in (-1, 1) for x in (-1, 1)], np.float32)
-    t = np.array([[0, 2, 1], [1, 2, 3], [4, 5, 6], [5, 7, 6], [0, 1, 4], [1, 5, 4], [2, 6, 3], [3, 6, 7], [0, 4, 2], [2, 4, 6], [1, 3, 5], [3, 7, 5]], np.uint32)
+    t = np.array([[0, 2, 1], [1, 2, 3], [4, 5, 6], [5, 7, 6], [0, 1, 4], [1, 5, 4],
+                  [2, 6, 3], [3, 6, 7], [0, 4, 2], [2, 4, 6], [1, 3, 5], [3, 7, 5]], np.uint32)
     return p, t
 
+
 def sphere(n=8):
+    """A unit UV sphere of n rings (its poles' triangles are degenerate)."""
     ps, ts = [], []
     for i in range(n + 1):
         th = math.pi * i / n
@@ -49,14 +60,15 @@ def sphere(n=8):
             ts += [[a, c, b], [b, c, d]]
     return np.array(ps, np.float32), np.array(ts, np.uint32)
 
-def rot(rng):
-    q = rng.normal(size=4); q /= np.linalg.norm(q); w, x, y, z = q
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
 
-def light_matrix(pos, target):
-    # the light shines along its -Z
-    m = np.linalg.inv(look_at(pos, target)).astype(np.float32)
-    return m
+def rot(rng):
+    """A uniformly random rotation (from a random unit quaternion)."""
+    q = rng.normal(size=4)
+    w, x, y, z = q / np.linalg.norm(q)
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
 
 def make(rng):
     """A random scene, camera and light description from the generator."""
@@ -76,7 +88,7 @@ def make(rng):
     kind = rng.choice(["AREA", "AREA", "POINT", "SPOT", "SUN"])
     pos = np.array([rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(2.5, 7)])
     target = np.array([rng.uniform(-1, 1), rng.uniform(-1, 1), 0.0])
-    lm = light_matrix(pos, target)
+    lm = np.linalg.inv(look_at(pos, target)).astype(np.float32)  # the light shines along its -Z
     desc = dict(type=kind)
     if kind == "AREA":
         shape = str(rng.choice(["SQUARE", "RECTANGLE", "DISK", "ELLIPSE"]))
@@ -114,25 +126,24 @@ def main():
         kw = dict(method=method, shadow_map_size=int(rng.choice([256, 512])))
         start = time.perf_counter()
         problems = []
-        caught = warnings.catch_warnings(record=True)
-        seen = caught.__enter__()
-        warnings.simplefilter("always")
-        # The spheres' poles are degenerate triangles, which the scene skips with a warning.
-        warnings.filterwarnings("ignore", message=".*degenerate triangles skipped")
-        cpu = ctx.render(scene, camera, device="CPU", **kw)
-        one = ctx.render(scene, camera, device="CPU", threads=1, **kw)
+        with warnings.catch_warnings(record=True) as seen:
+            warnings.simplefilter("always")
+            # The spheres' poles are degenerate triangles, which the scene skips with a warning.
+            warnings.filterwarnings("ignore", message=".*degenerate triangles skipped")
+            cpu = ctx.render(scene, camera, device="CPU", **kw)
+            one = ctx.render(scene, camera, device="CPU", threads=1, **kw)
+            gpu = None if a.no_gpu else ctx.render(scene, camera, device="GPU", **kw)
         v = cpu["visibility"]
         if not np.isfinite(v).all() or v.min() < 0.0 or v.max() > 1.0:
             problems.append("visibility outside [0, 1]")
         if not np.array_equal(v, one["visibility"]):
             problems.append(f"1 thread differs by {np.abs(v - one['visibility']).max():.2e}")
-        if not a.no_gpu:
-            d = np.abs(ctx.render(scene, camera, device="GPU", **kw)["visibility"] - v)
+        if gpu is not None:
+            d = np.abs(gpu["visibility"] - v)
             if d.max() > a.tolerance:
                 y, x = np.unravel_index(int(np.argmax(d)), d.shape)
                 problems.append(f"GPU differs by {d.max():.2e} at row {y} column {x} "
                                 f"({int((d > a.tolerance).sum())} pixels past {a.tolerance:g})")
-        caught.__exit__(None, None, None)
         notes = sorted({str(w.message)[:100] for w in seen})
         messages = ctx.debug_messages()
         if messages:
