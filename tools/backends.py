@@ -113,13 +113,19 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--first", type=int, default=0, help="the first scene's seed")
     ap.add_argument("--count", type=int, default=30, help="how many scenes")
+    ap.add_argument("--seeds", help="these scenes instead, comma-separated (for example 153,363)")
     ap.add_argument("--tolerance", type=float, default=1e-4, help="largest CPU-GPU visibility difference accepted")
     ap.add_argument("--no-gpu", action="store_true", help="the CPU backend only (the GPU backend is slow on llvmpipe)")
     a = ap.parse_args()
+    try:
+        seeds = [int(s) for s in a.seeds.split(",")] if a.seeds else list(range(a.first, a.first + a.count))
+    except ValueError:
+        ap.error(f"--seeds takes whole numbers separated by commas, not {a.seeds!r}")
     ctx = native.Context(debug=True)
-    print(f"device: {ctx.gl_renderer}; seeds {a.first} to {a.first + a.count - 1}", flush=True)
+    named = ", ".join(map(str, seeds)) if a.seeds else f"{a.first} to {a.first + a.count - 1}"
+    print(f"device: {ctx.gl_renderer}; seeds {named}", flush=True)
     flagged = 0
-    for seed in range(a.first, a.first + a.count):
+    for seed in seeds:
         rng = np.random.default_rng(seed)
         scene, camera, light = make(rng)
         method = str(rng.choice(["ADAPTIVE", "ADAPTIVE", "SSM", "GBP06", "PCSS", "HARD"]))
@@ -152,7 +158,7 @@ def main():
         print(f"{seed:5d} {method:8s} {kw['shadow_map_size']:4d}^2 {light} {time.perf_counter() - start:6.1f} s "
               + ("; ".join(problems) if problems else "ok") + (f" (warned: {'; '.join(notes)})" if notes else ""),
               flush=True)
-    print(f"{flagged} of {a.count} scenes flagged")
+    print(f"{flagged} of {len(seeds)} scenes flagged")
 
 
 if __name__ == "__main__":

@@ -39,6 +39,7 @@ double gbp06_visibility(const ShadowMapData& sm, const LightShape& light, const 
   // Back-projected border of texel column/row u at depth z (x or y) onto
   // a light plane parallel to the map's (area and sun lights).
   const glm::dvec3 pp = r.to_plane(r.p);
+  const glm::dvec2 bound = lift_bound(light);
   const auto border = [&](double u, double z, int axis) {
     const double ndc = u / sm.resolution * 2.0 - 1.0;
     const double w = ndc * sm.tan_half * (sm.orthographic ? 1.0 : z);
@@ -57,28 +58,38 @@ double gbp06_visibility(const ShadowMapData& sm, const LightShape& light, const 
       if (r.occluded_by(sm, i + 1, j)) x1 = std::max(x1, border(i + 1, sm.at(i + 1, j), 0));
       if (r.occluded_by(sm, i, j - 1)) y0 = std::min(y0, border(j, sm.at(i, j - 1), 1));
       if (r.occluded_by(sm, i, j + 1)) y1 = std::max(y1, border(j + 1, sm.at(i, j + 1), 1));
-      std::array<glm::dvec2, 4> quad = {glm::dvec2(x0, y0), {x1, y0}, {x1, y1}, {x0, y1}};
+      ClipPolygon texel;  // its back-projection, counter-clockwise
       if (light.plane == ASSM_PLANE_SPHERE) {
-        // A tilted plane: the corners one by one, no gap filling (as in GLSL).
+        // A tilted plane: the corners one by one, no gap filling (as in
+        // GLSL), within the lift bound (visibility_terms.h bounded_edge).
         const auto corner = [&](double u, double v) {
           const double x = u / sm.resolution * 2.0 - 1.0, y = v / sm.resolution * 2.0 - 1.0;
-          return back_project(r, {x * sm.tan_half * z, y * sm.tan_half * z, -z});
+          return lift_point(r, pp, {x * sm.tan_half * z, y * sm.tan_half * z, -z}, bound);
         };
-        quad = {corner(i, j), corner(i + 1, j), corner(i + 1, j + 1), corner(i, j + 1)};
+        const std::array<LiftedPoint, 4> cs = {corner(i, j), corner(i + 1, j), corner(i + 1, j + 1), corner(i, j + 1)};
+        if (cs[0].bounded && cs[1].bounded && cs[2].bounded && cs[3].bounded) {
+          for (const LiftedPoint& l : cs) texel.push(l.at);
+        } else {
+          const std::array<glm::dvec3, 4> planes = {cs[0].plane, cs[1].plane, cs[2].plane, cs[3].plane};
+          bounded_polygon(pp, planes, bound, texel);
+        }
+      } else {
+        for (const glm::dvec2& v : {glm::dvec2(x0, y0), {x1, y0}, {x1, y1}, {x0, y1}}) texel.push(v);
       }
+      if (texel.n < 3) continue;  // wholly behind p's plane or beyond the bound
       if (light.round()) {
-        // Inside the ellipse: the quad's edges plus the light if it holds the centre.
+        // Inside the ellipse: the texel's edges plus the light if it holds the centre.
+        const size_t n = texel.n;
         bool holds = true;
-        for (int e = 0; e < 4; ++e)
-          holds = holds && cross(quad[size_t((e + 1) % 4)] - quad[size_t(e)], -quad[size_t(e)]) >= 0.0;
+        for (size_t e = 0; e < n; ++e) holds = holds && cross(texel.v[(e + 1) % n] - texel.v[e], -texel.v[e]) >= 0.0;
         double m = holds ? full : 0.0;
-        for (int e = 0; e < 4; ++e) m += round_edge_contribution(quad[size_t(e)], quad[size_t((e + 1) % 4)],
-                                                                 light.round_axes, measure);
+        for (size_t e = 0; e < n; ++e)
+          m += round_edge_contribution(texel.v[e], texel.v[(e + 1) % n], light.round_axes, measure);
         occluded += m;
         continue;
       }
       ClipPolygon clipped;
-      clip_to_convex(quad, light.polygon, clipped);
+      clip_to_convex(texel.span(), light.polygon, clipped);
       occluded += measure(clipped.span());
     }
   return std::clamp(1.0 - occluded / full, 0.0, 1.0) * (full / whole);

@@ -234,6 +234,7 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   const int bi0 = bi.x, bi1 = bi.y, bj0 = bj.x, bj1 = bj.y;
   int count = 0;
   const glm::dvec3 p_plane = r.to_plane(r.p);
+  const glm::dvec2 bound = lift_bound(light);
   const double ndc_per_texel = 2.0 / sm.resolution;
   const auto lift = [&](int i, int j, const glm::vec2& local, int holder) {
     const glm::ivec2 tx = block_texel(i, j, holder);
@@ -242,7 +243,7 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
     const double u = i + 1 + 0.5 * local.x, v = j + 1 + 0.5 * local.y;
     const double x = u * ndc_per_texel - 1.0, y = v * ndc_per_texel - 1.0;
     const double s = (sm.orthographic ? 1.0 : z) * sm.tan_half;
-    return back_project(r, p_plane, {x * s, y * s, -z});
+    return lift_point(r, p_plane, {x * s, y * s, -z}, bound);
   };
   // The kernel's blocks in strips of up to 63 blocks: the occlusion bits of
   // a strip's sample rows, then only the blocks whose four samples disagree
@@ -267,7 +268,7 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   // sums rely on it): a block keeps the lifts of its top and right sides
   // for the block above and the block to its right, by the strip's column.
   struct SideLift {
-    glm::dvec2 at;
+    LiftedPoint at;
     int row = std::numeric_limits<int>::min();  // the block row that lifted it
   };
   std::array<SideLift, 64> top{};  // by column: the top side's vertex
@@ -277,7 +278,7 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
     const auto end = [&](const glm::vec2& local, int holder, int side) {
       if (side == kBottom && top[size_t(column)].row == j - 1) return top[size_t(column)].at;
       if (side == kLeft && right.row == j && right_column == column - 1) return right.at;
-      const glm::dvec2 x = lift(i, j, local, holder);
+      const LiftedPoint x = lift(i, j, local, holder);
       if (side == kTop) top[size_t(column)] = {x, j};
       if (side == kRight) right = {x, j}, right_column = column;
       return x;
@@ -285,12 +286,14 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
     const int n = rules.count[mask];
     for (int e = 0; e < n; ++e) {
       const ContourEdge& ce = rules.edges[mask][size_t(e)];
-      const glm::dvec2 a = end(ce.a, ce.holder_a, ce.side_a), b = end(ce.b, ce.holder_b, ce.side_b);
+      ++count;
+      const LiftedPoint la = end(ce.a, ce.holder_a, ce.side_a), lb = end(ce.b, ce.holder_b, ce.side_b);
+      glm::dvec2 a, b;
+      if (!bounded_edge(p_plane, la, lb, bound, a, b)) continue;  // behind p, or outside the light
       const bool a_end = chain_end(i, j, ce.side_a), b_end = chain_end(i, j, ce.side_b);
       visible += chain.usable()         ? chain.edge(a, b, a_end, b_end)
                  : round_chain.usable() ? round_chain.edge(a, b, a_end, b_end)
                                         : edge_measure(a, b, light, measure);
-      ++count;
     }
   };
   for (int x0 = bi0; x0 <= bi1; x0 += 63) {

@@ -5,6 +5,7 @@
 #include "core/soft_visibility.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <limits>
@@ -54,6 +55,103 @@ inline glm::dvec2 back_project(const Receiver& r, const glm::dvec3& p_plane, con
 }
 inline glm::dvec2 back_project(const Receiver& r, const glm::dvec3& x_light) {
   return back_project(r, r.to_plane(r.p), x_light);
+}
+
+// A point back-projected for section 4.2, with what bounded_edge needs where
+// its image is unbounded. A light with a radius back-projects onto the disk
+// facing p, which leans from the map's plane: a sample closer to the map's
+// plane than p (the depth test) can lie behind p's plane parallel to the
+// disk, on no ray from p to the light, and back_project then lifts it
+// through p by a negative or unbounded factor.
+struct LiftedPoint {
+  glm::dvec2 at;     // back_project's image (used where `bounded`)
+  glm::dvec3 plane;  // the point in the light plane's frame
+  bool bounded = false;  // in front of p's plane, imaged within `bound`
+};
+
+// The half widths within which lifts are kept: ASSM_LIFT_BOUND light half
+// extents (the light lies inside).
+inline glm::dvec2 lift_bound(const LightShape& light) { return ASSM_LIFT_BOUND * light.half_extent; }
+
+inline LiftedPoint lift_point(const Receiver& r, const glm::dvec3& p_plane, const glm::dvec3& x_light,
+                              const glm::dvec2& bound) {
+  LiftedPoint l;
+  l.plane = r.to_plane(x_light);
+  const double w = l.plane.z - p_plane.z, k = -p_plane.z / w;
+  l.at = glm::dvec2(p_plane) + (glm::dvec2(l.plane) - glm::dvec2(p_plane)) * k;
+  l.bounded = w > 0.0 && std::abs(l.at.x) <= bound.x && std::abs(l.at.y) <= bound.y;
+  return l;
+}
+
+// The homogeneous image (Y, W) of a plane-frame point x, back_project's
+// p + (x - p) (-p.z) / (x.z - p.z) before the division: linear in x, so a
+// segment's image is the segment between its ends' (W > 0 in front of p).
+inline glm::dvec3 homogeneous_lift(const glm::dvec3& p_plane, const glm::dvec3& x) {
+  const double w = x.z - p_plane.z;
+  return {glm::dvec2(p_plane) * w + (glm::dvec2(x) - glm::dvec2(p_plane)) * -p_plane.z, w};
+}
+
+// Signed distances of a homogeneous image h to the bound's four sides
+// (|Y| <= bound W, which also keeps W >= 0): >= 0 inside.
+inline std::array<double, 4> bound_sides(const glm::dvec3& h, const glm::dvec2& bound) {
+  return {bound.x * h.z - h.x, bound.x * h.z + h.x, bound.y * h.z - h.y, bound.y * h.z + h.y};
+}
+
+// The contour edge a -> b back-projected: the part of the segment between
+// its lifted ends that lies in front of p and is imaged within `bound`,
+// clipped in homogeneous coordinates (Liang-Barsky); false where none is.
+// The same radial integral as the whole edge's where the edge is in front
+// of p (the parts beyond the bound lie outside the light and add nothing,
+// core/radial_integration.h), and the parts behind p's plane, which occlude
+// nothing, are left out. A bounded end keeps its image to the bit: the
+// chain sums rely on two edges lifting a shared vertex alike.
+inline bool bounded_edge(const glm::dvec3& p_plane, const LiftedPoint& a, const LiftedPoint& b,
+                         const glm::dvec2& bound, glm::dvec2& ya, glm::dvec2& yb) {
+  if (a.bounded && b.bounded) {
+    ya = a.at;
+    yb = b.at;
+    return true;
+  }
+  const glm::dvec3 ha = homogeneous_lift(p_plane, a.plane), hb = homogeneous_lift(p_plane, b.plane);
+  const std::array<double, 4> fa = bound_sides(ha, bound), fb = bound_sides(hb, bound);
+  double t0 = 0.0, t1 = 1.0;
+  for (size_t k = 0; k < 4; ++k) {
+    if (fa[k] < 0.0 && fb[k] < 0.0) return false;
+    if (fa[k] < 0.0) t0 = std::max(t0, fa[k] / (fa[k] - fb[k]));
+    else if (fb[k] < 0.0) t1 = std::min(t1, fa[k] / (fa[k] - fb[k]));
+  }
+  if (!(t0 < t1)) return false;
+  const glm::dvec3 ca = ha + t0 * (hb - ha), cb = ha + t1 * (hb - ha);
+  if (!(ca.z > 0.0 && cb.z > 0.0)) return false;  // the segment through p itself
+  ya = a.bounded ? a.at : glm::dvec2(ca) / ca.z;
+  yb = b.bounded ? b.at : glm::dvec2(cb) / cb.z;
+  return true;
+}
+
+// A convex polygon of plane-frame points (GBP06's texel) back-projected
+// within `bound` in homogeneous coordinates (Sutherland-Hodgman against the
+// bound's four sides), into `out`; as bounded_edge, the same measure inside
+// the light, its part behind p's plane left out.
+inline void bounded_polygon(const glm::dvec3& p_plane, std::span<const glm::dvec3> corners,
+                            const glm::dvec2& bound, ClipPolygon& out) {
+  std::array<glm::dvec3, kMaxClipVertices> in{}, next{};
+  size_t n = 0;
+  for (const glm::dvec3& c : corners)
+    if (n < in.size()) in[n++] = homogeneous_lift(p_plane, c);
+  for (size_t k = 0; k < 4 && n > 0; ++k) {
+    size_t m = 0;
+    for (size_t i = 0; i < n; ++i) {
+      const glm::dvec3 &a = in[i], &b = in[(i + 1) % n];
+      const double da = bound_sides(a, bound)[k], db = bound_sides(b, bound)[k];
+      if (da >= 0.0 && m < next.size()) next[m++] = a;
+      if ((da >= 0.0) != (db >= 0.0) && m < next.size()) next[m++] = a + (da / (da - db)) * (b - a);
+    }
+    n = m;
+    in = next;
+  }
+  out.n = 0;
+  for (size_t i = 0; i < n; ++i)
+    if (in[i].z > 0.0) out.push(glm::dvec2(in[i]) / in[i].z);
 }
 
 // ShadowMapData's sample_position and image_coordinates for a map of the

@@ -10,6 +10,31 @@ float gbp_border(Receiver r, float u, float z, int axis) {
   return r.pp[axis] + (w - r.o[axis] - r.pp[axis]) * k;
 }
 
+// The texel of plane-frame corners cs back-projected within the lift bound
+// in homogeneous coordinates (Sutherland-Hodgman against the bound's four
+// sides; core/visibility_terms.h bounded_polygon): its part behind p's
+// plane is left out, its part beyond the bound misses the light.
+void bounded_polygon(Receiver r, Lifted cs[4], inout Polygon P) {
+  vec3 h[8], g[8];
+  int n = 4;
+  for (int e = 0; e < 4; ++e) h[e] = homogeneous_lift(r, cs[e].plane);
+  for (int k = 0; k < 4 && n > 0; ++k) {
+    int m = 0;
+    for (int e = 0; e < n; ++e) {
+      ++g_iter;
+      vec3 a = h[e], b = h[(e + 1) % n];
+      float da = bound_sides(a)[k], db = bound_sides(b)[k];
+      if (da >= 0.0 && m < 8) g[m++] = a;
+      if ((da >= 0.0) != (db >= 0.0) && m < 8) g[m++] = a + (da / (da - db)) * (b - a);
+    }
+    n = m;
+    for (int e = 0; e < n; ++e) h[e] = g[e];
+  }
+  P.n = 0;
+  for (int e = 0; e < n; ++e)
+    if (h[e].z > 0.0) P.v[P.n++] = h[e].xy / h[e].z;
+}
+
 // [GBP06]: adds each occluding sample's back-projected quad (with gap
 // filling) to `occluded`, from sample `cursor` on; true when done.
 bool gbp06_resume(Receiver r, vec2 h, int integral, inout float occluded_measure, inout int cursor, int budget) {
@@ -46,20 +71,23 @@ bool gbp06_resume(Receiver r, vec2 h, int integral, inout float occluded_measure
     quad.v[3] = vec2(x0, y1);
     if (int(light.plane_kind) == ASSM_PLANE_SPHERE) {
       // A plane tilted from the map's: the texel's corners back-projected
-      // one by one (no gap filling; the method is defined for area lights).
-      quad.v[0] = back_project(r, sample_position(r, vec2(i, j), z));
-      quad.v[1] = back_project(r, sample_position(r, vec2(i + 1, j), z));
-      quad.v[2] = back_project(r, sample_position(r, vec2(i + 1, j + 1), z));
-      quad.v[3] = back_project(r, sample_position(r, vec2(i, j + 1), z));
+      // one by one (no gap filling; the method is defined for area lights),
+      // within the lift bound (receiver.glsl bounded_edge).
+      Lifted cs[4] = Lifted[](lift_point(r, sample_position(r, vec2(i, j), z)),
+                              lift_point(r, sample_position(r, vec2(i + 1, j), z)),
+                              lift_point(r, sample_position(r, vec2(i + 1, j + 1), z)),
+                              lift_point(r, sample_position(r, vec2(i, j + 1), z)));
+      for (int e = 0; e < 4; ++e) quad.v[e] = cs[e].at;
+      if (!(cs[0].bounded && cs[1].bounded && cs[2].bounded && cs[3].bounded)) bounded_polygon(r, cs, quad);
+      if (quad.n < 3) continue;  // wholly behind p's plane or beyond the bound
     }
     if (light_round()) {
-      // The quad's measure inside the ellipse: its edges' contributions plus
-      // the whole light when the quad holds the centre (radial integration).
-      vec2 q[4] = vec2[](quad.v[0], quad.v[1], quad.v[2], quad.v[3]);
+      // The texel's measure inside the ellipse: its edges' contributions
+      // plus the whole light when it holds the centre (radial integration).
       bool holds = true;
-      for (int e = 0; e < 4; ++e) holds = holds && cross2(q[(e + 1) % 4] - q[e], -q[e]) >= 0.0;
+      for (int e = 0; e < quad.n; ++e) holds = holds && cross2(quad.v[(e + 1) % quad.n] - quad.v[e], -quad.v[e]) >= 0.0;
       float m = holds ? light_measure(r, integral) : 0.0;
-      for (int e = 0; e < 4; ++e) m += round_edge_contribution(r, q[e], q[(e + 1) % 4], integral);
+      for (int e = 0; e < quad.n; ++e) m += round_edge_contribution(r, quad.v[e], quad.v[(e + 1) % quad.n], integral);
       occluded_measure += m;
       continue;
     }

@@ -4,10 +4,10 @@
 // native/core/soft_visibility.cpp.
 
 // --- section 4: contours + radial integration --------------------------------
-vec2 lift(Receiver r, ivec2 block, vec2 local, int holder) {
+Lifted lift(Receiver r, ivec2 block, vec2 local, int holder) {
   float z = depth_at(r, holder_texel(block, holder));
   vec2 uv = vec2(block) + 1.0 + 0.5 * local;
-  return back_project(r, sample_position(r, uv, z));
+  return lift_point(r, sample_position(r, uv, z));
 }
 
 // The light centre's visibility (figure 5b): the contour of the block of
@@ -98,7 +98,8 @@ bool ssm_resume(Receiver r, vec2 h, float t, int integral, inout float visible, 
       vec2 lb = s * vec2(float(CONTOUR[rule + 6]) + float(CONTOUR[rule + 7]) * t,
                          float(CONTOUR[rule + 8]) + float(CONTOUR[rule + 9]) * t);
       int ha = (CONTOUR[rule + 5] + 2 * e) % 4, hb = (CONTOUR[rule + 10] + 2 * e) % 4;
-      visible += edge_contribution(r, lift(r, blk, la, ha), lift(r, blk, lb, hb), integral);
+      vec2 a, b;
+      if (bounded_edge(r, lift(r, blk, la, ha), lift(r, blk, lb, hb), a, b)) visible += edge_contribution(r, a, b, integral);
     }
   }
   return true;

@@ -112,6 +112,13 @@ using mat4 = glm::mat4;
 // Section 4.2, point and spot lights: the back-projection disk leans from
 // the map's plane by acos(d.z), so its image grows by 1 / max(d.z, this).
 #define ASSM_SPHERE_TILT_MIN_COS 0.2
+// Section 4.2: back-projected points are kept within this many light half
+// extents of the light centre. A contour edge (or a GBP06 texel) reaching
+// beyond, or behind p's plane parallel to the light's, is clipped there in
+// homogeneous coordinates (bounded_edge in core/visibility_terms.h and
+// receiver.glsl): its parts outside the bound miss the light and add
+// nothing, and those behind p's plane can block no ray from p to the light.
+#define ASSM_LIFT_BOUND 16.0
 // Section 4.2: a visibility further than this outside [0, 1] means the
 // centre test and the edges disagree (reconcile_centre).
 #define ASSM_CENTRE_SLACK 0.05

@@ -146,6 +146,60 @@ vec2 back_project(Receiver r, vec3 x) {
   return r.pp.xy + (y.xy - r.pp.xy) * k;
 }
 
+// A point back-projected with what bounded_edge needs where its image is
+// unbounded: a sample behind p's plane parallel to a tilted disk (core/
+// visibility_terms.h LiftedPoint).
+struct Lifted {
+  vec2 at;       // back_project's image (used where bounded)
+  vec3 plane;    // the point in the light plane's frame
+  bool bounded;  // in front of p's plane, imaged within lift_bound()
+};
+
+vec2 lift_bound() { return ASSM_LIFT_BOUND * vec2(light.half_x, light.half_y); }
+
+Lifted lift_point(Receiver r, vec3 x) {
+  Lifted l;
+  l.plane = r.M * (x - r.o);
+  float w = l.plane.z - r.pp.z, k = -r.pp.z / w;
+  l.at = r.pp.xy + (l.plane.xy - r.pp.xy) * k;
+  l.bounded = w > 0.0 && all(lessThanEqual(abs(l.at), lift_bound()));
+  return l;
+}
+
+// The homogeneous image (Y, W) of a plane-frame point, before back_project's
+// division, and its signed distances to the bound's sides (>= 0 inside).
+vec3 homogeneous_lift(Receiver r, vec3 x) {
+  float w = x.z - r.pp.z;
+  return vec3(r.pp.xy * w + (x.xy - r.pp.xy) * -r.pp.z, w);
+}
+vec4 bound_sides(vec3 h) {
+  vec2 b = lift_bound();
+  return vec4(b.x * h.z - h.x, b.x * h.z + h.x, b.y * h.z - h.y, b.y * h.z + h.y);
+}
+
+// The edge a -> b back-projected: its part in front of p imaged within the
+// bound, clipped in homogeneous coordinates; false where none is (core/
+// visibility_terms.h bounded_edge: the same radial integral, behind p left out).
+bool bounded_edge(Receiver r, Lifted a, Lifted b, out vec2 ya, out vec2 yb) {
+  ya = a.at;
+  yb = b.at;
+  if (a.bounded && b.bounded) return true;
+  vec3 ha = homogeneous_lift(r, a.plane), hb = homogeneous_lift(r, b.plane);
+  vec4 fa = bound_sides(ha), fb = bound_sides(hb);
+  float t0 = 0.0, t1 = 1.0;
+  for (int k = 0; k < 4; ++k) {
+    if (fa[k] < 0.0 && fb[k] < 0.0) return false;
+    if (fa[k] < 0.0) t0 = max(t0, fa[k] / (fa[k] - fb[k]));
+    else if (fb[k] < 0.0) t1 = min(t1, fa[k] / (fa[k] - fb[k]));
+  }
+  if (!(t0 < t1)) return false;
+  vec3 ca = mix(ha, hb, t0), cb = mix(ha, hb, t1);
+  if (!(ca.z > 0.0 && cb.z > 0.0)) return false;
+  if (!a.bounded) ya = ca.xy / ca.z;
+  if (!b.bounded) yb = cb.xy / cb.z;
+  return true;
+}
+
 // Eq. (1)'s depth term: 1/z for a light at the map's origin, -z for a
 // directional one (the penumbra grows as tan * (z_p - z_occ)).
 float depth_term(Receiver r, float z) { return r.ortho ? -z : 1.0 / z; }

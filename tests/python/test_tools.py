@@ -76,6 +76,24 @@ def test_backends_renders_random_scenes_on_both_backends():
     assert again.returncode == 0 and rows[1].split("}")[0] in again.stdout  # the same method, map and light
 
 
+def test_backends_agree_where_occluders_lie_behind_the_receivers_plane():
+    # Point and spot lights with a radius back-project onto the disk facing
+    # each receiver: in these scenes samples closer to the map than the
+    # receiver lie behind its plane parallel to that disk, where a plain
+    # back-projection lifts them through the receiver by an unbounded
+    # factor (float and double then differed by up to 0.67). Bounded lifts
+    # agree within the backends' 1e-4.
+    p = subprocess.run([os.path.join(ROOT, "tools", "backends.sh"), "--seeds", "153,363,141"],
+                       capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stdout + p.stderr
+    rows = [line for line in p.stdout.splitlines() if re.match(r" *\d+ [A-Z]", line)]
+    assert [int(r.split()[0]) for r in rows] == [153, 363, 141]
+    assert all("'radius'" in r and " ok" in r for r in rows), p.stdout
+    assert "0 of 3 scenes flagged" in p.stdout
+    bad = subprocess.run([os.path.join(ROOT, "tools", "backends.sh"), "--seeds", "1,x"], capture_output=True, text=True)
+    assert bad.returncode == 2 and "whole numbers" in bad.stderr
+
+
 def test_stability_measures_a_pan_and_a_light_move(tmp_path):
     out = tmp_path / "stab"
     p = subprocess.run([os.path.join(ROOT, "tools", "stability.sh"), "contact", str(out),
