@@ -236,14 +236,32 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   const glm::dvec3 p_plane = r.to_plane(r.p);
   const glm::dvec2 bound = lift_bound(light);
   const double ndc_per_texel = 2.0 / sm.resolution;
-  const auto lift = [&](int i, int j, const glm::vec2& local, int holder) {
+  // An end point in light space: its image position in texels, at its
+  // holder's depth.
+  const auto end_point = [&](int i, int j, const glm::vec2& local, int holder) {
     const glm::ivec2 tx = block_texel(i, j, holder);
     const double z = sm.at(tx.x, tx.y);
-    // The end point's image position in texels, at its holder's depth.
     const double u = i + 1 + 0.5 * local.x, v = j + 1 + 0.5 * local.y;
     const double x = u * ndc_per_texel - 1.0, y = v * ndc_per_texel - 1.0;
     const double s = (sm.orthographic ? 1.0 : z) * sm.tan_half;
-    return lift_point(r, p_plane, {x * s, y * s, -z}, bound);
+    return glm::dvec3(x * s, y * s, -z);
+  };
+  // Its image. The disk facing p of a light with a radius leans from the
+  // map's plane, so an occluding sample can lie behind p's plane parallel
+  // to it: there the image is kept where it is bounded (visibility_terms.h
+  // bounded_edge), else +inf, and the rare edges with such an end are
+  // clipped from the ends' positions. Elsewhere an occluder is in front of
+  // p by the depth test (W >= the bias), and its edge integrates as it is.
+  const bool may_pass_p = light.plane == ASSM_PLANE_SPHERE;
+  const auto lift = [&](int i, int j, const glm::vec2& local, int holder) {
+    if (!may_pass_p) return back_project(r, p_plane, end_point(i, j, local, holder));
+    const LiftedPoint l = lift_point(r, p_plane, end_point(i, j, local, holder), bound);
+    return l.bounded ? l.at : glm::dvec2(kInf);
+  };
+  const auto unbounded_edge = [&](int i, int j, const ContourEdge& ce, glm::dvec2& a, glm::dvec2& b)
+                                  __attribute__((noinline, cold)) {
+    return bounded_edge(p_plane, {a, r.to_plane(end_point(i, j, ce.a, ce.holder_a)), a.x < kInf},
+                        {b, r.to_plane(end_point(i, j, ce.b, ce.holder_b)), b.x < kInf}, bound, a, b);
   };
   // The kernel's blocks in strips of up to 63 blocks: the occlusion bits of
   // a strip's sample rows, then only the blocks whose four samples disagree
@@ -268,7 +286,7 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   // sums rely on it): a block keeps the lifts of its top and right sides
   // for the block above and the block to its right, by the strip's column.
   struct SideLift {
-    LiftedPoint at;
+    glm::dvec2 at;
     int row = std::numeric_limits<int>::min();  // the block row that lifted it
   };
   std::array<SideLift, 64> top{};  // by column: the top side's vertex
@@ -278,7 +296,7 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
     const auto end = [&](const glm::vec2& local, int holder, int side) {
       if (side == kBottom && top[size_t(column)].row == j - 1) return top[size_t(column)].at;
       if (side == kLeft && right.row == j && right_column == column - 1) return right.at;
-      const LiftedPoint x = lift(i, j, local, holder);
+      const glm::dvec2 x = lift(i, j, local, holder);
       if (side == kTop) top[size_t(column)] = {x, j};
       if (side == kRight) right = {x, j}, right_column = column;
       return x;
@@ -287,9 +305,10 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
     for (int e = 0; e < n; ++e) {
       const ContourEdge& ce = rules.edges[mask][size_t(e)];
       ++count;
-      const LiftedPoint la = end(ce.a, ce.holder_a, ce.side_a), lb = end(ce.b, ce.holder_b, ce.side_b);
-      glm::dvec2 a, b;
-      if (!bounded_edge(p_plane, la, lb, bound, a, b)) continue;  // behind p, or outside the light
+      glm::dvec2 a = end(ce.a, ce.holder_a, ce.side_a);
+      glm::dvec2 b = end(ce.b, ce.holder_b, ce.side_b);
+      if (may_pass_p && !(a.x < kInf && b.x < kInf) && !unbounded_edge(i, j, ce, a, b))
+        continue;  // behind p, or outside the light
       const bool a_end = chain_end(i, j, ce.side_a), b_end = chain_end(i, j, ce.side_b);
       visible += chain.usable()         ? chain.edge(a, b, a_end, b_end)
                  : round_chain.usable() ? round_chain.edge(a, b, a_end, b_end)
