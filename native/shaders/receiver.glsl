@@ -184,6 +184,7 @@ bool bounded_edge(Receiver r, Lifted a, Lifted b, out vec2 ya, out vec2 yb) {
   ya = a.at;
   yb = b.at;
   if (a.bounded && b.bounded) return true;
+  g_iter += 4;  // the loop below (soft_visibility.glsl counts llvmpipe's iterations)
   vec3 ha = homogeneous_lift(r, a.plane), hb = homogeneous_lift(r, b.plane);
   vec4 fa = bound_sides(ha), fb = bound_sides(hb);
   float t0 = 0.0, t1 = 1.0;
