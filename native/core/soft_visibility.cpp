@@ -248,15 +248,15 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   };
   // Its image. The disk facing p of a light with a radius leans from the
   // map's plane, so an occluding sample can lie behind p's plane parallel
-  // to it: there the image is kept where it is bounded (visibility_terms.h
-  // bounded_edge), else +inf, and the rare edges with such an end are
-  // clipped from the ends' positions. Elsewhere an occluder is in front of
-  // p by the depth test (W >= the bias), and its edge integrates as it is.
+  // to it: its image is then +inf, and the rare edges with such an end are
+  // clipped from the ends' positions (visibility_terms.h bounded_edge; in
+  // double, the images in front of p serve as they are, far or not).
+  // Elsewhere an occluder is in front of p by the depth test (W >= the
+  // bias), and every edge integrates as it is.
   const bool may_pass_p = light.plane == ASSM_PLANE_SPHERE;
   const auto lift = [&](int i, int j, const glm::vec2& local, int holder) {
-    if (!may_pass_p) return back_project(r, p_plane, end_point(i, j, local, holder));
-    const LiftedPoint l = lift_point(r, p_plane, end_point(i, j, local, holder), bound);
-    return l.bounded ? l.at : glm::dvec2(kInf);
+    return may_pass_p ? back_project_in_front(r, p_plane, end_point(i, j, local, holder))
+                      : back_project(r, p_plane, end_point(i, j, local, holder));
   };
   const auto unbounded_edge = [&](int i, int j, const ContourEdge& ce, glm::dvec2& a, glm::dvec2& b)
                                   __attribute__((noinline, cold)) {

@@ -66,12 +66,25 @@ inline glm::dvec2 back_project(const Receiver& r, const glm::dvec3& x_light) {
 struct LiftedPoint {
   glm::dvec2 at;     // back_project's image (used where `bounded`)
   glm::dvec3 plane;  // the point in the light plane's frame
-  bool bounded = false;  // in front of p's plane, imaged within `bound`
+  // Its image `at` is used as it is: in front of p's plane and, as
+  // lift_point decides, imaged within `bound` (which float needs; in
+  // double any image in front of p serves, far or not: bounded_edge).
+  bool bounded = false;
 };
 
 // The half widths within which lifts are kept: ASSM_LIFT_BOUND light half
 // extents (the light lies inside).
 inline glm::dvec2 lift_bound(const LightShape& light) { return ASSM_LIFT_BOUND * light.half_extent; }
+
+// back_project's image where x lies in front of p's plane parallel to the
+// light's, else +inf (x on no ray from p to the light).
+inline glm::dvec2 back_project_in_front(const Receiver& r, const glm::dvec3& p_plane, const glm::dvec3& x_light) {
+  const glm::dvec3 x = r.to_plane(x_light);
+  const double w = x.z - p_plane.z;
+  if (!(w > 0.0)) return glm::dvec2(kInf);
+  const double k = -p_plane.z / w;
+  return glm::dvec2(p_plane) + (glm::dvec2(x) - glm::dvec2(p_plane)) * k;
+}
 
 inline LiftedPoint lift_point(const Receiver& r, const glm::dvec3& p_plane, const glm::dvec3& x_light,
                               const glm::dvec2& bound) {
@@ -103,8 +116,10 @@ inline std::array<double, 4> bound_sides(const glm::dvec3& h, const glm::dvec2& 
 // The same radial integral as the whole edge's where the edge is in front
 // of p (the parts beyond the bound lie outside the light and add nothing,
 // core/radial_integration.h), and the parts behind p's plane, which occlude
-// nothing, are left out. A bounded end keeps its image to the bit: the
-// chain sums rely on two edges lifting a shared vertex alike.
+// nothing, are left out. A bounded end keeps its image to the bit (the
+// chain sums rely on two edges lifting a shared vertex alike), also where
+// it lies beyond the bound: the edge from it to the clipped end follows
+// the same line, and its part beyond the bound adds nothing.
 inline bool bounded_edge(const glm::dvec3& p_plane, const LiftedPoint& a, const LiftedPoint& b,
                          const glm::dvec2& bound, glm::dvec2& ya, glm::dvec2& yb) {
   if (a.bounded && b.bounded) {
