@@ -183,6 +183,7 @@ if(ASSM_BUILD_TESTS)
     tests/cpp/occlusion_row_test.cpp
     tests/cpp/light_wedges_test.cpp
     tests/cpp/bounded_lift_test.cpp
+    tests/cpp/classify_test.cpp
     tests/cpp/large_buffer_test.cpp
     tests/cpp/screen_selection_test.cpp)
   target_link_libraries(assm_core_tests PRIVATE assm_core assm_primitives hwy::hwy GTest::gtest_main)

@@ -55,6 +55,19 @@ class OcclusionTest {
       if (!above((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? z_hi : z_lo)) return false;
     return true;
   }
+  // Whether no sample of texels [lo, hi] at a depth within [z_lo, z_hi] is
+  // above p's tangent plane or, where p has one, none above its facet's:
+  // then none occludes (box_above's corners bound the planes' terms).
+  bool box_below(glm::ivec2 lo, glm::ivec2 hi, double z_lo, double z_hi) const {
+    bool tangent_below = true, facet_below = has_facet_;
+    for (int k = 0; k < 8; ++k) {
+      const double x = (((k & 1) ? hi.x : lo.x) + 0.5) * texel_ - 1.0, y = (((k & 2) ? hi.y : lo.y) + 0.5) * texel_ - 1.0;
+      const double z = (k & 4) ? z_hi : z_lo, zs = ortho_ ? 1.0 : z;
+      tangent_below = tangent_below && !tangent_.above(x, y, z, zs);
+      facet_below = facet_below && !facet_.above(x, y, z, zs);
+    }
+    return tangent_below || facet_below;
+  }
   // The test's bits for samples (x0 + k, j), k < count <= 64, as bit k.
   // The row is tested in float (row_test, in SIMD); the samples whose
   // tangent-plane term is within float's rounding of zero are tested again

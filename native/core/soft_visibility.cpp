@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <utility>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -72,15 +73,25 @@ bool uniform_samples(const OcclusionTest& occludes, const BandDepths& z, glm::iv
   return occludes.box_above(lo, hi, z.lo_z, z.hi_z);  // every sample above p's planes too: every bit 1
 }
 
-// Whether every sample that the walk reads for the kernel of half size h
-// around c (texels) lies above r's planes, their depths within
-// [z.x, z.y] (uniform_samples' test, over the kernel).
+// The samples [lo, hi] that the walk reads for the kernel of half size h
+// around c (texels): contour_visibility's block range, block i holding
+// samples i and i + 1.
+std::pair<glm::ivec2, glm::ivec2> kernel_samples(int n, glm::dvec2 c, glm::dvec2 h) {
+  return {{ceil_clamped(c.x - h.x - 1.5, -1, n), ceil_clamped(c.y - h.y - 1.5, -1, n)},
+          {floor_clamped(c.x + h.x - 0.5, -2, n - 1) + 1, floor_clamped(c.y + h.y - 0.5, -2, n - 1) + 1}};
+}
+
+// Whether every sample that the walk reads for that kernel lies above r's
+// planes, their depths within [z.x, z.y] (uniform_samples' test, over the
+// kernel), and whether none does.
 bool kernel_above_plane(const ShadowMapData& sm, const Receiver& r, glm::dvec2 c, glm::dvec2 h, glm::vec2 z) {
-  const int n = sm.resolution;
-  // contour_visibility's block range; block i holds samples i and i + 1.
-  const glm::ivec2 lo(ceil_clamped(c.x - h.x - 1.5, -1, n), ceil_clamped(c.y - h.y - 1.5, -1, n));
-  const glm::ivec2 hi(floor_clamped(c.x + h.x - 0.5, -2, n - 1) + 1, floor_clamped(c.y + h.y - 0.5, -2, n - 1) + 1);
+  const auto [lo, hi] = kernel_samples(sm.resolution, c, h);
   return OcclusionTest(sm, r).box_above(lo, hi, z.x, z.y);
+}
+bool kernel_below_plane(const ShadowMapData& sm, const Receiver& r, glm::dvec2 c, glm::dvec2 h, double z_lo,
+                        double z_hi) {
+  const auto [lo, hi] = kernel_samples(sm.resolution, c, h);
+  return OcclusionTest(sm, r).box_below(lo, hi, z_lo, z_hi);
 }
 
 // A polygon light clipped by the facet's plane (LightPlaneMeasure::facet)
@@ -159,6 +170,14 @@ SsmResult classify(const ShadowMapData& sm, const Hsm& hsm, const LightShape& li
     z_min = bounds.x;
   }
   res.kernel_half = kernel.half(z_min);
+  // Lit too where no sample of the kernel closer than p can lie above p's
+  // tangent plane (or its facet's): the walk would find no occluder. The
+  // box of the kernel's texels and depths is wide, so this holds mostly
+  // where the light lies below p's planes (receivers facing away from it,
+  // past the terminator), whose kernels the HSM's depths alone fill with
+  // occluder candidates.
+  if (kernel_below_plane(sm, r, kernel.centre(), res.kernel_half, bounds.x, std::min(double(bounds.y), zp - r.bias)))
+    return res;
   // Umbra needs every sample to occlude, so that the walk would give 0 too.
   // The HSM bounds only see depths, so the kernel's samples must also pass
   // the tangent-plane test: on a receiver sloped away from the light the

@@ -194,12 +194,39 @@ bool box_above_plane(Receiver r, vec2 lo, vec2 hi, vec2 z) {
   return true;
 }
 
+// Whether no sample of texels [lo, hi] at a depth within [z.x, z.y] is
+// above r's tangent plane, or none above its facet's (core/
+// occlusion_test.h box_below): then none occludes.
+bool box_below_plane(Receiver r, vec2 lo, vec2 hi, vec2 z) {
+  bool tangent_below = true, facet_below = r.has_facet;
+  for (int k = 0; k < 8; ++k) {
+    vec2 uv = vec2((k & 1) != 0 ? hi.x : lo.x, (k & 2) != 0 ? hi.y : lo.y) + 0.5;
+    vec3 d = sample_position(r, uv, (k & 4) != 0 ? z.y : z.x) - r.p;
+    tangent_below = tangent_below && !(dot(r.n, d) > r.bias);
+    facet_below = facet_below && !(dot(r.fl, d) > r.bias);
+  }
+  return tangent_below || facet_below;
+}
+
+// The texels the walk reads for the kernel of half size h around c.
+void kernel_box(Receiver r, vec2 c, vec2 h, out vec2 lo, out vec2 hi) {
+  lo = clamp(ceil(c - h - 1.5), -1.0, r.res);
+  hi = clamp(floor(c + h - 0.5), -2.0, r.res - 1.0) + 1.0;
+}
+
 // Whether every sample that the walk reads for the kernel of half size h
 // around c lies above r's tangent plane, their depths within [z.x, z.y]
-// (core/soft_visibility.cpp's kernel_above_plane).
+// (core/soft_visibility.cpp's kernel_above_plane), or none does
+// (kernel_below_plane).
 bool kernel_above_plane(Receiver r, vec2 c, vec2 h, vec2 z) {
-  vec2 lo = clamp(ceil(c - h - 1.5), -1.0, r.res), hi = clamp(floor(c + h - 0.5), -2.0, r.res - 1.0) + 1.0;
+  vec2 lo, hi;
+  kernel_box(r, c, h, lo, hi);
   return box_above_plane(r, lo, hi, z);
+}
+bool kernel_below_plane(Receiver r, vec2 c, vec2 h, vec2 z) {
+  vec2 lo, hi;
+  kernel_box(r, c, h, lo, hi);
+  return box_below_plane(r, lo, hi, z);
 }
 
 // Returns ASSM class 0 lit, 1 umbra, 2 penumbra; `h` the final kernel half
@@ -222,6 +249,9 @@ int classify(Receiver r, out vec2 h, out int level) {
     z_min = b.x;
   }
   h = kernel_half(r, z_min);
+  // Lit too where the kernel's samples closer than p all lie below p's
+  // planes: the walk would find no occluder (core/soft_visibility.cpp).
+  if (kernel_below_plane(r, c, h, vec2(b.x, min(b.y, zp - r.bias)))) return 0;
   // Umbra needs every sample to occlude: the HSM sees depths only, so the
   // kernel's samples must pass the tangent-plane test too (a receiver
   // sloped away from the light has the samples of its own surface closer

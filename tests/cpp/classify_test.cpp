@@ -1,0 +1,67 @@
+// Section 3's classification against the walk it saves (no GL needed): a
+// receiver is lit where no sample of its kernel closer than p can lie above
+// its tangent plane, as the walk would find; the HSM's depths alone call it
+// penumbra.
+#include "core/soft_visibility.h"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <limits>
+
+namespace assm {
+namespace {
+
+// A ledge at depth 1.9 across the map (p is at 2) under a square light of
+// half width 0.5, and a receiver at the map's centre of normal n.
+struct Ledge {
+  ShadowMapData sm;
+  Hsm hsm;
+  LightShape light;
+  Receiver r;
+  explicit Ledge(const glm::dvec3& n) {
+    sm.resolution = 256;
+    sm.tan_half = 1.0f;
+    sm.depth.assign(size_t(256) * 256, 1.9f);
+    hsm = build_hsm(sm);
+    light.polygon = {{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}};
+    light.half_extent = {0.5, 0.5};
+    r.p = {0.0, 0.0, -2.0};
+    r.n = glm::normalize(n);
+    r.bias = soft_shadow_bias(1.0, sm.tan_half, sm.resolution, 2.0);
+  }
+};
+
+TEST(ClassifyTest, AReceiverWhoseCloserSamplesAllLieBelowItsPlaneIsLit) {
+  // Facing away from the light, past the terminator: the light and the
+  // ledge between lie below p's tangent plane. The HSM's depths alone see
+  // occluder candidates in the kernel; none occludes, and the walk over the
+  // kernel finds none.
+  const Ledge away({1.0, 0.0, -1.0});
+  const glm::dvec2 half(0.5 * kernel_width(1.0, 1.9, 2.0, 256, 1.0));
+  const glm::dvec2 c = away.sm.image_coordinates(away.r.p);
+  int occluding = 0;
+  for (int j = int(c.y - half.y) - 1; j <= int(c.y + half.y) + 1; ++j)
+    for (int i = int(c.x - half.x) - 1; i <= int(c.x + half.x) + 1; ++i)
+      occluding += away.r.occluded_by(away.sm, i, j) ? 1 : 0;
+  ASSERT_EQ(occluding, 0);
+  const SsmResult k = classify(away.sm, away.hsm, away.light, away.r);
+  EXPECT_EQ(k.cls, PixelClass::Lit);
+  for (Integral integral : {Integral::Area, Integral::Weighted}) {
+    EXPECT_EQ(contour_visibility(away.sm, away.light, away.r, half, 0.0f, integral),
+              ssm_visibility(away.sm, away.hsm, away.light, away.r, 0.0f, integral).visibility);
+  }
+
+  // Facing the light, the same ledge is an occluder: umbra.
+  const Ledge facing({0.3, 0.0, 1.0});
+  EXPECT_EQ(classify(facing.sm, facing.hsm, facing.light, facing.r).cls, PixelClass::Umbra);
+  // Tilted so that the light straddles p's horizon: the ledge's part on the
+  // side p faces occludes, and p is in penumbra.
+  const Ledge grazing({1.0, 0.0, 0.1});
+  const SsmResult g = classify(grazing.sm, grazing.hsm, grazing.light, grazing.r);
+  EXPECT_EQ(g.cls, PixelClass::Penumbra);
+  EXPECT_LT(ssm_visibility(grazing.sm, grazing.hsm, grazing.light, grazing.r, 0.0f, Integral::Area).visibility, 0.99);
+}
+
+}  // namespace
+}  // namespace assm
