@@ -48,10 +48,15 @@ inline double edge_measure(const glm::dvec2& a, const glm::dvec2& b, const Light
 // Back-projects the light-space point x (closer to the light than p) from p
 // onto the light plane (z = 0 of the receiver's plane frame).
 // `p_plane` is r.to_plane(r.p), hoisted out of the caller's loop.
+// plane_image: the same for a point x already in the plane's frame, w its
+// height x.z - p_plane.z above p's plane parallel to the light's.
+inline glm::dvec2 plane_image(const glm::dvec3& p_plane, const glm::dvec3& x, double w) {
+  const double k = -p_plane.z / w;
+  return glm::dvec2(p_plane) + (glm::dvec2(x) - glm::dvec2(p_plane)) * k;
+}
 inline glm::dvec2 back_project(const Receiver& r, const glm::dvec3& p_plane, const glm::dvec3& x_light) {
   const glm::dvec3 x = r.to_plane(x_light);
-  const double k = -p_plane.z / (x.z - p_plane.z);
-  return glm::dvec2(p_plane) + (glm::dvec2(x) - glm::dvec2(p_plane)) * k;
+  return plane_image(p_plane, x, x.z - p_plane.z);
 }
 inline glm::dvec2 back_project(const Receiver& r, const glm::dvec3& x_light) {
   return back_project(r, r.to_plane(r.p), x_light);
@@ -81,17 +86,15 @@ inline glm::dvec2 lift_bound(const LightShape& light) { return ASSM_LIFT_BOUND *
 inline glm::dvec2 back_project_in_front(const Receiver& r, const glm::dvec3& p_plane, const glm::dvec3& x_light) {
   const glm::dvec3 x = r.to_plane(x_light);
   const double w = x.z - p_plane.z;
-  if (!(w > 0.0)) return glm::dvec2(kInf);
-  const double k = -p_plane.z / w;
-  return glm::dvec2(p_plane) + (glm::dvec2(x) - glm::dvec2(p_plane)) * k;
+  return w > 0.0 ? plane_image(p_plane, x, w) : glm::dvec2(kInf);
 }
 
 inline LiftedPoint lift_point(const Receiver& r, const glm::dvec3& p_plane, const glm::dvec3& x_light,
                               const glm::dvec2& bound) {
   LiftedPoint l;
   l.plane = r.to_plane(x_light);
-  const double w = l.plane.z - p_plane.z, k = -p_plane.z / w;
-  l.at = glm::dvec2(p_plane) + (glm::dvec2(l.plane) - glm::dvec2(p_plane)) * k;
+  const double w = l.plane.z - p_plane.z;
+  l.at = plane_image(p_plane, l.plane, w);
   l.bounded = w > 0.0 && std::abs(l.at.x) <= bound.x && std::abs(l.at.y) <= bound.y;
   return l;
 }

@@ -138,19 +138,12 @@ bool occluded(Receiver r, ivec2 t) {
 // The texel coordinates of light-space point p in r's map (at its level).
 vec2 image_coords(Receiver r, vec3 p) { return (p.xy / (r.tan * (r.ortho ? 1.0 : -p.z)) + 1.0) * 0.5 * r.res; }
 
-// Back-projects the light-space point x (between p and the light) from p
-// onto the light plane, in the plane's frame.
-vec2 back_project(Receiver r, vec3 x) {
-  vec3 y = r.M * (x - r.o);
-  float k = -r.pp.z / (y.z - r.pp.z);
-  return r.pp.xy + (y.xy - r.pp.xy) * k;
-}
-
-// A point back-projected with what bounded_edge needs where its image is
-// unbounded: a sample behind p's plane parallel to a tilted disk (core/
+// A light-space point back-projected from p onto the light plane (section
+// 4.2), in the plane's frame, with what bounded_edge needs where its image
+// is unbounded: a sample behind p's plane parallel to a tilted disk (core/
 // visibility_terms.h LiftedPoint).
 struct Lifted {
-  vec2 at;       // back_project's image (used where bounded)
+  vec2 at;       // its image (used where bounded)
   vec3 plane;    // the point in the light plane's frame
   bool bounded;  // in front of p's plane, imaged within lift_bound()
 };
@@ -166,7 +159,7 @@ Lifted lift_point(Receiver r, vec3 x) {
   return l;
 }
 
-// The homogeneous image (Y, W) of a plane-frame point, before back_project's
+// The homogeneous image (Y, W) of a plane-frame point, before lift_point's
 // division, and its signed distances to the bound's sides (>= 0 inside).
 vec3 homogeneous_lift(Receiver r, vec3 x) {
   float w = x.z - r.pp.z;
