@@ -244,13 +244,8 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   // the map (an occluder almost at the light) walks no more than the map.
   // Block i's samples are i and i + 1. A left-out side holds no contour
   // vertex, so the chain ends (chain_end) are unchanged.
-  const glm::dvec2 h = kernel_half;
-  const int lo_block = -1, hi_block = sm.resolution - 1;
-  const auto block_range = [&](double lo, double hi) {
-    return glm::ivec2(ceil_clamped(lo, lo_block, hi_block + 1), floor_clamped(hi, lo_block - 1, hi_block));
-  };
-  const glm::ivec2 bi = block_range(c.x - h.x - 1.5, c.x + h.x - 0.5), bj = block_range(c.y - h.y - 1.5, c.y + h.y - 0.5);
-  const int bi0 = bi.x, bi1 = bi.y, bj0 = bj.x, bj1 = bj.y;
+  const auto [lo_sample, hi_sample] = kernel_samples(sm.resolution, c, kernel_half);
+  const int bi0 = lo_sample.x, bi1 = hi_sample.x - 1, bj0 = lo_sample.y, bj1 = hi_sample.y - 1;
   int count = 0;
   const glm::dvec3 p_plane = r.to_plane(r.p);
   const glm::dvec2 bound = lift_bound(light);

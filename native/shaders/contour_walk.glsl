@@ -65,8 +65,9 @@ bool ssm_resume(Receiver r, vec2 h, float t, int integral, inout float visible, 
   vec2 c = image_coords(r, r.p);
   // Blocks whose samples all lie outside the map (+inf: no contour) are left
   // out, so a kernel far wider than the map walks no more than the map.
-  float n = r.res;
-  KernelWalk k = kernel_walk(ivec2(clamp(ceil(c - h - 1.5), -1.0, n)), ivec2(clamp(floor(c + h - 0.5), -2.0, n - 1.0)));
+  vec2 lo, hi;  // the samples read; block i holds samples i and i + 1
+  kernel_box(r, c, h, lo, hi);
+  KernelWalk k = kernel_walk(ivec2(lo), ivec2(hi) - 1);
   int total = k.tiles.x * k.tiles.y * 64;
   ivec2 prev = ivec2(-1 << 30);
   uint prev_right = 0u;
