@@ -138,6 +138,7 @@ def render(engine, depsgraph):
             "frame": scene.frame_current,
             "method": settings.method,
             "backend": stats["backend"],
+            "software_gl_threads": stats["software_gl_threads"],
             "settings": dict(render_kwargs(settings), threads=render_threads(scene), width=width, height=height),
             "lights": light_names,
             "gpu_ms": stats["gpu_ms"],
@@ -166,7 +167,7 @@ def wait_for_frame(engine, native, native_scene, camera, kwargs):
     keys only between redraws, which are slow where its interface is
     drawn in software: so the bar moves at most every PROGRESS_INTERVAL_S
     and only by whole percents."""
-    ctx = session.shared_context()
+    ctx = session.shared_context(kwargs.get("threads", 0))
     ctx.submit(native_scene, camera, **kwargs)
     shown, shown_at = -1.0, 0.0
     while True:

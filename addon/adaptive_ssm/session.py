@@ -21,12 +21,14 @@ def native_module():
     return _native
 
 
-def shared_context():
+def shared_context(threads=0):
     """The session's native Context, created on first use. Reused across frames
-    so an animation keeps its GL context (see README, render farms)."""
+    so an animation keeps its GL context (see README, render farms).
+    `threads`: Blender's render threads (0 every core), which a software GL's
+    rasterizer takes from the process's first Context (native Context docs)."""
     global _context
     if _context is None:
-        _context = native_module().Context()
+        _context = native_module().Context(threads=threads)
     return _context
 
 

@@ -25,7 +25,7 @@ namespace {
 // kernel far wider than the map (an occluder almost at the light, eq. 1's
 // 1 / z_min) costs no more than the whole level.
 glm::vec2 level_bounds(const Hsm& hsm, int l, const KernelBox& k) {
-  const double s = 1.0 / double(1 << l);  // exact: a power of two
+  const double s = inverse_power_of_two(l);
   const int n = hsm.size[size_t(l)];
   const auto texel = [n](double x) { return floor_clamped(x, -1, n); };  // -1 and n: outside
   const int i0 = texel((k.centre.x - k.half.x) * s), i1 = texel((k.centre.x + k.half.x) * s);

@@ -2,9 +2,11 @@
 
 #include <epoxy/gl.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -40,7 +42,45 @@ bool has_extension(const char* list, const char* name) {
   return false;
 }
 
+// Mesa's llvmpipe sizes its rasterizer thread pools by LP_NUM_THREADS,
+// read when EGL initialises a display (once per process: later contexts
+// share it). Set for that moment only, so that the rest of the process
+// (Blender's own GL included) keeps its environment; the user's own
+// setting wins.
+class SoftwareThreadsScope {
+ public:
+  explicit SoftwareThreadsScope(int threads) {
+    if (const char* user = std::getenv("LP_NUM_THREADS")) {
+      applied_ = std::max(0, std::atoi(user));
+      return;
+    }
+    if (threads > 0) {
+      setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
+      set_ = true;
+      applied_ = threads;
+    }
+  }
+  ~SoftwareThreadsScope() {
+    if (set_) unsetenv("LP_NUM_THREADS");
+  }
+  SoftwareThreadsScope(const SoftwareThreadsScope&) = delete;
+  SoftwareThreadsScope& operator=(const SoftwareThreadsScope&) = delete;
+  int applied() const { return applied_; }
+
+ private:
+  bool set_ = false;
+  int applied_ = 0;
+};
+
+std::mutex g_display_mutex;     // the process's first display initialisation
+int g_software_threads = -1;    // what it applied; -1 before it
+
 }  // namespace
+
+int software_rasterizer_threads() {
+  std::lock_guard lock(g_display_mutex);
+  return g_software_threads;
+}
 
 Platform platform_from_string(const std::string& s) {
   if (s.empty() || s == "auto") return Platform::Auto;
@@ -112,6 +152,9 @@ EglContext::EglContext(const ContextOptions& options, DebugLog* log) {
     const char* env = std::getenv("ASSM_EGL_PLATFORM");
     platform = platform_from_string(env ? env : "auto");
   }
+  std::lock_guard display_lock(g_display_mutex);
+  std::optional<SoftwareThreadsScope> threads;
+  if (g_software_threads < 0) threads.emplace(options.software_threads);
   std::string errors;
   const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (!has_extension(client, "EGL_EXT_platform_base"))
@@ -152,6 +195,7 @@ EglContext::EglContext(const ContextOptions& options, DebugLog* log) {
     }
   }
   if (!ok) throw std::runtime_error("no usable EGL device for an OpenGL 4.5 core context; tried:\n" + errors);
+  if (threads) g_software_threads = threads->applied();
 
   renderer_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   version_ = reinterpret_cast<const char*>(glGetString(GL_VERSION));

@@ -21,7 +21,17 @@ Platform platform_from_string(const std::string& s);  // "auto", "device", "surf
 struct ContextOptions {
   Platform platform = Platform::Auto;  // Auto reads ASSM_EGL_PLATFORM first
   bool debug = false;                  // KHR_debug output collected in DebugLog
+  // A software rasteriser's threads (Mesa llvmpipe's LP_NUM_THREADS; 0: its
+  // default, every core). Mesa reads it once, when EGL starts the process's
+  // display: the process's first EglContext sets it, unless the environment
+  // already does, and later contexts share that display's count.
+  int software_threads = 0;
 };
+
+// The software rasteriser threads of this process's EGL display: the
+// environment's LP_NUM_THREADS or what the first EglContext set, 0 for the
+// driver's default, -1 before any EglContext.
+int software_rasterizer_threads();
 
 // Messages from the KHR_debug callback (every type but notifications).
 class DebugLog {

@@ -1,6 +1,7 @@
 // Context: the render thread with its EGL context, and the render call.
 #include "python/arrays.h"
 #include "python/settings.h"
+#include "gl/egl_context.h"
 #include "render/device.h"
 
 #include <pybind11/stl.h>
@@ -15,10 +16,12 @@ namespace {
 
 class Context {
  public:
-  Context(const std::string& platform, bool debug) {
+  Context(const std::string& platform, bool debug, int threads) {
+    if (threads < 0) throw py::value_error("Context(): threads must be 0 (every core) or more, not " + std::to_string(threads));
     gl::ContextOptions o;
     o.platform = gl::platform_from_string(platform);
     o.debug = debug;
+    o.software_threads = threads;
     py::gil_scoped_release release;
     device_ = std::make_unique<render::Device>(o);
   }
@@ -164,6 +167,7 @@ class Context {
     stats["counters"] = r.counters;
     stats["warnings"] = r.warnings;
     stats["backend"] = render::to_string(r.backend);
+    stats["software_gl_threads"] = gl::software_rasterizer_threads();
     py::dict settings = settings_dict(s);
     settings["width"] = r.width;
     settings["height"] = r.height;
@@ -199,8 +203,12 @@ void bind_context(py::module_& m) {
   py::class_<Context>(m, "Context",
                       "An OpenGL 4.5 context on its own native render thread. platform: 'auto' "
                       "(a hardware EGL device, else Mesa surfaceless; ASSM_EGL_PLATFORM overrides), "
-                      "'device' or 'surfaceless'. debug: KHR_debug output, see debug_messages().")
-      .def(py::init<const std::string&, bool>(), py::arg("platform") = "auto", py::arg("debug") = false)
+                      "'device' or 'surfaceless'. debug: KHR_debug output, see debug_messages(). threads: a "
+                      "software GL's rasterizer threads (Mesa llvmpipe's LP_NUM_THREADS), 0 its default (every "
+                      "core); Mesa reads it once per process, so the process's first Context sets it, unless "
+                      "LP_NUM_THREADS is set already (see software_gl_threads).")
+      .def(py::init<const std::string&, bool, int>(), py::arg("platform") = "auto", py::arg("debug") = false,
+           py::arg("threads") = 0)
       .def("render", &Context::render, py::arg("scene"), py::arg("camera"), render_doc().c_str())
       .def("submit", &Context::submit, py::arg("scene"), py::arg("camera"),
            "submit(scene, camera, **settings): renders a snapshot of the scene on the render thread "
@@ -218,6 +226,10 @@ void bind_context(py::module_& m) {
       .def_property_readonly("software_gl", [](Context& c) { return c.device().software_gl(); },
                              "Whether GL is a software rasteriser (llvmpipe, softpipe, swrast): device AUTO "
                              "then runs the per-pixel stages on the CPU.")
+      .def_property_readonly_static(
+          "software_gl_threads", [](const py::object&) { return gl::software_rasterizer_threads(); },
+          "The software GL rasterizer threads of this process (LP_NUM_THREADS as the first Context found or "
+          "set it; 0 the driver's default, every core; -1 before any Context).")
       .def("close", &Context::close, "Stops the render thread and frees every GL object.")
       .def("debug_messages", [](Context& c) { return c.device().take_debug_messages(); },
            "KHR_debug messages (all but notifications) since the last call.")

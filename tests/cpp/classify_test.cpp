@@ -3,10 +3,12 @@
 // its tangent plane, as the walk would find; the HSM's depths alone call it
 // penumbra.
 #include "core/soft_visibility.h"
+#include "core/visibility_terms.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 namespace assm {
@@ -61,6 +63,19 @@ TEST(ClassifyTest, AReceiverWhoseCloserSamplesAllLieBelowItsPlaneIsLit) {
   const SsmResult g = classify(grazing.sm, grazing.hsm, grazing.light, grazing.r);
   EXPECT_EQ(g.cls, PixelClass::Penumbra);
   EXPECT_LT(ssm_visibility(grazing.sm, grazing.hsm, grazing.light, grazing.r, 0.0f, Integral::Area).visibility, 0.99);
+}
+
+// The HSM level of a kernel width (eq. 2's floor(log2 w)) and the scale
+// from level-0 texels to that level's, as level_bounds reads them: exact.
+TEST(ClassifyTest, KernelLevelsAndTheirTexelScalesAreExact) {
+  for (int l = 0; l < 40; ++l) {
+    EXPECT_EQ(detail::inverse_power_of_two(l), std::ldexp(1.0, -l));
+    EXPECT_EQ(detail::kernel_level(std::ldexp(1.0, l), 64), l);
+    EXPECT_EQ(detail::kernel_level(std::nextafter(std::ldexp(1.0, l + 1), 0.0), 64), l);
+  }
+  EXPECT_EQ(detail::kernel_level(0.3, 11), 0);
+  EXPECT_EQ(detail::kernel_level(1e30, 11), 11);
+  EXPECT_EQ(detail::kernel_level(std::numeric_limits<double>::quiet_NaN(), 11), 0);
 }
 
 }  // namespace

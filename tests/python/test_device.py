@@ -1,13 +1,16 @@
 """The device setting through the Python API: AUTO picks the CPU backend on
 a software rasteriser, both backends render the same image, the CPU's does
 not depend on its thread count, and cancel() stops a running frame."""
+import json
+import os
+import subprocess
 import threading
 import time
 
 import numpy as np
 import pytest
 
-from conftest import look_down, occluder_scene, plane, translation
+from conftest import ADDON_ROOT, look_down, occluder_scene, plane, translation
 
 
 def wide_light_scene(native, size=1.5):
@@ -129,3 +132,78 @@ def test_editing_the_scene_from_another_thread_during_renders(native, context):
     finally:
         stop.set()
         editor.join()
+
+
+# A fresh process for each case: Mesa sizes llvmpipe's rasterizer threads
+# once per process, when EGL starts its display.
+RASTERIZER_THREADS = r"""
+import glob, json, sys
+sys.path[:0] = json.loads(sys.argv[1])
+import numpy as np
+from adaptive_ssm import _native as native
+before = native.Context.software_gl_threads
+first = native.Context(threads=int(sys.argv[2]))
+second = native.Context(threads=int(sys.argv[3]))  # shares the first one's display
+out = first.render(native.Scene(), native.Camera(np.eye(4, dtype=np.float32), np.eye(4, dtype=np.float32), 8, 8))
+names = []
+for f in glob.glob("/proc/self/task/*/comm"):
+    try:
+        names.append(open(f).read().strip())
+    except OSError:
+        pass
+print(json.dumps({"before": before, "after": native.Context.software_gl_threads,
+                  "stats": out["stats"]["software_gl_threads"], "renderer": first.gl_renderer,
+                  "threads": sum(n.startswith("llvmpipe-") for n in names)}))
+"""
+
+
+def rasterizer_threads(first, second, env):
+    environment = {k: v for k, v in os.environ.items() if k != "LP_NUM_THREADS"}
+    environment.update(env)
+    path = [os.path.abspath(ADDON_ROOT)]
+    p = subprocess.run(["/usr/bin/python3", "-c", RASTERIZER_THREADS, json.dumps(path), str(first), str(second)],
+                       capture_output=True, text=True, timeout=120, env=environment)
+    assert p.returncode == 0, p.stderr[-2000:]
+    return json.loads(p.stdout.strip().splitlines()[-1])
+
+
+@pytest.mark.parametrize("first,second,env,expected", [
+    (1, 2, {}, 1),                       # the first Context's count, for both
+    (0, 1, {}, 0),                       # the driver's default: every core
+    (2, 1, {"LP_NUM_THREADS": "1"}, 1),  # the user's environment wins
+])
+def test_a_software_rasterizer_takes_the_first_contexts_threads(first, second, env, expected):
+    out = rasterizer_threads(first, second, env)
+    assert out["before"] == -1
+    assert out["after"] == expected and out["stats"] == expected
+    if "llvmpipe" in out["renderer"]:
+        # llvmpipe's threads, one pool for the display's contexts; by default
+        # one per core (capped by Mesa at 16 or 32).
+        cores = {len(os.sched_getaffinity(0)), os.cpu_count()}
+        allowed = {expected} if expected > 0 else {min(c, cap) for c in cores for cap in (16, 32)}
+        assert out["threads"] in allowed, out
+
+
+def test_context_threads_are_validated(native):
+    with pytest.raises(ValueError, match="threads"):
+        native.Context(threads=-1)
+
+
+def test_blender_minus_t_sets_the_renders_threads_and_the_software_rasterizers(tmp_path):
+    """`blender -b -t 1` (a render-farm job per core): the CPU backend's tiles
+    and, on a software GL, its rasterizer run on one thread."""
+    root = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+    stats = tmp_path / "stats.json"
+    setup = ("import bpy; sc = bpy.context.scene; sc.render.engine = 'ADAPTIVE_SSM'; "
+             "sc.render.resolution_x, sc.render.resolution_y, sc.render.resolution_percentage = 64, 48, 100; "
+             f"sc.adaptive_ssm.shadow_map_size = 256; sc.adaptive_ssm.stats_path = r'{stats}'")
+    p = subprocess.run([os.path.join(root, "tools", "blender"), "-b", "--factory-startup", "-t", "1",
+                        os.path.join(root, "blend_scenes", "contact.blend"), "--python-expr", setup,
+                        "-o", str(tmp_path / "frame_"), "-F", "OPEN_EXR", "-f", "1"],
+                       capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, (p.stdout + p.stderr)[-2000:]
+    out = json.load(open(stats))
+    assert out["settings"]["threads"] == 1
+    if out["backend"] == "CPU":
+        assert out["counters"]["threads"] == 1
+    assert out["software_gl_threads"] == 1
