@@ -196,11 +196,11 @@ inline int floor_clamped(double x, int lo, int hi) {
 }
 inline int ceil_clamped(double x, int lo, int hi) { return -floor_clamped(-x, -hi, -lo); }
 
-// floor(log2(w)) clamped to [0, top] (eq. 2's level), from the exponent
-// bits of max(w, 1): as std::ilogb, inf gives top and NaN 0.
 // 2^-l exactly, for 0 <= l < 1023: the exponent field set, no division.
 inline double inverse_power_of_two(int l) { return std::bit_cast<double>(std::uint64_t(1023 - l) << 52); }
 
+// floor(log2(w)) clamped to [0, top] (eq. 2's level), from the exponent
+// bits of max(w, 1): as std::ilogb, inf gives top and NaN 0.
 inline int kernel_level(double w, int top) {
   const double m = std::max(w, 1.0);
   if (!(m < std::numeric_limits<double>::infinity())) return m == m ? top : 0;

@@ -1,7 +1,7 @@
 // Context: the render thread with its EGL context, and the render call.
+#include "gl/egl_context.h"
 #include "python/arrays.h"
 #include "python/settings.h"
-#include "gl/egl_context.h"
 #include "render/device.h"
 
 #include <pybind11/stl.h>
@@ -17,7 +17,8 @@ namespace {
 class Context {
  public:
   Context(const std::string& platform, bool debug, int threads) {
-    if (threads < 0) throw py::value_error("Context(): threads must be 0 (every core) or more, not " + std::to_string(threads));
+    if (threads < 0)
+      throw py::value_error("Context(): threads must be 0 (every core) or more, not " + std::to_string(threads));
     gl::ContextOptions o;
     o.platform = gl::platform_from_string(platform);
     o.debug = debug;

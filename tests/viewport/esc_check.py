@@ -164,4 +164,4 @@ class CancelSpy:
         return getattr(self._ctx, name)
 
 
-assm_session.shared_context = lambda: CancelSpy(_shared())
+assm_session.shared_context = lambda *args, **kwargs: CancelSpy(_shared(*args, **kwargs))
