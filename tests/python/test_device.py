@@ -137,7 +137,7 @@ def test_editing_the_scene_from_another_thread_during_renders(native, context):
 # A fresh process for each case: Mesa sizes llvmpipe's rasterizer threads
 # once per process, when EGL starts its display.
 RASTERIZER_THREADS = r"""
-import glob, json, sys
+import glob, json, re, sys
 sys.path[:0] = json.loads(sys.argv[1])
 import numpy as np
 from adaptive_ssm import _native as native
@@ -153,7 +153,7 @@ for f in glob.glob("/proc/self/task/*/comm"):
         pass
 print(json.dumps({"before": before, "after": native.Context.software_gl_threads,
                   "stats": out["stats"]["software_gl_threads"], "renderer": first.gl_renderer,
-                  "threads": sum(n.startswith("llvmpipe-") for n in names)}))
+                  "threads": sum(bool(re.fullmatch(r"llvmpipe-[0-9]+", n)) for n in names)}))
 """
 
 
@@ -177,8 +177,9 @@ def test_a_software_rasterizer_takes_the_first_contexts_threads(first, second, e
     assert out["before"] == -1
     assert out["after"] == expected and out["stats"] == expected
     if "llvmpipe" in out["renderer"]:
-        # llvmpipe's threads, one pool for the display's contexts; by default
-        # one per core (capped by Mesa at 16 or 32).
+        # llvmpipe's rasterizer threads (llvmpipe-0, -1, ...), one pool for
+        # the display's contexts; by default one per core (capped by Mesa at
+        # 16 or 32).
         cores = {len(os.sched_getaffinity(0)), os.cpu_count()}
         allowed = {expected} if expected > 0 else {min(c, cap) for c in cores for cap in (16, 32)}
         assert out["threads"] in allowed, out
