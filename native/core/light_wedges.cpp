@@ -57,6 +57,14 @@ LightWedges::LightWedges(const ShadowMapData& sm, const LightShape& light, const
 
 bool LightWedges::all_below(const Plane& q, double x0, double x1, double y0, double y1, double z0, double z1,
                             double sign) const {
+  if (z0 > 0.0 && z1 > 0.0) {
+    // At a positive depth the greatest of sign (a x + b y) z' over the box
+    // is at the corner the slopes pick, whatever the depth: two corners.
+    const double x = sign * q.a > 0.0 ? x1 : x0, y = sign * q.b > 0.0 ? y1 : y0;
+    for (const double z : {z0, z1})
+      if (!(sign * ((q.a * x + q.b * y) * (ortho_ ? 1.0 : z) + q.c * z + q.d) < 0.0)) return false;
+    return true;
+  }
   for (int k = 0; k < 8; ++k) {
     const double x = (k & 1) ? x1 : x0, y = (k & 2) ? y1 : y0, z = (k & 4) ? z1 : z0;
     const double v = (q.a * x + q.b * y) * (ortho_ ? 1.0 : z) + q.c * z + q.d;

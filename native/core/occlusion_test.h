@@ -51,14 +51,26 @@ class OcclusionTest {
   // is above p's planes: n.(s - p) is multilinear in x, y and depth, so
   // the box's 8 corners bound it (for the facet's plane too).
   bool box_above(glm::ivec2 lo, glm::ivec2 hi, double z_lo, double z_hi) const {
-    for (int k = 0; k < 8; ++k)
-      if (!above((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? z_hi : z_lo)) return false;
-    return true;
+    if (!(z_lo > 0.0)) {
+      for (int k = 0; k < 8; ++k)
+        if (!above((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? z_hi : z_lo)) return false;
+      return true;
+    }
+    // At a positive depth the term's least value over x and y is at the
+    // corner its slopes pick, whatever the depth: two corners each.
+    const Box b = box(lo, hi);
+    const auto lowest = [&](const Plane& m) { return corner_at(m, b, z_lo, -1.0) && corner_at(m, b, z_hi, -1.0); };
+    return lowest(tangent_) && (!has_facet_ || lowest(facet_));
   }
   // Whether no sample of texels [lo, hi] at a depth within [z_lo, z_hi] is
   // above p's tangent plane or, where p has one, none above its facet's:
   // then none occludes (box_above's corners bound the planes' terms).
   bool box_below(glm::ivec2 lo, glm::ivec2 hi, double z_lo, double z_hi) const {
+    if (z_lo > 0.0) {  // the greatest term at the corner the slopes pick (box_above)
+      const Box b = box(lo, hi);
+      const auto highest = [&](const Plane& m) { return !corner_at(m, b, z_lo, 1.0) && !corner_at(m, b, z_hi, 1.0); };
+      return highest(tangent_) || (has_facet_ && highest(facet_));
+    }
     bool tangent_below = true, facet_below = has_facet_;
     for (int k = 0; k < 8; ++k) {
       const double x = (((k & 1) ? hi.x : lo.x) + 0.5) * texel_ - 1.0, y = (((k & 2) ? hi.y : lo.y) + 0.5) * texel_ - 1.0;
@@ -124,6 +136,22 @@ class OcclusionTest {
     RowPlane row(double y) const { return {float(kx), float(ky * y), float(nz), float(plane)}; }
     double kx, ky, nz, plane;
   };
+
+  // The NDC of the texel centres bounding [lo, hi].
+  struct Box {
+    double x0, x1, y0, y1;
+  };
+  Box box(glm::ivec2 lo, glm::ivec2 hi) const {
+    return {(lo.x + 0.5) * texel_ - 1.0, (hi.x + 0.5) * texel_ - 1.0, (lo.y + 0.5) * texel_ - 1.0,
+            (hi.y + 0.5) * texel_ - 1.0};
+  }
+  // Plane m's test at depth z > 0 at the box's corner where its term is
+  // greatest (toward = 1) or least (-1): the slopes of (k_x x + k_y y) z'
+  // pick it.
+  bool corner_at(const Plane& m, const Box& b, double z, double toward) const {
+    const double x = toward * m.kx > 0.0 ? b.x1 : b.x0, y = toward * m.ky > 0.0 ? b.y1 : b.y0;
+    return m.above(x, y, z, ortho_ ? 1.0 : z);
+  }
 
   // Row j's terms for its samples lo .. lo + n - 1.
   RowTerms row_terms(int lo, int n, int j) const {

@@ -2,6 +2,7 @@
 // receiver is lit where no sample of its kernel closer than p can lie above
 // its tangent plane, as the walk would find; the HSM's depths alone call it
 // penumbra.
+#include "core/occlusion_test.h"
 #include "core/soft_visibility.h"
 #include "core/visibility_terms.h"
 
@@ -10,6 +11,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 namespace assm {
 namespace {
@@ -63,6 +65,49 @@ TEST(ClassifyTest, AReceiverWhoseCloserSamplesAllLieBelowItsPlaneIsLit) {
   const SsmResult g = classify(grazing.sm, grazing.hsm, grazing.light, grazing.r);
   EXPECT_EQ(g.cls, PixelClass::Penumbra);
   EXPECT_LT(ssm_visibility(grazing.sm, grazing.hsm, grazing.light, grazing.r, 0.0f, Integral::Area).visibility, 0.99);
+}
+
+// The plane tests over a box of texels and depths read the two corners
+// their slopes pick at each depth; rounding is monotonic, so they decide as
+// all eight corners do, to the bit (random receivers, facets and boxes, on
+// both kinds of map).
+TEST(ClassifyTest, TheBoxTestsDecideAsTheirEightCornersDo) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int above = 0, below = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    ShadowMapData sm;
+    sm.resolution = 64;
+    sm.tan_half = 0.8f;
+    sm.orthographic = trial % 2 == 1;
+    Receiver r;
+    r.p = {u(rng), u(rng), -2.0 - u(rng)};
+    r.n = glm::normalize(glm::dvec3(u(rng), u(rng), u(rng)));
+    if (trial % 3 == 0) r.facet = glm::normalize(r.n + 0.3 * glm::dvec3(u(rng), u(rng), u(rng)));
+    r.bias = 0.01 * (1.0 + u(rng));
+    const detail::OcclusionTest t(sm, r);
+    const glm::ivec2 lo(int(32 + 31 * u(rng)), int(32 + 31 * u(rng)));
+    const glm::ivec2 hi = lo + glm::ivec2(int(8 + 8 * u(rng)), int(8 + 8 * u(rng)));
+    const double z_lo = 1.0 + std::abs(u(rng)), z_hi = z_lo + 0.5 * std::abs(u(rng));
+    bool all_above = true, tangent_below = true, facet_below = r.has_facet();
+    const Receiver tangent_only = [&] { Receiver q = r; q.facet = glm::dvec3(0.0); return q; }();
+    const detail::OcclusionTest tangent(sm, tangent_only);
+    const Receiver facet_only = [&] { Receiver q = r; q.n = r.has_facet() ? r.facet : r.n; q.facet = glm::dvec3(0.0); return q; }();
+    const detail::OcclusionTest facet(sm, facet_only);
+    for (int k = 0; k < 8; ++k) {
+      const int i = (k & 1) ? hi.x : lo.x, j = (k & 2) ? hi.y : lo.y;
+      const double z = (k & 4) ? z_hi : z_lo;
+      all_above = all_above && t.above(i, j, z);
+      tangent_below = tangent_below && !tangent.above(i, j, z);
+      facet_below = facet_below && !facet.above(i, j, z);
+    }
+    EXPECT_EQ(t.box_above(lo, hi, z_lo, z_hi), all_above) << trial;
+    EXPECT_EQ(t.box_below(lo, hi, z_lo, z_hi), tangent_below || facet_below) << trial;
+    above += all_above;
+    below += tangent_below || facet_below;
+  }
+  EXPECT_GT(above, 1000);  // both outcomes are common
+  EXPECT_GT(below, 1000);
 }
 
 // The HSM level of a kernel width (eq. 2's floor(log2 w)) and the scale
