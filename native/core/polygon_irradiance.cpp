@@ -14,17 +14,22 @@ namespace assm {
 int clip_polygon_to_horizon(std::span<const glm::dvec3> in, const glm::dvec3& n,
                             std::span<glm::dvec3> out) {
   const size_t count = in.size();
+  if (count == 0) return 0;
   int written = 0;
+  // Each vertex's side once: b's is the next a's.
+  const double d0 = glm::dot(n, in[0]);
+  double da = d0;
   for (size_t i = 0; i < count; ++i) {
     const glm::dvec3& a = in[i];
-    const glm::dvec3& b = in[(i + 1) % count];
-    const double da = glm::dot(n, a);
-    const double db = glm::dot(n, b);
+    const bool last = i + 1 == count;
+    const glm::dvec3& b = in[last ? 0 : i + 1];
+    const double db = last ? d0 : glm::dot(n, b);
     if (da >= 0.0) out[static_cast<size_t>(written++)] = a;
     if ((da >= 0.0) != (db >= 0.0)) {
       const double s = da / (da - db);
       out[static_cast<size_t>(written++)] = a + s * (b - a);
     }
+    da = db;
   }
   return written;
 }

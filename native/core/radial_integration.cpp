@@ -45,19 +45,34 @@ double signed_area(std::span<const glm::dvec2> polygon) {
 double LightPlaneMeasure::operator()(std::span<const glm::dvec2> polygon) const {
   if (polygon.size() < 3) return 0.0;
   if (integral == Integral::Area) return signed_area(polygon);
+  RelativePolygon rel;
+  rel.n = std::min(polygon.size(), rel.v.size() - 2);
+  for (size_t i = 0; i < rel.n; ++i) rel.v[i] = glm::dvec3(polygon[i], 0.0) - receiver;
+  return lambert_measure(rel);
+}
+
+double LightPlaneMeasure::lambert_measure(RelativePolygon& rel) const {
   // Signed Lambert sum: positive for a counter-clockwise polygon above a
-  // receiver that faces it; clipped to the receiver's horizon first.
-  std::array<glm::dvec3, 2 * kMaxRoundSegments> rel, clipped;  // written before read: no zeroing per call
-  const size_t n = std::min(polygon.size(), rel.size() - 2);
-  for (size_t i = 0; i < n; ++i) rel[i] = glm::dvec3(polygon[i], 0.0) - receiver;
-  int m = clip_polygon_to_horizon(std::span(rel.data(), n), normal, clipped);
-  if (facet != glm::dvec3(0.0)) {  // and to the facet's plane (each clip adds at most one vertex)
-    std::copy_n(clipped.begin(), m, rel.begin());
-    m = clip_polygon_to_horizon(std::span(rel.data(), size_t(m)), facet, clipped);
+  // receiver that faces it; clipped to the receiver's horizon first. Where
+  // every vertex is above it (most receivers) the clip would copy them in
+  // order: they are summed as they are.
+  bool above = true;
+  for (size_t i = 0; i < rel.n; ++i) above = above && glm::dot(normal, rel.v[i]) >= 0.0;
+  std::array<glm::dvec3, 2 * kMaxRoundSegments> clipped;  // written before read: no zeroing per call
+  const glm::dvec3* kept = rel.v.data();
+  int m = int(rel.n);
+  if (!above) {
+    m = clip_polygon_to_horizon(std::span(rel.v.data(), rel.n), normal, clipped);
+    kept = clipped.data();
   }
-  static_assert(rel.size() <= size_t(kMaxLambertEdges));
+  if (facet != glm::dvec3(0.0)) {  // and to the facet's plane (each clip adds at most one vertex)
+    std::copy_n(kept, m, rel.v.begin());
+    m = clip_polygon_to_horizon(std::span(rel.v.data(), size_t(m)), facet, clipped);
+    kept = clipped.data();
+  }
+  static_assert(clipped.size() <= size_t(kMaxLambertEdges));
   LambertEdges edges;
-  for (int i = 0; i < m; ++i) edges.push(clipped[size_t(i)], clipped[size_t(i + 1 < m ? i + 1 : 0)], normal);
+  for (int i = 0; i < m; ++i) edges.push(kept[i], kept[i + 1 < m ? i + 1 : 0], normal);
   const double sum = lambert_sum(edges);
   return 0.5 * sum;
 }
@@ -194,9 +209,10 @@ double round_light_measure(const glm::dvec2& axes, const LightPlaneMeasure& m) {
     }
     return c;
   }();
-  FixedPolygon<kMaxRoundSegments> polygon;
-  for (const glm::dvec2& c : circle) polygon.push(c * axes);
-  return m(polygon.span());
+  LightPlaneMeasure::RelativePolygon rel;
+  rel.n = circle.size();
+  for (size_t i = 0; i < rel.n; ++i) rel.v[i] = glm::dvec3(circle[i] * axes, 0.0) - m.receiver;
+  return m.lambert_measure(rel);
 }
 
 double round_edge_contribution(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& axes,

@@ -46,6 +46,9 @@ using ClipPolygon = FixedPolygon<kMaxClipVertices>;
 
 enum class Integral { Area = 0, Weighted = 1 };
 
+// The chords of a round light's measure (ASSM_ROUND_SEGMENTS).
+inline constexpr int kMaxRoundSegments = 64;
+
 struct LightPlaneMeasure {
   Integral integral = Integral::Weighted;
   glm::dvec3 receiver{0.0};  // light space (the light plane is z = 0)
@@ -56,6 +59,14 @@ struct LightPlaneMeasure {
   glm::dvec3 facet{0.0};
   // Signed measure of a light-plane polygon (positive counter-clockwise).
   double operator()(std::span<const glm::dvec2> polygon) const;
+
+  // The Weighted measure of a polygon given relative to the receiver (its
+  // vertices minus `receiver`; clipping may overwrite them).
+  struct RelativePolygon {
+    std::array<glm::dvec3, 2 * kMaxRoundSegments> v;  // n <= its size - 2: room for two clips (not zeroed)
+    size_t n = 0;
+  };
+  double lambert_measure(RelativePolygon& rel) const;
 };
 
 // Signed shoelace area.
@@ -90,7 +101,6 @@ double edge_contribution(const glm::dvec2& a, const glm::dvec2& b,
 // (cross(p, q) - angle(p, q)) / 2. The irradiance-weighted measure sums
 // Lambert's terms over that sliver, its arc as short chords (native/shaders
 // /soft_visibility.glsl does the same).
-inline constexpr int kMaxRoundSegments = 64;  // ASSM_ROUND_SEGMENTS
 inline constexpr int kMaxSliverArc = 21;      // the GLSL's MAXC - 5
 double round_light_measure(const glm::dvec2& axes, const LightPlaneMeasure& measure);
 double round_edge_contribution(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& axes,
