@@ -94,8 +94,9 @@ add_library(assm_core STATIC
   native/render/light_params.cpp)
 target_include_directories(assm_core PUBLIC ${CMAKE_SOURCE_DIR}/native)
 target_link_libraries(assm_core PUBLIC glm::glm PRIVATE hwy::hwy)
-# The same single-precision operations on every SIMD target (occlusion_row.h).
-set_source_files_properties(native/core/occlusion_row.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The same operations on every SIMD target as in the scalar code (occlusion_row.h,
+# lambert_sum.h): no contraction into fused multiply-adds.
+set_source_files_properties(native/core/occlusion_row.cpp native/core/lambert_sum.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_compile_options(assm_core PRIVATE ${ASSM_WARNINGS})
 
 # Test and benchmark scenes (meshes built in code): not part of the module.

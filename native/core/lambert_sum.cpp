@@ -36,12 +36,73 @@ double LambertSum(const double* s, const double* c, const double* w, int n) {
   return hn::GetLane(hn::SumOfLanes(d, sum));
 }
 
+// glm's cross, dot and length in its order of operations, without fused
+// multiply-adds (this file is built with -ffp-contract=off): the bits of
+// LambertEdges::push.
+template <class D, class V = hn::Vec<D>>
+V Dot3(V ax, V ay, V az, V bx, V by, V bz) {
+  return hn::Add(hn::Add(hn::Mul(ax, bx), hn::Mul(ay, by)), hn::Mul(az, bz));
+}
+
+bool LambertPolygonSum(const double* v, int n, const double* normal, double* out) {
+  const hn::CappedTag<double, kLambertLanes> d;
+  using V = hn::Vec<decltype(d)>;
+  const int lanes = int(hn::Lanes(d));
+  const auto half_pi = hn::Set(d, std::numbers::pi / 2.0), pi = hn::Set(d, std::numbers::pi);
+  const auto nx = hn::Set(d, normal[0]), ny = hn::Set(d, normal[1]), nz = hn::Set(d, normal[2]);
+  const auto tiny = hn::Set(d, 1e-300), one = hn::Set(d, 1.0), zero = hn::Zero(d);
+  auto sum = hn::Zero(d);
+  for (int k = 0; k < n; k += lanes) {
+    V ax, ay, az, bx, by, bz;
+    hn::LoadInterleaved3(d, v + 3 * k, ax, ay, az);
+    hn::LoadInterleaved3(d, v + 3 * (k + 1), bx, by, bz);
+    const auto cx = hn::Sub(hn::Mul(ay, bz), hn::Mul(by, az));
+    const auto cy = hn::Sub(hn::Mul(az, bx), hn::Mul(bz, ax));
+    const auto cz = hn::Sub(hn::Mul(ax, by), hn::Mul(bx, ay));
+    const auto len = hn::Sqrt(Dot3<decltype(d)>(cx, cy, cz, cx, cy, cz));
+    // The tail's lanes are lambert_sum's neutral edges (angle pi / 4, weight 0).
+    const auto edge = hn::FirstN(d, size_t(n - k));
+    if (!hn::AllTrue(d, hn::Or(hn::Not(edge), hn::Gt(len, tiny)))) return false;
+    const auto vs = hn::IfThenElse(edge, len, one);
+    const auto vc = hn::IfThenElse(edge, Dot3<decltype(d)>(ax, ay, az, bx, by, bz), one);
+    const auto vw = hn::IfThenElse(edge, Dot3<decltype(d)>(nx, ny, nz, cx, cy, cz), zero);
+    // LambertSum's body.
+    const auto ac = hn::Abs(vc);
+    const auto steep = hn::Gt(vs, ac);
+    const auto t = hn::Div(hn::Min(vs, ac), hn::Max(vs, ac));
+    auto angle = hn::Atan(d, t);
+    angle = hn::IfThenElse(steep, hn::Sub(half_pi, angle), angle);
+    angle = hn::IfThenElse(hn::Lt(vc, hn::Zero(d)), hn::Sub(pi, angle), angle);
+    sum = hn::MulAdd(hn::Div(angle, vs), vw, sum);
+  }
+  *out = hn::GetLane(hn::SumOfLanes(d, sum));
+  return true;
+}
+
+bool AllAbove(const double* v, int n, const double* normal) {
+  const hn::CappedTag<double, kLambertLanes> d;
+  using V = hn::Vec<decltype(d)>;
+  const int lanes = int(hn::Lanes(d));
+  const auto nx = hn::Set(d, normal[0]), ny = hn::Set(d, normal[1]), nz = hn::Set(d, normal[2]);
+  auto below = hn::FirstN(d, 0);  // no lane
+  for (int k = 0; k < n; k += lanes) {
+    V x, y, z;
+    hn::LoadInterleaved3(d, v + 3 * k, x, y, z);
+    // !(dot >= 0): NaN counts as below, as in the scalar test.
+    const auto ok = hn::Ge(Dot3<decltype(d)>(nx, ny, nz, x, y, z), hn::Zero(d));
+    below = hn::Or(below, hn::AndNot(ok, hn::FirstN(d, size_t(n - k))));
+  }
+  return hn::AllFalse(d, below);
+}
+
 }  // namespace assm::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 namespace assm {
 HWY_EXPORT(LambertSum);
+HWY_EXPORT(LambertPolygonSum);
+HWY_EXPORT(AllAbove);
 
 void LambertEdges::push(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& normal) {
   const glm::dvec3 x = glm::cross(a, b);
@@ -62,6 +123,16 @@ double lambert_sum(LambertEdges& e) {
     e.w[size_t(m)] = 0.0;
   }
   return HWY_DYNAMIC_DISPATCH(LambertSum)(e.s.data(), e.c.data(), e.w.data(), m);
+}
+
+static_assert(sizeof(glm::dvec3) == 3 * sizeof(double));  // read as interleaved doubles
+
+bool lambert_polygon_sum(const glm::dvec3* v, int n, const glm::dvec3& normal, double& sum) {
+  return HWY_DYNAMIC_DISPATCH(LambertPolygonSum)(&v[0].x, n, &normal.x, &sum);
+}
+
+bool all_above(const glm::dvec3* v, int n, const glm::dvec3& normal) {
+  return HWY_DYNAMIC_DISPATCH(AllAbove)(&v[0].x, n, &normal.x);
 }
 
 }  // namespace assm

@@ -32,4 +32,18 @@ struct LambertEdges {
 // sum_i atan2(s_i, c_i) / s_i * w_i over the edges pushed.
 double lambert_sum(LambertEdges& edges);
 
+// The same over the n edges v[i] -> v[i + 1] of a closed polygon (relative
+// to the receiver), v[n] = v[0] and kLambertLanes vertices after it
+// readable: each edge's s, c and w computed a vector of edges at a time, to
+// the bit as push() does, then summed as lambert_sum does (a round light's
+// 64 chords were mostly push()'s square roots and cross products). False,
+// with nothing summed, where an edge is in line with the receiver: push()
+// would leave it out, and the caller pushes the edges then.
+bool lambert_polygon_sum(const glm::dvec3* v, int n, const glm::dvec3& normal, double& sum);
+
+// Whether every vertex v[0..n) lies on the positive side of the plane
+// through the origin with normal n (glm::dot(n, v) >= 0, to the bit), with
+// the same readable tail as lambert_polygon_sum.
+bool all_above(const glm::dvec3* v, int n, const glm::dvec3& normal);
+
 }  // namespace assm

@@ -46,7 +46,7 @@ double LightPlaneMeasure::operator()(std::span<const glm::dvec2> polygon) const 
   if (polygon.size() < 3) return 0.0;
   if (integral == Integral::Area) return signed_area(polygon);
   RelativePolygon rel;
-  rel.n = std::min(polygon.size(), rel.v.size() - 2);
+  rel.n = std::min(polygon.size(), size_t(RelativePolygon::kMaxVertices));
   for (size_t i = 0; i < rel.n; ++i) rel.v[i] = glm::dvec3(polygon[i], 0.0) - receiver;
   return lambert_measure(rel);
 }
@@ -56,24 +56,33 @@ double LightPlaneMeasure::lambert_measure(RelativePolygon& rel) const {
   // receiver that faces it; clipped to the receiver's horizon first. Where
   // every vertex is above it (most receivers) the clip would copy them in
   // order: they are summed as they are.
-  bool above = true;
-  for (size_t i = 0; i < rel.n; ++i) above = above && glm::dot(normal, rel.v[i]) >= 0.0;
-  std::array<glm::dvec3, 2 * kMaxRoundSegments> clipped;  // written before read: no zeroing per call
-  const glm::dvec3* kept = rel.v.data();
-  int m = int(rel.n);
-  if (!above) {
+  const int n = int(rel.n);
+  if (n == 0) return 0.0;
+  // Each array closed for lambert_polygon_sum: v[m] = v[0], and a tail of
+  // copies so that its last vector reads defined values.
+  const auto close = [](glm::dvec3* v, int m) { std::fill_n(v + m, kLambertLanes + 1, v[0]); };
+  close(rel.v.data(), n);
+  std::array<glm::dvec3, std::tuple_size_v<decltype(rel.v)>> clipped;  // written before read: no zeroing per call
+  glm::dvec3* kept = rel.v.data();
+  int m = n;
+  if (!all_above(rel.v.data(), n, normal)) {
     m = clip_polygon_to_horizon(std::span(rel.v.data(), rel.n), normal, clipped);
     kept = clipped.data();
   }
   if (facet != glm::dvec3(0.0)) {  // and to the facet's plane (each clip adds at most one vertex)
-    std::copy_n(kept, m, rel.v.begin());
+    if (kept != rel.v.data()) std::copy_n(kept, m, rel.v.begin());
     m = clip_polygon_to_horizon(std::span(rel.v.data(), size_t(m)), facet, clipped);
     kept = clipped.data();
   }
-  static_assert(clipped.size() <= size_t(kMaxLambertEdges));
-  LambertEdges edges;
-  for (int i = 0; i < m; ++i) edges.push(kept[i], kept[i + 1 < m ? i + 1 : 0], normal);
-  const double sum = lambert_sum(edges);
+  if (m == 0) return 0.0;
+  if (kept != rel.v.data()) close(kept, m);
+  double sum = 0.0;
+  if (!lambert_polygon_sum(kept, m, normal, sum)) {  // an edge in line with the receiver: left out
+    static_assert(RelativePolygon::kMaxVertices + 2 <= kMaxLambertEdges);
+    LambertEdges edges;
+    for (int i = 0; i < m; ++i) edges.push(kept[i], kept[i + 1], normal);
+    sum = lambert_sum(edges);
+  }
   return 0.5 * sum;
 }
 

@@ -63,7 +63,8 @@ struct LightPlaneMeasure {
   // The Weighted measure of a polygon given relative to the receiver (its
   // vertices minus `receiver`; clipping may overwrite them).
   struct RelativePolygon {
-    std::array<glm::dvec3, 2 * kMaxRoundSegments> v;  // n <= its size - 2: room for two clips (not zeroed)
+    static constexpr int kMaxVertices = 2 * kMaxRoundSegments - 2;  // room for two clips
+    std::array<glm::dvec3, 2 * kMaxRoundSegments + 8> v;  // and for lambert_polygon_sum's tail (not zeroed)
     size_t n = 0;
   };
   double lambert_measure(RelativePolygon& rel) const;

@@ -3,6 +3,7 @@
 #include "core/polygon_irradiance.h"
 
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -109,6 +110,52 @@ TEST(PolygonIrradianceTest, LambertSumMatchesLibmEdgeByEdge) {
     ASSERT_EQ(edges.n, n);
     EXPECT_NEAR(assm::lambert_sum(edges), expected, 1e-14 * scale + 1e-300) << n << " edges";
   }
+}
+
+// The closed polygon's sum a vector of edges at a time is push() and
+// lambert_sum() to the bit, for every count of edges (the neutral tail) and
+// shapes from round lights' chords to wide fans; an edge in line with the
+// receiver hands back to push(). all_above is the scalar dot test.
+TEST(PolygonIrradianceTest, PolygonSumIsPushAndSumToTheBit) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (int n = 1; n <= 126; ++n)
+    for (int shape = 0; shape < 3; ++shape) {
+      const glm::dvec3 normal = glm::normalize(glm::dvec3(U(rng), U(rng), 1.0 + std::abs(U(rng))));
+      const glm::dvec3 receiver(U(rng), U(rng), -0.5 - 3.0 * std::abs(U(rng)));
+      std::vector<glm::dvec3> v;
+      for (int i = 0; i < n; ++i) {
+        const double t = 2.0 * std::numbers::pi * i / n;
+        const glm::dvec2 q = shape == 0   ? glm::dvec2(0.3 * std::cos(t), 0.2 * std::sin(t))  // an ellipse's chords
+                             : shape == 1 ? glm::dvec2(U(rng), U(rng))                        // anything
+                                          : glm::dvec2(2.0 * std::cos(t), 2.0 * std::sin(t)); // wide angles
+        v.push_back(glm::dvec3(q, 0.0) - receiver);
+      }
+      assm::LambertEdges edges;
+      for (int i = 0; i < n; ++i) edges.push(v[size_t(i)], v[size_t((i + 1) % n)], normal);
+      const double want = edges.n > 0 ? assm::lambert_sum(edges) : 0.0;
+      std::vector<glm::dvec3> closed = v;
+      closed.resize(size_t(n) + assm::kLambertLanes + 1, v[0]);
+      double got = -1.0;
+      if (edges.n == n) {
+        ASSERT_TRUE(assm::lambert_polygon_sum(closed.data(), n, normal, got)) << n;
+        EXPECT_EQ(got, want) << n << " edges, shape " << shape;
+      } else {
+        EXPECT_FALSE(assm::lambert_polygon_sum(closed.data(), n, normal, got)) << n;
+      }
+      bool above = true;
+      for (const glm::dvec3& x : v) above = above && glm::dot(normal, x) >= 0.0;
+      EXPECT_EQ(assm::all_above(closed.data(), n, normal), above) << n;
+      // A vertex just below the plane, anywhere in the polygon.
+      const size_t k = size_t(n) / 2;
+      closed[k] -= normal * (glm::dot(normal, closed[k]) + 1e-9);
+      EXPECT_FALSE(assm::all_above(closed.data(), n, normal)) << n;
+    }
+  // In line with the receiver: push() leaves the edge out, the vector sum refuses.
+  std::vector<glm::dvec3> line = {{1, 2, 3}, {2, 4, 6}, {0, 1, 1}};
+  line.resize(3 + assm::kLambertLanes + 1, line[0]);
+  double sum = 0.0;
+  EXPECT_FALSE(assm::lambert_polygon_sum(line.data(), 3, glm::dvec3(0, 0, 1), sum));
 }
 
 // Lambert's edge factor from |a x b|^2 (the walk's edges): libm's
