@@ -19,6 +19,8 @@
 // the signed projected solid angle seen from the receiver (Lambert's polygon
 // formula, additive over polygons), so visibility times the unshadowed
 // irradiance is exact for the visible part of the light.
+#include "shaders/gpu_types.h"
+
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -46,8 +48,8 @@ using ClipPolygon = FixedPolygon<kMaxClipVertices>;
 
 enum class Integral { Area = 0, Weighted = 1 };
 
-// The chords of a round light's measure (ASSM_ROUND_SEGMENTS).
-inline constexpr int kMaxRoundSegments = 64;
+// The chords of a round light's measure, as the GLSL's.
+inline constexpr int kMaxRoundSegments = ASSM_ROUND_SEGMENTS;
 
 struct LightPlaneMeasure {
   Integral integral = Integral::Weighted;
