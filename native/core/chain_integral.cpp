@@ -111,7 +111,8 @@ double ChainIntegral::edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end,
   return sum;
 }
 
-RoundChain::RoundChain(const glm::dvec2& axes, const LightPlaneMeasure& measure) : axes_(axes), measure_(measure) {
+RoundChain::RoundChain(const glm::dvec2& axes, const LightPlaneMeasure& measure)
+    : axes_(axes), box_(axes * (1.0 + 1e-9)), measure_(measure) {
   if (measure.integral != Integral::Weighted || !(axes.x > 0.0 && axes.y > 0.0)) return;
   if (measure.facet != glm::dvec3(0.0)) return;  // a facet plane clips the light
   // The ellipse's lowest point against the receiver's tangent plane.
@@ -129,6 +130,13 @@ double RoundChain::ray(const glm::dvec2& x) const {
 }
 
 double RoundChain::edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end, bool b_end) const {
+  // Most edges that reach the chain miss the light; those with both ends
+  // beyond one side of its bounding box (by a relative margin of 1e-9) add
+  // nothing, found without the divisions and the quadratic below (whose
+  // rounding, for the far lifts of long edges, is all it could add).
+  if ((a.x > box_.x && b.x > box_.x) || (a.x < -box_.x && b.x < -box_.x) || (a.y > box_.y && b.y > box_.y) ||
+      (a.y < -box_.y && b.y < -box_.y))
+    return 0.0;
   // As round_edge_contribution: the part of the edge inside the unit disk.
   const glm::dvec2 A = a / axes_, B = b / axes_, d = B - A;
   const double qa = glm::dot(d, d), qb = 2.0 * glm::dot(A, d), qc = glm::dot(A, A) - 1.0;
@@ -140,8 +148,13 @@ double RoundChain::edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end, bo
   const bool a_in = s0 == 0.0, b_in = s1 == 1.0;  // an end inside the disk, whose ray a neighbour shares
   const glm::dvec2 p = a_in ? A : A + s0 * d, q = b_in ? B : A + s1 * d;
   const double lp = glm::length(p), lq = glm::length(q);
-  const bool dropped = std::abs(cross2(A, A + d)) < 1e-12 * glm::length(A) * glm::length(A + d) || lp < 1e-12 ||
-                       lq < 1e-12;
+  // In line with the centre: |A x (A + d)| < 1e-12 |A| |A + d|, whose square
+  // roots are needed only where the squares do not already decide it (their
+  // rounding is far below the 1% margin).
+  const double cr = std::abs(cross2(A, A + d));
+  const bool in_line = !(cr * cr > 1.01e-24 * glm::dot(A, A) * glm::dot(A + d, A + d)) &&
+                       cr < 1e-12 * glm::length(A) * glm::length(A + d);
+  const bool dropped = in_line || lp < 1e-12 || lq < 1e-12;
   if (dropped) {
     // round_edge_contribution adds 0: give back the rays its neighbours
     // left out for it.

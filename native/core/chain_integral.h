@@ -86,6 +86,7 @@ class RoundChain {
   double ray(const glm::dvec2& x) const;                         // term(x -> its rim point)
 
   glm::dvec2 axes_;
+  glm::dvec2 box_;  // the ellipse's bounding box with a relative margin: edges wholly beyond one side miss it
   LightPlaneMeasure measure_;
   bool usable_ = false;
 };
