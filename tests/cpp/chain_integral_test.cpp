@@ -158,6 +158,39 @@ TEST(RoundChainTest, ClosedContoursAndOpenChainsSumAsRoundEdgeContribution) {
     }
 }
 
+// Edges with both ends beyond one side of the ellipse's bounding box add
+// exactly nothing, long or short; those that reach back inside it by a hair
+// are still measured as round_edge_contribution measures them.
+TEST(RoundChainTest, EdgesBeyondTheBoundingBoxAddNothing) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (const glm::dvec2& axes : kRoundAxes)
+    for (const LightPlaneMeasure& m : round_measures()) {
+      const assm::RoundChain chain(axes, m);
+      int measured = 0;
+      for (int k = 0; k < 2000; ++k) {
+        const int side = k % 4;
+        const glm::dvec2 out = side == 0   ? glm::dvec2(1, 0)
+                               : side == 1 ? glm::dvec2(-1, 0)
+                               : side == 2 ? glm::dvec2(0, 1)
+                                           : glm::dvec2(0, -1);
+        const glm::dvec2 along(out.y, out.x), half = out * axes;
+        const double reach = std::pow(10.0, 6.0 * std::abs(U(rng)));  // up to a million light radii along the side
+        const glm::dvec2 a = half * (1.0 + 1e-8 + std::abs(U(rng))) + along * reach * U(rng);
+        const glm::dvec2 b = half * (1.0 + 1e-8 + std::abs(U(rng))) + along * reach * U(rng);
+        EXPECT_EQ(chain.edge(a, b, true, true), 0.0) << "edge " << k;
+        EXPECT_EQ(assm::round_edge_contribution(a, b, axes, m), 0.0) << "edge " << k;
+        // From within a few radii beyond the side to just inside the ellipse.
+        const glm::dvec2 near = half * (1.0 + 1e-8 + std::abs(U(rng))) + along * 2.0 * U(rng);
+        const glm::dvec2 in = half * (1.0 - 1e-6) + along * 1e-4 * U(rng);
+        const double want = assm::round_edge_contribution(near, in, axes, m);
+        EXPECT_NEAR(chain.edge(near, in, true, true), want, 1e-10) << "edge " << k;
+        measured += want != 0.0;
+      }
+      EXPECT_GT(measured, 1000);  // the edges reaching inside do add something
+    }
+}
+
 TEST(RoundChainTest, UsableOnlyWithTheWholeEllipseAboveTheHorizon) {
   const LightPlaneMeasure tilted{Integral::Weighted, {0.0, 0.0, -0.1}, glm::normalize(glm::dvec3(1.0, 0.0, 0.2))};
   EXPECT_FALSE(assm::RoundChain({0.8, 0.8}, tilted).usable());
