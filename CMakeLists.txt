@@ -160,6 +160,12 @@ pybind11_add_module(_native
   native/python/bind_context.cpp
   native/python/bind_settings.cpp)
 target_link_libraries(_native PRIVATE assm_gl)
+# pybind11 links Release modules with -flto, whose link-time code generation
+# then runs serially (and says so); GCC splits it over the make job server
+# or the cores with -flto=auto, given last.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_link_options(_native PRIVATE $<$<CONFIG:Release,MinSizeRel>:-flto=auto>)
+endif()
 target_compile_options(_native PRIVATE ${ASSM_WARNINGS})
 set_target_properties(_native PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ASSM_STAGED_ADDON})
 

@@ -39,7 +39,10 @@ const std::string& settings_doc() {
       out += "  " + std::string(info.name) + " (" + text(value(v, info));
       if (!info.items.empty()) {
         out += "; ";
-        for (size_t k = 0; k < info.items.size(); ++k) out += (k ? ", " : "") + std::string(info.items[k].name);
+        for (size_t k = 0; k < info.items.size(); ++k) {
+          if (k) out += ", ";
+          out += std::string(info.items[k].name);
+        }
       } else if constexpr (!std::is_same_v<T, bool>) {
         out += "; " + render::format_number(info.min) + " to " + render::format_number(info.max);
       }
