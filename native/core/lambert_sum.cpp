@@ -16,23 +16,27 @@ HWY_BEFORE_NAMESPACE();
 namespace assm::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
+// sum + atan2(s, c) / s * w, lane by lane, for s > 0: atan on [0, 1] (well
+// conditioned at every angle) of the smaller of s and |c| over the larger,
+// then the octant.
+template <class D, class V = hn::Vec<D>>
+V AddEdgeTerms(D d, V vs, V vc, V vw, V sum) {
+  const auto half_pi = hn::Set(d, std::numbers::pi / 2.0), pi = hn::Set(d, std::numbers::pi);
+  const auto ac = hn::Abs(vc);
+  const auto steep = hn::Gt(vs, ac);
+  const auto t = hn::Div(hn::Min(vs, ac), hn::Max(vs, ac));
+  auto angle = hn::Atan(d, t);
+  angle = hn::IfThenElse(steep, hn::Sub(half_pi, angle), angle);
+  angle = hn::IfThenElse(hn::Lt(vc, hn::Zero(d)), hn::Sub(pi, angle), angle);
+  return hn::MulAdd(hn::Div(angle, vs), vw, sum);
+}
+
 double LambertSum(const double* s, const double* c, const double* w, int n) {
   const hn::CappedTag<double, kLambertLanes> d;
   const int lanes = int(hn::Lanes(d));
-  const auto half_pi = hn::Set(d, std::numbers::pi / 2.0), pi = hn::Set(d, std::numbers::pi);
   auto sum = hn::Zero(d);
-  for (int k = 0; k < n; k += lanes) {
-    const auto vs = hn::Load(d, s + k), vc = hn::Load(d, c + k), vw = hn::Load(d, w + k);
-    // atan2(s, c) for s > 0 from atan on [0, 1] (well conditioned at every
-    // angle): the smaller of s and |c| over the larger, then the octant.
-    const auto ac = hn::Abs(vc);
-    const auto steep = hn::Gt(vs, ac);
-    const auto t = hn::Div(hn::Min(vs, ac), hn::Max(vs, ac));
-    auto angle = hn::Atan(d, t);
-    angle = hn::IfThenElse(steep, hn::Sub(half_pi, angle), angle);
-    angle = hn::IfThenElse(hn::Lt(vc, hn::Zero(d)), hn::Sub(pi, angle), angle);
-    sum = hn::MulAdd(hn::Div(angle, vs), vw, sum);
-  }
+  for (int k = 0; k < n; k += lanes)
+    sum = AddEdgeTerms(d, hn::Load(d, s + k), hn::Load(d, c + k), hn::Load(d, w + k), sum);
   return hn::GetLane(hn::SumOfLanes(d, sum));
 }
 
@@ -48,7 +52,6 @@ bool LambertPolygonSum(const double* v, int n, const double* normal, double* out
   const hn::CappedTag<double, kLambertLanes> d;
   using V = hn::Vec<decltype(d)>;
   const int lanes = int(hn::Lanes(d));
-  const auto half_pi = hn::Set(d, std::numbers::pi / 2.0), pi = hn::Set(d, std::numbers::pi);
   const auto nx = hn::Set(d, normal[0]), ny = hn::Set(d, normal[1]), nz = hn::Set(d, normal[2]);
   const auto tiny = hn::Set(d, 1e-300), one = hn::Set(d, 1.0), zero = hn::Zero(d);
   auto sum = hn::Zero(d);
@@ -66,14 +69,7 @@ bool LambertPolygonSum(const double* v, int n, const double* normal, double* out
     const auto vs = hn::IfThenElse(edge, len, one);
     const auto vc = hn::IfThenElse(edge, Dot3<decltype(d)>(ax, ay, az, bx, by, bz), one);
     const auto vw = hn::IfThenElse(edge, Dot3<decltype(d)>(nx, ny, nz, cx, cy, cz), zero);
-    // LambertSum's body.
-    const auto ac = hn::Abs(vc);
-    const auto steep = hn::Gt(vs, ac);
-    const auto t = hn::Div(hn::Min(vs, ac), hn::Max(vs, ac));
-    auto angle = hn::Atan(d, t);
-    angle = hn::IfThenElse(steep, hn::Sub(half_pi, angle), angle);
-    angle = hn::IfThenElse(hn::Lt(vc, hn::Zero(d)), hn::Sub(pi, angle), angle);
-    sum = hn::MulAdd(hn::Div(angle, vs), vw, sum);
+    sum = AddEdgeTerms(d, vs, vc, vw, sum);
   }
   *out = hn::GetLane(hn::SumOfLanes(d, sum));
   return true;
