@@ -1,7 +1,8 @@
 // The contour walk's SIMD row test (core/occlusion_row.h) on every SIMD
 // target this CPU has: the same bits as the scalar single-precision test,
 // with the tangent plane alone and with a facet's plane too, so the walk's
-// result does not depend on the machine.
+// result does not depend on the machine; and where the test is sure, the
+// bits of the same test in double.
 #include "core/occlusion_row.h"
 
 #include <gtest/gtest.h>
@@ -16,14 +17,22 @@ namespace {
 // The test of occlusion_row.h in scalar float, in the same order.
 RowBits scalar_row(const RowTerms& t, const float* z) {
   RowBits out;
-  const float ortho = t.ortho ? 1.0f : 0.0f, persp = t.ortho ? 0.0f : 1.0f;
   for (int k = 0; k < kRowSamples; ++k) {
-    const float x = t.x_lo + float(k) * t.texel, s = ortho + persp * z[k];
+    const float x = t.x_lo + float(k) * t.texel;
     bool above = true, near = false;
     for (const RowPlane* p : {&t.tangent, t.has_facet ? &t.facet : nullptr}) {
       if (!p) continue;
-      const float u = (p->kx * x + p->a) * s, w = p->nz * z[k], v = u - w - p->plane;
-      const float bound = 1e-4f * (std::fabs(u) + std::fabs(w) + std::fabs(p->plane));
+      const float kx_x = p->kx * x, kx_x_err = 1e-4f * std::fabs(kx_x);
+      float v, bound;
+      if (t.ortho) {
+        v = ((kx_x + p->a) - p->nz * z[k]) - p->plane;
+        bound = ((kx_x_err + 1e-4f * std::fabs(p->a)) + 1e-4f * std::fabs(p->nz) * std::fabs(z[k])) +
+                1e-4f * std::fabs(p->plane);
+      } else {
+        v = z[k] * (kx_x + (p->a - p->nz)) - p->plane;
+        bound = std::fabs(z[k]) * (kx_x_err + 1e-4f * (std::fabs(p->a) + std::fabs(p->nz))) +
+                1e-4f * std::fabs(p->plane);
+      }
       above = above && v > 0.0f;
       near = near || std::fabs(v) <= bound;
     }
@@ -32,6 +41,15 @@ RowBits scalar_row(const RowTerms& t, const float* z) {
     if (closer && near) out.unsure |= std::uint64_t(1) << k;
   }
   return out;
+}
+
+// The same test in double, of the same terms: whether the sample occludes.
+bool exact_occludes(const RowTerms& t, const float* z, int k) {
+  const double x = double(t.x_lo) + double(k) * double(t.texel), zs = t.ortho ? 1.0 : double(z[k]);
+  bool above = true;
+  for (const RowPlane* p : {&t.tangent, t.has_facet ? &t.facet : nullptr})
+    if (p) above = above && (double(p->kx) * x + double(p->a)) * zs - double(p->nz) * double(z[k]) > double(p->plane);
+  return z[k] < t.z_limit && above;
 }
 
 // A plane through sample k of the row (its neighbours near the boundary).
@@ -80,6 +98,13 @@ TEST(OcclusionRowTest, EverySimdTargetGivesTheScalarBits) {
       const RowBits got = row_test(terms, z), want = scalar_row(terms, z);
       EXPECT_EQ(got.occluding, want.occluding) << hwy::TargetName(target) << " row " << row;
       EXPECT_EQ(got.unsure, want.unsure) << hwy::TargetName(target) << " row " << row;
+      // Where float is sure, it decides as double does (the walk retests
+      // only the unsure samples in double).
+      for (int k = 0; k < kRowSamples; ++k) {
+        if (got.unsure >> k & 1u) continue;
+        EXPECT_EQ(bool(got.occluding >> k & 1u), exact_occludes(terms, z, k))
+            << hwy::TargetName(target) << " row " << row << " sample " << k;
+      }
       if (terms.has_facet) {
         RowTerms tangent_only = terms;
         tangent_only.has_facet = false;
