@@ -248,6 +248,49 @@ void hard_visibility(const GBuffer& g, const gpu::LightParams& light, const Shad
   });
 }
 
+void reference_sums(const GBuffer& g, const gpu::LightParams& light, const ShadowMapData& map,
+                    std::vector<glm::vec2>& sums, const TileRunner& run, const FrameToken& token) {
+  const bool weighted = int(light.integral) == ASSM_INTEGRAL_WEIGHTED;
+  for_each_pixel(g, run, token, [&](size_t i) {
+    const glm::vec4 pos4 = g.position[i];
+    const glm::vec3 pos(pos4);
+    if (!(pos4.w > 0.0f) || !render::map_owns(light, pos)) return;  // the other map of a centre and its rim
+    const glm::vec3 n(g.normal[i]), f(g.facet[i]);
+    // The sample point is the light's centre (its map's origin).
+    const glm::vec3 to_light = glm::vec3(light.position_type) - pos;
+    const float d2 = glm::dot(to_light, to_light);
+    const glm::vec3 l = to_light / std::sqrt(std::max(d2, 1e-20f));
+    const float w = weighted ? std::max(glm::dot(n, l), 0.0f) * std::max(glm::dot(-l, glm::vec3(light.direction_shape)), 0.0f) /
+                                   std::max(d2, 1e-20f)
+                             : 1.0f;
+    if (!(w > 0.0f)) return;  // adds (0, 0)
+    float visible = 1.0f;
+    if (weighted && !(glm::dot(f, to_light) > 0.0f)) {
+      visible = 0.0f;  // behind the facet's plane: it lights the triangle's back (Receiver::facet)
+    } else if (!render::map_covers(light, pos)) {
+      visible = 0.0f;  // never counted lit unseen (uncovered_visibility)
+    } else {
+      // p as light_space_receiver places it, and the texel it projects to.
+      const glm::dvec3 p(light.shadow_view * glm::vec4(pos, 1.0f));
+      const glm::dvec2 c = map.image_coordinates(p);
+      const double res = map.resolution;
+      if (-p.z > 0.0 && c.x >= 0.0 && c.y >= 0.0 && c.x < res && c.y < res) {
+        const int ti = int(c.x), tj = int(c.y);
+        const double bias = soft_shadow_bias(light.bias_scale, light.frustum_tan, int(light.map_resolution),
+                                               light.orthographic > 0.0f ? 1.0 : -p.z);
+        // Most texels are no closer than p: occluded_by's depth test, before
+        // its planes need the whole receiver. The texel p projects to is
+        // often the mesh's own next facet, above the tangent plane but below
+        // the facet's: occluded_by leaves it out, as it can hide no light
+        // that reaches p.
+        if (map.at(ti, tj) < -p.z - bias)
+          visible = render::light_space_receiver(light, pos, n, f).occluded_by(map, ti, tj) ? 0.0f : 1.0f;
+      }
+    }
+    sums[i] += glm::vec2(w * visible, w);
+  });
+}
+
 void shade(const GBuffer& g, const gpu::LightParams& light, const std::vector<float>& v, ShadeBuffers& out,
            ShadeBuffers* also, const TileRunner& run, const FrameToken& token) {
   constexpr float kPi = std::numbers::pi_v<float>;

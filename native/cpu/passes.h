@@ -90,6 +90,14 @@ SoftCounts soft_visibility(const GBuffer& g, const SoftInputs& in, VBuffer& out,
 void hard_visibility(const GBuffer& g, const gpu::LightParams& light, const ShadowMapData* map,
                      std::vector<float>& v, const TileRunner& run, const FrameToken& token);
 
+// REFERENCE's sums for one light sample's hard map (reference.comp): per
+// pixel that the map owns, (w x visible, w) added to `sums`, w the sample's
+// irradiance term cos_r cos_l / d^2 for the weighted integral and 1 for the
+// plain one, visible the depth test of the receiver's own texel. `light`:
+// the light moved to the sample.
+void reference_sums(const GBuffer& g, const gpu::LightParams& light, const ShadowMapData& map,
+                    std::vector<glm::vec2>& sums, const TileRunner& run, const FrameToken& token);
+
 // Adds one light's Lambert shading with visibility `v` (shade.comp) to
 // `out`, and to `also` when given (a split light's own Visibility pass).
 void shade(const GBuffer& g, const gpu::LightParams& light, const std::vector<float>& v, ShadeBuffers& out,

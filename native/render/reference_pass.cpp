@@ -39,6 +39,25 @@ std::vector<glm::vec2> light_sample_points(const Light& light, int count) {
   return points;
 }
 
+ReferenceSample reference_sample(const Light& light, glm::vec2 q, const Bounds& bounds, const Scene& scene,
+                                 bool fit_to_view, const std::function<ReceiverWindow(const ShadowFrustum&)>& window) {
+  ReferenceSample out{light, {}};
+  const glm::vec3 ax = glm::normalize(glm::vec3(light.world[0]));
+  const glm::vec3 ay = glm::normalize(glm::vec3(light.world[1]));
+  out.light.world[3] = glm::vec4(glm::vec3(light.world[3]) + q.x * ax + q.y * ay, 1.0f);
+  const ShadowFrustum scene_fit = fit_shadow_frustum(out.light, bounds);
+  if (!scene_fit.valid) return out;
+  out.views = {scene_fit};
+  float receivers_tan = bounds_tan(scene_fit, bounds);
+  if (fit_to_view) {
+    const ReceiverWindow w = window(scene_fit);
+    receivers_tan = w.widest();
+    out.views[0] = fit_to_receivers(scene_fit, w, scene, glm::vec2(0.0f));
+  }
+  add_rim_view(out.views, scene_fit, out.light, receivers_tan);
+  return out;
+}
+
 ReferencePass::ReferencePass()
     : accumulate_(gl::make_compute_program("reference.comp")),
       resolve_(gl::make_compute_program("reference.comp", {{"ASSM_RESOLVE", "1"}})) {}
@@ -53,8 +72,6 @@ void ReferencePass::execute(const Scene& scene, const GpuScene& gpu, const Light
   }
   const float zero[4] = {0, 0, 0, 0};
   glClearTexImage(accum_.id(), 0, GL_RG, GL_FLOAT, zero);
-  const glm::vec3 ax = glm::normalize(glm::vec3(light.world[0]));
-  const glm::vec3 ay = glm::normalize(glm::vec3(light.world[1]));
   const std::vector<glm::vec2> samples = light_sample_points(light, s.samples);
   // At most two sample maps queued: before each map, wait for the one two
   // back (a fence, not glFinish, so the GL never drains), then check the
@@ -65,20 +82,11 @@ void ReferencePass::execute(const Scene& scene, const GpuScene& gpu, const Light
     in_flight[k % 2].wait();
     token.check();
     token.report(double(k) / double(samples.size()));
-    Light at = light;  // the same light plane and orientation, moved to the sample
-    at.world[3] = glm::vec4(glm::vec3(light.world[3]) + q.x * ax + q.y * ay, 1.0f);
-    const ShadowFrustum scene_fit = fit_shadow_frustum(at, bounds);
-    if (!scene_fit.valid) continue;
-    // A hard shadow map per sample: the receivers alone need to be in it,
-    // with a rim map where they lie beyond one map (add_rim_view).
-    std::vector<ShadowFrustum> views{scene_fit};
-    float receivers_tan = bounds_tan(scene_fit, bounds);
-    if (s.fit_to_view) {
-      const ReceiverWindow window = receiver_window_.execute(position, scene_fit);
-      receivers_tan = window.widest();
-      views[0] = fit_to_receivers(scene_fit, window, scene, glm::vec2(0.0f));
-    }
-    add_rim_view(views, scene_fit, at, receivers_tan);
+    const ReferenceSample sample = reference_sample(light, q, bounds, scene, s.fit_to_view, [&](const ShadowFrustum& v) {
+      return receiver_window_.execute(position, v);
+    });
+    const Light& at = sample.light;
+    const std::vector<ShadowFrustum>& views = sample.views;
     for (const ShadowFrustum& f : views) {
       const gpu::LightParams lp = make_light_params(at, f, true, s.shadow_map_size, s.bias_scale, 0.0f, s.integral);
       glNamedBufferSubData(light_ubo, 0, sizeof(lp), &lp);

@@ -12,6 +12,8 @@
 #include "render/receiver_window_pass.h"
 #include "render/shadow_map_pass.h"
 
+#include <functional>
+
 namespace assm::render {
 
 struct ReferenceSettings {
@@ -25,6 +27,18 @@ struct ReferenceSettings {
 // Stratified (jittered grid) points on the light in its local frame, inside
 // its shape; deterministic.
 std::vector<glm::vec2> light_sample_points(const Light& light, int count);
+
+// One light sample: the light moved to point q of its plane (the same
+// orientation), and its hard maps' views: the scene-fitted map, fitted to
+// the receivers alone (`window` gives them in a view) where fit_to_view,
+// and a rim map where they lie beyond one map (add_rim_view). No views
+// where the sample's map cannot be fitted. Both backends' REFERENCE.
+struct ReferenceSample {
+  Light light;
+  std::vector<ShadowFrustum> views;
+};
+ReferenceSample reference_sample(const Light& light, glm::vec2 q, const Bounds& bounds, const Scene& scene,
+                                 bool fit_to_view, const std::function<ReceiverWindow(const ShadowFrustum&)>& window);
 
 class ReferencePass {
  public:

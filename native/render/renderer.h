@@ -122,7 +122,8 @@ class Renderer {
   gpu::LightParams hard_cpu(Frame& f, const Part& part);
   gpu::LightParams soft_gpu(Frame& f, const Part& part);
   gpu::LightParams soft_cpu(Frame& f, const Part& part);
-  gpu::LightParams reference(Frame& f, const Part& part);  // GL on both backends
+  gpu::LightParams reference(Frame& f, const Part& part);
+  gpu::LightParams reference_cpu(Frame& f, const Part& part);
 
   // Per view of a part: its LightParams (also in the light UBO), its shadow
   // map rasterised, then per_map(params, map, view index); the first map of
@@ -172,6 +173,8 @@ class Renderer {
   cpu::GBuffer g_;
   cpu::ShadowMapHierarchy map_;
   cpu::VBuffer v_cpu_;
+  ShadowMapData reference_map_;              // REFERENCE: the sample's map being tested
+  std::vector<glm::vec2> reference_sums_;   // REFERENCE: (w x visible, w) per pixel
   cpu::ShadeBuffers shade_cpu_, light_shade_cpu_;
   cpu::DiscontinuityPass discontinuity_cpu_;
   cpu::SurfaceReconstructionPass surface_reconstruction_cpu_;

@@ -83,8 +83,7 @@ gpu::LightParams Renderer::soft_gpu(Frame& f, const Part& part) {
 }
 
 // REFERENCE: per light sample one rasterised map and one depth test per
-// pixel. llvmpipe does that as fast as the CPU would, so it stays on GL for
-// both backends (the CPU one reads the result back).
+// pixel (reference.comp).
 gpu::LightParams Renderer::reference(Frame& f, const Part& part) {
   const RenderSettings& s = f.s;
   const ShadowFrustum& centre = part.views[0];
@@ -95,7 +94,6 @@ gpu::LightParams Renderer::reference(Frame& f, const Part& part) {
     reference_->execute(f.scene, gpu_scene_, part.light, f.bounds, gbuffer_.position(), gbuffer_.normal(),
                         gbuffer_.facet(), light_ubo_.id(),
                         {s.light_samples, s.shadow_map_size, s.bias_scale, int(s.integral), s.fit_to_view}, f.token);
-    if (f.cpu) read_texture(reference_->v_buffer(), GL_RED, 1, v_cpu_.v);
   }
   v_gl_ = &reference_->v_buffer();
   f.shadow_maps += uint32_t(s.light_samples);

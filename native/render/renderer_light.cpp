@@ -22,7 +22,7 @@ void Renderer::light(Frame& f, size_t li) {
       {&Renderer::unshadowed_gpu, &Renderer::unshadowed_cpu},  // PartKind::Unshadowed
       {&Renderer::hard_gpu, &Renderer::hard_cpu},              // PartKind::Hard
       {&Renderer::soft_gpu, &Renderer::soft_cpu},              // PartKind::Soft
-      {&Renderer::reference, &Renderer::reference},            // PartKind::Reference
+      {&Renderer::reference, &Renderer::reference_cpu},        // PartKind::Reference
   };
   const Light& light = f.scene.lights()[li];
   const double lights = double(f.scene.lights().size());

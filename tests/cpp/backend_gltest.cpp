@@ -238,17 +238,20 @@ TEST_F(BackendGLTest, ASmoothLowPolySphereIsShadedByItsFacetsOnBothBackends) {
 
 TEST_F(BackendGLTest, TheThreadCountDoesNotChangeTheImage) {
   const Scene s = test_scene(LightType::Area);
-  render::RenderSettings rs{.method = render::Method::Adaptive, .shadow_map_size = 512};
-  rs.device = render::Backend::Cpu;
-  rs.threads = 1;
-  const auto one = device.render(s, side_camera(96), rs);
-  EXPECT_EQ(one.counters.at("threads"), 1.0);
-  for (int threads : {2, 3, 0}) {
-    rs.threads = threads;
-    const auto many = device.render(s, side_camera(96), rs);
-    EXPECT_GT(many.counters.at("threads"), threads == 0 ? 0.0 : double(threads) - 0.5);
-    EXPECT_EQ(one.visibility, many.visibility) << threads << " threads";  // bit-identical
-    EXPECT_EQ(one.combined, many.combined) << threads << " threads";
+  for (const render::Method method : {render::Method::Adaptive, render::Method::Reference}) {
+    render::RenderSettings rs{.method = method, .light_samples = 16, .shadow_map_size = 512};
+    rs.device = render::Backend::Cpu;
+    rs.threads = 1;
+    const auto one = device.render(s, side_camera(96), rs);
+    EXPECT_EQ(one.counters.at("threads"), 1.0);
+    for (int threads : {2, 3, 0}) {
+      rs.threads = threads;
+      const auto many = device.render(s, side_camera(96), rs);
+      const std::string what = render::to_string(method) + ", " + std::to_string(threads) + " threads";
+      EXPECT_GT(many.counters.at("threads"), threads == 0 ? 0.0 : double(threads) - 0.5);
+      EXPECT_EQ(one.visibility, many.visibility) << what;  // bit-identical
+      EXPECT_EQ(one.combined, many.combined) << what;
+    }
   }
 }
 
@@ -274,6 +277,19 @@ TEST_F(BackendGLTest, ACancelledCpuFrameStopsWithinAFifthOfASecond) {
   EXPECT_THROW(frame.get(), Cancelled);
   const double wait = std::chrono::duration<double>(std::chrono::steady_clock::now() - cancelled_at).count();
   EXPECT_LT(wait, 0.2) << "after " << std::chrono::duration<double>(cancelled_at - t0).count() << " s";
+  // REFERENCE on the CPU backend: one hard map per light sample.
+  rs.method = render::Method::Reference;
+  rs.light_samples = 1 << 16;
+  const auto r0 = std::chrono::steady_clock::now();
+  auto reference = device.render_async(s, side_camera(256), rs);
+  while (device.progress() < 0.02 && std::chrono::steady_clock::now() - r0 < std::chrono::seconds(20))
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  EXPECT_GE(device.progress(), 0.02);
+  ASSERT_EQ(reference.wait_for(std::chrono::seconds(0)), std::future_status::timeout) << "the frame must still run";
+  const auto reference_cancelled_at = std::chrono::steady_clock::now();
+  device.cancel();
+  EXPECT_THROW(reference.get(), Cancelled);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - reference_cancelled_at).count(), 0.2);
   // A frame after the cancel renders.
   const auto after = device.render(test_scene(LightType::Area), side_camera(16), {.method = render::Method::Hard});
   EXPECT_EQ(after.visibility.size(), 256u);

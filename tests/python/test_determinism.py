@@ -13,7 +13,7 @@ from conftest import look_down, occluder_scene
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 METHODS = ["HARD", "PCSS", "GBP06", "SSM", "ADAPTIVE", "REFERENCE"]
-CASES = [(m, d) for m in METHODS for d in ("CPU", "GPU") if not (m == "REFERENCE" and d == "CPU")]
+CASES = [(m, d) for m in METHODS for d in ("CPU", "GPU")]
 
 
 def scene(native):
