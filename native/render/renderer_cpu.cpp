@@ -8,7 +8,6 @@
 #include "render/renderer_frame.h"
 
 #include <algorithm>
-#include <optional>
 
 namespace assm::render {
 
@@ -81,9 +80,9 @@ gpu::LightParams Renderer::soft_cpu(Frame& f, const Part& part) {
 }
 
 // REFERENCE: each light sample's hard maps rasterised by GL, read back, and
-// depth-tested per pixel on the cores (cpu::reference_sums). A map's test
-// runs while GL rasterises the next one (a software GL on its own threads),
-// so the two overlap; the map is read back once its test before is done.
+// depth-tested per pixel on the cores (cpu::reference_sums). Testing a map
+// while GL rasterises the next saved nothing measurable: a software GL's
+// threads already take every core.
 gpu::LightParams Renderer::reference_cpu(Frame& f, const Part& part) {
   const RenderSettings& s = f.s;
   const ShadowFrustum& centre = part.views[0];
@@ -92,11 +91,6 @@ gpu::LightParams Renderer::reference_cpu(Frame& f, const Part& part) {
     TimedStage t(timers_, "visibility");
     reserve_large(reference_sums_, n);
     reference_sums_.assign(n, glm::vec2(0.0f));
-    std::optional<gpu::LightParams> read;  // the map read back and not yet tested
-    const auto test = [&] {
-      if (read) cpu::reference_sums(g_, *read, reference_map_, reference_sums_, *runner_, f.token);
-      read.reset();
-    };
     const std::vector<glm::vec2> points = light_sample_points(part.light, s.light_samples);
     for (size_t k = 0; k < points.size(); ++k) {
       f.token.check();
@@ -109,16 +103,13 @@ gpu::LightParams Renderer::reference_cpu(Frame& f, const Part& part) {
             make_light_params(sample.light, view, true, s.shadow_map_size, s.bias_scale, 0.0f, int(s.integral));
         glNamedBufferSubData(light_ubo_.id(), 0, sizeof(lp), &lp);
         shadow_map_.execute(f.scene, gpu_scene_, s.shadow_map_size);
-        glFlush();  // GL rasterises it while the map before is tested
-        test();
         reference_map_.resolution = s.shadow_map_size;
         reference_map_.tan_half = lp.frustum_tan;
         reference_map_.orthographic = lp.orthographic > 0.0f;
         read_texture(shadow_map_.shadow_map(), GL_RED, 1, reference_map_.depth);
-        read = lp;
+        cpu::reference_sums(g_, lp, reference_map_, reference_sums_, *runner_, f.token);
       }
     }
-    test();
     check_gl("the REFERENCE maps");
     // reference.comp's resolve: the weighted share of samples that see the
     // light (1 where no sample has a weight).
