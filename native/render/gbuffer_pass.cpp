@@ -9,7 +9,7 @@ GBufferPass::GBufferPass() : program_(gl::make_graphics_program("gbuffer.vert", 
   u_normal_matrix_ = glGetUniformLocation(program_.id(), "u_normal_matrix");
   u_mirrored_ = glGetUniformLocation(program_.id(), "u_mirrored");
   u_cast_shadow_ = glGetUniformLocation(program_.id(), "u_cast_shadow");
-  u_material_count_ = glGetUniformLocation(program_.id(), "u_material_count");
+  u_albedo_ = glGetUniformLocation(program_.id(), "u_albedo");
 }
 
 void GBufferPass::resize(int width, int height) {
@@ -41,10 +41,8 @@ void GBufferPass::execute(const Scene& scene, const GpuScene& gpu, int width, in
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);
   glUseProgram(program_.id());
-  glProgramUniform1ui(program_.id(), u_material_count_, gpu.material_count());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ASSM_SSBO_MATERIALS, gpu.materials().id());
   draw_instances(scene, gpu, program_.id(), [](const Instance& i) { return i.camera_visible; },
-                 u_model_, u_normal_matrix_, u_mirrored_, u_cast_shadow_);
+                 u_model_, u_normal_matrix_, u_mirrored_, u_cast_shadow_, u_albedo_);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 

@@ -24,7 +24,7 @@ class GBufferPass {
  private:
   void resize(int width, int height);
   gl::Program program_;
-  GLint u_model_, u_normal_matrix_, u_mirrored_, u_cast_shadow_, u_material_count_;
+  GLint u_model_, u_normal_matrix_, u_mirrored_, u_cast_shadow_, u_albedo_;
   gl::Framebuffer fbo_;
   gl::Texture2D position_, normal_, facet_, albedo_, depth_;
 };

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <map>
 #include <vector>
 
 namespace assm::render {
@@ -15,15 +16,13 @@ struct Corner {
 };
 
 // Expands indexed triangles to corners, dropping zero-area triangles (they
-// cannot be rasterised meaningfully and their normal is undefined).
+// cannot be rasterised meaningfully and their normal is undefined), and
+// groups them by material (in their order within each).
 GpuMesh upload(const Mesh& mesh) {
-  std::vector<Corner> corners;
-  std::vector<uint32_t> materials;
-  corners.reserve(mesh.triangles.size() * 3);
-  materials.reserve(mesh.triangles.size());
   GpuMesh g;
   g.version = mesh.version;
   const bool smooth = !mesh.corner_normals.empty();
+  std::map<uint32_t, std::vector<Corner>> by_material;
   for (size_t t = 0; t < mesh.triangles.size(); ++t) {
     const glm::uvec3 tri = mesh.triangles[t];
     const glm::vec3 a = mesh.positions[tri.x], b = mesh.positions[tri.y], c = mesh.positions[tri.z];
@@ -34,21 +33,23 @@ GpuMesh upload(const Mesh& mesh) {
       continue;
     }
     const glm::vec3 face = glm::normalize(cr);
+    std::vector<Corner>& corners = by_material[mesh.material_indices.empty() ? 0u : mesh.material_indices[t]];
     for (int k = 0; k < 3; ++k) {
       glm::vec3 n = smooth ? mesh.corner_normals[3 * t + k] : face;
       if (!(glm::length(n) > 1e-12f)) n = face;
       corners.push_back({mesh.positions[tri[k]], n});
     }
-    materials.push_back(mesh.material_indices.empty() ? 0u : mesh.material_indices[t]);
   }
-  if (materials.empty()) materials.push_back(0);  // an SSBO may not be empty
+  std::vector<Corner> corners;
+  corners.reserve(3 * (mesh.triangles.size() - g.skipped_degenerate));
+  for (const auto& [material, run] : by_material) {
+    g.ranges.push_back({int32_t(corners.size()), int32_t(run.size()), material});
+    corners.insert(corners.end(), run.begin(), run.end());
+  }
   g.corner_count = static_cast<int32_t>(corners.size());
   g.vertices = gl::Buffer::create();
   glNamedBufferStorage(g.vertices.id(), std::max<GLsizeiptr>(GLsizeiptr(corners.size() * sizeof(Corner)), 16),
                        corners.empty() ? nullptr : corners.data(), 0);
-  g.triangle_materials = gl::Buffer::create();
-  glNamedBufferStorage(g.triangle_materials.id(), GLsizeiptr(materials.size() * sizeof(uint32_t)),
-                       materials.data(), 0);
   g.vao = gl::VertexArray::create();
   const GLuint vao = g.vao.id();
   glVertexArrayVertexBuffer(vao, 0, g.vertices.id(), 0, sizeof(Corner));
@@ -81,12 +82,8 @@ SyncStats GpuScene::sync(const Scene& scene) {
   }
   for (const auto& [id, g] : meshes_) stats.degenerate_skipped += g.skipped_degenerate;
 
-  std::vector<glm::vec4> albedo;
-  for (const Material& m : scene.materials()) albedo.emplace_back(m.albedo, 1.0f);
-  if (albedo.empty()) albedo.emplace_back(0.8f, 0.8f, 0.8f, 1.0f);
-  material_count_ = static_cast<uint32_t>(scene.materials().size());
-  materials_ = gl::Buffer::create();
-  glNamedBufferStorage(materials_.id(), GLsizeiptr(albedo.size() * sizeof(glm::vec4)), albedo.data(), 0);
+  albedo_.clear();
+  for (const Material& m : scene.materials()) albedo_.emplace_back(m.albedo, 1.0f);
   return stats;
 }
 

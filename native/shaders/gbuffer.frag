@@ -1,10 +1,8 @@
 #include "gpu_types.h"
 layout(std140, binding = ASSM_UBO_FRAME) uniform FrameBlock { FrameParams frame; };
-layout(std430, binding = ASSM_SSBO_TRIANGLE_MATERIALS) readonly buffer TriangleMaterials { uint triangle_material[]; };
-layout(std430, binding = ASSM_SSBO_MATERIALS) readonly buffer Materials { vec4 albedo[]; };
 uniform bool u_mirrored;  // the model matrix flips handedness
 uniform bool u_cast_shadow;  // the instance casts shadows (Blender's visible_shadow)
-uniform uint u_material_count;
+uniform vec4 u_albedo;  // the material's (the mesh is drawn one material at a time)
 
 in vec3 v_world;
 in vec3 v_normal;
@@ -30,9 +28,8 @@ void main() {
   // An object that casts no shadow does not shadow itself either: light
   // below its facets then passes through it, as Cycles' rays do.
   if (!(dot(f, n) < ASSM_FACET_SAME_COS) || !u_cast_shadow) f = n;
-  uint m = triangle_material[gl_PrimitiveID];
   out_position = vec4(v_world, 1.0);
   out_normal = vec4(n, 0.0);
   out_facet = vec4(f, 0.0);
-  out_albedo = m < u_material_count ? albedo[m] : vec4(0.8, 0.8, 0.8, 1.0);
+  out_albedo = u_albedo;
 }

@@ -133,8 +133,6 @@ using mat4 = glm::mat4;
 // Binding points.
 #define ASSM_UBO_FRAME 0
 #define ASSM_UBO_LIGHT 1
-#define ASSM_SSBO_TRIANGLE_MATERIALS 2
-#define ASSM_SSBO_MATERIALS 3
 #define ASSM_SSBO_RECEIVER_WINDOW 8  // receiver_window.comp: 5 ordered float keys
 #define ASSM_SSBO_UNFINISHED 5       // soft_visibility.comp: the pixels a budgeted pass left
 #define ASSM_SSBO_PENUMBRA_LIST 6    // section 6's packed pixels (penumbra_list.glsl)

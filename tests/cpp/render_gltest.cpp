@@ -56,6 +56,43 @@ TEST_F(RenderGLTest, UnshadowedShadingMatchesTheClosedForm) {
   }
 }
 
+// One mesh of four quads whose triangles name three materials out of order:
+// each quad is shaded with its own albedo (the G-buffer draws a mesh one
+// material at a time), on both backends.
+TEST_F(RenderGLTest, EachTriangleIsShadedWithItsMaterial) {
+  Mesh m;
+  for (int j = 0; j <= 2; ++j)
+    for (int i = 0; i <= 2; ++i) m.positions.emplace_back(float(i - 1), float(j - 1), 0.0f);
+  const uint32_t quad_material[4] = {1, 0, 2, 1};  // quads (0,0), (1,0), (0,1), (1,1)
+  for (uint32_t q = 0; q < 4; ++q) {
+    const uint32_t a = (q % 2) + 3 * (q / 2);
+    m.triangles.push_back({a, a + 1, a + 4});
+    m.triangles.push_back({a, a + 4, a + 3});
+    m.material_indices.insert(m.material_indices.end(), 2, quad_material[q]);
+  }
+  Scene s;
+  s.add_instance({.mesh = s.add_mesh(std::move(m))});
+  const glm::vec3 albedo[3] = {{0.9f, 0.1f, 0.1f}, {0.1f, 0.9f, 0.1f}, {0.2f, 0.3f, 0.7f}};
+  s.set_materials({Material{albedo[0]}, Material{albedo[1]}, Material{albedo[2]}});
+  s.add_light(test::area_light(1.0f, 2.0f, 100.0f));
+  for (const render::Backend b : {render::Backend::Gpu, render::Backend::Cpu}) {
+    const auto r = device.render(s, test::top_camera(2.0f, 64), {.method = render::Method::None, .device = b});
+    // Points of the quads symmetric about the centred light see it alike: each colour
+    // over its albedo is the same irradiance.
+    double irradiance = -1.0;
+    for (uint32_t q = 0; q < 4; ++q) {
+      const size_t px = q % 2 ? 48 : 15, py = q / 2 ? 15 : 48;  // rows from the top; centres +-0.516 m
+      const size_t i = (py * 64 + px) * 4;
+      for (int c = 0; c < 3; ++c) {
+        const double e = r.combined[i + size_t(c)] / albedo[quad_material[q]][c];
+        if (irradiance < 0.0) irradiance = e;
+        EXPECT_NEAR(e, irradiance, 2e-3 * irradiance) << render::to_string(b) << " quad " << q << " channel " << c;
+      }
+    }
+    EXPECT_GT(irradiance, 0.0);
+  }
+}
+
 TEST_F(RenderGLTest, HardShadowOfAnOccluderFallsUnderIt) {
   Scene s;
   s.add_instance({.mesh = s.add_mesh(test::square(20.0f, 0.0f))});
