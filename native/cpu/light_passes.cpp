@@ -17,14 +17,15 @@
 namespace assm::cpu {
 namespace {
 
-// f(i, x, y) for every pixel, tile by tile.
+// f(i) for every pixel, in runs of whole rows: these passes cost about the
+// same per pixel, so they need no tiles' balancing, and whole rows stream
+// the G-buffer (an 8x8 tile reads two cache lines per row of each buffer).
 template <class F>
 void for_each_pixel(const GBuffer& g, const TileRunner& run, const FrameToken& token, F&& f) {
-  run.for_each_tile(
-      g.width, g.height,
-      [&](int x0, int y0, int x1, int y1) {
-        for (int y = y0; y < y1; ++y)
-          for (int x = x0; x < x1; ++x) f(size_t(y) * size_t(g.width) + size_t(x));
+  run.for_each(
+      g.height,
+      [&](int y0, int y1) {
+        for (size_t i = size_t(y0) * size_t(g.width), end = size_t(y1) * size_t(g.width); i < end; ++i) f(i);
       },
       token);
 }
@@ -80,12 +81,12 @@ uint64_t SurfaceReconstructionPass::execute(const GBuffer& g, const gpu::FramePa
   const bool kept = stamp_.size() == g.pixels();
   const LatticeImage image{&g.position, &g.normal, &v.v, &v.weight, &frame};
   std::atomic<uint64_t> gaps{0};
-  run.for_each_tile(
-      g.width, g.height,
-      [&](int x0, int y0, int x1, int y1) {
+  run.for_each(
+      g.height,
+      [&](int y0, int y1) {  // whole rows: they stream the G-buffer
         uint64_t left = 0;
         for (int y = y0; y < y1; ++y)
-          for (int x = x0; x < x1; ++x) {
+          for (int x = 0; x < g.width; ++x) {
             const size_t i = size_t(y) * size_t(g.width) + size_t(x);
             float value = 0.0f;
             const int k = v.lattice[i];
