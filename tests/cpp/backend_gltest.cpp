@@ -262,34 +262,30 @@ TEST_F(BackendGLTest, ACancelledCpuFrameStopsWithinAFifthOfASecond) {
   s.add_instance({.mesh = s.add_mesh(test::square(8.0f, 0.0f))});
   s.add_instance({.mesh = s.add_mesh(uv_sphere_mesh({0.3f, -0.2f, 0.9f}, 0.45f))});
   s.add_light(test::area_light(6.0f, 2.613f, 200.0f));
+  // Each frame: progress moves during the visibility stage (tiles done, or
+  // light samples), then cancel() ends it within 0.2 s.
+  const auto cancel_running = [&](const render::RenderSettings& rs) {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto frame = device.render_async(s, side_camera(256), rs);
+    while (device.progress() < 0.02 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20))
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    EXPECT_GE(device.progress(), 0.02) << render::to_string(rs.method);
+    ASSERT_EQ(frame.wait_for(std::chrono::seconds(0)), std::future_status::timeout) << "the frame must still run";
+    const auto cancelled_at = std::chrono::steady_clock::now();
+    device.cancel();
+    EXPECT_THROW(frame.get(), Cancelled);
+    const double wait = std::chrono::duration<double>(std::chrono::steady_clock::now() - cancelled_at).count();
+    EXPECT_LT(wait, 0.2) << render::to_string(rs.method) << " after "
+                         << std::chrono::duration<double>(cancelled_at - t0).count() << " s";
+  };
   render::RenderSettings rs{.method = render::Method::Ssm, .shadow_map_size = 2048, .light_split = 1};
   rs.device = render::Backend::Cpu;
   rs.threads = 1;
-  const auto t0 = std::chrono::steady_clock::now();
-  auto frame = device.render_async(s, side_camera(256), rs);
-  // Progress moves during the visibility stage (tiles done over all lights).
-  while (device.progress() < 0.02 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20))
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  EXPECT_GE(device.progress(), 0.02);
-  ASSERT_EQ(frame.wait_for(std::chrono::seconds(0)), std::future_status::timeout) << "the frame must still run";
-  const auto cancelled_at = std::chrono::steady_clock::now();
-  device.cancel();
-  EXPECT_THROW(frame.get(), Cancelled);
-  const double wait = std::chrono::duration<double>(std::chrono::steady_clock::now() - cancelled_at).count();
-  EXPECT_LT(wait, 0.2) << "after " << std::chrono::duration<double>(cancelled_at - t0).count() << " s";
+  cancel_running(rs);
   // REFERENCE on the CPU backend: one hard map per light sample.
   rs.method = render::Method::Reference;
   rs.light_samples = 1 << 16;
-  const auto r0 = std::chrono::steady_clock::now();
-  auto reference = device.render_async(s, side_camera(256), rs);
-  while (device.progress() < 0.02 && std::chrono::steady_clock::now() - r0 < std::chrono::seconds(20))
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  EXPECT_GE(device.progress(), 0.02);
-  ASSERT_EQ(reference.wait_for(std::chrono::seconds(0)), std::future_status::timeout) << "the frame must still run";
-  const auto reference_cancelled_at = std::chrono::steady_clock::now();
-  device.cancel();
-  EXPECT_THROW(reference.get(), Cancelled);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - reference_cancelled_at).count(), 0.2);
+  cancel_running(rs);
   // A frame after the cancel renders.
   const auto after = device.render(test_scene(LightType::Area), side_camera(16), {.method = render::Method::Hard});
   EXPECT_EQ(after.visibility.size(), 256u);
