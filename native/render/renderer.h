@@ -173,7 +173,6 @@ class Renderer {
   cpu::GBuffer g_;
   cpu::ShadowMapHierarchy map_;
   cpu::VBuffer v_cpu_;
-  ShadowMapData reference_map_;              // REFERENCE: the sample's map being tested
   std::vector<glm::vec2> reference_sums_;   // REFERENCE: (w x visible, w) per pixel
   cpu::ShadeBuffers shade_cpu_, light_shade_cpu_;
   cpu::DiscontinuityPass discontinuity_cpu_;

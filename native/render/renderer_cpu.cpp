@@ -87,37 +87,38 @@ gpu::LightParams Renderer::reference_cpu(Frame& f, const Part& part) {
   const RenderSettings& s = f.s;
   const ShadowFrustum& centre = part.views[0];
   const size_t n = g_.pixels();
-  {
-    TimedStage t(timers_, "visibility");
-    reserve_large(reference_sums_, n);
-    reference_sums_.assign(n, glm::vec2(0.0f));
-    const std::vector<glm::vec2> points = light_sample_points(part.light, s.light_samples);
-    for (size_t k = 0; k < points.size(); ++k) {
-      f.token.check();
-      f.token.report(double(k) / double(points.size()));
-      const ReferenceSample sample = reference_sample(
-          part.light, points[k], f.bounds, f.scene, s.fit_to_view,
-          [&](const ShadowFrustum& v) { return cpu::receiver_window(g_, v, *runner_, f.token); });
-      for (const ShadowFrustum& view : sample.views) {
-        const gpu::LightParams lp =
-            make_light_params(sample.light, view, true, s.shadow_map_size, s.bias_scale, 0.0f, int(s.integral));
-        glNamedBufferSubData(light_ubo_.id(), 0, sizeof(lp), &lp);
+  reserve_large(reference_sums_, n);
+  reference_sums_.assign(n, glm::vec2(0.0f));
+  const std::vector<glm::vec2> points = light_sample_points(part.light, s.light_samples);
+  for (size_t k = 0; k < points.size(); ++k) {
+    f.token.check();
+    f.token.report(double(k) / double(points.size()));
+    const ReferenceSample sample = [&] {
+      TimedStage t(timers_, "fit");
+      return reference_sample(part.light, points[k], f.bounds, f.scene, s.fit_to_view,
+                              [&](const ShadowFrustum& v) { return cpu::receiver_window(g_, v, *runner_, f.token); });
+    }();
+    for (const ShadowFrustum& view : sample.views) {
+      const gpu::LightParams lp =
+          make_light_params(sample.light, view, true, s.shadow_map_size, s.bias_scale, 0.0f, int(s.integral));
+      glNamedBufferSubData(light_ubo_.id(), 0, sizeof(lp), &lp);
+      {
+        TimedStage t(timers_, "shadow_map");
         shadow_map_.execute(f.scene, gpu_scene_, s.shadow_map_size);
-        reference_map_.resolution = s.shadow_map_size;
-        reference_map_.tan_half = lp.frustum_tan;
-        reference_map_.orthographic = lp.orthographic > 0.0f;
-        read_texture(shadow_map_.shadow_map(), GL_RED, 1, reference_map_.depth);
-        cpu::reference_sums(g_, lp, reference_map_, reference_sums_, *runner_, f.token);
       }
+      read_map(f, lp, s.shadow_map_size);
+      TimedStage t(timers_, "visibility");
+      cpu::reference_sums(g_, lp, map_.map(), reference_sums_, *runner_, f.token);
     }
-    check_gl("the REFERENCE maps");
-    // reference.comp's resolve: the weighted share of samples that see the
-    // light (1 where no sample has a weight).
-    v_cpu_.clear(n, false);
-    for (size_t i = 0; i < n; ++i) {
-      const glm::vec2 a = reference_sums_[i];
-      if (a.y > 0.0f) v_cpu_.v[i] = std::clamp(a.x / a.y, 0.0f, 1.0f);
-    }
+  }
+  check_gl("the REFERENCE maps");
+  // reference.comp's resolve: the weighted share of samples that see the
+  // light (1 where no sample has a weight).
+  TimedStage t(timers_, "visibility");
+  v_cpu_.clear(n, false);
+  for (size_t i = 0; i < n; ++i) {
+    const glm::vec2 a = reference_sums_[i];
+    if (a.y > 0.0f) v_cpu_.v[i] = std::clamp(a.x / a.y, 0.0f, 1.0f);
   }
   f.shadow_maps += uint32_t(s.light_samples);
   return part_params(f, part, centre);  // the centre's, for shading
