@@ -47,6 +47,20 @@ TEST(ChainIntegralTest, OneEdgeWithBothEndsIsEdgeContribution) {
     }
 }
 
+// A random closed contour, clockwise, of 3 to 2 + more vertices: a centre
+// drawn from `centre` per coordinate, each vertex at a radius from `radius`.
+std::vector<glm::dvec2> random_contour(std::mt19937& rng, std::uniform_real_distribution<double>& centre,
+                                       std::uniform_real_distribution<double>& radius, int more) {
+  const glm::dvec2 c(centre(rng), centre(rng));
+  const int n = 3 + int(rng() % unsigned(more));
+  std::vector<glm::dvec2> p;
+  for (int i = 0; i < n; ++i) {
+    const double t = -2.0 * std::numbers::pi * i / n;
+    p.push_back(c + radius(rng) * glm::dvec2(std::cos(t), std::sin(t)));
+  }
+  return p;
+}
+
 // A closed contour (its vertices shared by two edges each: no chain end)
 // sums to the same as edge_contribution over its edges.
 TEST(ChainIntegralTest, ClosedContoursCancelSharedVertices) {
@@ -56,13 +70,8 @@ TEST(ChainIntegralTest, ClosedContoursCancelSharedVertices) {
     for (const LightPlaneMeasure& m : measures()) {
       const ChainIntegral chain(*light, m);
       for (int k = 0; k < 300; ++k) {
-        const glm::dvec2 c(C(rng), C(rng));
-        const int n = 3 + int(rng() % 40);
-        std::vector<glm::dvec2> p;
-        for (int i = 0; i < n; ++i) {
-          const double t = -2.0 * std::numbers::pi * i / n;
-          p.push_back(c + R(rng) * glm::dvec2(std::cos(t), std::sin(t)));
-        }
+        const std::vector<glm::dvec2> p = random_contour(rng, C, R, 40);
+        const int n = int(p.size());
         double expected = 0.0, sum = 0.0;
         for (int i = 0; i < n; ++i) {
           expected += assm::edge_contribution(p[size_t(i)], p[size_t((i + 1) % n)], *light, m);
@@ -109,53 +118,51 @@ std::vector<LightPlaneMeasure> round_measures() {
           {Integral::Weighted, {-0.9, 0.4, -0.6}, glm::normalize(glm::dvec3(0.5, -0.2, 1.0))}};
 }
 
+// f(axes, m, chain) for each round light of these tests and each receiver.
+template <class F>
+void for_each_round_chain(F&& f) {
+  for (const glm::dvec2& axes : kRoundAxes)
+    for (const LightPlaneMeasure& m : round_measures()) f(axes, m, assm::RoundChain(axes, m));
+}
+
 TEST(RoundChainTest, OneEdgeWithBothEndsIsRoundEdgeContribution) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> U(-1.4, 1.4);
-  for (const glm::dvec2& axes : kRoundAxes)
-    for (const LightPlaneMeasure& m : round_measures()) {
-      const assm::RoundChain chain(axes, m);
-      ASSERT_TRUE(chain.usable());
-      for (int k = 0; k < 4000; ++k) {
-        glm::dvec2 a(U(rng), U(rng)), b(U(rng), U(rng));
-        if (k % 7 == 0) b = a * 0.3;  // in line with the centre
-        if (k % 5 == 0) b = a + 0.02 * glm::dvec2(U(rng), U(rng));  // short: one arc step
-        EXPECT_NEAR(chain.edge(a, b, true, true), assm::round_edge_contribution(a, b, axes, m), 1e-10)
-            << "edge " << k;
-      }
+  for_each_round_chain([&](const glm::dvec2& axes, const LightPlaneMeasure& m, const assm::RoundChain& chain) {
+    ASSERT_TRUE(chain.usable());
+    for (int k = 0; k < 4000; ++k) {
+      glm::dvec2 a(U(rng), U(rng)), b(U(rng), U(rng));
+      if (k % 7 == 0) b = a * 0.3;  // in line with the centre
+      if (k % 5 == 0) b = a + 0.02 * glm::dvec2(U(rng), U(rng));  // short: one arc step
+      EXPECT_NEAR(chain.edge(a, b, true, true), assm::round_edge_contribution(a, b, axes, m), 1e-10)
+          << "edge " << k;
     }
+  });
 }
 
 TEST(RoundChainTest, ClosedContoursAndOpenChainsSumAsRoundEdgeContribution) {
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> C(-0.9, 0.9), R(0.05, 1.0), U(-1.3, 1.3);
-  for (const glm::dvec2& axes : kRoundAxes)
-    for (const LightPlaneMeasure& m : round_measures()) {
-      const assm::RoundChain chain(axes, m);
-      for (int k = 0; k < 300; ++k) {
-        const glm::dvec2 c(C(rng), C(rng));
-        const int n = 3 + int(rng() % 60);
-        std::vector<glm::dvec2> p;
-        for (int i = 0; i < n; ++i) {
-          const double t = -2.0 * std::numbers::pi * i / n;
-          p.push_back(c + R(rng) * glm::dvec2(std::cos(t), std::sin(t)));
-        }
-        if (k % 4 == 0) p[1] = p[0] * 0.5;  // an edge in line with the centre, inside the disk
-        double expected = 0.0, closed = 0.0;
-        for (int i = 0; i < n; ++i) {
-          expected += assm::round_edge_contribution(p[size_t(i)], p[size_t((i + 1) % n)], axes, m);
-          closed += chain.edge(p[size_t(i)], p[size_t((i + 1) % n)], false, false);
-        }
-        EXPECT_NEAR(closed, expected, 1e-9) << "contour " << k;
-        // The same vertices as an open chain (ends marked).
-        double open_expected = 0.0, open = 0.0;
-        for (int i = 0; i + 1 < n; ++i) {
-          open_expected += assm::round_edge_contribution(p[size_t(i)], p[size_t(i + 1)], axes, m);
-          open += chain.edge(p[size_t(i)], p[size_t(i + 1)], i == 0, i + 2 == n);
-        }
-        EXPECT_NEAR(open, open_expected, 1e-9) << "chain " << k;
+  for_each_round_chain([&](const glm::dvec2& axes, const LightPlaneMeasure& m, const assm::RoundChain& chain) {
+    for (int k = 0; k < 300; ++k) {
+      std::vector<glm::dvec2> p = random_contour(rng, C, R, 60);
+      const int n = int(p.size());
+      if (k % 4 == 0) p[1] = p[0] * 0.5;  // an edge in line with the centre, inside the disk
+      double expected = 0.0, closed = 0.0;
+      for (int i = 0; i < n; ++i) {
+        expected += assm::round_edge_contribution(p[size_t(i)], p[size_t((i + 1) % n)], axes, m);
+        closed += chain.edge(p[size_t(i)], p[size_t((i + 1) % n)], false, false);
       }
+      EXPECT_NEAR(closed, expected, 1e-9) << "contour " << k;
+      // The same vertices as an open chain (ends marked).
+      double open_expected = 0.0, open = 0.0;
+      for (int i = 0; i + 1 < n; ++i) {
+        open_expected += assm::round_edge_contribution(p[size_t(i)], p[size_t(i + 1)], axes, m);
+        open += chain.edge(p[size_t(i)], p[size_t(i + 1)], i == 0, i + 2 == n);
+      }
+      EXPECT_NEAR(open, open_expected, 1e-9) << "chain " << k;
     }
+  });
 }
 
 // Edges with both ends beyond one side of the ellipse's bounding box add
@@ -164,31 +171,29 @@ TEST(RoundChainTest, ClosedContoursAndOpenChainsSumAsRoundEdgeContribution) {
 TEST(RoundChainTest, EdgesBeyondTheBoundingBoxAddNothing) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
-  for (const glm::dvec2& axes : kRoundAxes)
-    for (const LightPlaneMeasure& m : round_measures()) {
-      const assm::RoundChain chain(axes, m);
-      int measured = 0;
-      for (int k = 0; k < 2000; ++k) {
-        const int side = k % 4;
-        const glm::dvec2 out = side == 0   ? glm::dvec2(1, 0)
-                               : side == 1 ? glm::dvec2(-1, 0)
-                               : side == 2 ? glm::dvec2(0, 1)
-                                           : glm::dvec2(0, -1);
-        const glm::dvec2 along(out.y, out.x), half = out * axes;
-        const double reach = std::pow(10.0, 6.0 * std::abs(U(rng)));  // up to a million light radii along the side
-        const glm::dvec2 a = half * (1.0 + 1e-8 + std::abs(U(rng))) + along * reach * U(rng);
-        const glm::dvec2 b = half * (1.0 + 1e-8 + std::abs(U(rng))) + along * reach * U(rng);
-        EXPECT_EQ(chain.edge(a, b, true, true), 0.0) << "edge " << k;
-        EXPECT_EQ(assm::round_edge_contribution(a, b, axes, m), 0.0) << "edge " << k;
-        // From within a few radii beyond the side to just inside the ellipse.
-        const glm::dvec2 near = half * (1.0 + 1e-8 + std::abs(U(rng))) + along * 2.0 * U(rng);
-        const glm::dvec2 in = half * (1.0 - 1e-6) + along * 1e-4 * U(rng);
-        const double want = assm::round_edge_contribution(near, in, axes, m);
-        EXPECT_NEAR(chain.edge(near, in, true, true), want, 1e-10) << "edge " << k;
-        measured += want != 0.0;
-      }
-      EXPECT_GT(measured, 1000);  // the edges reaching inside do add something
+  for_each_round_chain([&](const glm::dvec2& axes, const LightPlaneMeasure& m, const assm::RoundChain& chain) {
+    int measured = 0;
+    for (int k = 0; k < 2000; ++k) {
+      const int side = k % 4;
+      const glm::dvec2 out = side == 0   ? glm::dvec2(1, 0)
+                             : side == 1 ? glm::dvec2(-1, 0)
+                             : side == 2 ? glm::dvec2(0, 1)
+                                         : glm::dvec2(0, -1);
+      const glm::dvec2 along(out.y, out.x), half = out * axes;
+      const double reach = std::pow(10.0, 6.0 * std::abs(U(rng)));  // up to a million light radii along the side
+      const glm::dvec2 a = half * (1.0 + 1e-8 + std::abs(U(rng))) + along * reach * U(rng);
+      const glm::dvec2 b = half * (1.0 + 1e-8 + std::abs(U(rng))) + along * reach * U(rng);
+      EXPECT_EQ(chain.edge(a, b, true, true), 0.0) << "edge " << k;
+      EXPECT_EQ(assm::round_edge_contribution(a, b, axes, m), 0.0) << "edge " << k;
+      // From within a few radii beyond the side to just inside the ellipse.
+      const glm::dvec2 near = half * (1.0 + 1e-8 + std::abs(U(rng))) + along * 2.0 * U(rng);
+      const glm::dvec2 in = half * (1.0 - 1e-6) + along * 1e-4 * U(rng);
+      const double want = assm::round_edge_contribution(near, in, axes, m);
+      EXPECT_NEAR(chain.edge(near, in, true, true), want, 1e-10) << "edge " << k;
+      measured += want != 0.0;
     }
+    EXPECT_GT(measured, 1000);  // the edges reaching inside do add something
+  });
 }
 
 TEST(RoundChainTest, UsableOnlyWithTheWholeEllipseAboveTheHorizon) {
