@@ -214,7 +214,11 @@ TEST_P(ScreenAdaptiveGLTest, ComputedPixelsAreExactAndTheReconstructionStaysClos
   render::RenderSettings s = sc.settings();
   s.device = GetParam();
   const render::RenderResult sparse = device.render(sc.scene, sc.cam, s);
+  // The reference, every penumbra pixel computed, from the CPU backend for
+  // both (BackendMatchGLTest holds the backends to each other): on
+  // llvmpipe the GPU backend takes 40 s for it.
   s.screen_adaptive = false;
+  s.device = render::Backend::Cpu;
   const render::RenderResult full = device.render(sc.scene, sc.cam, s);
   // Computed pixels hold the visibility computed at them: the lattice's
   // cells here (1/8 m, 5 pixels) have their centres on pixel centres, so a
