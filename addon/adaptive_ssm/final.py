@@ -29,8 +29,11 @@ def stats_file(path, frame):
 
 
 def write_pass(render_pass, image):
-    """Writes an (H, W[, C]) top-row-first array into a render pass."""
-    pixels = np.ascontiguousarray(np.flipud(image), dtype=np.float32)
+    """Writes an (H, W[, C]) bottom-row-first array (the native frame's with
+    bottom_up=True, Blender's order) into a render pass: a contiguous float32
+    array goes in as it is, without a copy (whose fresh pages would cost as
+    much as the write)."""
+    pixels = np.ascontiguousarray(image, dtype=np.float32)
     render_pass.rect.foreach_set(pixels.reshape(-1, render_pass.channels))
 
 
@@ -78,7 +81,8 @@ def render(engine, depsgraph):
             want_depth = depsgraph.view_layer.use_pass_z  # Blender's Z pass
             out = wait_for_frame(engine, native, native_scene, camera,
                                       dict(render_kwargs(settings), threads=render_threads(scene),
-                                           stage_times=bool(settings.stats_path), depth=want_depth))
+                                           stage_times=bool(settings.stats_path), depth=want_depth,
+                                           bottom_up=True))
         notes += [str(w.message) for w in caught]
         if out is None:  # cancelled: nothing is written
             return
@@ -104,7 +108,7 @@ def render(engine, depsgraph):
     result = engine.begin_result(0, 0, width, height)
     try:
         layer = result.layers[0]
-        # Blender's rows start at the bottom, the native arrays' at the top.
+        # Blender's rows start at the bottom, as the frame's (bottom_up).
         write_pass(layer.passes["Combined"], out["combined"])
         visibility = layer.passes.find_by_name(PASS_VISIBILITY, "")
         if visibility is not None:

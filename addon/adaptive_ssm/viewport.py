@@ -116,7 +116,8 @@ class ViewportSession:
         try:
             if divisor > 1 and self.preview_ctx is None:
                 self.preview_ctx = self.native.Context()
-            self.context_for(divisor).submit(self.exporter.scene, camera, **settings)
+            # Rows from the bottom, as the texture takes them.
+            self.context_for(divisor).submit(self.exporter.scene, camera, bottom_up=True, **settings)
         except Exception as e:  # shown in the viewport, never a crash
             self.error = str(e)
             log("error", message=self.error)
@@ -154,7 +155,7 @@ class ViewportSession:
     def upload(self, combined):
         import gpu
         h, w = combined.shape[:2]
-        rgba = np.clip(np.flipud(combined), 0.0, HALF_MAX).astype(np.float32)
+        rgba = np.clip(combined, 0.0, HALF_MAX).astype(np.float32)
         rgba[..., 3] = 1.0
         buf = gpu.types.Buffer("FLOAT", w * h * 4, rgba.ravel())
         self.texture = gpu.types.GPUTexture((w, h), format="RGBA16F", data=buf)

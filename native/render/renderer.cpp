@@ -258,11 +258,11 @@ void Renderer::finish(Frame& f) {
     if (s.want_depth)
       r.depth[i] = coverage > 0.0f ? -(f.camera.view * glm::vec4(glm::vec3(position[i]), 1.0f)).z : 1e10f;
   }
-  flip_rows(r.combined, size_t(f.w), size_t(f.h), 4);
-  flip_rows(r.visibility, size_t(f.w), size_t(f.h), 1);
-  if (s.want_depth) flip_rows(r.depth, size_t(f.w), size_t(f.h), 1);
-  if (s.want_normal) flip_rows(r.normal, size_t(f.w), size_t(f.h), 3);
-  if (s.want_position) flip_rows(r.position, size_t(f.w), size_t(f.h), 3);
+  result_rows(s, r.combined, f.w, f.h, 4);
+  result_rows(s, r.visibility, f.w, f.h, 1);
+  if (s.want_depth) result_rows(s, r.depth, f.w, f.h, 1);
+  if (s.want_normal) result_rows(s, r.normal, f.w, f.h, 3);
+  if (s.want_position) result_rows(s, r.position, f.w, f.h, 3);
   if (s.want_debug && r.debug.empty()) r.debug.assign(n * 4, 0.0f);
   r.counters["shadow_maps"] = f.shadow_maps;
   // How much of each fitted map's width the receivers kept (1: none cut).

@@ -49,7 +49,8 @@ struct CapturedLight {
 // left 0).
 gpu::FrameParams frame_params(const Camera& camera);
 
-// Arrays are row-major with row 0 at the top of the image.
+// Arrays are row-major with row 0 at the top of the image (at the bottom
+// with RenderSettings::bottom_up).
 struct RenderResult {
   uint32_t width = 0, height = 0;
   std::vector<float> combined;    // H x W x 4 (rgb radiance, alpha coverage)

@@ -74,7 +74,7 @@ gpu::LightParams Renderer::soft_cpu(Frame& f, const Part& part) {
     r.debug.resize(4 * n);
     for (size_t i = 0; i < n; ++i)
       for (int c = 0; c < 4; ++c) r.debug[4 * i + size_t(c)] = v_cpu_.debug[i][c];
-    flip_rows(r.debug, size_t(f.w), size_t(f.h), 4);
+    result_rows(f.s, r.debug, f.w, f.h, 4);
   }
   return lp;
 }

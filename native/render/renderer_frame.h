@@ -89,6 +89,13 @@ void flip_rows(std::vector<T>& data, size_t width, size_t height, size_t channel
                      data.begin() + long((height - 1 - y) * row));
 }
 
+// A result image from GL's rows (bottom first) to the order the caller
+// asked for (RenderSettings::bottom_up; by default top first).
+template <class T>
+void result_rows(const RenderSettings& s, std::vector<T>& data, int width, int height, size_t channels) {
+  if (!s.bottom_up) flip_rows(data, size_t(width), size_t(height), channels);
+}
+
 template <class T>
 void read_texture(const gl::Texture2D& t, GLenum format, int channels, std::vector<T>& out) {
   const size_t n = size_t(t.width()) * size_t(t.height()) * size_t(channels) * sizeof(float) / sizeof(T);

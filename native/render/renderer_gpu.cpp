@@ -76,7 +76,7 @@ gpu::LightParams Renderer::soft_gpu(Frame& f, const Part& part) {
   }
   if (f.s.want_debug && r.debug.empty()) {
     read_texture(soft_buffers_.debug, GL_RGBA, 4, r.debug);
-    flip_rows(r.debug, size_t(f.w), size_t(f.h), 4);
+    result_rows(f.s, r.debug, f.w, f.h, 4);
   }
   v_gl_ = &soft_buffers_.v_buffer;
   return lp;

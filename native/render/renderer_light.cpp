@@ -114,7 +114,7 @@ void Renderer::light_visibility(Frame& f, bool split) {
   } else {
     read_texture(*v_gl_, GL_RED, 1, v);
   }
-  flip_rows(v, size_t(f.w), size_t(f.h), 1);
+  result_rows(f.s, v, f.w, f.h, 1);
 }
 
 std::vector<ShadowFrustum> Renderer::part_views(Frame& f, const Light& light, const PartPlan& p) {

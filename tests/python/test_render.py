@@ -51,6 +51,28 @@ def test_render_returns_arrays_and_stage_times(native, context):
     assert out["visibility"][12, 16] == 0.0 and out["visibility"][0, 0] == 1.0
 
 
+@pytest.mark.parametrize("device", ["CPU", "GPU"])
+def test_bottom_up_returns_the_same_images_rows_reversed(native, context, device):
+    # An occluder off the centre towards +y, so that the image is not its own mirror.
+    s = native.Scene()
+    p, t = plane()
+    s.add_instance(s.add_mesh(p, t), np.eye(4))
+    p2, t2 = plane(size=0.6, z=0.5)
+    s.add_instance(s.add_mesh(p2, t2), translation(0.3, 0.7, 0.0), camera_visible=False)
+    s.set_materials(np.array([[0.8, 0.8, 0.8]], np.float32))
+    s.add_light("AREA", translation(0, 0, 3), power=100.0, size=0.5, name="Key")
+    view, proj = look_down(pixels=32)
+    kw = dict(method="ADAPTIVE", device=device, shadow_map_size=256, depth=True, normal=True, position=True,
+              debug=True)
+    top = context.render(s, native.Camera(view, proj, 32, 24), **kw)
+    bottom = context.render(s, native.Camera(view, proj, 32, 24), bottom_up=True, **kw)
+    assert not np.array_equal(top["visibility"], np.flipud(top["visibility"]))
+    assert top["visibility"].min() < 0.5
+    for key in ("combined", "visibility", "depth", "normal", "position", "debug"):
+        np.testing.assert_array_equal(bottom[key], np.flipud(top[key]), err_msg=key)
+    np.testing.assert_array_equal(bottom["light_visibility"][0], np.flipud(top["light_visibility"][0]))
+
+
 def test_method_none_ignores_occluders(native, context):
     view, proj = look_down()
     out = context.render(simple_scene(native), native.Camera(view, proj, 32, 32), method="NONE")
