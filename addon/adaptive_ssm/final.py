@@ -31,8 +31,8 @@ def stats_file(path, frame):
 def write_pass(render_pass, image):
     """Writes an (H, W[, C]) bottom-row-first array (the native frame's with
     bottom_up=True, Blender's order) into a render pass: a contiguous float32
-    array goes in as it is, without a copy (whose fresh pages would cost as
-    much as the write)."""
+    array goes in as it is, without a copy (a copy's fresh pages took over
+    half as long as the write itself)."""
     pixels = np.ascontiguousarray(image, dtype=np.float32)
     render_pass.rect.foreach_set(pixels.reshape(-1, render_pass.channels))
 
