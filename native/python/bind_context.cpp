@@ -188,7 +188,8 @@ namespace {
 const std::string& render_doc() {
   static const std::string doc =
       "render(scene, camera, **settings). Settings (keywords; settings_schema() lists them):\n" + settings_doc() +
-      "Returns a dict of numpy arrays (row 0 at the top; at the bottom with bottom_up=True): 'combined' (H, W, 4) float32, 'visibility' (H, W), "
+      "Returns a dict of numpy arrays (row 0 at the top; at the bottom with bottom_up=True): "
+      "'combined' (H, W, 4) float32, 'visibility' (H, W), "
       "on request 'depth' (H, W), 'normal' (H, W, 3), 'position' (H, W, 3, world) and 'debug' (H, W, 4: class, "
       "lambda, kernel width, computed); 'light_visibility', one (H, W) array per light in 'light_names' order; "
       "and 'stats': 'backend' (GPU or CPU, the one that ran), per-stage milliseconds from GPU timer queries "
