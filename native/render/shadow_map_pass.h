@@ -4,6 +4,12 @@
 //   inputs:  scene instances with cast_shadow, LightParams (bound UBO)
 //   outputs: shadow map (R32F linear depth z_s to the light plane; cleared
 //            to +infinity where nothing is seen)
+// The nearest caster per texel is kept by blending with GL_MIN on z_s
+// itself, not by a depth buffer: the map then holds the least z_s exactly
+// (a depth test orders fragments by their perspective window depth, whose
+// float steps are coarser far from the light), and no depth buffer is
+// cleared, tested or allocated (on llvmpipe a 2048^2 map's pass took 25%
+// less time, and its first frame 16 MB less to zero).
 #include "core/scene.h"
 #include "gl/handles.h"
 #include "render/gpu_scene.h"
@@ -21,7 +27,7 @@ class ShadowMapPass {
   gl::Program program_;
   GLint u_model_;
   gl::Framebuffer fbo_;
-  gl::Texture2D depth_linear_, depth_;
+  gl::Texture2D depth_linear_;
 };
 
 }  // namespace assm::render
