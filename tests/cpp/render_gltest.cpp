@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 
 #include <cmath>
 #include <numbers>
@@ -136,12 +137,9 @@ TEST_F(RenderGLTest, AbsurdSizesAreRefusedWithAMessage) {
                std::invalid_argument);
 }
 
-TEST(ShadowMapGLTest, StoresTheDistanceToTheLightPlane) {
-  gl::RenderThread thread({.debug = true});
-  Scene s;
-  s.add_instance({.mesh = s.add_mesh(test::square(2.0f, 0.75f))});
-  const Light light = test::area_light(0.5f, 3.0f, 10.0f);
-  const std::vector<float> depth = thread.run([&] {
+// The map of `s` (fitted to its bounds) at 64^2 under `light`.
+std::vector<float> shadow_map_of(gl::RenderThread& thread, const Scene& s, const Light& light) {
+  return thread.run([&] {
     render::GpuScene gpu;
     gpu.sync(s);
     const ShadowFrustum f = fit_shadow_frustum(light, s.bounds());
@@ -155,6 +153,42 @@ TEST(ShadowMapGLTest, StoresTheDistanceToTheLightPlane) {
     glGetTextureImage(pass.shadow_map().id(), 0, GL_RED, GL_FLOAT, GLsizei(out.size() * 4), out.data());
     return out;
   });
+}
+
+// The pass keeps the nearest caster without a depth buffer (GL_MIN on
+// z_s): whichever is drawn first, the square nearer the light wins where
+// both cover a texel, and the farther one shows around it.
+TEST(ShadowMapGLTest, KeepsTheCasterNearestTheLightInEitherDrawOrder) {
+  gl::RenderThread thread({.debug = true});
+  const Light light = test::area_light(0.5f, 3.0f, 10.0f);
+  for (const bool near_first : {true, false}) {
+    Scene s;
+    const uint32_t far_mesh = s.add_mesh(test::square(2.0f, 0.75f)), near_mesh = s.add_mesh(test::square(0.5f, 2.0f));
+    for (const uint32_t m : near_first ? std::array{near_mesh, far_mesh} : std::array{far_mesh, near_mesh})
+      s.add_instance({.mesh = m});
+    const std::vector<float> depth = shadow_map_of(thread, s, light);
+    // From the centre of row 32 outwards: the near square (z_s = 3 - 2),
+    // then the far one around it (3 - 0.75), then nothing (+inf).
+    int stage = 0, seen[3] = {0, 0, 0};
+    for (int i = 32; i < 64; ++i) {
+      const float z = depth[32 * 64 + size_t(i)];
+      const int now = std::abs(z - 1.0f) < 1e-4f ? 0 : std::abs(z - 2.25f) < 1e-4f ? 1 : std::isinf(z) ? 2 : -1;
+      ASSERT_GE(now, stage) << "texel " << i << " holds " << z << ", near first: " << near_first;
+      stage = now;
+      ++seen[now];
+    }
+    EXPECT_GT(seen[0], 0) << "near first: " << near_first;
+    EXPECT_GT(seen[1], 0) << "near first: " << near_first;
+  }
+  EXPECT_TRUE(thread.debug_log().take().empty());
+}
+
+TEST(ShadowMapGLTest, StoresTheDistanceToTheLightPlane) {
+  gl::RenderThread thread({.debug = true});
+  Scene s;
+  s.add_instance({.mesh = s.add_mesh(test::square(2.0f, 0.75f))});
+  const Light light = test::area_light(0.5f, 3.0f, 10.0f);
+  const std::vector<float> depth = shadow_map_of(thread, s, light);
   // The frustum is fitted to the square, so it fills the whole map.
   EXPECT_NEAR(depth[32 * 64 + 32], 2.25f, 1e-4f);
   EXPECT_NEAR(depth[1 * 64 + 1], 2.25f, 1e-4f);
