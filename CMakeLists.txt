@@ -84,6 +84,7 @@ add_library(assm_core STATIC
   native/core/soft_visibility.cpp
   native/core/occlusion_row.cpp
   native/core/lambert_sum.cpp
+  native/core/half_float.cpp
   native/core/light_wedges.cpp
   native/core/adaptive_visibility.cpp
   native/core/baselines.cpp
@@ -192,6 +193,7 @@ if(ASSM_BUILD_TESTS)
     tests/cpp/bounded_lift_test.cpp
     tests/cpp/classify_test.cpp
     tests/cpp/large_buffer_test.cpp
+    tests/cpp/half_float_test.cpp
     tests/cpp/screen_selection_test.cpp)
   target_link_libraries(assm_core_tests PRIVATE assm_core assm_primitives hwy::hwy GTest::gtest_main)
   set_source_files_properties(tests/cpp/occlusion_row_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 
+#include "core/half_float.h"
 #include "core/large_buffer.h"
 #include "core/light_frustum.h"
 #include "core/light_split.h"
@@ -118,10 +119,32 @@ void Renderer::read_gbuffer(const Frame& f) {
   g_.width = f.w;
   g_.height = f.h;
   read_texture(gbuffer_.position(), GL_RGBA, 4, g_.position);
-  read_texture(gbuffer_.normal(), GL_RGBA, 4, g_.normal);
-  read_texture(gbuffer_.facet(), GL_RGBA, 4, g_.facet);
-  read_texture(gbuffer_.albedo(), GL_RGBA, 4, g_.albedo);
+  read_half_texture(gbuffer_.normal(), g_.normal, f.token);
+  read_half_texture(gbuffer_.facet(), g_.facet, f.token);
+  read_half_texture(gbuffer_.albedo(), g_.albedo, f.token);
   check_gl("the G-buffer read-back");
+}
+
+// An RGBA16F target read back as it is stored and widened on the cores
+// (core/half_float.h): llvmpipe's own conversion to GL_FLOAT is most of
+// such a read-back's time. The same floats, exactly.
+static_assert(sizeof(glm::vec4) == 4 * sizeof(float));  // widened into as packed floats
+
+void Renderer::read_half_texture(const gl::Texture2D& t, std::vector<glm::vec4>& out, const FrameToken& token) {
+  const size_t w = size_t(t.width()), n = w * size_t(t.height());
+  reserve_large(half_texels_, 4 * n);
+  half_texels_.resize(4 * n);
+  glGetTextureImage(t.id(), 0, GL_RGBA, GL_HALF_FLOAT, GLsizei(half_texels_.size() * sizeof(std::uint16_t)),
+                    half_texels_.data());
+  reserve_large(out, n);
+  out.resize(n);
+  runner_->for_each(
+      t.height(),
+      [&](int y0, int y1) {
+        const size_t a = size_t(y0) * w, b = size_t(y1) * w;
+        widen_halves(half_texels_.data() + 4 * a, &out[a].x, 4 * (b - a));
+      },
+      token);
 }
 
 RenderResult Renderer::render(const Scene& scene, const Camera& camera, const RenderSettings& s, FrameToken token) {

@@ -140,6 +140,7 @@ class Renderer {
   gpu::LightParams part_params(const Frame& f, const Part& part, const ShadowFrustum& view);
   ReceiverWindow receiver_window(const Frame& f, const ShadowFrustum& view);
   void read_gbuffer(const Frame& f);
+  void read_half_texture(const gl::Texture2D& t, std::vector<glm::vec4>& out, const FrameToken& token);
   const cpu::TileRunner& runner(int threads);
 
   void check_limits(const Camera& camera, const RenderSettings& settings) const;
@@ -172,6 +173,7 @@ class Renderer {
   // one part's v-buffer, the shading sums.
   std::unique_ptr<cpu::TileRunner> runner_;
   cpu::GBuffer g_;
+  std::vector<std::uint16_t> half_texels_;  // a half-float target read back raw
   cpu::ShadowMapHierarchy map_;
   cpu::VBuffer v_cpu_;
   std::vector<glm::vec2> reference_sums_;   // REFERENCE: (w x visible, w) per pixel
