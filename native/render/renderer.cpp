@@ -128,9 +128,8 @@ void Renderer::read_gbuffer(const Frame& f) {
 // An RGBA16F target read back as it is stored and widened on the cores
 // (core/half_float.h): llvmpipe's own conversion to GL_FLOAT is most of
 // such a read-back's time. The same floats, exactly.
-static_assert(sizeof(glm::vec4) == 4 * sizeof(float));  // widened into as packed floats
-
 void Renderer::read_half_texture(const gl::Texture2D& t, std::vector<glm::vec4>& out, const FrameToken& token) {
+  static_assert(sizeof(glm::vec4) == 4 * sizeof(float));  // widened into as packed floats
   const size_t w = size_t(t.width()), n = w * size_t(t.height());
   reserve_large(half_texels_, 4 * n);
   half_texels_.resize(4 * n);
