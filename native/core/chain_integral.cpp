@@ -53,17 +53,12 @@ double ChainIntegral::g(const glm::dvec2& x, int k) const {
   return term(x, border) - border_[size_t(k)] - term(c, border);
 }
 
-double ChainIntegral::edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end, bool b_end) const {
-  // Which of the light's sides each end is beyond (bit k: outside side k's
-  // half-plane). An edge with both ends beyond one side misses the convex
-  // light and adds nothing (the walk skips most such edges before lifting
-  // them, core/light_wedges.h).
+double ChainIntegral::edge(const glm::dvec2& a, const glm::dvec2& b, std::uint32_t out_a, std::uint32_t out_b,
+                           bool a_end, bool b_end) const {
+  // An edge with both ends beyond one side misses the convex light and adds
+  // nothing (the walk skips most such edges before lifting them,
+  // core/light_wedges.h, and most of the rest before calling).
   const size_t n = light_.size();
-  std::uint32_t out_a = 0u, out_b = 0u;
-  for (size_t k = 0; k < n; ++k) {
-    out_a |= std::uint32_t(side_[k].x * a.y - side_[k].y * a.x < offset_[k]) << k;
-    out_b |= std::uint32_t(side_[k].x * b.y - side_[k].y * b.x < offset_[k]) << k;
-  }
   if ((out_a & out_b) != 0u) return 0.0;
   const bool ia = out_a == 0u, ib = out_b == 0u;
   glm::dvec2 u = a, v = b;

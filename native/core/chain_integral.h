@@ -25,6 +25,7 @@
 #include "core/radial_integration.h"
 
 #include <array>
+#include <cstdint>
 #include <span>
 
 namespace assm {
@@ -37,7 +38,23 @@ class ChainIntegral {
   bool usable() const { return usable_; }
   // Edge a -> b's share of the kernel's sum; a_end / b_end: the end point
   // is a chain end (on the kernel's border), whose G no other edge cancels.
-  double edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end, bool b_end) const;
+  double edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end, bool b_end) const {
+    return edge(a, b, outside(a), outside(b), a_end, b_end);
+  }
+  // The same with the ends' outside() bits, which a walk computes once per
+  // contour vertex (two edges share each) and tests before calling: where
+  // out_a & out_b is not 0 the edge adds nothing.
+  double edge(const glm::dvec2& a, const glm::dvec2& b, std::uint32_t out_a, std::uint32_t out_b, bool a_end,
+              bool b_end) const;
+  // Which of the light's sides x is beyond: bit k set where x is outside
+  // side k's half-plane (the light is convex: an edge with both ends beyond
+  // one side misses it).
+  std::uint32_t outside(const glm::dvec2& x) const {
+    std::uint32_t out = 0u;
+    for (size_t k = 0; k < light_.size(); ++k)
+      out |= std::uint32_t(side_[k].x * x.y - side_[k].y * x.x < offset_[k]) << k;
+    return out;
+  }
   // term(u -> v) of the measure.
   double term(const glm::dvec2& u, const glm::dvec2& v) const;
   // The whole light's measure (its border's terms), where usable().

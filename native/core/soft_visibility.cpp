@@ -299,34 +299,48 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   // starts an edge of the other, lifted with the same sample (the chain
   // sums rely on it): a block keeps the lifts of its top and right sides
   // for the block above and the block to its right, by the strip's column.
-  struct SideLift {
+  // With it, for a polygon light's chain, which of the light's sides the
+  // vertex is beyond (ChainIntegral::outside): most edges that reach here
+  // have both ends beyond one side and are dropped without a call.
+  const bool polygon_chain = chain.usable();
+  // (Whole words, no padding: copies of a padded struct through the stack
+  // stalled on store forwarding.)
+  struct Lift {
     glm::dvec2 at;
-    int row = std::numeric_limits<int>::min();  // the block row that lifted it
+    std::uint64_t out = 0u;
+  };
+  struct SideLift {
+    Lift lift;
+    std::int64_t row = std::numeric_limits<std::int64_t>::min();  // the block row that lifted it
   };
   std::array<SideLift, 64> top{};  // by column: the top side's vertex
   SideLift right;                  // the last block's right side
   int right_column = -1;
   const auto block = [&](int i, int j, int column, unsigned mask) {
     const auto end = [&](const glm::vec2& local, int holder, int side) {
-      if (side == kBottom && top[size_t(column)].row == j - 1) return top[size_t(column)].at;
-      if (side == kLeft && right.row == j && right_column == column - 1) return right.at;
+      if (side == kBottom && top[size_t(column)].row == j - 1) return top[size_t(column)].lift;
+      if (side == kLeft && right.row == j && right_column == column - 1) return right.lift;
       const glm::dvec2 x = lift(i, j, local, holder);
-      if (side == kTop) top[size_t(column)] = {x, j};
-      if (side == kRight) right = {x, j}, right_column = column;
-      return x;
+      const Lift l{x, polygon_chain ? chain.outside(x) : 0u};
+      if (side == kTop) top[size_t(column)] = {l, j};
+      if (side == kRight) right = {l, j}, right_column = column;
+      return l;
     };
     const int n = rules.count[mask];
     for (int e = 0; e < n; ++e) {
       const ContourEdge& ce = rules.edges[mask][size_t(e)];
       ++count;
-      glm::dvec2 a = end(ce.a, ce.holder_a, ce.side_a);
-      glm::dvec2 b = end(ce.b, ce.holder_b, ce.side_b);
-      if (may_pass_p && !(a.x < kInf && b.x < kInf) && !unbounded_edge(i, j, ce, a, b))
-        continue;  // behind p, or outside the light
+      Lift a = end(ce.a, ce.holder_a, ce.side_a);
+      Lift b = end(ce.b, ce.holder_b, ce.side_b);
+      if (may_pass_p && !(a.at.x < kInf && b.at.x < kInf)) {
+        if (!unbounded_edge(i, j, ce, a.at, b.at)) continue;  // behind p, or outside the light
+        if (polygon_chain) a.out = chain.outside(a.at), b.out = chain.outside(b.at);
+      }
+      if ((a.out & b.out) != 0u) continue;  // beyond one side of a polygon light
       const bool a_end = chain_end(i, j, ce.side_a), b_end = chain_end(i, j, ce.side_b);
-      visible += chain.usable()         ? chain.edge(a, b, a_end, b_end)
-                 : round_chain.usable() ? round_chain.edge(a, b, a_end, b_end)
-                                        : edge_measure(a, b, light, measure);
+      visible += polygon_chain          ? chain.edge(a.at, b.at, std::uint32_t(a.out), std::uint32_t(b.out), a_end, b_end)
+                 : round_chain.usable() ? round_chain.edge(a.at, b.at, a_end, b_end)
+                                        : edge_measure(a.at, b.at, light, measure);
     }
   };
   for (int x0 = bi0; x0 <= bi1; x0 += 63) {
