@@ -97,6 +97,12 @@ class RoundChain {
   RoundChain(const glm::dvec2& axes, const LightPlaneMeasure& measure);
   bool usable() const { return usable_; }
   double edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end, bool b_end) const;
+  // Which sides of the ellipse's bounding box (with its margin) x is
+  // beyond: where outside(a) & outside(b) is not 0, edge() adds nothing.
+  std::uint32_t outside(const glm::dvec2& x) const {
+    return std::uint32_t(x.x > box_.x) | std::uint32_t(x.x < -box_.x) << 1 | std::uint32_t(x.y > box_.y) << 2 |
+           std::uint32_t(x.y < -box_.y) << 3;
+  }
 
  private:
   double term(const glm::dvec2& u, const glm::dvec2& v) const;  // in unit-disk coordinates

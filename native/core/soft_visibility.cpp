@@ -299,10 +299,14 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   // starts an edge of the other, lifted with the same sample (the chain
   // sums rely on it): a block keeps the lifts of its top and right sides
   // for the block above and the block to its right, by the strip's column.
-  // With it, for a polygon light's chain, which of the light's sides the
-  // vertex is beyond (ChainIntegral::outside): most edges that reach here
-  // have both ends beyond one side and are dropped without a call.
-  const bool polygon_chain = chain.usable();
+  // With it, for a light's chain, which of the light's sides (or of a round
+  // light's box) the vertex is beyond (ChainIntegral::outside,
+  // RoundChain::outside): most edges that reach here have both ends beyond
+  // one side and are dropped without a call.
+  const bool polygon_chain = chain.usable(), ellipse_chain = !polygon_chain && round_chain.usable();
+  const auto outside = [&](const glm::dvec2& x) -> std::uint64_t {
+    return polygon_chain ? chain.outside(x) : ellipse_chain ? round_chain.outside(x) : 0u;
+  };
   // (Whole words, no padding: copies of a padded struct through the stack
   // stalled on store forwarding.)
   struct Lift {
@@ -321,7 +325,7 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
       if (side == kBottom && top[size_t(column)].row == j - 1) return top[size_t(column)].lift;
       if (side == kLeft && right.row == j && right_column == column - 1) return right.lift;
       const glm::dvec2 x = lift(i, j, local, holder);
-      const Lift l{x, polygon_chain ? chain.outside(x) : 0u};
+      const Lift l{x, outside(x)};
       if (side == kTop) top[size_t(column)] = {l, j};
       if (side == kRight) right = {l, j}, right_column = column;
       return l;
@@ -334,12 +338,12 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
       Lift b = end(ce.b, ce.holder_b, ce.side_b);
       if (may_pass_p && !(a.at.x < kInf && b.at.x < kInf)) {
         if (!unbounded_edge(i, j, ce, a.at, b.at)) continue;  // behind p, or outside the light
-        if (polygon_chain) a.out = chain.outside(a.at), b.out = chain.outside(b.at);
+        a.out = outside(a.at), b.out = outside(b.at);
       }
-      if ((a.out & b.out) != 0u) continue;  // beyond one side of a polygon light
+      if ((a.out & b.out) != 0u) continue;  // beyond one side of the light
       const bool a_end = chain_end(i, j, ce.side_a), b_end = chain_end(i, j, ce.side_b);
       visible += polygon_chain          ? chain.edge(a.at, b.at, std::uint32_t(a.out), std::uint32_t(b.out), a_end, b_end)
-                 : round_chain.usable() ? round_chain.edge(a.at, b.at, a_end, b_end)
+                 : ellipse_chain        ? round_chain.edge(a.at, b.at, a_end, b_end)
                                         : edge_measure(a.at, b.at, light, measure);
     }
   };
