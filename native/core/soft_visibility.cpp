@@ -268,7 +268,15 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   // Elsewhere an occluder is in front of p by the depth test (W >= the
   // bias), and every edge integrates as it is.
   const bool may_pass_p = light.plane == ASSM_PLANE_SPHERE;
+  // An area light's plane frame is light space itself (Receiver::to_plane
+  // the identity): its lifts skip the rotation, whose products by 1 and 0
+  // change nothing.
+  const bool light_frame = r.plane_rot == glm::dmat3(1.0) && r.plane_origin == glm::dvec3(0.0);
   const auto lift = [&](int i, int j, const glm::vec2& local, int holder) {
+    if (light_frame && !may_pass_p) {
+      const glm::dvec3 x = end_point(i, j, local, holder);
+      return plane_image(p_plane, x, x.z - p_plane.z);
+    }
     return may_pass_p ? back_project_in_front(r, p_plane, end_point(i, j, local, holder))
                       : back_project(r, p_plane, end_point(i, j, local, holder));
   };
