@@ -127,22 +127,24 @@ def scaling(a, names, scenes_dir, res):
     images = os.path.join(a.out, "images")
     os.makedirs(images, exist_ok=True)
     print(f"CPU backend, {res[0]}x{res[1]}, engine defaults, {a.method}: time with 1 thread / with 2, of the "
-          "engine's frame (native render and passes written) and of Blender's whole F12 render (EXR file "
-          "and Blender's own work included, which do not use the render threads); medians of 3 warm renders "
-          "each, the two thread counts alternating", flush=True)
-    print(f"{'scene':16s} {'frame':>7s} {'F12':>7s}", flush=True)
+          "native frame alone, of the engine's frame with its passes written into Blender's result, and of "
+          "Blender's whole F12 render (EXR file and Blender's own work included, which do not use the render "
+          "threads); medians of 3 warm renders each, the two thread counts alternating", flush=True)
+    print(f"{'scene':16s} {'native':>7s} {'frame':>7s} {'F12':>7s}", flush=True)
     for name in names:
         scene = os.path.join(scenes_dir, name + ".blend")
-        frame, whole = {1: [], 2: []}, {1: [], 2: []}
+        native, frame, whole = {1: [], 2: []}, {1: [], 2: []}, {1: [], 2: []}
         for _ in range(3):
             for n in (1, 2):
                 path = os.path.join(images, f"{name}_CPU_threads{n}.exr")
                 rec = render(scene, path, "ADAPTIVE_SSM", method=a.method, device="CPU", resolution=res, warm=True,
                              threads=n)
                 whole[n].append(rec["seconds"])
-                frame[n].append(rec.get("stats", {}).get("render_seconds", rec["seconds"]))
-        f, w = ({n: float(np.median(v[n])) for n in v} for v in (frame, whole))
-        print(f"{name:16s} {f[1] / f[2]:6.2f}x {w[1] / w[2]:6.2f}x", flush=True)
+                stats = rec.get("stats", {})
+                frame[n].append(stats.get("render_seconds", rec["seconds"]))
+                native[n].append(stats.get("frame_seconds", rec["seconds"]))
+        m, f, w = ({n: float(np.median(v[n])) for n in v} for v in (native, frame, whole))
+        print(f"{name:16s} {m[1] / m[2]:6.2f}x {f[1] / f[2]:6.2f}x {w[1] / w[2]:6.2f}x", flush=True)
 
 
 def write_markdown(rows, path, origin):

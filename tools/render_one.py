@@ -10,7 +10,7 @@ OUT.json with the render's wall seconds (Blender's start-up excluded) and,
 for this engine, its stats. --warm renders once before the timed render
 (shader compilation, uploads and scene sync excluded from the time);
 --repeats N times N renders and records the median (this engine's
-render_seconds too), each one's time in seconds_each.
+frame_seconds and render_seconds too), each one's time in seconds_each.
 """
 import argparse
 import json
@@ -74,5 +74,6 @@ if not os.path.exists(a.out):
     sys.exit(f"{a.engine} wrote no image")
 record = {"engine": a.engine, "seconds": statistics.median(seconds), "seconds_each": seconds, "samples": a.samples}
 if stats:
-    record["stats"] = dict(stats[-1], render_seconds=statistics.median(s["render_seconds"] for s in stats))
+    record["stats"] = dict(stats[-1], **{k: statistics.median(s[k] for s in stats)
+                                         for k in ("frame_seconds", "render_seconds")})
 json.dump(record, open(a.out + ".json", "w"), indent=2)

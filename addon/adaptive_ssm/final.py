@@ -150,6 +150,7 @@ def render(engine, depsgraph):
             "counters": stats["counters"],
             "warnings": notes,
             "export_seconds": exported - started,
+            "frame_seconds": out["frame_seconds"],
             "render_seconds": finished - exported,
             "wall_seconds": finished - started,
         }
@@ -172,6 +173,7 @@ def wait_for_frame(engine, native, native_scene, camera, kwargs):
     drawn in software: so the bar moves at most every PROGRESS_INTERVAL_S
     and only by whole percents."""
     ctx = session.shared_context(kwargs.get("threads", 0))
+    submitted = time.perf_counter()
     ctx.submit(native_scene, camera, **kwargs)
     shown, shown_at = -1.0, 0.0
     while True:
@@ -180,6 +182,7 @@ def wait_for_frame(engine, native, native_scene, camera, kwargs):
         except native.Cancelled:
             return None
         if out is not None:
+            out["frame_seconds"] = time.perf_counter() - submitted  # the native frame alone
             return out
         if engine.test_break():
             ctx.cancel()

@@ -129,6 +129,8 @@ def test_stats_file_holds_timings_counts_and_settings(tmp_path):
         assert no_queries or record["gpu_ms"][stage] >= 0.0
         assert record["stage_ms"][stage] > 0.0
     assert record["lights"] == ["Area"]
+    # The native frame is part of the render, which is part of the whole.
+    assert 0.0 < record["frame_seconds"] <= record["render_seconds"] <= record["wall_seconds"]
 
 
 def test_visible_shadow_off_casts_no_shadow(tmp_path):
