@@ -350,9 +350,11 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
       }
       if ((a.out & b.out) != 0u) continue;  // beyond one side of the light
       const bool a_end = chain_end(i, j, ce.side_a), b_end = chain_end(i, j, ce.side_b);
-      visible += polygon_chain          ? chain.edge(a.at, b.at, std::uint32_t(a.out), std::uint32_t(b.out), a_end, b_end)
-                 : ellipse_chain        ? round_chain.edge(a.at, b.at, a_end, b_end)
-                                        : edge_measure(a.at, b.at, light, measure);
+      if (polygon_chain)
+        visible += chain.edge(a.at, b.at, std::uint32_t(a.out), std::uint32_t(b.out), a_end, b_end);
+      else
+        visible += ellipse_chain ? round_chain.edge(a.at, b.at, a_end, b_end)
+                                 : edge_measure(a.at, b.at, light, measure);
     }
   };
   for (int x0 = bi0; x0 <= bi1; x0 += 63) {
