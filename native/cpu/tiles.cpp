@@ -31,7 +31,7 @@ TileRunner::~TileRunner() = default;
 void TileRunner::for_each_tile(int width, int height, const std::function<void(int, int, int, int)>& f,
                                const FrameToken& token) const {
   token.check();
-  const int tx = (width + kTile - 1) / kTile, ty = (height + kTile - 1) / kTile;
+  const int tx = (width + kTileWidth - 1) / kTileWidth, ty = (height + kTileHeight - 1) / kTileHeight;
   const double total = double(tx) * double(ty);
   std::atomic<int> done{0};
   tbb::task_group_context context;
@@ -45,7 +45,7 @@ void TileRunner::for_each_tile(int width, int height, const std::function<void(i
                 context.cancel_group_execution();
                 return;
               }
-              f(i * kTile, j * kTile, std::min((i + 1) * kTile, width), std::min((j + 1) * kTile, height));
+              f(i * kTileWidth, j * kTileHeight, std::min((i + 1) * kTileWidth, width), std::min((j + 1) * kTileHeight, height));
               const int d = done.fetch_add(1, std::memory_order_relaxed) + 1;
               if ((d & 63) == 0) token.report(d / total);
             }

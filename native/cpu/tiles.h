@@ -11,7 +11,11 @@
 
 namespace assm::cpu {
 
-inline constexpr int kTile = 8;  // pixels per tile side
+// Tiles are wide and short: each row of a tile then reads the G-buffer and
+// writes the per-pixel buffers along whole cache lines that the hardware
+// prefetcher streams. 8x8 tiles (two lines of a vec4 buffer per row) made
+// the ADAPTIVE visibility stage 8% slower (docs/performance.md).
+inline constexpr int kTileWidth = 128, kTileHeight = 4;  // pixels
 
 class TileRunner {
  public:
