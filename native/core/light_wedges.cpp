@@ -81,4 +81,49 @@ bool LightWedges::box_misses_light(double x0, double x1, double y0, double y1, d
   return false;
 }
 
+namespace {
+
+// Columns [0, c) as bits, c clamped to [0, 64].
+std::uint64_t first_columns(double c) {
+  if (!(c > 0.0)) return 0u;
+  if (!(c < 64.0)) return ~std::uint64_t(0);
+  return (std::uint64_t(1) << int(c)) - 1u;
+}
+
+}  // namespace
+
+std::uint64_t LightWedges::columns_below(const Plane& q, double x, double dx, int n, double y0, double y1, double z0,
+                                         double z1, double sign) const {
+  // all_below's two corners per column: at depth z the value is
+  // alpha x' + beta, greatest at the column's right end where alpha > 0
+  // and at its left end where alpha < 0; it is below 0 on the columns
+  // before (alpha > 0) or after (alpha < 0) the one where that end
+  // crosses -beta / alpha, less a margin of a millionth of a column.
+  constexpr double kMargin = 1e-6;
+  const std::uint64_t all = n >= 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << n) - 1u;
+  const double y = sign * q.b > 0.0 ? y1 : y0;
+  std::uint64_t below = all;
+  for (const double z : {z0, z1}) {
+    const double zs = ortho_ ? 1.0 : z;
+    const double alpha = sign * q.a * zs, beta = sign * (q.b * y * zs + q.c * z + q.d);
+    if (!(std::abs(alpha) > 1e-300)) {
+      if (!(beta < 0.0)) return 0u;
+      continue;
+    }
+    const double u = (-beta / alpha - x) / dx;  // in columns from x
+    below &= alpha > 0.0 ? first_columns(u - 1.0 - kMargin) : all & ~first_columns(u + 1.0 + kMargin);
+  }
+  return below;
+}
+
+std::uint64_t LightWedges::columns_missing_light(double x, double dx, int n, double y0, double y1, double z0,
+                                                 double z1) const {
+  if (sides_ == 0 || !(z0 > 0.0 && z1 > 0.0) || !(dx > 0.0)) return 0u;  // all_below's eight corners: not here
+  const std::uint64_t towards = columns_below(towards_light_, x, dx, n, y0, y1, z0, z1, -1.0);
+  if (towards == 0u) return 0u;
+  std::uint64_t beyond = 0u;
+  for (int k = 0; k < sides_; ++k) beyond |= columns_below(beyond_[size_t(k)], x, dx, n, y0, y1, z0, z1, 1.0);
+  return towards & beyond;
+}
+
 }  // namespace assm

@@ -11,11 +11,14 @@
 // tests whole bands of blocks at once: each plane's value at a map sample
 // (x, y in NDC, depth z) is multilinear in x, y and z, so the 8 corners of
 // the band's box (its samples' NDC range and its occluders' depth range)
-// bound it.
+// bound it; and the columns of a band that the whole box does not cull,
+// whose bounds are linear in the column, one prefix or suffix of columns
+// per side.
 #include "core/radial_integration.h"
 #include "core/soft_visibility.h"
 
 #include <array>
+#include <cstdint>
 
 namespace assm {
 
@@ -27,6 +30,11 @@ class LightWedges {
   // (depth) lifts beyond one side of the light, so that no contour edge
   // with ends in the box (at occluder depths in [z0, z1]) reaches it.
   bool box_misses_light(double x0, double x1, double y0, double y1, double z0, double z1) const;
+  // Bit b set (b < n <= 64) where box_misses_light holds for the column
+  // [x + b dx, x + (b + 1) dx] of the box (dx > 0), by a margin: a band
+  // whose whole box reaches the light mostly does so through a few of its
+  // columns, and the walk then lifts only their blocks' contour ends.
+  std::uint64_t columns_missing_light(double x, double dx, int n, double y0, double y1, double z0, double z1) const;
 
  private:
   // value(x, y, z) = (a x + b y) z' + c z + d, z' = z (1 for an orthographic
@@ -41,6 +49,8 @@ class LightWedges {
   int sides_ = 0;
 
   bool all_below(const Plane& q, double x0, double x1, double y0, double y1, double z0, double z1, double sign) const;
+  std::uint64_t columns_below(const Plane& q, double x, double dx, int n, double y0, double y1, double z0, double z1,
+                              double sign) const;
 };
 
 }  // namespace assm

@@ -298,6 +298,12 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
     return z.lo_z < occludes.z_limit() &&
            wedges.box_misses_light(ndc(lo.x), ndc(hi.x), ndc(lo.y), ndc(hi.y), z.lo_z, occludes.z_limit());
   };
+  // The same per block column of a band: block b's samples b and b + 1.
+  const auto columns_missing_light = [&](int x0, int blocks, int y0, int y1, const BandDepths& z) -> std::uint64_t {
+    if (!(z.lo_z < occludes.z_limit())) return 0u;
+    const auto ndc = [&](int i) { return (i + 0.5) * ndc_per_texel - 1.0; };
+    return wedges.columns_missing_light(ndc(x0), ndc_per_texel, blocks, ndc(y0), ndc(y1), z.lo_z, occludes.z_limit());
+  };
   const auto chain_end = [&](int i, int j, int side) {
     return (side == kLeft && i == bi0) || (side == kRight && i == bi1) || (side == kBottom && j == bj0) ||
            (side == kTop && j == bj1);
@@ -368,11 +374,13 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
     // or all occluding have no mixed block: their rows are not tested.
     for (int jb = bj0; jb <= bj1; jb += kBand) {
       const int je = std::min(jb + kBand - 1, bj1);
+      std::uint64_t keep = valid;  // the band's block columns that may reach the light
       if (hsm) {
         const glm::ivec2 lo(x0, jb), hi(x0 + blocks, je + 1);
         const BandDepths z = band_depths(*hsm, level, lo, hi);
         if (uniform_samples(occludes, z, lo, hi)) continue;
         if (misses_light(lo, hi, z)) continue;
+        keep &= ~columns_missing_light(x0, blocks, jb, je + 1, z);
       }
       // The band's sample rows jb .. je + 1; its first is the last one of
       // the band before when that was walked.
@@ -384,7 +392,7 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
       for (int j = jb; j <= je; ++j) {
         const std::uint64_t upper = rows[size_t(j + 1 - jb)];
         // Block b's samples are bits b, b + 1 of the lower and upper rows.
-        std::uint64_t mixed = ((lower ^ (lower >> 1)) | (upper ^ (upper >> 1)) | (lower ^ upper)) & valid;
+        std::uint64_t mixed = ((lower ^ (lower >> 1)) | (upper ^ (upper >> 1)) | (lower ^ upper)) & keep;
         while (mixed != 0u) {
           const int b = std::countr_zero(mixed);
           mixed &= mixed - 1u;

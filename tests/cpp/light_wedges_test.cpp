@@ -1,6 +1,7 @@
 // The walk's band cull (core/light_wedges.h) against the back-projection
 // itself: every point of a box it culls lifts outside the light, for area,
-// sphere and sun planes; and it culls often enough to matter.
+// sphere and sun planes; and it culls often enough to matter. Its column
+// cull against the box cull of each column.
 #include "core/light_wedges.h"
 #include "core/visibility_terms.h"
 
@@ -73,6 +74,57 @@ TEST(LightWedgesTest, EveryPointOfACulledBoxLiftsOutsideTheLight) {
     // Not vacuous: boxes of the kind a kernel's bands are get culled.
     EXPECT_GT(culled, boxes / 10) << c.name;
     EXPECT_LT(culled, boxes) << c.name;
+  }
+}
+
+// columns_missing_light culls a column only where box_misses_light culls
+// it, and (but for the margin) every such column: the walk drops those
+// columns' blocks, whose edges the box cull has shown miss the light.
+TEST(LightWedgesTest, TheColumnCullIsTheBoxCullOfEachColumn) {
+  LightShape square{{{-0.4, -0.3}, {0.4, -0.3}, {0.4, 0.3}, {-0.4, 0.3}}, {0.4, 0.3}};
+  LightShape disk = square;
+  disk.round_axes = {0.25, 0.25};
+  disk.half_extent = {0.25, 0.25};
+  disk.plane = ASSM_PLANE_SPHERE;
+  LightShape sun{{{-0.02, -0.02}, {0.02, -0.02}, {0.02, 0.02}, {-0.02, 0.02}}, {0.02, 0.02}};
+  sun.plane = ASSM_PLANE_SUN;
+  const Case cases[] = {{"area", ASSM_PLANE_AREA, false, square},
+                        {"sphere", ASSM_PLANE_SPHERE, false, disk},
+                        {"sun", ASSM_PLANE_SUN, true, sun}};
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  for (const Case& c : cases) {
+    ShadowMapData sm;
+    sm.resolution = 512;
+    sm.tan_half = c.ortho ? 4.0f : 1.0f;
+    sm.orthographic = c.ortho;
+    int culled = 0, columns = 0, box_culled = 0;
+    for (int trial = 0; trial < 2000; ++trial) {
+      const double zp = 2.0 + 6.0 * u01(rng);
+      const glm::dvec2 ndc(0.8 * (2.0 * u01(rng) - 1.0), 0.8 * (2.0 * u01(rng) - 1.0));
+      const double s = (c.ortho ? 1.0 : zp) * sm.tan_half;
+      Receiver r{{ndc.x * s, ndc.y * s, -zp}, glm::normalize(glm::dvec3(u01(rng) - 0.5, u01(rng) - 0.5, 1.0)), 0.0};
+      r.set_light_plane(c.plane);
+      const LightWedges wedges(sm, c.light, r);
+      // A band of n columns of width dx near p', at occluder depths.
+      const int n = 1 + int(63.0 * u01(rng));
+      const double dx = 0.6 * u01(rng) / n, h = 0.05 * u01(rng);
+      const double x0 = ndc.x + 0.3 * (2.0 * u01(rng) - 1.0) - 0.5 * n * dx, y0 = ndc.y + 0.3 * (2.0 * u01(rng) - 1.0);
+      const double z1 = zp * (0.2 + 0.79 * u01(rng)), z0 = z1 * (0.5 + 0.5 * u01(rng));
+      const std::uint64_t cull = wedges.columns_missing_light(x0, dx, n, y0, y0 + h, z0, z1);
+      ASSERT_EQ(cull >> n, 0u) << c.name << " trial " << trial;  // only the band's columns
+      for (int b = 0; b < n; ++b) {
+        const bool box = wedges.box_misses_light(x0 + b * dx, x0 + (b + 1) * dx, y0, y0 + h, z0, z1);
+        const bool column = (cull >> b & 1u) != 0u;
+        ++columns;
+        box_culled += box;
+        culled += column;
+        ASSERT_TRUE(box || !column) << c.name << " trial " << trial << " column " << b << " of " << n;
+      }
+    }
+    // Not vacuous, and all but the margin's columns.
+    EXPECT_GT(culled, columns / 10) << c.name;
+    EXPECT_GE(culled, box_culled - box_culled / 100) << c.name;
   }
 }
 
