@@ -46,20 +46,27 @@ double ChainIntegral::term(const glm::dvec2& u, const glm::dvec2& v) const {
   return lambert_term(u, v, measure_);
 }
 
-double ChainIntegral::g(const glm::dvec2& x, int k) const {
+void ChainIntegral::add_term(const glm::dvec2& u, const glm::dvec2& v, double sign, LambertTerms& sum) const {
+  if (measure_.integral == Integral::Area) sum.total += sign * (0.5 * cross2(u, v));
+  else sum.push(u.x, u.y, v.x, v.y, 0.5 * sign);  // lambert_term's
+}
+
+void ChainIntegral::add_g(const glm::dvec2& x, int k, double sign, LambertTerms& sum) const {
   const glm::dvec2 c = light_[size_t(k)], e = light_[(size_t(k) + 1) % light_.size()] - c;
   const double den = cross2(x, e);
   const glm::dvec2 border = std::abs(den) > 1e-300 ? x * (cross2(c, e) / den) : c;  // B_x
-  return term(x, border) - border_[size_t(k)] - term(c, border);
+  add_term(x, border, sign, sum);
+  sum.total -= sign * border_[size_t(k)];
+  add_term(c, border, -sign, sum);
 }
 
-double ChainIntegral::edge(const glm::dvec2& a, const glm::dvec2& b, std::uint32_t out_a, std::uint32_t out_b,
-                           bool a_end, bool b_end) const {
+void ChainIntegral::edge(const glm::dvec2& a, const glm::dvec2& b, std::uint32_t out_a, std::uint32_t out_b,
+                         bool a_end, bool b_end, LambertTerms& sum) const {
   // An edge with both ends beyond one side misses the convex light and adds
   // nothing (the walk skips most such edges before lifting them,
   // core/light_wedges.h, and most of the rest before calling).
   const size_t n = light_.size();
-  if ((out_a & out_b) != 0u) return 0.0;
+  if ((out_a & out_b) != 0u) return;
   const bool ia = out_a == 0u, ib = out_b == 0u;
   glm::dvec2 u = a, v = b;
   if (!ia || !ib) {
@@ -71,7 +78,7 @@ double ChainIntegral::edge(const glm::dvec2& a, const glm::dvec2& b, std::uint32
       const glm::dvec2 e = side_[k];
       const double fa = cross2(e, a) - offset_[k], fd = cross2(e, d);
       if (fd == 0.0) {
-        if (fa < 0.0 && !ia && !ib) return 0.0;  // parallel, outside
+        if (fa < 0.0 && !ia && !ib) return;  // parallel, outside
         continue;
       }
       const double t = -fa / fd;
@@ -79,7 +86,7 @@ double ChainIntegral::edge(const glm::dvec2& a, const glm::dvec2& b, std::uint32
       else t1 = std::min(t1, t);
     }
     if (!ia && !ib) {
-      if (!(t0 < t1)) return 0.0;  // misses the light
+      if (!(t0 < t1)) return;  // misses the light
       u = a + t0 * d;
       v = a + t1 * d;
     } else if (ia) {
@@ -89,7 +96,7 @@ double ChainIntegral::edge(const glm::dvec2& a, const glm::dvec2& b, std::uint32
     }
   }
   const int ku = sector(u), kv = sector(v);
-  double sum = term(u, v);
+  add_term(u, v, 1.0, sum);
   if (ku != kv) {
     // The wedge's border crosses corner 0's ray when it runs from a later
     // sector to an earlier one; for an edge in line with the centre the
@@ -98,12 +105,11 @@ double ChainIntegral::edge(const glm::dvec2& a, const glm::dvec2& b, std::uint32
     const double sweep = cross2(u, v);
     const bool ccw = std::abs(sweep) > 1e-12 * glm::length(u) * glm::length(v) ? sweep > 0.0
                                                                               : (kv - ku + corners) % corners == 1;
-    if (ccw && kv < ku) sum -= border_[n];
-    if (!ccw && kv > ku) sum += border_[n];
+    if (ccw && kv < ku) sum.total -= border_[n];
+    if (!ccw && kv > ku) sum.total += border_[n];
   }
-  if (!ib || b_end) sum += g(v, kv);
-  if (!ia || a_end) sum -= g(u, ku);
-  return sum;
+  if (!ib || b_end) add_g(v, kv, 1.0, sum);
+  if (!ia || a_end) add_g(u, ku, -1.0, sum);
 }
 
 RoundChain::RoundChain(const glm::dvec2& axes, const LightPlaneMeasure& measure)
@@ -115,31 +121,32 @@ RoundChain::RoundChain(const glm::dvec2& axes, const LightPlaneMeasure& measure)
   usable_ = low - glm::dot(measure.normal, measure.receiver) > 1e-9 * (1.0 + glm::length(measure.receiver));
 }
 
-double RoundChain::term(const glm::dvec2& u, const glm::dvec2& v) const {
-  return lambert_term(u * axes_, v * axes_, measure_);  // the unit disk's points on the ellipse
+void RoundChain::add_term(const glm::dvec2& u, const glm::dvec2& v, double sign, LambertTerms& sum) const {
+  const glm::dvec2 a = u * axes_, b = v * axes_;  // the unit disk's points on the ellipse
+  sum.push(a.x, a.y, b.x, b.y, 0.5 * sign);    // lambert_term's
 }
 
-double RoundChain::ray(const glm::dvec2& x) const {
+void RoundChain::add_ray(const glm::dvec2& x, double sign, LambertTerms& sum) const {
   const double l = glm::length(x);
-  return l < 1e-12 ? 0.0 : term(x, x / l);
+  if (!(l < 1e-12)) add_term(x, x / l, sign, sum);
 }
 
-double RoundChain::edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end, bool b_end) const {
+void RoundChain::edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end, bool b_end, LambertTerms& sum) const {
   // Most edges that reach the chain miss the light; those with both ends
   // beyond one side of its bounding box (by a relative margin of 1e-9) add
   // nothing, found without the divisions and the quadratic below (whose
   // rounding, for the far lifts of long edges, is all it could add).
   if ((a.x > box_.x && b.x > box_.x) || (a.x < -box_.x && b.x < -box_.x) || (a.y > box_.y && b.y > box_.y) ||
       (a.y < -box_.y && b.y < -box_.y))
-    return 0.0;
+    return;
   // As round_edge_contribution: the part of the edge inside the unit disk.
   const glm::dvec2 A = a / axes_, B = b / axes_, d = B - A;
   const double qa = glm::dot(d, d), qb = 2.0 * glm::dot(A, d), qc = glm::dot(A, A) - 1.0;
   const double disc = qb * qb - 4.0 * qa * qc;
-  if (!(qa > 1e-30) || !(disc > 0.0)) return 0.0;  // outside: both ends are too, no rays to keep
+  if (!(qa > 1e-30) || !(disc > 0.0)) return;  // outside: both ends are too, no rays to keep
   const double r = std::sqrt(disc);
   const double s0 = std::max(0.0, (-qb - r) / (2.0 * qa)), s1 = std::min(1.0, (-qb + r) / (2.0 * qa));
-  if (!(s1 > s0)) return 0.0;
+  if (!(s1 > s0)) return;
   const bool a_in = s0 == 0.0, b_in = s1 == 1.0;  // an end inside the disk, whose ray a neighbour shares
   const glm::dvec2 p = a_in ? A : A + s0 * d, q = b_in ? B : A + s1 * d;
   const double lp = glm::length(p), lq = glm::length(q);
@@ -153,9 +160,13 @@ double RoundChain::edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end, bo
   if (dropped) {
     // round_edge_contribution adds 0: give back the rays its neighbours
     // left out for it.
-    return (a_in && !a_end ? ray(p) : 0.0) - (b_in && !b_end ? ray(q) : 0.0);
+    if (a_in && !a_end) add_ray(p, 1.0, sum);
+    if (b_in && !b_end) add_ray(q, -1.0, sum);
+    return;
   }
-  double sum = term(p, q) + (b_in && b_end ? ray(q) : 0.0) - (a_in && a_end ? ray(p) : 0.0);
+  add_term(p, q, 1.0, sum);
+  if (b_in && b_end) add_ray(q, 1.0, sum);
+  if (a_in && a_end) add_ray(p, -1.0, sum);
   // The arc from q's rim point back to p's in k equal steps.
   const glm::dvec2 rq = q / lq, rp = p / lp;
   constexpr double kStep = 2.0 * M_PI / kMaxRoundSegments;
@@ -165,16 +176,18 @@ double RoundChain::edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end, bo
     sweep = std::atan2(cross2(p, q), glm::dot(p, q));
     k = std::clamp(int(std::ceil(std::abs(sweep) / kStep)), 1, kMaxSliverArc);
   }
-  if (k == 1) return sum + term(rq, rp);
+  if (k == 1) {
+    add_term(rq, rp, 1.0, sum);
+    return;
+  }
   const double tq = std::atan2(rq.y, rq.x);
   glm::dvec2 prev = rq;
   for (int i = 1; i <= k; ++i) {
     const double t = tq - sweep * double(i) / double(k);
     const glm::dvec2 cur = i == k ? rp : glm::dvec2(std::cos(t), std::sin(t));
-    sum += term(prev, cur);
+    add_term(prev, cur, 1.0, sum);
     prev = cur;
   }
-  return sum;
 }
 
 }  // namespace assm

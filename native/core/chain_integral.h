@@ -22,6 +22,7 @@
 // The fast path needs the whole light above the receiver's horizon (the
 // Lambert terms of the light alone then are the clipped polygon's); where
 // it is not, and for round lights, callers use edge_contribution.
+#include "core/lambert_sum.h"
 #include "core/radial_integration.h"
 
 #include <array>
@@ -45,7 +46,21 @@ class ChainIntegral {
   // contour vertex (two edges share each) and tests before calling: where
   // out_a & out_b is not 0 the edge adds nothing.
   double edge(const glm::dvec2& a, const glm::dvec2& b, std::uint32_t out_a, std::uint32_t out_b, bool a_end,
-              bool b_end) const;
+              bool b_end) const {
+    LambertTerms sum = terms();
+    edge(a, b, out_a, out_b, a_end, b_end, sum);
+    return sum.sum();
+  }
+  // The same added to `sum` (from terms()), whose Lambert terms are summed
+  // a vector at a time: a walk gathers all its edges' terms there.
+  void edge(const glm::dvec2& a, const glm::dvec2& b, std::uint32_t out_a, std::uint32_t out_b, bool a_end,
+            bool b_end, LambertTerms& sum) const;
+  LambertTerms terms() const {
+    LambertTerms t;
+    t.receiver = measure_.receiver;
+    t.normal = measure_.normal;
+    return t;
+  }
   // Which of the light's sides x is beyond: bit k set where x is outside
   // side k's half-plane (the light is convex: an edge with both ends beyond
   // one side misses it).
@@ -70,7 +85,8 @@ class ChainIntegral {
     }
     return 0;  // x at the centre: any sector (its terms vanish)
   }
-  double g(const glm::dvec2& x, int k) const;
+  void add_term(const glm::dvec2& u, const glm::dvec2& v, double sign, LambertTerms& sum) const;  // sign term(u -> v)
+  void add_g(const glm::dvec2& x, int k, double sign, LambertTerms& sum) const;            // sign G(x)
 
   std::span<const glm::dvec2> light_;
   LightPlaneMeasure measure_;
@@ -96,7 +112,18 @@ class RoundChain {
  public:
   RoundChain(const glm::dvec2& axes, const LightPlaneMeasure& measure);
   bool usable() const { return usable_; }
-  double edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end, bool b_end) const;
+  double edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end, bool b_end) const {
+    LambertTerms sum = terms();
+    edge(a, b, a_end, b_end, sum);
+    return sum.sum();
+  }
+  void edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end, bool b_end, LambertTerms& sum) const;  // as ChainIntegral's
+  LambertTerms terms() const {
+    LambertTerms t;
+    t.receiver = measure_.receiver;
+    t.normal = measure_.normal;
+    return t;
+  }
   // Which sides of the ellipse's bounding box (with its margin) x is
   // beyond: where outside(a) & outside(b) is not 0, edge() adds nothing.
   std::uint32_t outside(const glm::dvec2& x) const {
@@ -105,8 +132,9 @@ class RoundChain {
   }
 
  private:
-  double term(const glm::dvec2& u, const glm::dvec2& v) const;  // in unit-disk coordinates
-  double ray(const glm::dvec2& x) const;                         // term(x -> its rim point)
+  // sign term(u -> v), u and v in unit-disk coordinates; sign term(x -> its rim point).
+  void add_term(const glm::dvec2& u, const glm::dvec2& v, double sign, LambertTerms& sum) const;
+  void add_ray(const glm::dvec2& x, double sign, LambertTerms& sum) const;
 
   glm::dvec2 axes_;
   glm::dvec2 box_;  // the ellipse's bounding box with a relative margin: edges wholly beyond one side miss it

@@ -75,6 +75,31 @@ bool LambertPolygonSum(const double* v, int n, const double* normal, double* out
   return true;
 }
 
+// LambertTerms' sum: lanes past n are neutral (weight 0).
+double LambertTermSum(const LambertTerms* t) {
+  const hn::CappedTag<double, kLambertLanes> d;
+  const int lanes = int(hn::Lanes(d));
+  const auto rx = hn::Set(d, t->receiver.x), ry = hn::Set(d, t->receiver.y), az = hn::Set(d, -t->receiver.z);
+  const auto nx = hn::Set(d, t->normal.x), ny = hn::Set(d, t->normal.y), nz = hn::Set(d, t->normal.z);
+  const auto one = hn::Set(d, 1.0), zero = hn::Zero(d);
+  auto sum = hn::Zero(d);
+  for (int k = 0; k < t->n; k += lanes) {
+    const auto ax = hn::Sub(hn::Load(d, t->ux.data() + k), rx), ay = hn::Sub(hn::Load(d, t->uy.data() + k), ry);
+    const auto bx = hn::Sub(hn::Load(d, t->vx.data() + k), rx), by = hn::Sub(hn::Load(d, t->vy.data() + k), ry);
+    // a x b with a.z = b.z = az, as glm::cross.
+    const auto cx = hn::Sub(hn::Mul(ay, az), hn::Mul(by, az));
+    const auto cy = hn::Sub(hn::Mul(az, bx), hn::Mul(az, ax));
+    const auto cz = hn::Sub(hn::Mul(ax, by), hn::Mul(bx, ay));
+    const auto len2 = Dot3<decltype(d)>(cx, cy, cz, cx, cy, cz);
+    const auto live = hn::And(hn::Gt(len2, zero), hn::FirstN(d, size_t(t->n - k)));
+    const auto vs = hn::IfThenElse(live, hn::Sqrt(len2), one);
+    const auto vc = hn::IfThenElse(live, Dot3<decltype(d)>(ax, ay, az, bx, by, az), one);
+    const auto w = hn::Mul(hn::Load(d, t->weight.data() + k), Dot3<decltype(d)>(nx, ny, nz, cx, cy, cz));
+    sum = AddEdgeTerms(d, vs, vc, hn::IfThenElse(live, w, zero), sum);
+  }
+  return hn::GetLane(hn::SumOfLanes(d, sum));
+}
+
 bool AllAbove(const double* v, int n, const double* normal) {
   const hn::CappedTag<double, kLambertLanes> d;
   using V = hn::Vec<decltype(d)>;
@@ -99,6 +124,15 @@ namespace assm {
 HWY_EXPORT(LambertSum);
 HWY_EXPORT(LambertPolygonSum);
 HWY_EXPORT(AllAbove);
+HWY_EXPORT(LambertTermSum);
+
+void LambertTerms::flush() {
+  if (n == 0) return;
+  for (int m = n; m % kLambertLanes != 0; ++m)  // a whole last vector, its lanes neutral
+    ux[size_t(m)] = uy[size_t(m)] = vx[size_t(m)] = vy[size_t(m)] = weight[size_t(m)] = 0.0;
+  total += HWY_DYNAMIC_DISPATCH(LambertTermSum)(this);
+  n = 0;
+}
 
 void LambertEdges::push(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& normal) {
   const glm::dvec3 x = glm::cross(a, b);

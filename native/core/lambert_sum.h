@@ -41,6 +41,30 @@ double lambert_sum(LambertEdges& edges);
 // would leave it out, and the caller pushes the edges then.
 bool lambert_polygon_sum(const glm::dvec3* v, int n, const glm::dvec3& normal, double& sum);
 
+// Lambert terms of light-plane edges u -> v (z = 0) seen from a receiver,
+// gathered and summed a vector at a time: each is
+// weight atan2(|a x b|, a . b) / |a x b| (n . (a x b)), a = (u, 0) - receiver,
+// b = (v, 0) - receiver (0 where a x b is 0). The contour walk's chain sums
+// (core/chain_integral.h) add their terms here instead of one at a time.
+struct LambertTerms {
+  static constexpr int kCapacity = 64;
+  alignas(32) std::array<double, kCapacity + kLambertLanes> ux, uy, vx, vy, weight;  // only [0, n) is read
+  int n = 0;
+  double total = 0.0;  // the summed terms, and what callers add directly
+  glm::dvec3 receiver{0.0}, normal{0.0, 0.0, 1.0};
+
+  void push(double ax, double ay, double bx, double by, double w) {
+    if (n == kCapacity) flush();
+    ux[size_t(n)] = ax, uy[size_t(n)] = ay, vx[size_t(n)] = bx, vy[size_t(n)] = by, weight[size_t(n)] = w;
+    ++n;
+  }
+  void flush();  // sums the gathered terms into total
+  double sum() {
+    flush();
+    return total;
+  }
+};
+
 // Whether every vertex v[0..n) lies on the positive side of the plane
 // through the origin with normal n (glm::dot(n, v) >= 0, to the bit), with
 // the same readable tail as lambert_polygon_sum.

@@ -318,6 +318,9 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   // RoundChain::outside): most edges that reach here have both ends beyond
   // one side and are dropped without a call.
   const bool polygon_chain = chain.usable(), ellipse_chain = !polygon_chain && round_chain.usable();
+  // The chain's Lambert terms, summed once at the end (both chains see the
+  // receiver from the same point with the same normal).
+  LambertTerms chain_terms = chain.terms();
   const auto outside = [&](const glm::dvec2& x) -> std::uint64_t {
     return polygon_chain ? chain.outside(x) : ellipse_chain ? round_chain.outside(x) : 0u;
   };
@@ -357,10 +360,11 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
       if ((a.out & b.out) != 0u) continue;  // beyond one side of the light
       const bool a_end = chain_end(i, j, ce.side_a), b_end = chain_end(i, j, ce.side_b);
       if (polygon_chain)
-        visible += chain.edge(a.at, b.at, std::uint32_t(a.out), std::uint32_t(b.out), a_end, b_end);
+        chain.edge(a.at, b.at, std::uint32_t(a.out), std::uint32_t(b.out), a_end, b_end, chain_terms);
+      else if (ellipse_chain)
+        round_chain.edge(a.at, b.at, a_end, b_end, chain_terms);
       else
-        visible += ellipse_chain ? round_chain.edge(a.at, b.at, a_end, b_end)
-                                 : edge_measure(a.at, b.at, light, measure);
+        visible += edge_measure(a.at, b.at, light, measure);
     }
   };
   for (int x0 = bi0; x0 <= bi1; x0 += 63) {
@@ -406,6 +410,7 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
       last_bits = lower;
     }
   }
+  visible += chain_terms.sum();
   if (edge_count) *edge_count = count;
   // The centre test works in the image, the integration on the light plane;
   // where an edge near p' joins samples of different depths they can

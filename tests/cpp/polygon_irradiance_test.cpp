@@ -112,6 +112,41 @@ TEST(PolygonIrradianceTest, LambertSumMatchesLibmEdgeByEdge) {
   }
 }
 
+// LambertTerms, the contour walk's batch of light-plane edges, against
+// each term from libm: every count up to three flushes (the neutral tail,
+// the full batch), angles from 1e-9 to nearly pi (the walk's contour edges
+// subtend a texel, its chain ends' rays wide angles), edges in line with
+// the receiver adding nothing, and the caller's own additions kept.
+TEST(PolygonIrradianceTest, LambertTermsMatchLibmTermByTerm) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const glm::dvec3 receiver(0.3, -0.2, -2.5), normal = glm::normalize(glm::dvec3(0.1, 0.3, 1.0));
+  for (int n = 0; n <= 3 * assm::LambertTerms::kCapacity + 1; n += 1 + n / 16) {
+    assm::LambertTerms terms;
+    terms.receiver = receiver;
+    terms.normal = normal;
+    terms.total = 0.25;
+    double expected = 0.25, scale = 0.25;
+    for (int i = 0; i < n; ++i) {
+      const glm::dvec2 u(U(rng), U(rng));
+      const double length = std::pow(10.0, -9.0 * std::abs(U(rng))) * 3.0;
+      const double turn = std::numbers::pi * U(rng);
+      const glm::dvec2 v = u + length * glm::dvec2(std::cos(turn), std::sin(turn));
+      const double w = U(rng);
+      terms.push(u.x, u.y, v.x, v.y, w);
+      const glm::dvec3 a = glm::dvec3(u, 0.0) - receiver, b = glm::dvec3(v, 0.0) - receiver;
+      const glm::dvec3 x = glm::cross(a, b);
+      const double s = glm::length(x);
+      const double term = s > 0.0 ? w * std::atan2(s, glm::dot(a, b)) / s * glm::dot(normal, x) : 0.0;
+      expected += term;
+      scale += std::abs(term);
+    }
+    terms.push(0.5, 0.5, 0.5, 0.5, 1.0);  // a point: nothing
+    EXPECT_NEAR(terms.sum(), expected, 1e-14 * scale) << n << " terms";
+    EXPECT_EQ(terms.n, 0) << n << " terms";
+  }
+}
+
 // The closed polygon's sum a vector of edges at a time is push() and
 // lambert_sum() to the bit, for every count of edges (the neutral tail) and
 // shapes from round lights' chords to wide fans; an edge in line with the
