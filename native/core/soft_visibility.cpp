@@ -385,6 +385,7 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
         if (uniform_samples(occludes, z, lo, hi)) continue;
         if (misses_light(lo, hi, z)) continue;
         keep &= ~columns_missing_light(x0, blocks, jb, je + 1, z);
+        if (keep == 0u) continue;  // each column beyond one side, if not all beyond the same
       }
       // The band's sample rows jb .. je + 1; its first is the last one of
       // the band before when that was walked.
