@@ -117,7 +117,8 @@ class RoundChain {
     edge(a, b, a_end, b_end, sum);
     return sum.sum();
   }
-  void edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end, bool b_end, LambertTerms& sum) const;  // as ChainIntegral's
+  // As ChainIntegral's, into `sum`.
+  void edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end, bool b_end, LambertTerms& sum) const;
   LambertTerms terms() const {
     LambertTerms t;
     t.receiver = measure_.receiver;

@@ -45,7 +45,8 @@ void TileRunner::for_each_tile(int width, int height, const std::function<void(i
                 context.cancel_group_execution();
                 return;
               }
-              f(i * kTileWidth, j * kTileHeight, std::min((i + 1) * kTileWidth, width), std::min((j + 1) * kTileHeight, height));
+              const int x0 = i * kTileWidth, y0 = j * kTileHeight;
+              f(x0, y0, std::min(x0 + kTileWidth, width), std::min(y0 + kTileHeight, height));
               const int d = done.fetch_add(1, std::memory_order_relaxed) + 1;
               if ((d & 63) == 0) token.report(d / total);
             }
