@@ -33,8 +33,18 @@ ChainIntegral::ChainIntegral(std::span<const glm::dvec2> light, const LightPlane
   if (measure.integral == Integral::Weighted)
     for (const glm::dvec2& c : light)
       if (!(glm::dot(measure.normal, glm::dvec3(c, 0.0) - measure.receiver) > 0.0)) return;  // below the horizon
+  // The border's terms, a walk's set-up: Lambert's all at once (the
+  // light's sides subtend wide angles, where each was a call to atan2).
+  std::array<double, kMaxCorners + kLambertLanes> sides{};
+  if (measure.integral == Integral::Weighted) {
+    LambertTerms t = terms();
+    for (size_t k = 0; k < n; ++k) add_term(light[k], light[(k + 1) % n], 1.0, t);
+    t.each(sides.data());
+  } else {
+    for (size_t k = 0; k < n; ++k) sides[k] = term(light[k], light[(k + 1) % n]);
+  }
   for (size_t k = 0; k < n; ++k) {
-    border_[k + 1] = border_[k] + term(light[k], light[(k + 1) % n]);
+    border_[k + 1] = border_[k] + sides[k];
     side_[k] = light[(k + 1) % n] - light[k];
     offset_[k] = cross2(side_[k], light[k]);
   }

@@ -75,8 +75,9 @@ bool LambertPolygonSum(const double* v, int n, const double* normal, double* out
   return true;
 }
 
-// LambertTerms' sum: lanes past n are neutral (weight 0).
-double LambertTermSum(const LambertTerms* t) {
+// LambertTerms' sum, or with `each` each term on its own (stored there, a
+// whole vector at a time): lanes past n are neutral (weight 0).
+double LambertTermSum(const LambertTerms* t, double* each) {
   const hn::CappedTag<double, kLambertLanes> d;
   const int lanes = int(hn::Lanes(d));
   const auto rx = hn::Set(d, t->receiver.x), ry = hn::Set(d, t->receiver.y), az = hn::Set(d, -t->receiver.z);
@@ -95,7 +96,8 @@ double LambertTermSum(const LambertTerms* t) {
     const auto vs = hn::IfThenElse(live, hn::Sqrt(len2), one);
     const auto vc = hn::IfThenElse(live, Dot3<decltype(d)>(ax, ay, az, bx, by, az), one);
     const auto w = hn::Mul(hn::Load(d, t->weight.data() + k), Dot3<decltype(d)>(nx, ny, nz, cx, cy, cz));
-    sum = AddEdgeTerms(d, vs, vc, hn::IfThenElse(live, w, zero), sum);
+    if (each) hn::StoreU(AddEdgeTerms(d, vs, vc, hn::IfThenElse(live, w, zero), zero), d, each + k);
+    else sum = AddEdgeTerms(d, vs, vc, hn::IfThenElse(live, w, zero), sum);
   }
   return hn::GetLane(hn::SumOfLanes(d, sum));
 }
@@ -126,12 +128,23 @@ HWY_EXPORT(LambertPolygonSum);
 HWY_EXPORT(AllAbove);
 HWY_EXPORT(LambertTermSum);
 
+namespace {
+void pad(LambertTerms& t) {  // a whole last vector, its lanes neutral
+  for (int m = t.n; m % kLambertLanes != 0; ++m)
+    t.ux[size_t(m)] = t.uy[size_t(m)] = t.vx[size_t(m)] = t.vy[size_t(m)] = t.weight[size_t(m)] = 0.0;
+}
+}  // namespace
+
 void LambertTerms::flush() {
   if (n == 0) return;
-  for (int m = n; m % kLambertLanes != 0; ++m)  // a whole last vector, its lanes neutral
-    ux[size_t(m)] = uy[size_t(m)] = vx[size_t(m)] = vy[size_t(m)] = weight[size_t(m)] = 0.0;
-  total += HWY_DYNAMIC_DISPATCH(LambertTermSum)(this);
+  pad(*this);
+  total += HWY_DYNAMIC_DISPATCH(LambertTermSum)(this, nullptr);
   n = 0;
+}
+
+void LambertTerms::each(double* out) {
+  pad(*this);
+  HWY_DYNAMIC_DISPATCH(LambertTermSum)(this, out);
 }
 
 void LambertEdges::push(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& normal) {

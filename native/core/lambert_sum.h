@@ -59,6 +59,9 @@ struct LambertTerms {
     ++n;
   }
   void flush();  // sums the gathered terms into total
+  // Each gathered term on its own into out[0, n) (out: room for n rounded
+  // up to whole vectors), summing nothing.
+  void each(double* out);
   double sum() {
     flush();
     return total;

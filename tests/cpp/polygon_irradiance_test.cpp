@@ -147,6 +147,34 @@ TEST(PolygonIrradianceTest, LambertTermsMatchLibmTermByTerm) {
   }
 }
 
+// LambertTerms::each, the chain's border terms one by one: each term as
+// libm's, for every count up to a full batch, none summed.
+TEST(PolygonIrradianceTest, LambertTermsEachMatchesLibm) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const glm::dvec3 receiver(-0.4, 0.1, -1.5), normal = glm::normalize(glm::dvec3(-0.2, 0.1, 1.0));
+  for (int n = 0; n <= assm::LambertTerms::kCapacity; ++n) {
+    assm::LambertTerms terms;
+    terms.receiver = receiver;
+    terms.normal = normal;
+    std::vector<double> expected;
+    for (int i = 0; i < n; ++i) {
+      const glm::dvec2 u(U(rng), U(rng)), v(U(rng), U(rng));
+      terms.push(u.x, u.y, v.x, v.y, 0.5);
+      const glm::dvec3 a = glm::dvec3(u, 0.0) - receiver, b = glm::dvec3(v, 0.0) - receiver;
+      const glm::dvec3 x = glm::cross(a, b);
+      const double s = glm::length(x);
+      expected.push_back(0.5 * std::atan2(s, glm::dot(a, b)) / s * glm::dot(normal, x));
+    }
+    std::vector<double> each(size_t(n) + assm::kLambertLanes, -1.0);
+    terms.each(each.data());
+    for (int i = 0; i < n; ++i)
+      EXPECT_NEAR(each[size_t(i)], expected[size_t(i)], 1e-14 * (1.0 + std::abs(expected[size_t(i)]))) << i;
+    EXPECT_EQ(terms.total, 0.0);
+    EXPECT_EQ(terms.n, n);
+  }
+}
+
 // The closed polygon's sum a vector of edges at a time is push() and
 // lambert_sum() to the bit, for every count of edges (the neutral tail) and
 // shapes from round lights' chords to wide fans; an edge in line with the
