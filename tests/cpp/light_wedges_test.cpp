@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <vector>
 
 namespace assm {
 namespace {
@@ -29,7 +30,8 @@ struct Case {
   LightShape light;
 };
 
-TEST(LightWedgesTest, EveryPointOfACulledBoxLiftsOutsideTheLight) {
+// An area square, a sphere light's disk and the sun.
+std::vector<Case> light_cases() {
   LightShape square{{{-0.4, -0.3}, {0.4, -0.3}, {0.4, 0.3}, {-0.4, 0.3}}, {0.4, 0.3}};
   LightShape disk = square;
   disk.round_axes = {0.25, 0.25};
@@ -37,24 +39,40 @@ TEST(LightWedgesTest, EveryPointOfACulledBoxLiftsOutsideTheLight) {
   disk.plane = ASSM_PLANE_SPHERE;
   LightShape sun{{{-0.02, -0.02}, {0.02, -0.02}, {0.02, 0.02}, {-0.02, 0.02}}, {0.02, 0.02}};
   sun.plane = ASSM_PLANE_SUN;
-  const Case cases[] = {{"area", ASSM_PLANE_AREA, false, square},
-                        {"sphere", ASSM_PLANE_SPHERE, false, disk},
-                        {"sun", ASSM_PLANE_SUN, true, sun}};
+  return {{"area", ASSM_PLANE_AREA, false, square},
+          {"sphere", ASSM_PLANE_SPHERE, false, disk},
+          {"sun", ASSM_PLANE_SUN, true, sun}};
+}
+
+ShadowMapData map_for(const Case& c) {
+  ShadowMapData sm;
+  sm.resolution = 512;
+  sm.tan_half = c.ortho ? 4.0f : 1.0f;
+  sm.orthographic = c.ortho;
+  return sm;
+}
+
+// A receiver in the map's view, tilted: its depth zp and NDC.
+Receiver random_receiver(const Case& c, const ShadowMapData& sm, std::mt19937& rng, double& zp, glm::dvec2& ndc) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  zp = 2.0 + 6.0 * u01(rng);
+  ndc = {0.8 * (2.0 * u01(rng) - 1.0), 0.8 * (2.0 * u01(rng) - 1.0)};
+  const double s = (c.ortho ? 1.0 : zp) * sm.tan_half;
+  Receiver r{{ndc.x * s, ndc.y * s, -zp}, glm::normalize(glm::dvec3(u01(rng) - 0.5, u01(rng) - 0.5, 1.0)), 0.0};
+  r.set_light_plane(c.plane);
+  return r;
+}
+
+TEST(LightWedgesTest, EveryPointOfACulledBoxLiftsOutsideTheLight) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
-  for (const Case& c : cases) {
-    ShadowMapData sm;
-    sm.resolution = 512;
-    sm.tan_half = c.ortho ? 4.0f : 1.0f;
-    sm.orthographic = c.ortho;
+  for (const Case& c : light_cases()) {
+    const ShadowMapData sm = map_for(c);
     int culled = 0, boxes = 0;
     for (int trial = 0; trial < 4000; ++trial) {
-      // A receiver in the map's view, tilted.
-      const double zp = 2.0 + 6.0 * u01(rng);
-      const glm::dvec2 ndc(0.8 * (2.0 * u01(rng) - 1.0), 0.8 * (2.0 * u01(rng) - 1.0));
-      const double s = (c.ortho ? 1.0 : zp) * sm.tan_half;
-      Receiver r{{ndc.x * s, ndc.y * s, -zp}, glm::normalize(glm::dvec3(u01(rng) - 0.5, u01(rng) - 0.5, 1.0)), 0.0};
-      r.set_light_plane(c.plane);
+      double zp;
+      glm::dvec2 ndc;
+      const Receiver r = random_receiver(c, sm, rng, zp, ndc);
       const LightWedges wedges(sm, c.light, r);
       // A box of samples near p' at occluder depths.
       const double w = 0.2 * u01(rng), h = 0.2 * u01(rng);
@@ -81,30 +99,15 @@ TEST(LightWedgesTest, EveryPointOfACulledBoxLiftsOutsideTheLight) {
 // it, and (but for the margin) every such column: the walk drops those
 // columns' blocks, whose edges the box cull has shown miss the light.
 TEST(LightWedgesTest, TheColumnCullIsTheBoxCullOfEachColumn) {
-  LightShape square{{{-0.4, -0.3}, {0.4, -0.3}, {0.4, 0.3}, {-0.4, 0.3}}, {0.4, 0.3}};
-  LightShape disk = square;
-  disk.round_axes = {0.25, 0.25};
-  disk.half_extent = {0.25, 0.25};
-  disk.plane = ASSM_PLANE_SPHERE;
-  LightShape sun{{{-0.02, -0.02}, {0.02, -0.02}, {0.02, 0.02}, {-0.02, 0.02}}, {0.02, 0.02}};
-  sun.plane = ASSM_PLANE_SUN;
-  const Case cases[] = {{"area", ASSM_PLANE_AREA, false, square},
-                        {"sphere", ASSM_PLANE_SPHERE, false, disk},
-                        {"sun", ASSM_PLANE_SUN, true, sun}};
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
-  for (const Case& c : cases) {
-    ShadowMapData sm;
-    sm.resolution = 512;
-    sm.tan_half = c.ortho ? 4.0f : 1.0f;
-    sm.orthographic = c.ortho;
+  for (const Case& c : light_cases()) {
+    const ShadowMapData sm = map_for(c);
     int culled = 0, columns = 0, box_culled = 0;
     for (int trial = 0; trial < 2000; ++trial) {
-      const double zp = 2.0 + 6.0 * u01(rng);
-      const glm::dvec2 ndc(0.8 * (2.0 * u01(rng) - 1.0), 0.8 * (2.0 * u01(rng) - 1.0));
-      const double s = (c.ortho ? 1.0 : zp) * sm.tan_half;
-      Receiver r{{ndc.x * s, ndc.y * s, -zp}, glm::normalize(glm::dvec3(u01(rng) - 0.5, u01(rng) - 0.5, 1.0)), 0.0};
-      r.set_light_plane(c.plane);
+      double zp;
+      glm::dvec2 ndc;
+      const Receiver r = random_receiver(c, sm, rng, zp, ndc);
       const LightWedges wedges(sm, c.light, r);
       // A band of n columns of width dx near p', at occluder depths.
       const int n = 1 + int(63.0 * u01(rng));
