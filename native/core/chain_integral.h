@@ -55,12 +55,7 @@ class ChainIntegral {
   // a vector at a time: a walk gathers all its edges' terms there.
   void edge(const glm::dvec2& a, const glm::dvec2& b, std::uint32_t out_a, std::uint32_t out_b, bool a_end,
             bool b_end, LambertTerms& sum) const;
-  LambertTerms terms() const {
-    LambertTerms t;
-    t.receiver = measure_.receiver;
-    t.normal = measure_.normal;
-    return t;
-  }
+  LambertTerms terms() const { return {measure_.receiver, measure_.normal}; }
   // Which of the light's sides x is beyond: bit k set where x is outside
   // side k's half-plane (the light is convex: an edge with both ends beyond
   // one side misses it).
@@ -119,12 +114,7 @@ class RoundChain {
   }
   // As ChainIntegral's, into `sum`.
   void edge(const glm::dvec2& a, const glm::dvec2& b, bool a_end, bool b_end, LambertTerms& sum) const;
-  LambertTerms terms() const {
-    LambertTerms t;
-    t.receiver = measure_.receiver;
-    t.normal = measure_.normal;
-    return t;
-  }
+  LambertTerms terms() const { return {measure_.receiver, measure_.normal}; }
   // Which sides of the ellipse's bounding box (with its margin) x is
   // beyond: where outside(a) & outside(b) is not 0, edge() adds nothing.
   std::uint32_t outside(const glm::dvec2& x) const {

@@ -53,6 +53,9 @@ struct LambertTerms {
   double total = 0.0;  // the summed terms, and what callers add directly
   glm::dvec3 receiver{0.0}, normal{0.0, 0.0, 1.0};
 
+  LambertTerms() = default;
+  LambertTerms(const glm::dvec3& at, const glm::dvec3& towards) : receiver(at), normal(towards) {}
+
   void push(double ax, double ay, double bx, double by, double w) {
     if (n == kCapacity) flush();
     ux[size_t(n)] = ax, uy[size_t(n)] = ay, vx[size_t(n)] = bx, vy[size_t(n)] = by, weight[size_t(n)] = w;
