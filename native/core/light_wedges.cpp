@@ -107,10 +107,11 @@ std::uint64_t LightWedges::columns_below(const Plane& q, double x, double dx, in
     const double zs = ortho_ ? 1.0 : z;
     const double alpha = sign * q.a * zs, beta = sign * (q.b * y * zs + q.c * z + q.d);
     if (!(std::abs(alpha) > 1e-300)) {
-      if (!(beta < 0.0)) return 0u;
+      if (!(beta < 0.0) || alpha != alpha) return 0u;  // NaN culls nothing, as in all_below
       continue;
     }
     const double u = (-beta / alpha - x) / dx;  // in columns from x
+    if (u != u) return 0u;
     below &= alpha > 0.0 ? first_columns(u - 1.0 - kMargin) : all & ~first_columns(u + 1.0 + kMargin);
   }
   return below;

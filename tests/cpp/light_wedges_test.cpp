@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -128,6 +129,11 @@ TEST(LightWedgesTest, TheColumnCullIsTheBoxCullOfEachColumn) {
     // Not vacuous, and all but the margin's columns.
     EXPECT_GT(culled, columns / 10) << c.name;
     EXPECT_GE(culled, box_culled - box_culled / 100) << c.name;
+    // A receiver off the numbers (NaN) culls nothing, as the box test.
+    Receiver nan_r{{std::nan(""), 0.0, -3.0}, {0.0, 0.0, 1.0}, 0.0};
+    nan_r.set_light_plane(c.plane);
+    const LightWedges nan_wedges(sm, c.light, nan_r);
+    EXPECT_EQ(nan_wedges.columns_missing_light(-0.5, 0.01, 64, -0.1, 0.1, 1.0, 2.0), 0u) << c.name;
   }
 }
 
