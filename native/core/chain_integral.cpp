@@ -12,18 +12,6 @@ namespace {
 
 double cross2(const glm::dvec2& u, const glm::dvec2& v) { return u.x * v.y - u.y * v.x; }
 
-// Lambert's term of the edge from u to v on the light plane, seen from the
-// receiver: the angle it subtends times the cosine of its plane's normal
-// with the receiver's (LightPlaneMeasure's, without normalising: neither
-// depends on lengths).
-double lambert_term(const glm::dvec2& u, const glm::dvec2& v, const LightPlaneMeasure& m) {
-  const glm::dvec3 a = glm::dvec3(u, 0.0) - m.receiver, b = glm::dvec3(v, 0.0) - m.receiver;
-  const glm::dvec3 c = glm::cross(a, b);
-  const double len2 = glm::dot(c, c);
-  if (!(len2 > 0.0)) return 0.0;
-  return 0.5 * angle_over_sine_squared(len2, glm::dot(a, b)) * glm::dot(m.normal, c);
-}
-
 }  // namespace
 
 ChainIntegral::ChainIntegral(std::span<const glm::dvec2> light, const LightPlaneMeasure& measure)
@@ -41,7 +29,7 @@ ChainIntegral::ChainIntegral(std::span<const glm::dvec2> light, const LightPlane
     for (size_t k = 0; k < n; ++k) add_term(light[k], light[(k + 1) % n], 1.0, t);
     t.each(sides.data());
   } else {
-    for (size_t k = 0; k < n; ++k) sides[k] = term(light[k], light[(k + 1) % n]);
+    for (size_t k = 0; k < n; ++k) sides[k] = 0.5 * cross2(light[k], light[(k + 1) % n]);  // the shoelace's
   }
   for (size_t k = 0; k < n; ++k) {
     border_[k + 1] = border_[k] + sides[k];
@@ -51,14 +39,9 @@ ChainIntegral::ChainIntegral(std::span<const glm::dvec2> light, const LightPlane
   usable_ = true;
 }
 
-double ChainIntegral::term(const glm::dvec2& u, const glm::dvec2& v) const {
-  if (measure_.integral == Integral::Area) return 0.5 * cross2(u, v);
-  return lambert_term(u, v, measure_);
-}
-
 void ChainIntegral::add_term(const glm::dvec2& u, const glm::dvec2& v, double sign, LambertTerms& sum) const {
   if (measure_.integral == Integral::Area) sum.total += sign * (0.5 * cross2(u, v));
-  else sum.push(u.x, u.y, v.x, v.y, 0.5 * sign);  // lambert_term's
+  else sum.push(u.x, u.y, v.x, v.y, 0.5 * sign);  // Lambert: half its angle times the cosine
 }
 
 void ChainIntegral::add_g(const glm::dvec2& x, int k, double sign, LambertTerms& sum) const {
@@ -133,7 +116,7 @@ RoundChain::RoundChain(const glm::dvec2& axes, const LightPlaneMeasure& measure)
 
 void RoundChain::add_term(const glm::dvec2& u, const glm::dvec2& v, double sign, LambertTerms& sum) const {
   const glm::dvec2 a = u * axes_, b = v * axes_;  // the unit disk's points on the ellipse
-  sum.push(a.x, a.y, b.x, b.y, 0.5 * sign);    // lambert_term's
+  sum.push(a.x, a.y, b.x, b.y, 0.5 * sign);    // Lambert: half its angle times the cosine
 }
 
 void RoundChain::add_ray(const glm::dvec2& x, double sign, LambertTerms& sum) const {

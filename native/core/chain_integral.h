@@ -65,8 +65,6 @@ class ChainIntegral {
       out |= std::uint32_t(side_[k].x * x.y - side_[k].y * x.x < offset_[k]) << k;
     return out;
   }
-  // term(u -> v) of the measure.
-  double term(const glm::dvec2& u, const glm::dvec2& v) const;
   // The whole light's measure (its border's terms), where usable().
   double light_measure() const { return border_[light_.size()]; }
 
