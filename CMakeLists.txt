@@ -82,6 +82,7 @@ add_library(assm_core STATIC
   native/core/chain_integral.cpp
   native/core/hsm.cpp
   native/core/soft_visibility.cpp
+  native/core/classification.cpp
   native/core/occlusion_row.cpp
   native/core/lambert_sum.cpp
   native/core/half_float.cpp

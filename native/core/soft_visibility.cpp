@@ -20,26 +20,6 @@ namespace assm {
 using namespace detail;
 namespace {
 
-// Min and max depth over the texels of HSM level l covering the box. Texels
-// outside the map are (+inf, +inf): only the range inside is read, so a
-// kernel far wider than the map (an occluder almost at the light, eq. 1's
-// 1 / z_min) costs no more than the whole level.
-glm::vec2 level_bounds(const Hsm& hsm, int l, const KernelBox& k) {
-  const double s = inverse_power_of_two(l);
-  const int n = hsm.size[size_t(l)];
-  const auto texel = [n](double x) { return floor_clamped(x, -1, n); };  // -1 and n: outside
-  const int i0 = texel((k.centre.x - k.half.x) * s), i1 = texel((k.centre.x + k.half.x) * s);
-  const int j0 = texel((k.centre.y - k.half.y) * s), j1 = texel((k.centre.y + k.half.y) * s);
-  glm::vec2 b(kInf, -kInf);
-  if (i0 < 0 || j0 < 0 || i1 >= n || j1 >= n) b.y = kInf;  // the box reaches outside
-  for (int j = std::max(j0, 0); j <= std::min(j1, n - 1); ++j)
-    for (int i = std::max(i0, 0); i <= std::min(i1, n - 1); ++i) {
-      const glm::vec2 v = hsm.texel(l, size_t(j) * size_t(n) + size_t(i));
-      b = {std::min(b.x, v.x), std::max(b.y, v.y)};
-    }
-  return b;
-}
-
 unsigned block_mask(const ShadowMapData& sm, const Receiver& r, int i, int j) {
   return unsigned(r.occluded_by(sm, i, j)) | unsigned(r.occluded_by(sm, i + 1, j)) << 1 |
          unsigned(r.occluded_by(sm, i + 1, j + 1)) << 2 | unsigned(r.occluded_by(sm, i, j + 1)) << 3;
@@ -73,27 +53,6 @@ bool uniform_samples(const OcclusionTest& occludes, const BandDepths& z, glm::iv
   return occludes.box_above(lo, hi, z.lo_z, z.hi_z);  // every sample above p's planes too: every bit 1
 }
 
-// The samples [lo, hi] that the walk reads for the kernel of half size h
-// around c (texels): contour_visibility's block range, block i holding
-// samples i and i + 1.
-std::pair<glm::ivec2, glm::ivec2> kernel_samples(int n, glm::dvec2 c, glm::dvec2 h) {
-  return {{ceil_clamped(c.x - h.x - 1.5, -1, n), ceil_clamped(c.y - h.y - 1.5, -1, n)},
-          {floor_clamped(c.x + h.x - 0.5, -2, n - 1) + 1, floor_clamped(c.y + h.y - 0.5, -2, n - 1) + 1}};
-}
-
-// Whether every sample that the walk reads for that kernel lies above r's
-// planes, their depths within [z.x, z.y] (uniform_samples' test, over the
-// kernel), and whether none does.
-bool kernel_above_plane(const ShadowMapData& sm, const Receiver& r, glm::dvec2 c, glm::dvec2 h, glm::vec2 z) {
-  const auto [lo, hi] = kernel_samples(sm.resolution, c, h);
-  return OcclusionTest(sm, r).box_above(lo, hi, z.x, z.y);
-}
-bool kernel_below_plane(const ShadowMapData& sm, const Receiver& r, glm::dvec2 c, glm::dvec2 h, double z_lo,
-                        double z_hi) {
-  const auto [lo, hi] = kernel_samples(sm.resolution, c, h);
-  return OcclusionTest(sm, r).box_below(lo, hi, z_lo, z_hi);
-}
-
 // A polygon light clipped by the facet's plane (LightPlaneMeasure::facet)
 // is the convex polygon of the light above it, whose measure without the
 // facet is the clipped measure. Where it still holds the light centre well
@@ -118,12 +77,9 @@ glm::ivec2 block_texel(int i, int j, int k) { return {i + ((k == 1 || k == 2) ? 
 
 }  // namespace
 
-glm::dvec3 ShadowMapData::sample_position(int i, int j, double z) const {
-  return map_sample_position(resolution, tan_half, orthographic, i, j, z);
-}
-
-glm::dvec2 ShadowMapData::image_coordinates(const glm::dvec3& p) const {
-  return map_image_coordinates(resolution, tan_half, orthographic, p);
+std::pair<glm::ivec2, glm::ivec2> detail::kernel_samples(int n, glm::dvec2 c, glm::dvec2 h) {
+  return {{ceil_clamped(c.x - h.x - 1.5, -1, n), ceil_clamped(c.y - h.y - 1.5, -1, n)},
+          {floor_clamped(c.x + h.x - 0.5, -2, n - 1) + 1, floor_clamped(c.y + h.y - 0.5, -2, n - 1) + 1}};
 }
 
 double kernel_width(double light_width, double z_min, double z_p, int resolution, double tan_half,
@@ -151,47 +107,6 @@ bool Receiver::occluded_by(const ShadowMapData& sm, int i, int j) const {
   const float z = sm.at(i, j);
   if (!(z < -p.z - bias)) return false;
   return above_planes(sm.sample_position(i, j, z) - p);
-}
-
-SsmResult classify(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light, const Receiver& r) {
-  SsmResult res;
-  const double zp = -r.p.z;
-  double z_min = hsm.at(hsm.top(), 0, 0).x;
-  if (!(z_min < zp - r.bias)) return res;  // nothing closer to the light: lit
-  const KernelSizer kernel(sm, light, r);
-  glm::vec2 bounds(float(z_min), kInf);
-  for (int it = 0; it < ASSM_KERNEL_REFINEMENTS; ++it) {
-    const KernelBox k = kernel.box(z_min);
-    res.kernel_half = k.half;
-    res.level = kernel_level(2.0 * std::max(k.half.x, k.half.y), hsm.top());  // floor(log2(w))
-    bounds = level_bounds(hsm, res.level, k);
-    if (!(bounds.x < zp - r.bias)) return res;  // lit
-    if (!(bounds.x > z_min)) break;             // converged
-    z_min = bounds.x;
-  }
-  res.kernel_half = kernel.half(z_min);
-  // Lit too where no sample of the kernel closer than p can lie above p's
-  // tangent plane (or its facet's): the walk would find no occluder. The
-  // box of the kernel's texels and depths is wide, so this holds mostly
-  // where the light lies below p's planes (receivers facing away from it,
-  // past the terminator), whose kernels the HSM's depths alone fill with
-  // occluder candidates.
-  if (kernel_below_plane(sm, r, kernel.centre(), res.kernel_half, bounds.x, std::min(double(bounds.y), zp - r.bias)))
-    return res;
-  // Umbra needs every sample to occlude, so that the walk would give 0 too.
-  // The HSM bounds only see depths, so the kernel's samples must also pass
-  // the tangent-plane test: on a receiver sloped away from the light the
-  // samples of its own surface are closer than p. Testing only those around
-  // p' called umbra a receiver beside an occluder's contact line, whose
-  // kernel also holds its own surface towards the light, and the
-  // visibility there dropped to 0 from 0.1 as p moved by a texel.
-  if (bounds.y < zp - r.bias && kernel_above_plane(sm, r, kernel.centre(), res.kernel_half, bounds)) {
-    res.cls = PixelClass::Umbra;
-    res.visibility = 0.0;
-  } else {
-    res.cls = PixelClass::Penumbra;
-  }
-  return res;
 }
 
 double facet_visibility(const LightShape& light, const Receiver& r, Integral integral) {

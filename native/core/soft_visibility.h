@@ -21,6 +21,22 @@
 #include <vector>
 
 namespace assm {
+namespace detail {
+
+// ShadowMapData's sample_position and image_coordinates for a map of the
+// given resolution and frustum (a level of the HSM, whose depths are not
+// copied into a ShadowMapData).
+inline glm::dvec3 map_sample_position(int resolution, double tan_half, bool orthographic, int i, int j, double z) {
+  const double x = (i + 0.5) / resolution * 2.0 - 1.0, y = (j + 0.5) / resolution * 2.0 - 1.0;
+  const double s = orthographic ? 1.0 : z;
+  return {x * tan_half * s, y * tan_half * s, -z};
+}
+inline glm::dvec2 map_image_coordinates(int resolution, double tan_half, bool orthographic, const glm::dvec3& p) {
+  const double z = orthographic ? 1.0 : -p.z;
+  return {(p.x / (tan_half * z) + 1.0) * 0.5 * resolution, (p.y / (tan_half * z) + 1.0) * 0.5 * resolution};
+}
+
+}  // namespace detail
 
 struct ShadowMapData {
   int resolution = 0;
@@ -32,8 +48,12 @@ struct ShadowMapData {
       return std::numeric_limits<float>::infinity();
     return depth[size_t(j) * size_t(resolution) + size_t(i)];
   }
-  glm::dvec3 sample_position(int i, int j, double z) const;  // light space
-  glm::dvec2 image_coordinates(const glm::dvec3& p) const;   // texel units
+  glm::dvec3 sample_position(int i, int j, double z) const {  // light space
+    return detail::map_sample_position(resolution, tan_half, orthographic, i, j, z);
+  }
+  glm::dvec2 image_coordinates(const glm::dvec3& p) const {  // texel units
+    return detail::map_image_coordinates(resolution, tan_half, orthographic, p);
+  }
 };
 
 // The min/max hierarchical shadow map (section 3): level 0 is the map, each
@@ -146,7 +166,32 @@ struct SsmResult {
 // The kernel of eq. (1) refined iteratively with the local minimum depth of
 // HSM level floor(log2(w_k)) (section 3), and the classification from the
 // kernel's depth bounds.
-SsmResult classify(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light, const Receiver& r);
+// `z_start`: a depth from which to start the refinement instead of the
+// map's minimum, from KernelGroup::start for a group holding r.
+SsmResult classify(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light, const Receiver& r,
+                   double z_start = -std::numeric_limits<double>::infinity());
+
+// classify()'s refinement once for a group of receivers (neighbouring
+// pixels), with the box that holds all of their kernels. The refinement is
+// monotone: a larger z_min gives a smaller kernel and no lower minimum. The
+// group's box holds each receiver's kernel for any z_min, so its z_min stays
+// at or below each receiver's own at every step, and a receiver's
+// refinement started there ends where it ends from the map's minimum (as
+// long as neither reaches ASSM_KERNEL_REFINEMENTS steps), in fewer steps.
+class KernelGroup {
+ public:
+  KernelGroup(const ShadowMapData& sm, const LightShape& light) : sm_(sm), light_(light) {}
+  void add(const Receiver& r);
+  // classify()'s z_start for every receiver added.
+  double start(const Hsm& hsm) const;
+
+ private:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  const ShadowMapData& sm_;
+  const LightShape& light_;
+  glm::dvec3 lo_{kInf}, hi_{-kInf};  // the box of the receivers in light space
+  double half_scale_ = 0.0;          // the largest of KernelSizer's
+};
 
 // The visibility of r where no sample occludes it: the share of the light's
 // irradiance above r's facet plane (Receiver::facet), 1 where the light is

@@ -9,6 +9,7 @@
 #include <bit>
 #include <cstdint>
 #include <limits>
+#include <utility>
 
 namespace assm::detail {
 
@@ -172,19 +173,6 @@ inline void bounded_polygon(const glm::dvec3& p_plane, std::span<const glm::dvec
     if (in[i].z > 0.0) out.push(glm::dvec2(in[i]) / in[i].z);
 }
 
-// ShadowMapData's sample_position and image_coordinates for a map of the
-// given resolution and frustum (a level of the HSM, whose depths are not
-// copied into a ShadowMapData).
-inline glm::dvec3 map_sample_position(int resolution, double tan_half, bool orthographic, int i, int j, double z) {
-  const double x = (i + 0.5) / resolution * 2.0 - 1.0, y = (j + 0.5) / resolution * 2.0 - 1.0;
-  const double s = orthographic ? 1.0 : z;
-  return {x * tan_half * s, y * tan_half * s, -z};
-}
-inline glm::dvec2 map_image_coordinates(int resolution, double tan_half, bool orthographic, const glm::dvec3& p) {
-  const double z = orthographic ? 1.0 : -p.z;
-  return {(p.x / (tan_half * z) + 1.0) * 0.5 * resolution, (p.y / (tan_half * z) + 1.0) * 0.5 * resolution};
-}
-
 // floor(x) clamped to [lo, hi] (NaN gives lo), converted to int only once
 // in range: kernel boxes can be far wider than any map (eq. 1's 1 / z_min),
 // and their texel ranges are clamped to it before they become indices.
@@ -195,6 +183,11 @@ inline int floor_clamped(double x, int lo, int hi) {
   return i - int(x < double(i));
 }
 inline int ceil_clamped(double x, int lo, int hi) { return -floor_clamped(-x, -hi, -lo); }
+
+// The samples [lo, hi] that the walk reads for the kernel of half size h
+// around c (texels): contour_visibility's block range, block i holding
+// samples i and i + 1.
+std::pair<glm::ivec2, glm::ivec2> kernel_samples(int n, glm::dvec2 c, glm::dvec2 h);
 
 // 2^-l exactly, for 0 <= l < 1023: the exponent field set, no division.
 inline double inverse_power_of_two(int l) { return std::bit_cast<double>(std::uint64_t(1023 - l) << 52); }
@@ -217,21 +210,39 @@ struct KernelBox {
 // order, so the half widths are its bits.
 class KernelSizer {
  public:
-  KernelSizer(const ShadowMapData& sm, const LightShape& light, const Receiver& r)
-      : centre_(sm.image_coordinates(r.p)),
-        per_depth_(2.0 * light.half_extent.x * sm.resolution / (2.0 * sm.tan_half),
-                   2.0 * light.half_extent.y * sm.resolution / (2.0 * sm.tan_half)),
-        zp_(-r.p.z), inv_zp_(1.0 / zp_), half_scale_(0.5 * r.kernel_scale), orthographic_(sm.orthographic) {}
-  glm::dvec2 centre() const { return centre_; }
-  glm::dvec2 half(double z_min) const {
-    const double depth = orthographic_ ? zp_ - z_min : 1.0 / z_min - inv_zp_;
-    return {half_scale_ * (per_depth_.x * depth), half_scale_ * (per_depth_.y * depth)};
+  // The receiver's own terms.
+  struct Terms {
+    glm::dvec2 centre{0.0};  // p' in texels
+    double zp = 0.0, inv_zp = 0.0, half_scale = 0.0;
+  };
+  static Terms terms(const ShadowMapData& sm, const Receiver& r) {
+    const double zp = -r.p.z;
+    return {sm.image_coordinates(r.p), zp, 1.0 / zp, 0.5 * r.kernel_scale};
   }
-  KernelBox box(double z_min) const { return {centre_, half(z_min)}; }
+
+  KernelSizer(const ShadowMapData& sm, const LightShape& light, const Receiver& r) : KernelSizer(sm, light) {
+    own_ = terms(sm, r);
+  }
+  // The map's and light's terms only, for the two-argument half().
+  KernelSizer(const ShadowMapData& sm, const LightShape& light)
+      : per_depth_(2.0 * light.half_extent.x * sm.resolution / (2.0 * sm.tan_half),
+                   2.0 * light.half_extent.y * sm.resolution / (2.0 * sm.tan_half)),
+        orthographic_(sm.orthographic) {}
+  glm::dvec2 centre() const { return own_.centre; }
+  glm::dvec2 half(double z_min) const { return half(z_min, own_); }
+  KernelBox box(double z_min) const { return {own_.centre, half(z_min)}; }
+
+  // The half widths for other terms t (KernelGroup's): no smaller, rounding
+  // included, for a larger zp or half_scale, a smaller inv_zp or a smaller
+  // z_min.
+  glm::dvec2 half(double z_min, const Terms& t) const {
+    const double depth = orthographic_ ? t.zp - z_min : 1.0 / z_min - t.inv_zp;
+    return {t.half_scale * (per_depth_.x * depth), t.half_scale * (per_depth_.y * depth)};
+  }
 
  private:
-  glm::dvec2 centre_, per_depth_;
-  double zp_, inv_zp_, half_scale_;
+  Terms own_;
+  glm::dvec2 per_depth_;
   bool orthographic_;
 };
 

@@ -10,12 +10,18 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace assm::cpu {
 namespace {
+
+// The pixels of a tile row whose kernels are refined from one start
+// (KernelGroup): neighbours, whose kernels overlap.
+constexpr int kRun = 16;
 
 // Eq. (5)'s camera terms at world point x with normal n: |n . v| / z_pe.
 double view_factor(const gpu::FrameParams& frame, const glm::vec3& x, const glm::vec3& n) {
@@ -41,27 +47,39 @@ class SoftPixel {
     params_ = {tk_, light_.blend_width, light_.contour_t, Integral(int(light_.integral))};
   }
 
-  // penumbra_selection.comp's select_pixel, then the visibility. For
-  // ADAPTIVE with section 5.2 (`est` given) a penumbra pixel stops before
-  // the selection, with its estimate in `est` and `s_scr` and px.pending
-  // set: finish() takes it on once every pixel's s_scr is known.
-  Pixel run(int x, int y, const glm::vec4& pos, const glm::vec3& nw, const glm::vec3& fw,
-            PenumbraEstimate* est, float* s_scr) const {
-    Pixel px;
-    if (!(pos.w > 0.0f && light_.shadowed > 0.0f)) return px;
+  // The pixel's receiver, constructed at `r`, and true where it goes on to
+  // run(); false with px set where it does not (no receiver, not in the
+  // map, behind the light) and `r` left as it was.
+  bool receiver(const glm::vec4& pos, const glm::vec3& nw, const glm::vec3& fw, Receiver* r, Pixel& px) const {
+    if (!(pos.w > 0.0f && light_.shadowed > 0.0f)) return false;
     if (!render::map_covers(light_, glm::vec3(pos))) {
       px.v = render::uncovered_visibility(light_, glm::vec3(pos), nw);
-      return px;
+      return false;
     }
-    const Receiver r = render::light_space_receiver(light_, glm::vec3(pos), nw, fw);
-    if (!(-r.p.z > 0.0)) return px;
-    if (in_.method == ASSM_METHOD_PCSS) {  // no classification: every receiver runs
+    ::new (r) Receiver(render::light_space_receiver(light_, glm::vec3(pos), nw, fw));  // in place, not copied
+    return -r->p.z > 0.0;
+  }
+
+  // Whether run() classifies its receivers (and takes a z_start for it).
+  bool classifies() const { return in_.method != ASSM_METHOD_PCSS; }
+  KernelGroup kernel_group() const { return KernelGroup(sm_, shape_); }
+  double kernel_start(const KernelGroup& group) const { return group.start(hsm_); }
+
+  // penumbra_selection.comp's select_pixel, then the visibility, for a
+  // pixel with receiver() true. For ADAPTIVE with section 5.2 (`est`
+  // given) a penumbra pixel stops before the selection, with its estimate
+  // in `est` and `s_scr` and px.pending set: finish() takes it on once
+  // every pixel's s_scr is known. z_start: classify()'s.
+  Pixel run(int x, int y, const glm::vec4& pos, const glm::vec3& nw, const glm::vec3& fw, const Receiver& r,
+            double z_start, PenumbraEstimate* est, float* s_scr) const {
+    Pixel px;
+    if (!classifies()) {  // PCSS: no classification, every receiver runs
       px.debug = {2.0f, 0.0f, 0.0f, 1.0f};
       px.v = float(pcss_visibility(sm_, hsm_, shape_, r) * facet_visibility(shape_, r, params_.integral));
       px.computed = true;
       return px;
     }
-    const SsmResult k = classify(sm_, hsm_, shape_, r);
+    const SsmResult k = classify(sm_, hsm_, shape_, r, z_start);
     const double w = 2.0 * std::max(k.kernel_half.x, k.kernel_half.y);
     px.debug = {float(k.cls), 0.0f, float(w), 0.0f};
     if (k.cls != PixelClass::Penumbra) {
@@ -232,51 +250,86 @@ SoftCounts soft_visibility(const GBuffer& g, const SoftInputs& in, VBuffer& out,
     c += p.computed;
     gp += p.gap;
   };
-  const auto each_pixel = [&](const auto& f) {  // f(i, x, y, computed, gaps), inlined in the tile loop
+  // f(x0, x1, y, computed, gaps) on each run [x0, x1) of up to kRun pixels
+  // of a tile's rows, inlined in the tile loop. f checks `token` between
+  // pixels too: a wide kernel takes milliseconds, and a cancel stops within
+  // the tile (for_each_tile then throws; the tile is discarded).
+  const auto each_run = [&](const auto& f) {
     run.for_each_tile(
         g.width, g.height,
         [&](int x0, int y0, int x1, int y1) {
           uint64_t c = 0, gp = 0;
           for (int y = y0; y < y1; ++y)
-            for (int x = x0; x < x1; ++x) {
-              // A wide kernel takes milliseconds: a cancel stops within the
-              // tile (for_each_tile then throws; the tile is discarded).
+            for (int x = x0; x < x1; x += kRun) {
               if (token.cancelled()) return;
-              f(size_t(y) * size_t(g.width) + size_t(x), x, y, c, gp);
+              f(x, std::min(x + kRun, x1), y, c, gp);
             }
           computed += c;
           gaps += gp;
         },
         token);
   };
-  each_pixel([&](size_t i, int x, int y, uint64_t& c, uint64_t& gp) {
-    const glm::vec4 pos = g.position[i];
-    if (two_steps) {
-      out.pending[i] = 0u;
-      out.s_window[i] = std::numeric_limits<float>::infinity();
+  const auto index = [&](int x, int y) { return size_t(y) * size_t(g.width) + size_t(x); };
+  // Section 3's refinement is started once for each run (KernelGroup), not
+  // where the debug output shows each kernel's own last refinement.
+  const bool grouped = pixel.classifies() && !debug;
+  each_run([&](int x0, int x1, int y, uint64_t& c, uint64_t& gp) {
+    // Receivers constructed by pixel.receiver(), left uninitialised before:
+    // Receiver is trivially destructible.
+    union Slot {
+      Slot() {}
+      Receiver r;
+    };
+    static_assert(std::is_trivially_destructible_v<Receiver>);
+    std::array<Slot, kRun> receivers;
+    std::array<bool, kRun> runs{};
+    KernelGroup group = pixel.kernel_group();
+    for (int x = x0; x < x1; ++x) {
+      const size_t i = index(x, y);
+      const glm::vec4 pos = g.position[i];
+      if (two_steps) {
+        out.pending[i] = 0u;
+        out.s_window[i] = std::numeric_limits<float>::infinity();
+      }
+      if (pos.w > 0.0f && !render::map_owns(*in.light, glm::vec3(pos))) continue;  // another face's
+      Pixel p;
+      Receiver* r = &receivers[size_t(x - x0)].r;
+      runs[size_t(x - x0)] = pixel.receiver(pos, glm::vec3(g.normal[i]), glm::vec3(g.facet[i]), r, p);
+      if (!runs[size_t(x - x0)]) store(i, p, c, gp);
+      else if (grouped) group.add(*r);
     }
-    if (pos.w > 0.0f && !render::map_owns(*in.light, glm::vec3(pos))) return;  // another face's
-    const Pixel p = pixel.run(x, y, pos, glm::vec3(g.normal[i]), glm::vec3(g.facet[i]),
-                              two_steps ? &out.estimate[i] : nullptr, two_steps ? &out.s_window[i] : nullptr);
-    if (p.pending) {
-      out.pending[i] = 1u;
-      if (debug) out.debug[i] = p.debug;
-      return;
+    const double z_start = grouped ? pixel.kernel_start(group) : -std::numeric_limits<double>::infinity();
+    for (int x = x0; x < x1; ++x) {
+      if (!runs[size_t(x - x0)]) continue;
+      if (token.cancelled()) return;
+      const size_t i = index(x, y);
+      const Pixel p = pixel.run(x, y, g.position[i], glm::vec3(g.normal[i]), glm::vec3(g.facet[i]),
+                                receivers[size_t(x - x0)].r, z_start, two_steps ? &out.estimate[i] : nullptr,
+                                two_steps ? &out.s_window[i] : nullptr);
+      if (p.pending) {
+        out.pending[i] = 1u;
+        if (debug) out.debug[i] = p.debug;
+        continue;
+      }
+      store(i, p, c, gp);
     }
-    store(i, p, c, gp);
   });
   if (!two_steps) return {computed.load(), gaps.load()};
   const auto rows = [&](int n, const std::function<void(int, int)>& f) { run.for_each(n, f, token); };
   window_minimum(out.s_window, g.width, g.height, penumbra_window_radius(int(in.light->pattern_size)), out.s_rows,
                  out.s_window, rows);
-  each_pixel([&](size_t i, int x, int y, uint64_t& c, uint64_t& gp) {
-    if (!out.pending[i]) return;
-    const PenumbraEstimate& est = out.estimate[i];
-    Pixel start;
-    if (debug) start.debug = out.debug[i];
-    const glm::vec4 pos = g.position[i];
-    store(i, pixel.finish(x, y, pos, glm::vec3(g.normal[i]), glm::vec3(g.facet[i]), est, out.s_window[i], start),
-          c, gp);
+  each_run([&](int x0, int x1, int y, uint64_t& c, uint64_t& gp) {
+    for (int x = x0; x < x1; ++x) {
+      const size_t i = index(x, y);
+      if (!out.pending[i]) continue;
+      if (token.cancelled()) return;
+      Pixel start;
+      if (debug) start.debug = out.debug[i];
+      store(i,
+            pixel.finish(x, y, g.position[i], glm::vec3(g.normal[i]), glm::vec3(g.facet[i]), out.estimate[i],
+                         out.s_window[i], start),
+            c, gp);
+    }
   });
   return {computed.load(), gaps.load()};
 }

@@ -9,9 +9,11 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 namespace assm {
 namespace {
@@ -121,6 +123,80 @@ TEST(ClassifyTest, KernelLevelsAndTheirTexelScalesAreExact) {
   EXPECT_EQ(detail::kernel_level(0.3, 11), 0);
   EXPECT_EQ(detail::kernel_level(1e30, 11), 11);
   EXPECT_EQ(detail::kernel_level(std::numeric_limits<double>::quiet_NaN(), 11), 0);
+}
+
+// classify() started from a KernelGroup's z_start ends as it does from the
+// map's minimum, to the bit, for every receiver of the group: random maps of
+// occluders (both kinds), groups of neighbouring receivers with random
+// normals and kernel scales, a NaN one and one behind the light among them.
+TEST(ClassifyTest, AGroupStartRefinesEachReceiverToItsOwnEnd) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int raised = 0, penumbra = 0, lit = 0, umbra = 0, groups = 0;
+  for (int map = 0; map < 8; ++map) {
+    ShadowMapData sm;
+    sm.resolution = 256;
+    sm.tan_half = 0.7f;
+    sm.orthographic = map % 2 == 1;
+    sm.depth.assign(size_t(256) * 256, 3.0f);
+    for (int box = 0; box < 40; ++box) {  // occluders of random sizes and depths
+      const int x0 = int(u(rng) * 240), y0 = int(u(rng) * 240), w = 1 + int(u(rng) * 40), h = 1 + int(u(rng) * 40);
+      const float z = float(1.0 + 1.7 * u(rng));
+      for (int y = y0; y < std::min(y0 + h, 256); ++y)
+        for (int x = x0; x < std::min(x0 + w, 256); ++x) sm.depth[size_t(y) * 256 + size_t(x)] = z;
+    }
+    const Hsm hsm = build_hsm(sm);
+    LightShape light;
+    const double lw = 0.3 * u(rng) * u(rng);
+    light.polygon = {{-lw, -lw}, {lw, -lw}, {lw, lw}, {-lw, lw}};
+    light.half_extent = {lw, lw};
+    const double z_map = hsm.at(hsm.top(), 0, 0).x;
+    for (int g = 0; g < 400; ++g, ++groups) {
+      // 16 receivers in a patch of random size around a random point.
+      const double spread = 0.3 * u(rng) * u(rng);
+      const glm::dvec3 at(2.0 * u(rng) - 1.0, 2.0 * u(rng) - 1.0, -2.95);
+      std::vector<Receiver> group(16);
+      for (Receiver& r : group) {
+        r.p = at + spread * glm::dvec3(u(rng) - 0.5, u(rng) - 0.5, 0.2 * (u(rng) - 0.5));
+        if (!sm.orthographic) r.p.x *= -r.p.z * sm.tan_half, r.p.y *= -r.p.z * sm.tan_half;
+        else r.p.x *= sm.tan_half, r.p.y *= sm.tan_half;
+        r.n = glm::normalize(glm::dvec3(u(rng) - 0.5, u(rng) - 0.5, 1.0));
+        r.bias = soft_shadow_bias(1.0, sm.tan_half, sm.resolution, -r.p.z);
+        r.kernel_scale = 1.0 + 0.5 * u(rng);
+      }
+      if (g % 50 == 0) group[3].p.x = std::numeric_limits<double>::quiet_NaN();
+      KernelGroup kernels(sm, light);
+      for (const Receiver& r : group) kernels.add(r);
+      if (g % 50 == 1) {  // behind the light: the caller never adds one, and none may harm the others
+        Receiver behind = group[0];
+        behind.p.z = 0.5;
+        kernels.add(behind);
+      }
+      const double start = kernels.start(hsm);
+      ASSERT_GE(start, z_map);
+      raised += start > z_map;
+      for (const Receiver& r : group) {
+        const SsmResult own = classify(sm, hsm, light, r), from = classify(sm, hsm, light, r, start);
+        ASSERT_EQ(int(from.cls), int(own.cls)) << map << " " << g;
+        penumbra += own.cls == PixelClass::Penumbra;
+        lit += own.cls == PixelClass::Lit;
+        umbra += own.cls == PixelClass::Umbra;
+        if (own.cls == PixelClass::Lit) continue;  // its kernel is the last step's, which the start may skip
+        ASSERT_EQ(from.kernel_half, own.kernel_half) << map << " " << g;
+        ASSERT_EQ(from.level, own.level) << map << " " << g;
+        // The start is at or below the receiver's own end: its kernel there
+        // holds the receiver's own.
+        const glm::dvec2 wide = detail::KernelSizer(sm, light, r).half(start);
+        EXPECT_GE(wide.x, own.kernel_half.x);
+        EXPECT_GE(wide.y, own.kernel_half.y);
+      }
+    }
+  }
+  // All outcomes occur, and most starts are above the map's minimum.
+  EXPECT_GT(penumbra, 5000);
+  EXPECT_GT(lit, 5000);
+  EXPECT_GT(umbra, 500);
+  EXPECT_GT(raised, groups / 2);
 }
 
 }  // namespace
