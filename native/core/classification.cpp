@@ -112,8 +112,11 @@ double KernelGroup::start(const Hsm& hsm) const {
   // inside out).
   for (int it = 0; it < ASSM_KERNEL_REFINEMENTS && z_min < zp; ++it) {
     const glm::dvec2 h = sizer.half(z_min, widest);
-    const int level = kernel_level(2.0 * std::max(h.x, h.y), hsm.top());
-    const glm::vec2 bounds = level_bounds(hsm, level, lo - h, hi + h);
+    // The level of the box's width, as a receiver's is its kernel's: at
+    // least each receiver's own, and 2 or 3 texels across.
+    const glm::dvec2 box_lo = lo - h, box_hi = hi + h, width = box_hi - box_lo;
+    const int level = kernel_level(std::max(width.x, width.y), hsm.top());
+    const glm::vec2 bounds = level_bounds(hsm, level, box_lo, box_hi);
     if (!(bounds.x > z_min)) break;
     z_min = bounds.x;
   }
