@@ -100,12 +100,13 @@ double KernelGroup::start(const Hsm& hsm) const {
   double z_min = hsm.at(hsm.top(), 0, 0).x;
   const double zp = -lo_.z;  // the farthest receiver
   if (!(zp > 0.0)) return z_min;  // none, or one behind the light
-  // The box of the kernels' centres p' (KernelSizer::terms): p.x / z_p and
+  // The box of the kernels' centres p' (KernelSizer's): p.x / z_p and
   // p.y / z_p are monotone in p.x, p.y and z_p, and so is their rounding, so
   // their extremes lie at the box's corners.
   const double near = -hi_.z;
-  const glm::dvec2 lo = glm::min(sm_.image_coordinates({lo_.x, lo_.y, -near}), sm_.image_coordinates(lo_));
-  const glm::dvec2 hi = glm::max(sm_.image_coordinates({hi_.x, hi_.y, -near}), sm_.image_coordinates({hi_.x, hi_.y, -zp}));
+  const glm::dvec3 far_hi(hi_.x, hi_.y, -zp), near_lo(lo_.x, lo_.y, -near);
+  const glm::dvec2 lo = glm::min(sm_.image_coordinates(near_lo), sm_.image_coordinates(lo_));
+  const glm::dvec2 hi = glm::max(sm_.image_coordinates(hi_), sm_.image_coordinates(far_hi));
   const KernelSizer sizer(sm_, light_);
   const KernelSizer::Terms widest{glm::dvec2(0.0), zp, 1.0 / zp, half_scale_};
   // Past the farthest receiver every one is lit (and the kernel would turn

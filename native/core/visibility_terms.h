@@ -210,18 +210,14 @@ struct KernelBox {
 // order, so the half widths are its bits.
 class KernelSizer {
  public:
-  // The receiver's own terms.
+  // A receiver's own terms.
   struct Terms {
     glm::dvec2 centre{0.0};  // p' in texels
     double zp = 0.0, inv_zp = 0.0, half_scale = 0.0;
   };
-  static Terms terms(const ShadowMapData& sm, const Receiver& r) {
-    const double zp = -r.p.z;
-    return {sm.image_coordinates(r.p), zp, 1.0 / zp, 0.5 * r.kernel_scale};
-  }
 
   KernelSizer(const ShadowMapData& sm, const LightShape& light, const Receiver& r) : KernelSizer(sm, light) {
-    own_ = terms(sm, r);
+    own_ = {sm.image_coordinates(r.p), -r.p.z, 1.0 / -r.p.z, 0.5 * r.kernel_scale};
   }
   // The map's and light's terms only, for the two-argument half().
   KernelSizer(const ShadowMapData& sm, const LightShape& light)
