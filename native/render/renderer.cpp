@@ -14,6 +14,7 @@
 #include <glm/matrix.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <chrono>
 #include <cstdio>
@@ -266,25 +267,35 @@ void Renderer::finish(Frame& f) {
   if (s.want_depth) image(r.depth, n);
   if (s.want_position) image(r.position, 3 * n);
   if (s.want_normal) image(r.normal, 3 * n);
-  size_t covered = 0;
-  for (size_t i = 0; i < n; ++i) {
-    const float coverage = position[i].w;
-    for (int c = 0; c < 3; ++c) r.combined[4 * i + size_t(c)] = radiance[i][c];
-    r.combined[4 * i + 3] = coverage;
-    r.visibility[i] = weights[i].y > 0.0f ? std::min(weights[i].x / weights[i].y, 1.0f) : 1.0f;
-    covered += coverage > 0.0f;
-    for (int c = 0; c < 3; ++c) {
-      if (s.want_position) r.position[3 * i + size_t(c)] = position[i][c];
-      if (s.want_normal) r.normal[3 * i + size_t(c)] = normal[i][c];
+  // GL's row y (bottom first) becomes the result's row `y` or `h - 1 - y`
+  // (result_rows), written at once; rows in parallel on the CPU backend.
+  std::atomic<size_t> covered{0};
+  const auto rows = [&](int y0, int y1) {
+    size_t c = 0;
+    for (int y = y0; y < y1; ++y) {
+      const size_t from = size_t(y) * size_t(f.w), to = size_t(s.bottom_up ? y : f.h - 1 - y) * size_t(f.w);
+      for (size_t x = 0; x < size_t(f.w); ++x) {
+        const size_t i = from + x, o = to + x;
+        const float coverage = position[i].w;
+        for (int k = 0; k < 3; ++k) r.combined[4 * o + size_t(k)] = radiance[i][k];
+        r.combined[4 * o + 3] = coverage;
+        r.visibility[o] = weights[i].y > 0.0f ? std::min(weights[i].x / weights[i].y, 1.0f) : 1.0f;
+        c += coverage > 0.0f;
+        for (int k = 0; k < 3; ++k) {
+          if (s.want_position) r.position[3 * o + size_t(k)] = position[i][k];
+          if (s.want_normal) r.normal[3 * o + size_t(k)] = normal[i][k];
+        }
+        if (s.want_depth)
+          r.depth[o] = coverage > 0.0f ? -(f.camera.view * glm::vec4(glm::vec3(position[i]), 1.0f)).z : 1e10f;
+      }
     }
-    if (s.want_depth)
-      r.depth[i] = coverage > 0.0f ? -(f.camera.view * glm::vec4(glm::vec3(position[i]), 1.0f)).z : 1e10f;
+    covered += c;
+  };
+  if (f.cpu) {
+    runner_->for_each(f.h, rows, f.token);
+  } else {
+    rows(0, f.h);
   }
-  result_rows(s, r.combined, f.w, f.h, 4);
-  result_rows(s, r.visibility, f.w, f.h, 1);
-  if (s.want_depth) result_rows(s, r.depth, f.w, f.h, 1);
-  if (s.want_normal) result_rows(s, r.normal, f.w, f.h, 3);
-  if (s.want_position) result_rows(s, r.position, f.w, f.h, 3);
   if (s.want_debug && r.debug.empty()) r.debug.assign(n * 4, 0.0f);
   r.counters["shadow_maps"] = f.shadow_maps;
   // How much of each fitted map's width the receivers kept (1: none cut).
@@ -292,7 +303,7 @@ void Renderer::finish(Frame& f) {
   if (f.fitted_maps) r.counters["fit_ratio"] = f.fit_ratio_sum / f.fitted_maps;
   r.counters["lights"] = double(f.scene.lights().size());
   r.counters["pixels"] = double(n);
-  r.counters["covered_pixels"] = double(covered);
+  r.counters["covered_pixels"] = double(covered.load());
   r.counters["readback_ms"] =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
 }
