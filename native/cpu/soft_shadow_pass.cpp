@@ -48,8 +48,8 @@ class SoftPixel {
   }
 
   // The pixel's receiver, constructed at `r`, and true where it goes on to
-  // run(); false with px set where it does not (no receiver, not in the
-  // map, behind the light) and `r` left as it was.
+  // run(); false with px set where it does not: no receiver or not in the
+  // map (`r` not constructed), or behind the light.
   bool receiver(const glm::vec4& pos, const glm::vec3& nw, const glm::vec3& fw, Receiver* r, Pixel& px) const {
     if (!(pos.w > 0.0f && light_.shadowed > 0.0f)) return false;
     if (!render::map_covers(light_, glm::vec3(pos))) {
