@@ -267,13 +267,13 @@ void Renderer::finish(Frame& f) {
   if (s.want_depth) image(r.depth, n);
   if (s.want_position) image(r.position, 3 * n);
   if (s.want_normal) image(r.normal, 3 * n);
-  // GL's row y (bottom first) becomes the result's row `y` or `h - 1 - y`
-  // (result_rows), written at once; rows in parallel on the CPU backend.
+  // GL's row y (bottom first) written at once into its result_row; rows in
+  // parallel on the CPU backend.
   std::atomic<size_t> covered{0};
   const auto rows = [&](int y0, int y1) {
     size_t c = 0;
     for (int y = y0; y < y1; ++y) {
-      const size_t from = size_t(y) * size_t(f.w), to = size_t(s.bottom_up ? y : f.h - 1 - y) * size_t(f.w);
+      const size_t from = size_t(y) * size_t(f.w), to = size_t(result_row(s, y, f.h)) * size_t(f.w);
       for (size_t x = 0; x < size_t(f.w); ++x) {
         const size_t i = from + x, o = to + x;
         const float coverage = position[i].w;

@@ -95,6 +95,8 @@ template <class T>
 void result_rows(const RenderSettings& s, std::vector<T>& data, int width, int height, size_t channels) {
   if (!s.bottom_up) flip_rows(data, size_t(width), size_t(height), channels);
 }
+// The result's row for GL's row y: where result_rows moves it.
+inline int result_row(const RenderSettings& s, int y, int height) { return s.bottom_up ? y : height - 1 - y; }
 
 template <class T>
 void read_texture(const gl::Texture2D& t, GLenum format, int channels, std::vector<T>& out) {
