@@ -10,6 +10,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <limits>
 #include <numbers>
 
 HWY_BEFORE_NAMESPACE();
@@ -102,6 +103,57 @@ double LambertTermSum(const LambertTerms* t, double* each) {
   return hn::GetLane(hn::SumOfLanes(d, sum));
 }
 
+// lambert_polygon_sums: lanes are receivers, the loop runs over the
+// polygon's corners; lanes past the receivers repeat the last one.
+void LambertPolygonSums(const double* centre, const double* a, const double* b, int m, ReceiverLanes* r) {
+  const hn::CappedTag<double, 8> d;
+  using V = hn::Vec<decltype(d)>;
+  const int lanes = int(hn::Lanes(d));
+  const auto tiny = hn::Set(d, 1e-300), one = hn::Set(d, 1.0), zero = hn::Zero(d);
+  const auto nan = hn::Set(d, std::numeric_limits<double>::quiet_NaN());
+  for (int i = r->n; i % lanes != 0; ++i) {
+    r->px[size_t(i)] = r->px[size_t(i - 1)], r->py[size_t(i)] = r->py[size_t(i - 1)];
+    r->pz[size_t(i)] = r->pz[size_t(i - 1)], r->nx[size_t(i)] = r->nx[size_t(i - 1)];
+    r->ny[size_t(i)] = r->ny[size_t(i - 1)], r->nz[size_t(i)] = r->nz[size_t(i - 1)];
+  }
+  for (int i = 0; i < r->n; i += lanes) {
+    const auto nx = hn::Load(d, r->nx.data() + i), ny = hn::Load(d, r->ny.data() + i),
+               nz = hn::Load(d, r->nz.data() + i);
+    const auto dx = hn::Sub(hn::Set(d, centre[0]), hn::Load(d, r->px.data() + i));
+    const auto dy = hn::Sub(hn::Set(d, centre[1]), hn::Load(d, r->py.data() + i));
+    const auto dz = hn::Sub(hn::Set(d, centre[2]), hn::Load(d, r->pz.data() + i));
+    const auto corner = [&](int k, V& x, V& y, V& z) {
+      x = hn::Add(hn::Add(dx, hn::Set(d, a[3 * k])), hn::Set(d, b[3 * k]));
+      y = hn::Add(hn::Add(dy, hn::Set(d, a[3 * k + 1])), hn::Set(d, b[3 * k + 1]));
+      z = hn::Add(hn::Add(dz, hn::Set(d, a[3 * k + 2])), hn::Set(d, b[3 * k + 2]));
+    };
+    V fx, fy, fz;
+    corner(0, fx, fy, fz);
+    auto above = hn::Ge(Dot3<decltype(d)>(nx, ny, nz, fx, fy, fz), zero);
+    V ax = fx, ay = fy, az = fz;
+    auto sum = zero;
+    for (int k = 1; k <= m; ++k) {
+      V bx = fx, by = fy, bz = fz;
+      if (k < m) {
+        corner(k, bx, by, bz);
+        above = hn::And(above, hn::Ge(Dot3<decltype(d)>(nx, ny, nz, bx, by, bz), zero));
+      }
+      // As LambertPolygonSum's edge, lane by lane.
+      const auto cx = hn::Sub(hn::Mul(ay, bz), hn::Mul(by, az));
+      const auto cy = hn::Sub(hn::Mul(az, bx), hn::Mul(bz, ax));
+      const auto cz = hn::Sub(hn::Mul(ax, by), hn::Mul(bx, ay));
+      const auto len = hn::Sqrt(Dot3<decltype(d)>(cx, cy, cz, cx, cy, cz));
+      const auto live = hn::Gt(len, tiny);
+      const auto vs = hn::IfThenElse(live, len, one);
+      const auto vc = hn::IfThenElse(live, Dot3<decltype(d)>(ax, ay, az, bx, by, bz), one);
+      const auto vw = hn::IfThenElse(live, Dot3<decltype(d)>(nx, ny, nz, cx, cy, cz), zero);
+      sum = AddEdgeTerms(d, vs, vc, vw, sum);
+      ax = bx, ay = by, az = bz;
+    }
+    hn::Store(hn::IfThenElse(above, sum, nan), d, r->sum.data() + i);
+  }
+}
+
 bool AllAbove(const double* v, int n, const double* normal) {
   const hn::CappedTag<double, kLambertLanes> d;
   using V = hn::Vec<decltype(d)>;
@@ -127,6 +179,7 @@ HWY_EXPORT(LambertSum);
 HWY_EXPORT(LambertPolygonSum);
 HWY_EXPORT(AllAbove);
 HWY_EXPORT(LambertTermSum);
+HWY_EXPORT(LambertPolygonSums);
 
 namespace {
 void pad(LambertTerms& t) {  // a whole last vector, its lanes neutral
@@ -172,6 +225,12 @@ static_assert(sizeof(glm::dvec3) == 3 * sizeof(double));  // read as interleaved
 
 bool lambert_polygon_sum(const glm::dvec3* v, int n, const glm::dvec3& normal, double& sum) {
   return HWY_DYNAMIC_DISPATCH(LambertPolygonSum)(&v[0].x, n, &normal.x, &sum);
+}
+
+void lambert_polygon_sums(const glm::dvec3& centre, const glm::dvec3* a, const glm::dvec3* b, int m,
+                          ReceiverLanes& receivers) {
+  if (receivers.n == 0) return;
+  HWY_DYNAMIC_DISPATCH(LambertPolygonSums)(&centre.x, &a[0].x, &b[0].x, m, &receivers);
 }
 
 bool all_above(const glm::dvec3* v, int n, const glm::dvec3& normal) {

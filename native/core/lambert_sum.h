@@ -71,6 +71,30 @@ struct LambertTerms {
   }
 };
 
+// One polygon's Lambert sums from many receivers, a receiver per SIMD lane
+// (the CPU shading's area light from every pixel: one polygon of a few
+// corners filled too few lanes for the per-pixel work around it to pay).
+// Receiver i sees corner k at (d_i + a[k]) + b[k], d_i = centre - p_i (the
+// corners relative to p in double, as lighting.cpp forms them), with
+// normal n_i; its sum is lambert_polygon_sum's over the edges k -> k + 1
+// (an edge in line with the receiver left out), summed edge by edge, where
+// every corner is above its horizon (n_i . corner >= 0), and NaN where one
+// is not (or a term is NaN): the caller clips that receiver's polygon.
+struct ReceiverLanes {
+  static constexpr int kCapacity = 64;
+  alignas(64) std::array<double, kCapacity> px, py, pz, nx, ny, nz, sum;
+  int n = 0;
+
+  bool full() const { return n == kCapacity; }
+  void push(const glm::dvec3& p, const glm::dvec3& normal) {
+    px[size_t(n)] = p.x, py[size_t(n)] = p.y, pz[size_t(n)] = p.z;
+    nx[size_t(n)] = normal.x, ny[size_t(n)] = normal.y, nz[size_t(n)] = normal.z;
+    ++n;
+  }
+};
+void lambert_polygon_sums(const glm::dvec3& centre, const glm::dvec3* a, const glm::dvec3* b, int m,
+                          ReceiverLanes& receivers);
+
 // Whether every vertex v[0..n) lies on the positive side of the plane
 // through the origin with normal n (glm::dot(n, v) >= 0, to the bit), with
 // the same readable tail as lambert_polygon_sum.

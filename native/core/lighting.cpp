@@ -1,5 +1,6 @@
 #include "core/lighting.h"
 
+#include "core/lambert_sum.h"
 #include "core/polygon_irradiance.h"
 
 #include <glm/geometric.hpp>
@@ -65,48 +66,98 @@ double disk_projected_solid_angle(const glm::dvec3& centre, const glm::dvec3& z,
   return k * (2.0 * h * glm::dot(n, f) + (s + q - 2.0 * rho2) * nz);
 }
 
-double area_light_projected_solid_angle(const gpu::LightParams& L, const glm::vec3& p, const glm::vec3& n) {
-  const glm::vec3 centre(L.position_type);
-  // One-sided emitter: nothing behind the light's plane receives light.
-  if (glm::dot(p - centre, glm::vec3(L.direction_shape)) <= 0.0f) return 0.0;
-  const glm::vec3 u = glm::vec3(L.axis_u) * L.axis_u.w, v = glm::vec3(L.axis_v) * L.axis_v.w;
-  const bool ellipse = int(L.direction_shape.w) == ASSM_SHAPE_ELLIPSE;
-  const glm::dvec3 d = glm::dvec3(centre) - glm::dvec3(p);
-  const double dist = glm::length(d);
-  if (double(std::max(L.axis_u.w, L.axis_v.w)) < ASSM_SMALL_LIGHT_RATIO * dist) {
-    // The point limit (ASSM_SMALL_LIGHT_RATIO), as lighting.glsl.
-    const double area = double(L.axis_u.w) * double(L.axis_v.w) * (ellipse ? std::numbers::pi : 4.0);
-    const glm::dvec3 l = d / dist;
-    const double cos_r = std::max(glm::dot(glm::dvec3(n), l), 0.0);
-    const double cos_l = std::max(-glm::dot(glm::dvec3(L.direction_shape), l), 0.0);
-    return area * cos_l * cos_r / (dist * dist);
-  }
-  if (ellipse && L.axis_u.w == L.axis_v.w) {  // a disk: exact while above the horizon
-    const double e = disk_projected_solid_angle(glm::dvec3(centre), glm::dvec3(L.direction_shape), double(L.axis_u.w),
-                                                glm::dvec3(p), glm::dvec3(n));
-    if (e >= 0.0) return e;
-  }
-  std::array<glm::dvec3, ASSM_ELLIPSE_VERTICES> poly;
-  size_t count = 4;
-  if (ellipse) {
-    // A regular polygon of the ellipse's area (as lighting.glsl).
-    const float k = kCircle.scale;
-    for (int i = 0; i < ASSM_ELLIPSE_VERTICES; ++i) {
-      const glm::vec2 cs = kCircle.point[size_t(i)];
-      poly[size_t(i)] = d + glm::dvec3(k * (cs.x * u + cs.y * v));
+// An area light's terms, formed once for the receivers it lights: its
+// closed forms, and its polygon's corners relative to a receiver p as
+// (centre - p + a[k]) + b[k] in double (lambert_polygon_sums' form): in
+// float, centre + u - p loses the light's size to the distance's rounding.
+struct AreaLightTerms {
+  glm::vec3 centre, direction;
+  bool ellipse, disk;
+  float half_u, half_v;
+  int m = 4;
+  std::array<glm::dvec3, ASSM_ELLIPSE_VERTICES> a, b;
+
+  explicit AreaLightTerms(const gpu::LightParams& L)
+      : centre(L.position_type),
+        direction(L.direction_shape),
+        ellipse(int(L.direction_shape.w) == ASSM_SHAPE_ELLIPSE),
+        disk(ellipse && L.axis_u.w == L.axis_v.w),
+        half_u(L.axis_u.w),
+        half_v(L.axis_v.w) {
+    const glm::vec3 u = glm::vec3(L.axis_u) * L.axis_u.w, v = glm::vec3(L.axis_v) * L.axis_v.w;
+    if (ellipse) {
+      // A regular polygon of the ellipse's area (as lighting.glsl).
+      const float k = kCircle.scale;
+      for (int i = 0; i < ASSM_ELLIPSE_VERTICES; ++i) {
+        const glm::vec2 cs = kCircle.point[size_t(i)];
+        a[size_t(i)] = glm::dvec3(k * (cs.x * u + cs.y * v));
+        b[size_t(i)] = glm::dvec3(0.0);
+      }
+      m = ASSM_ELLIPSE_VERTICES;
+    } else {
+      const glm::dvec3 du(u), dv(v);
+      a[0] = -du, b[0] = -dv;
+      a[1] = du, b[1] = -dv;
+      a[2] = du, b[2] = dv;
+      a[3] = -du, b[3] = dv;
     }
-    count = ASSM_ELLIPSE_VERTICES;
-  } else {
-    // Corners relative to p in double: in float, centre + u - p loses the
-    // light's size to the distance's rounding.
-    const glm::dvec3 du(u), dv(v);
-    poly[0] = d - du - dv;
-    poly[1] = d + du - dv;
-    poly[2] = d + du + dv;
-    poly[3] = d - du + dv;
   }
-  return polygon_projected_solid_angle(std::span(poly.data(), count), glm::dvec3(0.0), glm::dvec3(n));
-}
+
+  // The projected solid angle at (p, n) where a closed form gives it:
+  // behind the light, the point limit, a disk above the horizon.
+  bool closed_form(const glm::vec3& p, const glm::vec3& n, double& out) const {
+    // One-sided emitter: nothing behind the light's plane receives light.
+    if (glm::dot(p - centre, direction) <= 0.0f) return out = 0.0, true;
+    const glm::dvec3 d = glm::dvec3(centre) - glm::dvec3(p);
+    const double dist = glm::length(d);
+    if (double(std::max(half_u, half_v)) < ASSM_SMALL_LIGHT_RATIO * dist) {
+      // The point limit (ASSM_SMALL_LIGHT_RATIO), as lighting.glsl.
+      const double area = double(half_u) * double(half_v) * (ellipse ? std::numbers::pi : 4.0);
+      const glm::dvec3 l = d / dist;
+      const double cos_r = std::max(glm::dot(glm::dvec3(n), l), 0.0);
+      const double cos_l = std::max(-glm::dot(glm::dvec3(direction), l), 0.0);
+      out = area * cos_l * cos_r / (dist * dist);
+      return true;
+    }
+    if (disk) {  // exact while above the horizon
+      out = disk_projected_solid_angle(glm::dvec3(centre), glm::dvec3(direction), double(half_u), glm::dvec3(p),
+                                       glm::dvec3(n));
+      if (out >= 0.0) return true;
+    }
+    return false;
+  }
+
+  // The polygon clipped to p's horizon: a receiver that lambert_polygon_sums
+  // left NaN (a corner below the horizon).
+  double clipped(const glm::vec3& p, const glm::vec3& n) const {
+    const glm::dvec3 d = glm::dvec3(centre) - glm::dvec3(p);
+    std::array<glm::dvec3, ASSM_ELLIPSE_VERTICES> poly;
+    for (size_t k = 0; k < size_t(m); ++k) poly[k] = (d + a[k]) + b[k];
+    return polygon_projected_solid_angle(std::span(poly.data(), size_t(m)), glm::dvec3(0.0), glm::dvec3(n));
+  }
+
+  // Each receiver's projected solid angle into out[i]: the polygons of
+  // those without a closed form summed a vector of receivers at a time.
+  void projected_solid_angles(std::span<const glm::vec3> p, std::span<const glm::vec3> n, double* out) const {
+    ReceiverLanes lanes;
+    std::array<size_t, ReceiverLanes::kCapacity> at;
+    const auto sum = [&] {
+      lambert_polygon_sums(glm::dvec3(centre), a.data(), b.data(), m, lanes);
+      for (int j = 0; j < lanes.n; ++j) {
+        const double s = lanes.sum[size_t(j)];
+        out[at[size_t(j)]] = s == s ? 0.5 * std::abs(s) : clipped(p[at[size_t(j)]], n[at[size_t(j)]]);
+      }
+      lanes.n = 0;
+    };
+    for (size_t i = 0; i < p.size(); ++i) {
+      if (closed_form(p[i], n[i], out[i])) continue;
+      at[size_t(lanes.n)] = i;
+      lanes.push(glm::dvec3(p[i]), glm::dvec3(n[i]));
+      if (lanes.full()) sum();
+    }
+    sum();
+  }
+};
 
 float smoothstep01(float x) {
   x = std::clamp(x, 0.0f, 1.0f);
@@ -166,7 +217,11 @@ float disk_cone_irradiance(const gpu::LightParams& L, int type, const glm::vec3&
 glm::vec3 unshadowed_irradiance(const gpu::LightParams& L, const glm::vec3& p, const glm::vec3& n) {
   const int type = int(L.position_type.w);
   const glm::vec3 e(L.emission);
-  if (type == ASSM_LIGHT_AREA) return e * float(area_light_projected_solid_angle(L, p, n));
+  if (type == ASSM_LIGHT_AREA) {
+    double f = 0.0;
+    AreaLightTerms(L).projected_solid_angles(std::span(&p, 1), std::span(&n, 1), &f);
+    return e * float(f);
+  }
   if (type == ASSM_LIGHT_SUN) return e * std::max(glm::dot(n, -glm::vec3(L.direction_shape)), 0.0f);
   // Point and spot: intensity / d^2 with the receiver's cosine; with a
   // radius, the disk through the centre facing the receiver (as Cycles 3.4
@@ -202,6 +257,21 @@ glm::vec3 unshadowed_irradiance(const gpu::LightParams& L, const glm::vec3& p, c
     if (type == ASSM_LIGHT_SPOT) f *= spot_attenuation(L, -l);
   }
   return e * f;
+}
+
+void unshadowed_irradiance(const gpu::LightParams& L, std::span<const glm::vec3> p, std::span<const glm::vec3> n,
+                           std::span<glm::vec3> e) {
+  if (int(L.position_type.w) != ASSM_LIGHT_AREA) {
+    for (size_t i = 0; i < p.size(); ++i) e[i] = unshadowed_irradiance(L, p[i], n[i]);
+    return;
+  }
+  std::array<double, ReceiverLanes::kCapacity> f;
+  const AreaLightTerms terms(L);
+  for (size_t i0 = 0; i0 < p.size(); i0 += f.size()) {
+    const size_t count = std::min(f.size(), p.size() - i0);
+    terms.projected_solid_angles(p.subspan(i0, count), n.subspan(i0, count), f.data());
+    for (size_t i = 0; i < count; ++i) e[i0 + i] = glm::vec3(L.emission) * float(f[i]);
+  }
 }
 
 }  // namespace assm

@@ -1,5 +1,6 @@
 // The CPU backend's passes other than the soft visibility: HSM, receiver
 // window, discontinuity buffer, hard shadows and shading.
+#include "core/lambert_sum.h"
 #include "core/large_buffer.h"
 #include "core/lighting.h"
 #include "core/screen_selection.h"
@@ -9,10 +10,12 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <mutex>
 #include <numbers>
+#include <span>
 
 namespace assm::cpu {
 namespace {
@@ -26,6 +29,35 @@ void for_each_pixel(const GBuffer& g, const TileRunner& run, const FrameToken& t
       g.height,
       [&](int y0, int y1) {
         for (size_t i = size_t(y0) * size_t(g.width), end = size_t(y1) * size_t(g.width); i < end; ++i) f(i);
+      },
+      token);
+}
+
+// f(i, e) at each covered pixel i that want(i) picks, e the light's
+// unshadowed irradiance there: the pixels of a band are gathered so that
+// an area light's polygon is summed for a vector of them at a time (the
+// shading's cost was that sum, pixel by pixel).
+template <class Want, class F>
+void for_each_irradiance(const GBuffer& g, const gpu::LightParams& light, const TileRunner& run,
+                         const FrameToken& token, const Want& want, const F& f) {
+  run.for_each(
+      g.height,
+      [&](int y0, int y1) {
+        constexpr size_t kChunk = ReceiverLanes::kCapacity;
+        std::array<glm::vec3, kChunk> p, n, e;
+        std::array<size_t, kChunk> at;
+        size_t k = 0;
+        const auto flush = [&] {
+          unshadowed_irradiance(light, std::span(p.data(), k), std::span(n.data(), k), std::span(e.data(), k));
+          for (size_t j = 0; j < k; ++j) f(at[j], e[j]);
+          k = 0;
+        };
+        for (size_t i = size_t(y0) * size_t(g.width), end = size_t(y1) * size_t(g.width); i < end; ++i) {
+          if (!(g.position[i].w > 0.0f) || !want(i)) continue;
+          p[k] = glm::vec3(g.position[i]), n[k] = glm::vec3(g.normal[i]), at[k] = i;
+          if (++k == kChunk) flush();
+        }
+        flush();
       },
       token);
 }
@@ -295,10 +327,7 @@ void reference_sums(const GBuffer& g, const gpu::LightParams& light, const Shado
 void shade(const GBuffer& g, const gpu::LightParams& light, const std::vector<float>& v, ShadeBuffers& out,
            ShadeBuffers* also, const TileRunner& run, const FrameToken& token) {
   constexpr float kPi = std::numbers::pi_v<float>;
-  for_each_pixel(g, run, token, [&](size_t i) {
-    const glm::vec4 pos = g.position[i];
-    if (pos.w <= 0.0f) return;
-    const glm::vec3 e = unshadowed_irradiance(light, glm::vec3(pos), glm::vec3(g.normal[i]));
+  for_each_irradiance(g, light, run, token, [](size_t) { return true; }, [&](size_t i, const glm::vec3& e) {
     const glm::vec3 albedo(g.albedo[i]);
     const glm::vec3 c = albedo / kPi * e * v[i];
     const float lum = luminance(e);
@@ -313,10 +342,9 @@ void shade(const GBuffer& g, const gpu::LightParams& light, const std::vector<fl
 void shade_occlusion(const GBuffer& g, const gpu::LightParams& part, const std::vector<float>& v,
                      ShadeBuffers& out, ShadeBuffers& light_out, const TileRunner& run, const FrameToken& token) {
   constexpr float kPi = std::numbers::pi_v<float>;
-  for_each_pixel(g, run, token, [&](size_t i) {
-    const glm::vec4 pos = g.position[i];
-    if (pos.w <= 0.0f || v[i] >= 1.0f) return;  // lit by the whole part: nothing to take away
-    const glm::vec3 e = unshadowed_irradiance(part, glm::vec3(pos), glm::vec3(g.normal[i]));
+  // A pixel lit by the whole part has nothing to take away.
+  const auto shadowed = [&](size_t i) { return !(v[i] >= 1.0f); };
+  for_each_irradiance(g, part, run, token, shadowed, [&](size_t i, const glm::vec3& e) {
     const float occluded = 1.0f - v[i];
     const glm::vec3 c = glm::vec3(g.albedo[i]) / kPi * e * occluded;
     const float lum = luminance(e) * occluded;

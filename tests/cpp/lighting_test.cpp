@@ -1,12 +1,15 @@
 // The unshadowed irradiance of core/lighting.h against numerical integrals
 // of the same emitters (no GL needed).
 #include "core/lighting.h"
+#include "core/polygon_irradiance.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+#include <random>
+#include <vector>
 
 namespace {
 
@@ -167,6 +170,61 @@ TEST(LightingTest, ADiskLightIsIntegratedExactlyAboveTheHorizon) {
     }
   EXPECT_GT(exact, 5);
   EXPECT_GT(clipped, 1);
+}
+
+// The batch that the CPU shading calls: every receiver's irradiance equals
+// the one-receiver call's to the bit, whatever its place in the batch, and
+// a polygon's sum (a receiver per SIMD lane) agrees with Lambert's formula
+// summed edge by edge (polygon_projected_solid_angle) for the rectangle and
+// the ellipse, above the horizon and clipped to it, beside the closed forms.
+TEST(LightingTest, ABatchOfReceiversGetsEachOnesIrradianceToTheBit) {
+  for (const float shape : {float(ASSM_SHAPE_RECTANGLE), float(ASSM_SHAPE_ELLIPSE)}) {
+    gpu::LightParams L = light_at_origin(ASSM_LIGHT_AREA, 0.0f, glm::vec4(0.0f, 0.0f, -1.0f, shape));
+    L.emission = glm::vec4(2.0f, 1.0f, 0.5f, 0.0f);
+    L.axis_u = glm::vec4(0.8f, 0.6f, 0.0f, 0.7f);
+    L.axis_v = glm::vec4(-0.6f, 0.8f, 0.0f, 0.3f);
+    std::vector<glm::vec3> p, n;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> uni(-1.0f, 1.0f);
+    for (int i = 0; i < 300; ++i) {
+      // Mostly below the light, some behind it, some far (the point limit).
+      const float far = i % 17 == 0 ? 400.0f : 1.0f;
+      p.emplace_back(far * 2.0f * uni(rng), far * 2.0f * uni(rng), i % 11 == 0 ? 0.5f : far * (-0.05f - 2.0f * std::abs(uni(rng))));
+      n.push_back(glm::normalize(glm::vec3(uni(rng), uni(rng), uni(rng) + 0.8f)));
+    }
+    std::vector<glm::vec3> batch(p.size());
+    unshadowed_irradiance(L, p, n, batch);
+    int polygon = 0, clipped = 0, zero = 0;
+    for (size_t i = 0; i < p.size(); ++i) {
+      const glm::vec3 one = unshadowed_irradiance(L, p[i], n[i]);
+      EXPECT_EQ(batch[i].x, one.x) << i;
+      EXPECT_EQ(batch[i].z, one.z) << i;
+      EXPECT_EQ(batch[i].y, batch[i].x * 0.5f) << i;  // the emission's colour
+      if (one.x == 0.0f) ++zero;
+      if (!(glm::length(p[i]) < 100.0f) || p[i].z > 0.0f) continue;  // the closed forms
+      // The corners relative to p in double, as lighting.cpp forms them.
+      const glm::dvec3 d = -glm::dvec3(p[i]), u(glm::vec3(L.axis_u) * L.axis_u.w), v(glm::vec3(L.axis_v) * L.axis_v.w);
+      std::vector<glm::dvec3> poly;
+      const int m = shape == float(ASSM_SHAPE_ELLIPSE) ? ASSM_ELLIPSE_VERTICES : 4;
+      for (int k = 0; k < m; ++k) {
+        if (m == 4) {
+          poly.push_back(d + (k == 1 || k == 2 ? u : -u) + (k >= 2 ? v : -v));
+        } else {
+          const float N = float(ASSM_ELLIPSE_VERTICES), pi = std::numbers::pi_v<float>;
+          const float scale = std::sqrt(2.0f * pi / (N * std::sin(2.0f * pi / N))), a = 2.0f * pi * float(k) / N;
+          poly.push_back(d + glm::dvec3(scale * (std::cos(a) * glm::vec3(u) + std::sin(a) * glm::vec3(v))));
+        }
+      }
+      bool above = true;
+      for (const glm::dvec3& c : poly) above = above && glm::dot(glm::dvec3(n[i]), c) >= 0.0;
+      ++(above ? polygon : clipped);
+      const double want = polygon_projected_solid_angle(poly, glm::dvec3(0.0), glm::dvec3(n[i]));
+      EXPECT_NEAR(one.x, 2.0 * want, 1e-6 * want + 1e-12) << i;
+    }
+    EXPECT_GT(polygon, 100);
+    EXPECT_GT(clipped, 10);
+    EXPECT_GT(zero, 10);
+  }
 }
 
 }  // namespace
