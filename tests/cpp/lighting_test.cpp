@@ -189,7 +189,8 @@ TEST(LightingTest, ABatchOfReceiversGetsEachOnesIrradianceToTheBit) {
     for (int i = 0; i < 300; ++i) {
       // Mostly below the light, some behind it, some far (the point limit).
       const float far = i % 17 == 0 ? 400.0f : 1.0f;
-      p.emplace_back(far * 2.0f * uni(rng), far * 2.0f * uni(rng), i % 11 == 0 ? 0.5f : far * (-0.05f - 2.0f * std::abs(uni(rng))));
+      const float x = far * 2.0f * uni(rng), y = far * 2.0f * uni(rng);
+      p.emplace_back(x, y, i % 11 == 0 ? 0.5f : far * (-0.05f - 2.0f * std::abs(uni(rng))));
       n.push_back(glm::normalize(glm::vec3(uni(rng), uni(rng), uni(rng) + 0.8f)));
     }
     std::vector<glm::vec3> batch(p.size());
