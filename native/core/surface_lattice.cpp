@@ -6,6 +6,8 @@
 #include <glm/mat4x4.hpp>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <numbers>
 
@@ -26,19 +28,36 @@ int floor_int(float x) {
 }
 glm::ivec2 floor_int(const glm::vec2& v) { return {floor_int(v.x), floor_int(v.y)}; }
 
+// 2^e exactly, as std::ldexp(1.0f, e) (a libm call per use, and the
+// selection's lattice takes several per pixel): the exponent field set
+// where 2^e is a normal float.
+float power_of_two(int e) {
+  if (e < -126 || e > 127) return std::ldexp(1.0f, e);
+  return std::bit_cast<float>(std::uint32_t(e + 127) << 23);
+}
+
+// 2^(k / 2) for an integer k, as std::exp2(0.5f * k): 2^floor(k / 2)
+// times sqrt(2) rounded where k is odd. That is exp2's float too: its
+// error is within 0.502 ulp, and 2^(m + 1/2) lies 0.2 ulp from
+// float(sqrt(2)) 2^m, far from any midpoint.
+float half_power_of_two(int k) {
+  return (k & 1 ? std::numbers::sqrt2_v<float> : 1.0f) * power_of_two(k >> 1);
+}
+
 }  // namespace
 
 SurfaceLattice::SurfaceLattice(int code, const glm::vec3& n) : k(code) {
   if (dense()) return;
   checker = (k & 1) != 0;
-  cell = std::ldexp(1.0f, k >> 1);  // 2^floor(k / 2), exactly
+  cell = power_of_two(k >> 1);  // 2^floor(k / 2), exactly
   const glm::vec3 m = glm::abs(n);
   a = m.x >= m.y && m.x >= m.z ? 0 : m.y >= m.z ? 1 : 2;
   u = (a + 1) % 3;
   v = (a + 2) % 3;
 }
 
-glm::ivec2 SurfaceLattice::cell_of(const glm::vec3& x) const { return floor_int(coords(x) / cell); }
+// (Over a power of two: the product by its inverse is the same float.)
+glm::ivec2 SurfaceLattice::cell_of(const glm::vec3& x) const { return floor_int(coords(x) * (1.0f / cell)); }
 
 glm::vec3 SurfaceLattice::centre_on_plane(glm::ivec2 c, const glm::vec3& x, const glm::vec3& n) const {
   const glm::vec2 uv = coords(x);
@@ -54,7 +73,7 @@ SurfaceLattice::Surrounding SurfaceLattice::surrounding(const glm::vec3& x) cons
   // The lattice's coordinates at x: cell indices on the square lattice,
   // (c.x + c.y, c.x - c.y) / 2 on the checkerboard's, whose samples then
   // lie on the integers.
-  const glm::vec2 p = coords(x) / cell - 0.5f;
+  const glm::vec2 p = coords(x) * (1.0f / cell) - 0.5f;
   const glm::vec2 q = checker ? glm::vec2(p.x + p.y, p.x - p.y) * 0.5f : p;
   const glm::vec2 q0(floor_int(q)), f = q - q0;
   Surrounding s;
@@ -86,13 +105,13 @@ SurfaceLattice surface_lattice(float s_scr, float s_min, int h, const glm::vec3&
   // exists: it spans sqrt(2) pixels or more across the foreshortened
   // direction too (a checkerboard's cells are its spacing / sqrt(2)).
   const int within_h = k;
-  while (std::ldexp(1.0f, k >> 1) * facing < sqrt2 * pixel) ++k;
+  while (power_of_two(k >> 1) * facing < sqrt2 * pixel) ++k;
   // Seen so obliquely that such cells would leave more than the pattern
   // width h between samples (sqrt(2) h, the rounding up of figure 9's
   // values), the lattice stays within h: its cells' samples exist where
   // their centres' pixels lie in them, and the pull-push fills around the
   // others, as the paper's screen pattern does everywhere.
-  if (std::exp2(0.5f * float(k)) > sqrt2 * float(h) * pixel) k = within_h;
+  if (half_power_of_two(k) > sqrt2 * float(h) * pixel) k = within_h;
   return SurfaceLattice(k, n);
 }
 
