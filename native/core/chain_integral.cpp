@@ -14,11 +14,36 @@ double cross2(const glm::dvec2& u, const glm::dvec2& v) { return u.x * v.y - u.y
 
 }  // namespace
 
-ChainIntegral::ChainIntegral(std::span<const glm::dvec2> light, const LightPlaneMeasure& measure)
+bool clip_to_measure(std::span<const glm::dvec2> light, const LightPlaneMeasure& m, double margin, ClipPolygon& out) {
+  if (m.integral != Integral::Weighted || light.size() + 2 > kMaxClipVertices) return false;
+  // Where the plane of normal f through the receiver q meets the light
+  // plane: a point x of it is above where f.x x.x + f.y x.y > f.q.
+  const auto cuts = [&](const glm::dvec3& f) {
+    for (const glm::dvec2& v : light)
+      if (!(f.x * v.x + f.y * v.y - glm::dot(f, m.receiver) > 0.0)) return true;
+    return false;
+  };
+  const bool facet = m.facet != glm::dvec3(0.0), horizon = cuts(m.normal);
+  if (!facet && !horizon) return false;
+  ClipPolygon in, tmp;
+  for (const glm::dvec2& v : light) in.push(v);
+  // clip_half_plane keeps cross(e, x - p) >= 0, that is f.(x - p) >= 0.
+  const auto clip = [&](const glm::dvec3& normal, const ClipPolygon& from, ClipPolygon& to) {
+    const glm::dvec2 f(normal);
+    const double c = glm::dot(normal, m.receiver), len = glm::length(f);
+    if (!(len > 0.0) || !(-c / len > margin)) return false;  // the centre is not well above the plane
+    clip_half_plane(from, f * (c / (len * len)), glm::dvec2(f.y, -f.x), to);
+    return to.n >= 3;
+  };
+  if (facet && horizon) return clip(m.facet, in, tmp) && clip(m.normal, tmp, out);
+  return clip(facet ? m.facet : m.normal, in, out);
+}
+
+ChainIntegral::ChainIntegral(std::span<const glm::dvec2> light, const LightPlaneMeasure& measure, bool clipped)
     : light_(light), measure_(measure) {
   const size_t n = light.size();
   if (n < 3 || n > kMaxCorners || measure.facet != glm::dvec3(0.0)) return;  // a facet plane clips the light
-  if (measure.integral == Integral::Weighted)
+  if (measure.integral == Integral::Weighted && !clipped)
     for (const glm::dvec2& c : light)
       if (!(glm::dot(measure.normal, glm::dvec3(c, 0.0) - measure.receiver) > 0.0)) return;  // below the horizon
   // The border's terms, a walk's set-up: Lambert's all at once (the

@@ -20,8 +20,10 @@
 // of W \ T is additive along the edge; outside the light it is zero).
 //
 // The fast path needs the whole light above the receiver's horizon (the
-// Lambert terms of the light alone then are the clipped polygon's); where
-// it is not, and for round lights, callers use edge_contribution.
+// Lambert terms of the light alone then are the clipped polygon's): a light
+// crossing it is clipped to it first (contour_visibility), and where even
+// that cannot be (the horizon through the light's centre), and for round
+// lights, callers use edge_contribution.
 #include "core/lambert_sum.h"
 #include "core/radial_integration.h"
 
@@ -33,9 +35,11 @@ namespace assm {
 
 class ChainIntegral {
  public:
-  ChainIntegral(std::span<const glm::dvec2> light, const LightPlaneMeasure& measure);
+  // `clipped`: the light is already clipped to the receiver's horizon
+  // (its corners on the horizon may lie a rounding below it).
+  ChainIntegral(std::span<const glm::dvec2> light, const LightPlaneMeasure& measure, bool clipped = false);
   // False where the light crosses the receiver's horizon (or has too many
-  // corners): use edge_contribution then.
+  // corners): use edge_contribution then, or clip it first.
   bool usable() const { return usable_; }
   // Edge a -> b's share of the kernel's sum; a_end / b_end: the end point
   // is a chain end (on the kernel's border), whose G no other edge cancels.
@@ -90,6 +94,18 @@ class ChainIntegral {
   std::array<double, kMaxCorners> offset_{};
   bool usable_ = false;
 };
+
+// A polygon light clipped by m's facet plane (LightPlaneMeasure::facet) and
+// by the receiver's horizon, where either cuts it (the irradiance measure
+// counts only the part above both), is the convex polygon of its part
+// above them, whose measure with neither plane is the clipped measure.
+// Where it still holds the light's centre more than `margin` inside, the
+// radial integration and its chain sums apply to it as to any light
+// (section 4.2): true, and the polygon in `out`, for a ChainIntegral with
+// `clipped` set and no facet. A receiver whose horizon crosses the light
+// (walls, and most receivers beside a wide light) then sums its edges along
+// chains too, not each edge's clipped wedge on its own.
+bool clip_to_measure(std::span<const glm::dvec2> light, const LightPlaneMeasure& m, double margin, ClipPolygon& out);
 
 // The same for round lights (the ellipse x^2/a^2 + y^2/b^2 <= 1, a = b for
 // disks): round_edge_contribution measures, per edge, the sliver between

@@ -53,25 +53,6 @@ bool uniform_samples(const OcclusionTest& occludes, const BandDepths& z, glm::iv
   return occludes.box_above(lo, hi, z.lo_z, z.hi_z);  // every sample above p's planes too: every bit 1
 }
 
-// A polygon light clipped by the facet's plane (LightPlaneMeasure::facet)
-// is the convex polygon of the light above it, whose measure without the
-// facet is the clipped measure. Where it still holds the light centre well
-// inside, the radial integration and its chain sums apply to it as to any
-// light (section 4.2): true, and the polygon in `out`.
-bool facet_clipped_light(const LightShape& light, const LightPlaneMeasure& m, ClipPolygon& out) {
-  if (m.facet == glm::dvec3(0.0) || light.round() || light.polygon.size() + 1 > kMaxClipVertices) return false;
-  // Above the facet's plane on the light plane: f.x x + f.y y >= f.q.
-  const glm::dvec2 f(m.facet);
-  const double c = glm::dot(m.facet, m.receiver), len = glm::length(f);
-  const double margin = 1e-3 * std::max(light.half_extent.x, light.half_extent.y);
-  if (!(len > 0.0) || !(-c / len > margin)) return false;  // the centre is not well above the plane
-  ClipPolygon in;
-  for (const glm::dvec2& v : light.polygon) in.push(v);
-  // clip_half_plane keeps cross(e, x - p) >= 0, that is f.(x - p) >= 0.
-  clip_half_plane(in, f * (c / (len * len)), glm::dvec2(f.y, -f.x), out);
-  return out.n >= 3;
-}
-
 // Texel of sample k of the block whose lower-left sample is (i, j).
 glm::ivec2 block_texel(int i, int j, int k) { return {i + ((k == 1 || k == 2) ? 1 : 0), j + (k >= 2 ? 1 : 0)}; }
 
@@ -133,14 +114,17 @@ double contour_visibility(const ShadowMapData& sm, const LightShape& light, cons
   // (core/chain_integral.h): a vertex on a side inside the kernel is shared
   // by two edges, so only those on the kernel's border are ends.
   // The chain's border terms are then the light's measure too.
-  ClipPolygon above_facet;
-  const bool facet_chain = facet_clipped_light(light, measure, above_facet);
+  // A light that the facet's plane or the horizon clips sums its chains
+  // over the polygon of its part above them (clip_to_measure).
+  ClipPolygon above;
+  const double margin = 1e-3 * std::max(light.half_extent.x, light.half_extent.y);
+  const bool clipped_chain = !light.round() && clip_to_measure(light.polygon, measure, margin, above);
   LightPlaneMeasure chain_measure = measure;
-  if (facet_chain) chain_measure.facet = glm::dvec3(0.0);
-  const ChainIntegral chain(facet_chain    ? above_facet.span()
+  if (clipped_chain) chain_measure.facet = glm::dvec3(0.0);
+  const ChainIntegral chain(clipped_chain   ? above.span()
                             : light.round() ? std::span<const glm::dvec2>()
                                             : std::span(light.polygon),
-                            chain_measure);
+                            chain_measure, clipped_chain);
   const RoundChain round_chain(light.round() ? light.round_axes : glm::dvec2(0.0), measure);
   const double full = chain.usable() ? chain.light_measure() : light_measure(light, measure);
   const double whole = unshadowed_measure(light, measure, full);

@@ -107,6 +107,56 @@ TEST(ChainIntegralTest, NotUsableWhereTheLightCrossesTheHorizon) {
   EXPECT_TRUE(ChainIntegral(kRect, {Integral::Area}).usable());
 }
 
+// A light that the receiver's horizon (and a facet's plane) cuts, clipped
+// to them first (clip_to_measure): its chain sums are the clipped measure's,
+// edge by edge and over closed contours, as edge_contribution gives them
+// from the whole light with the clipping measure.
+TEST(ChainIntegralTest, ALightClippedToTheHorizonSumsAsTheClippedMeasure) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(-1.6, 1.6), C(-1.2, 1.2), R(0.15, 1.1);
+  // Normals leaning so that the horizon crosses the light beside its centre.
+  const std::vector<LightPlaneMeasure> cut = {
+      {Integral::Weighted, {0.1, 0.0, -0.3}, glm::normalize(glm::dvec3(1.0, 0.0, 0.5))},
+      {Integral::Weighted, {-0.2, 0.3, -0.4}, glm::normalize(glm::dvec3(-0.3, 1.0, 1.2))},
+      {Integral::Weighted, {0.1, 0.0, -0.3}, glm::normalize(glm::dvec3(1.0, 0.0, 0.5)),
+       glm::normalize(glm::dvec3(-1.0, 0.4, 0.3))}};  // a facet's plane too
+  int clipped = 0;
+  for (const auto* light : {&kRect, &kHexagon})
+    for (const LightPlaneMeasure& m : cut) {
+      ASSERT_FALSE(ChainIntegral(*light, m).usable());
+      assm::ClipPolygon above;
+      ASSERT_TRUE(assm::clip_to_measure(*light, m, 1e-3, above));
+      ++clipped;
+      ASSERT_LT(std::abs(assm::signed_area(above.span())), std::abs(assm::signed_area(*light)) - 0.05);
+      LightPlaneMeasure plain = m;
+      plain.facet = glm::dvec3(0.0);
+      const ChainIntegral chain(above.span(), plain, true);
+      ASSERT_TRUE(chain.usable());
+      EXPECT_NEAR(chain.light_measure(), m(*light), 1e-12);
+      for (int k = 0; k < 2000; ++k) {
+        const glm::dvec2 a(U(rng), U(rng)), b(U(rng), U(rng));
+        EXPECT_NEAR(chain.edge(a, b, true, true), assm::edge_contribution(a, b, *light, m), 1e-10) << "edge " << k;
+      }
+      for (int k = 0; k < 100; ++k) {
+        const std::vector<glm::dvec2> p = random_contour(rng, C, R, 40);
+        const int n = int(p.size());
+        double expected = 0.0, sum = 0.0;
+        for (int i = 0; i < n; ++i) {
+          expected += assm::edge_contribution(p[size_t(i)], p[size_t((i + 1) % n)], *light, m);
+          sum += chain.edge(p[size_t(i)], p[size_t((i + 1) % n)], false, false);
+        }
+        EXPECT_NEAR(sum, expected, 1e-9) << "contour " << k;
+      }
+    }
+  EXPECT_EQ(clipped, 6);
+  // Not where the horizon passes through the centre, nor where nothing cuts.
+  assm::ClipPolygon out;
+  const LightPlaneMeasure through{Integral::Weighted, {0.0, 0.0, -0.3}, glm::dvec3(1.0, 0.0, 0.0)};
+  EXPECT_FALSE(assm::clip_to_measure(kRect, through, 1e-3, out));
+  EXPECT_FALSE(assm::clip_to_measure(kRect, measures()[1], 1e-3, out));
+  EXPECT_FALSE(assm::clip_to_measure(kRect, {Integral::Area}, 1e-3, out));
+}
+
 // Round lights: RoundChain against round_edge_contribution, on a disk and
 // an ellipse, for single edges (both ends marked), closed contours and open
 // chains, including edges in line with the centre (which
