@@ -33,22 +33,53 @@ glm::ivec2 pull_push_origin(const glm::mat4& view_proj, int width, int height) {
 void PullPush::pull_rows(size_t l, int y0, int y1) {
   const Level& f = levels_[l - 1];
   Level& c = levels_[l];
-  for (int y = y0; y < y1; ++y)
-    for (int x = 0; x < c.w; ++x) {
-      float sw = 0.0f, sv = 0.0f;
-      for (int k = 0; k < 16; ++k) {
-        const int dx = (k & 3) - 1, dy = (k >> 2) - 1;
-        const int fx = 2 * x + dx - f.o.x, fy = 2 * y + dy - f.o.y;
-        if (fx < 0 || fy < 0 || fx >= f.w || fy >= f.h) continue;
-        const size_t i = size_t(fy) * size_t(f.w) + size_t(fx);
-        const float h = kTent[dx + 1] * kTent[dy + 1] * f.wt[i];
-        sw += h;
-        sv += h * f.v[i];
-      }
-      const size_t o = size_t(y) * size_t(c.w) + size_t(x);
-      c.v[o] = sw > 0.0f ? sv / sw : 0.0f;
-      c.wt[o] = std::min(sw, 1.0f);
+  // Coarse texel x reads fine columns 2x - 1 - o.x .. 2x + 2 - o.x: those
+  // of [x_lo, x_hi) all lie inside the fine level, and there the taps need
+  // no bounds test (the same taps, summed in the same order).
+  const int x_lo = std::min((f.o.x + 2) / 2, c.w);
+  int x_hi = x_lo;
+  while (x_hi < c.w && 2 * x_hi + 2 - f.o.x < f.w) ++x_hi;
+  const auto store = [&](int x, int y, float sw, float sv) {
+    const size_t o = size_t(y) * size_t(c.w) + size_t(x);
+    c.v[o] = sw > 0.0f ? sv / sw : 0.0f;
+    c.wt[o] = std::min(sw, 1.0f);
+  };
+  const auto edge = [&](int x, int y) {
+    float sw = 0.0f, sv = 0.0f;
+    for (int k = 0; k < 16; ++k) {
+      const int dx = (k & 3) - 1, dy = (k >> 2) - 1;
+      const int fx = 2 * x + dx - f.o.x, fy = 2 * y + dy - f.o.y;
+      if (fx < 0 || fy < 0 || fx >= f.w || fy >= f.h) continue;
+      const size_t i = size_t(fy) * size_t(f.w) + size_t(fx);
+      const float h = kTent[dx + 1] * kTent[dy + 1] * f.wt[i];
+      sw += h;
+      sv += h * f.v[i];
     }
+    store(x, y, sw, sv);
+  };
+  for (int y = y0; y < y1; ++y) {
+    const int fy0 = 2 * y - 1 - f.o.y;
+    if (fy0 < 0 || fy0 + 3 >= f.h) {
+      for (int x = 0; x < c.w; ++x) edge(x, y);
+      continue;
+    }
+    for (int x = 0; x < x_lo; ++x) edge(x, y);
+    const float* wt = f.wt.data() + size_t(fy0) * size_t(f.w);
+    const float* v = f.v.data() + size_t(fy0) * size_t(f.w);
+    for (int x = x_lo; x < x_hi; ++x) {
+      const size_t fx0 = size_t(2 * x - 1 - f.o.x);
+      float sw = 0.0f, sv = 0.0f;
+      for (int dy = 0; dy < 4; ++dy)
+        for (int dx = 0; dx < 4; ++dx) {
+          const size_t i = size_t(dy) * size_t(f.w) + fx0 + size_t(dx);
+          const float h = kTent[dx] * kTent[dy] * wt[i];
+          sw += h;
+          sv += h * v[i];
+        }
+      store(x, y, sw, sv);
+    }
+    for (int x = x_hi; x < c.w; ++x) edge(x, y);
+  }
 }
 
 void PullPush::push_rows(size_t l, int y0, int y1) {
