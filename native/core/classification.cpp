@@ -33,19 +33,6 @@ inline glm::vec2 level_bounds(const Hsm& hsm, int l, glm::dvec2 lo, glm::dvec2 h
   return b;
 }
 
-// Whether every sample that the walk reads for that kernel lies above r's
-// planes, their depths within [z.x, z.y] (uniform_samples' test, over the
-// kernel), and whether none does.
-bool kernel_above_plane(const ShadowMapData& sm, const Receiver& r, glm::dvec2 c, glm::dvec2 h, glm::vec2 z) {
-  const auto [lo, hi] = kernel_samples(sm.resolution, c, h);
-  return OcclusionTest(sm, r).box_above(lo, hi, z.x, z.y);
-}
-bool kernel_below_plane(const ShadowMapData& sm, const Receiver& r, glm::dvec2 c, glm::dvec2 h, double z_lo,
-                        double z_hi) {
-  const auto [lo, hi] = kernel_samples(sm.resolution, c, h);
-  return OcclusionTest(sm, r).box_below(lo, hi, z_lo, z_hi);
-}
-
 }  // namespace
 
 SsmResult classify(const ShadowMapData& sm, const Hsm& hsm, const LightShape& light, const Receiver& r,
@@ -72,8 +59,11 @@ SsmResult classify(const ShadowMapData& sm, const Hsm& hsm, const LightShape& li
   // where the light lies below p's planes (receivers facing away from it,
   // past the terminator), whose kernels the HSM's depths alone fill with
   // occluder candidates.
-  if (kernel_below_plane(sm, r, kernel.centre(), res.kernel_half, bounds.x, std::min(double(bounds.y), zp - r.bias)))
-    return res;
+  // (The samples that the walk reads for that kernel, their depths within
+  // the kernel's bounds: uniform_samples' tests, over the kernel.)
+  const auto [lo, hi] = kernel_samples(sm.resolution, kernel.centre(), res.kernel_half);
+  const OcclusionTest samples(sm, r);
+  if (samples.box_below(lo, hi, bounds.x, std::min(double(bounds.y), zp - r.bias))) return res;
   // Umbra needs every sample to occlude, so that the walk would give 0 too.
   // The HSM bounds only see depths, so the kernel's samples must also pass
   // the tangent-plane test: on a receiver sloped away from the light the
@@ -81,7 +71,7 @@ SsmResult classify(const ShadowMapData& sm, const Hsm& hsm, const LightShape& li
   // p' called umbra a receiver beside an occluder's contact line, whose
   // kernel also holds its own surface towards the light, and the
   // visibility there dropped to 0 from 0.1 as p moved by a texel.
-  if (bounds.y < zp - r.bias && kernel_above_plane(sm, r, kernel.centre(), res.kernel_half, bounds)) {
+  if (bounds.y < zp - r.bias && samples.box_above(lo, hi, bounds.x, bounds.y)) {
     res.cls = PixelClass::Umbra;
     res.visibility = 0.0;
   } else {
