@@ -61,6 +61,24 @@ std::vector<glm::dvec2> random_contour(std::mt19937& rng, std::uniform_real_dist
   return p;
 }
 
+// `count` random closed contours (their vertices shared by two edges
+// each: no chain end) sum along `chain` to the same as edge_contribution
+// over their edges of `light` with measure m.
+void expect_closed_contours(const ChainIntegral& chain, const std::vector<glm::dvec2>& light,
+                            const LightPlaneMeasure& m, std::mt19937& rng, std::uniform_real_distribution<double>& C,
+                            std::uniform_real_distribution<double>& R, int count) {
+  for (int k = 0; k < count; ++k) {
+    const std::vector<glm::dvec2> p = random_contour(rng, C, R, 40);
+    const int n = int(p.size());
+    double expected = 0.0, sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+      expected += assm::edge_contribution(p[size_t(i)], p[size_t((i + 1) % n)], light, m);
+      sum += chain.edge(p[size_t(i)], p[size_t((i + 1) % n)], false, false);
+    }
+    EXPECT_NEAR(sum, expected, 1e-9) << "contour " << k;
+  }
+}
+
 // A closed contour (its vertices shared by two edges each: no chain end)
 // sums to the same as edge_contribution over its edges.
 TEST(ChainIntegralTest, ClosedContoursCancelSharedVertices) {
@@ -68,17 +86,7 @@ TEST(ChainIntegralTest, ClosedContoursCancelSharedVertices) {
   std::uniform_real_distribution<double> C(-1.2, 1.2), R(0.15, 1.1);
   for (const auto* light : {&kRect, &kHexagon})
     for (const LightPlaneMeasure& m : measures()) {
-      const ChainIntegral chain(*light, m);
-      for (int k = 0; k < 300; ++k) {
-        const std::vector<glm::dvec2> p = random_contour(rng, C, R, 40);
-        const int n = int(p.size());
-        double expected = 0.0, sum = 0.0;
-        for (int i = 0; i < n; ++i) {
-          expected += assm::edge_contribution(p[size_t(i)], p[size_t((i + 1) % n)], *light, m);
-          sum += chain.edge(p[size_t(i)], p[size_t((i + 1) % n)], false, false);
-        }
-        EXPECT_NEAR(sum, expected, 1e-9) << "contour " << k;
-      }
+      expect_closed_contours(ChainIntegral(*light, m), *light, m, rng, C, R, 300);
     }
 }
 
@@ -137,16 +145,7 @@ TEST(ChainIntegralTest, ALightClippedToTheHorizonSumsAsTheClippedMeasure) {
         const glm::dvec2 a(U(rng), U(rng)), b(U(rng), U(rng));
         EXPECT_NEAR(chain.edge(a, b, true, true), assm::edge_contribution(a, b, *light, m), 1e-10) << "edge " << k;
       }
-      for (int k = 0; k < 100; ++k) {
-        const std::vector<glm::dvec2> p = random_contour(rng, C, R, 40);
-        const int n = int(p.size());
-        double expected = 0.0, sum = 0.0;
-        for (int i = 0; i < n; ++i) {
-          expected += assm::edge_contribution(p[size_t(i)], p[size_t((i + 1) % n)], *light, m);
-          sum += chain.edge(p[size_t(i)], p[size_t((i + 1) % n)], false, false);
-        }
-        EXPECT_NEAR(sum, expected, 1e-9) << "contour " << k;
-      }
+      expect_closed_contours(chain, *light, m, rng, C, R, 100);
     }
   EXPECT_EQ(clipped, 6);
   // Not where the horizon passes through the centre, nor where nothing cuts.
