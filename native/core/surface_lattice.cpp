@@ -86,14 +86,17 @@ SurfaceLattice::Surrounding SurfaceLattice::surrounding(const glm::vec3& x) cons
   return s;
 }
 
-SurfaceLattice surface_lattice(float s_scr, float s_min, int h, const glm::vec3& x, const glm::vec3& n,
-                               const gpu::FrameParams& frame) {
+ViewTerms view_terms(const glm::vec3& x, const glm::vec3& n, const gpu::FrameParams& frame) {
+  const bool perspective = frame.camera_pos.w > 0.0f;
+  const glm::vec3 to_eye = perspective ? glm::normalize(glm::vec3(frame.camera_pos) - x) : -glm::vec3(frame.camera_dir);
+  return {perspective ? -(frame.view * glm::vec4(x, 1.0f)).z : 1.0f, std::abs(glm::dot(n, to_eye))};
+}
+
+SurfaceLattice surface_lattice(float s_scr, float s_min, int h, const glm::vec3& n, const gpu::FrameParams& frame,
+                               const ViewTerms& view) {
   const float s = s_scr / s_min;
   if (!(s > 1.0f)) return {};
-  const bool perspective = frame.camera_pos.w > 0.0f;
-  const float z_pe = perspective ? -(frame.view * glm::vec4(x, 1.0f)).z : 1.0f;
-  const glm::vec3 to_eye = perspective ? glm::normalize(glm::vec3(frame.camera_pos) - x) : -glm::vec3(frame.camera_dir);
-  const float n_dot_v = std::abs(glm::dot(n, to_eye));
+  const float z_pe = view.z_pe, n_dot_v = view.n_dot_v;
   const float pixel = z_pe / frame.screen.x;  // a pixel's width at x, facing the camera
   // s pixels across the penumbra's narrowest screen direction, where the
   // surface is foreshortened by |n . v|: s pixel / |n . v| = s_obj / s_min
@@ -127,10 +130,10 @@ bool in_image(glm::ivec2 px, const gpu::FrameParams& frame) {
 }
 
 SurfaceSelection select_on_surface(float s_scr, float s_min, int h, const glm::vec3& x, const glm::vec3& n,
-                                   const gpu::FrameParams& frame, int i, int j) {
+                                   const gpu::FrameParams& frame, int i, int j, const ViewTerms& view) {
   SurfaceSelection sel;
   sel.at = x;
-  const SurfaceLattice l = surface_lattice(s_scr, s_min, h, x, n, frame);
+  const SurfaceLattice l = surface_lattice(s_scr, s_min, h, n, frame, view);
   if (l.dense()) return sel;
   // A receiver whose surrounding samples lie beyond the image's border is
   // computed: the reconstruction would miss them. They lie within two

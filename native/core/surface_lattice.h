@@ -64,10 +64,24 @@ struct SurfaceLattice {
   Surrounding surrounding(const glm::vec3& x) const;
 };
 
+// Eq. (5)'s camera terms at receiver (x, n): its camera-space depth z_pe
+// (1 for orthographic cameras) and |n . v|. The CPU backend's first step
+// finds them for eq. (5) and keeps them for the selection, which reads the
+// same two.
+struct ViewTerms {
+  float z_pe = 1.0f, n_dot_v = 0.0f;
+};
+ViewTerms view_terms(const glm::vec3& x, const glm::vec3& n, const gpu::FrameParams& frame);
+
 // The lattice for eq. (6)'s s_scr at receiver (x, n); dense (every pixel
 // computed) where the spacing is a pixel or less, as the screen pattern.
-SurfaceLattice surface_lattice(float s_scr, float s_min, int h, const glm::vec3& x, const glm::vec3& n,
-                               const gpu::FrameParams& frame);
+// The first form from the receiver's view_terms.
+SurfaceLattice surface_lattice(float s_scr, float s_min, int h, const glm::vec3& n, const gpu::FrameParams& frame,
+                               const ViewTerms& view);
+inline SurfaceLattice surface_lattice(float s_scr, float s_min, int h, const glm::vec3& x, const glm::vec3& n,
+                                      const gpu::FrameParams& frame) {
+  return surface_lattice(s_scr, s_min, h, n, frame, view_terms(x, n, frame));
+}
 
 // The pixel (GL window coordinates, row 0 at the bottom) that world point
 // y projects into; false behind the camera.
@@ -82,7 +96,11 @@ struct SurfaceSelection {
   int k = ASSM_NO_LATTICE;  // the pixel's lattice, to reconstruct it
 };
 SurfaceSelection select_on_surface(float s_scr, float s_min, int h, const glm::vec3& x, const glm::vec3& n,
-                                   const gpu::FrameParams& frame, int i, int j);
+                                   const gpu::FrameParams& frame, int i, int j, const ViewTerms& view);
+inline SurfaceSelection select_on_surface(float s_scr, float s_min, int h, const glm::vec3& x, const glm::vec3& n,
+                                          const gpu::FrameParams& frame, int i, int j) {
+  return select_on_surface(s_scr, s_min, h, x, n, frame, i, j, view_terms(x, n, frame));
+}
 inline bool selected_on_surface(float s_scr, float s_min, int h, const glm::vec3& x, const glm::vec3& n,
                                 const gpu::FrameParams& frame, int i, int j) {
   return select_on_surface(s_scr, s_min, h, x, n, frame, i, j).computed;

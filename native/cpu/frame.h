@@ -4,6 +4,7 @@
 // share. Images keep GL's row order (row 0 at the bottom), as the GPU
 // passes see them, so pixel (x, y) means the same on both backends.
 #include "core/soft_visibility.h"
+#include "core/surface_lattice.h"
 #include "shaders/gpu_types.h"
 
 #include <glm/vec2.hpp>
@@ -34,11 +35,13 @@ struct ShadowMapHierarchy {
 };
 
 // An ADAPTIVE penumbra pixel between section 5.2's two steps: its kernel
-// (section 3) and level (5.1); its s_scr (eq. 5) goes to VBuffer::s_window.
+// (section 3), level (5.1) and eq. (5)'s camera terms; its s_scr (eq. 5)
+// goes to VBuffer::s_window.
 struct PenumbraEstimate {
   glm::dvec2 kernel_half{0.0};
   double lambda = 0.0;
   int level = 0;
+  ViewTerms view;  // eq. (5)'s camera terms, which the selection reads too
 };
 
 // Per-pixel buffers of one light's visibility (the GPU's VisibilityBuffers).

@@ -23,14 +23,6 @@ namespace {
 // (KernelGroup): neighbours, whose kernels overlap.
 constexpr int kRun = 16;
 
-// Eq. (5)'s camera terms at world point x with normal n: |n . v| / z_pe.
-double view_factor(const gpu::FrameParams& frame, const glm::vec3& x, const glm::vec3& n) {
-  const bool perspective = frame.camera_pos.w > 0.0f;
-  const glm::vec3 v = perspective ? glm::normalize(glm::vec3(frame.camera_pos) - x) : -glm::vec3(frame.camera_dir);
-  const float z_pe = perspective ? -(frame.view * glm::vec4(x, 1.0f)).z : 1.0f;
-  return std::abs(glm::dot(n, v)) / z_pe;
-}
-
 struct Pixel {
   float v = 1.0f;
   float weight = 1.0f;
@@ -92,12 +84,12 @@ class SoftPixel {
       const AdaptiveResult level = adaptive_level(sm_, hsm_, shape_, r, k, tk_);
       px.debug.y = float(level.lambda);
       if (est) {
-        *est = {k.kernel_half, level.lambda, k.level};
-        *s_scr = penumbra_size(pos, nw, r, k, level.z_occ);
+        *est = {k.kernel_half, level.lambda, k.level, {}};
+        *s_scr = penumbra_size(pos, nw, r, k, level.z_occ, est->view);
         px.pending = true;
         return px;
       }
-      return finish_adaptive(x, y, pos, nw, fw, &r, k, level.lambda, kInf, px);
+      return finish_adaptive(x, y, pos, nw, fw, &r, k, level.lambda, kInf, nullptr, px);
     }
     px.computed = true;
     const Integral integral = params_.integral;
@@ -115,17 +107,19 @@ class SoftPixel {
     k.cls = PixelClass::Penumbra;
     k.kernel_half = est.kernel_half;
     k.level = est.level;
-    return finish_adaptive(x, y, pos, nw, fw, nullptr, k, est.lambda, s_scr, px);
+    return finish_adaptive(x, y, pos, nw, fw, nullptr, k, est.lambda, s_scr, &est.view, px);
   }
 
  private:
   static constexpr float kInf = std::numeric_limits<float>::infinity();
 
   // Section 5.2's selection and the visibility of a classified penumbra
-  // pixel; its receiver `r` built here if null (a gap needs none).
+  // pixel; its receiver `r` built here if null (a gap needs none), and its
+  // camera terms `view` found here if null.
   Pixel finish_adaptive(int x, int y, const glm::vec4& pos, const glm::vec3& nw, const glm::vec3& fw,
-                        const Receiver* r, const SsmResult& k, double lambda, float s_scr, Pixel px) const {
-    const SurfaceSelection sel = select(x, y, pos, nw, s_scr);
+                        const Receiver* r, const SsmResult& k, double lambda, float s_scr, const ViewTerms* view,
+                        Pixel px) const {
+    const SurfaceSelection sel = select(x, y, pos, nw, s_scr, view);
     px.lattice = sel.k;
     if (!sel.computed) {
       px.debug.w = 0.0f;
@@ -173,9 +167,10 @@ class SoftPixel {
     return shape_.round() ? round_light_measure(shape_.round_axes, m) : m(shape_.polygon);
   }
 
-  // Eq. (4) and (5): the penumbra's screen size at a penumbra pixel.
+  // Eq. (4) and (5): the penumbra's screen size at a penumbra pixel, and
+  // eq. (5)'s camera terms there into `view` (the selection reads them).
   float penumbra_size(const glm::vec4& pos, const glm::vec3& nw, const Receiver& r, const SsmResult& k,
-                      double z_occ) const {
+                      double z_occ, ViewTerms& view) const {
     // Eq. (4) with the light's smaller width (an underestimate only adds
     // samples); without an occluder texel near p' the kernel's z_min.
     const double zp = -r.p.z, res = sm_.resolution, tan = sm_.tan_half;
@@ -184,20 +179,23 @@ class SoftPixel {
     double s_obj = z_occ > 0.0 ? penumbra_object_size(lw, zp, z_occ) : kernel_penumbra_size(kw, zp, tan, int(res));
     // The sun's penumbra grows as tan * (z_p - z_occ); its map is orthographic.
     if (sm_.orthographic) s_obj = z_occ > 0.0 ? lw * (zp - z_occ) : kw * (2.0 * tan / res);
-    return float(double(in_.frame->screen.x) * s_obj * view_factor(*in_.frame, glm::vec3(pos), glm::normalize(nw)));
+    view = view_terms(glm::vec3(pos), glm::normalize(nw), *in_.frame);
+    return float(double(in_.frame->screen.x) * s_obj * double(view.n_dot_v / view.z_pe));
   }
 
   // Section 5.2's eq. (6) with `s_scr`, away from the discontinuity
   // buffer's marks (+inf: every pixel computed).
-  SurfaceSelection select(int x, int y, const glm::vec4& pos, const glm::vec3& nw, float s_scr) const {
+  SurfaceSelection select(int x, int y, const glm::vec4& pos, const glm::vec3& nw, float s_scr,
+                          const ViewTerms* view) const {
     SurfaceSelection all;
     all.at = glm::vec3(pos);
     const float s_min = light_.s_min;
     if (!(s_min > 0.0f) || !in_.discontinuity || !(s_scr < kInf)) return all;
     if ((*in_.discontinuity)[size_t(y) * size_t(in_.frame->size.x) + size_t(x)]) return all;
     if (near_another_map(x, y, int(light_.pattern_size))) return all;
-    return select_on_surface(s_scr, s_min, int(light_.pattern_size), glm::vec3(pos), glm::normalize(nw),
-                             *in_.frame, x, y);
+    const glm::vec3 x_pos(pos), n = glm::normalize(nw);
+    return select_on_surface(s_scr, s_min, int(light_.pattern_size), x_pos, n, *in_.frame, x, y,
+                             view ? *view : view_terms(x_pos, n, *in_.frame));
   }
 
   // penumbra_selection.comp's near_another_map.
