@@ -195,7 +195,8 @@ if(ASSM_BUILD_TESTS)
     tests/cpp/classify_test.cpp
     tests/cpp/large_buffer_test.cpp
     tests/cpp/half_float_test.cpp
-    tests/cpp/screen_selection_test.cpp)
+    tests/cpp/screen_selection_test.cpp
+    tests/cpp/pull_push_test.cpp)
   target_link_libraries(assm_core_tests PRIVATE assm_core assm_primitives hwy::hwy GTest::gtest_main)
   set_source_files_properties(tests/cpp/occlusion_row_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
   target_compile_options(assm_core_tests PRIVATE ${ASSM_WARNINGS})
