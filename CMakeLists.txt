@@ -20,6 +20,23 @@ endif()
 
 option(ASSM_WERROR "Treat warnings as errors" OFF)
 option(ASSM_BUILD_TESTS "Build the GoogleTest suite" ON)
+# The Python module is also built for newer x86-64 levels, as separate
+# modules beside the baseline one (_native_v3, _native_v4; see the end of
+# this file), and the add-on loads the best one the CPU runs
+# (addon/adaptive_ssm/native.py). ASSM_MODULE_ONLY is such a nested
+# build: the module alone, named _native${ASSM_MODULE_SUFFIX}.
+set(ASSM_CPU_LEVELS "x86-64-v3;x86-64-v4" CACHE STRING "x86-64 levels the module is also built for (empty: none)")
+option(ASSM_MODULE_ONLY "Build only the Python module (a nested build for one CPU level)" OFF)
+set(ASSM_MODULE_SUFFIX "" CACHE STRING "The module's name after _native (a CPU level's build)")
+set(ASSM_CPU_LEVEL "x86-64" CACHE STRING "The CPU level the module is built for, as it reports it")
+if(ASSM_MODULE_ONLY)
+  set(ASSM_BUILD_TESTS OFF)
+endif()
+# No contraction into fused multiply-adds: the SIMD targets (occlusion_row.h,
+# lambert_sum.h) and the newer levels' modules, which have FMA, then do the
+# same operations as the baseline's scalar code, so every build and every
+# CPU gives a frame the same bits.
+add_compile_options(-ffp-contract=off)
 # AddressSanitizer and UndefinedBehaviorSanitizer over the native code
 # (tools/sanitize.sh builds the GL-free tests with it into build-sanitize/).
 option(ASSM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
@@ -96,15 +113,14 @@ add_library(assm_core STATIC
   native/render/light_params.cpp)
 target_include_directories(assm_core PUBLIC ${CMAKE_SOURCE_DIR}/native)
 target_link_libraries(assm_core PUBLIC glm::glm PRIVATE hwy::hwy)
-# The same operations on every SIMD target as in the scalar code (occlusion_row.h,
-# lambert_sum.h): no contraction into fused multiply-adds.
-set_source_files_properties(native/core/occlusion_row.cpp native/core/lambert_sum.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_compile_options(assm_core PRIVATE ${ASSM_WARNINGS})
 
 # Test and benchmark scenes (meshes built in code): not part of the module.
-add_library(assm_primitives STATIC native/core/primitives.cpp)
-target_link_libraries(assm_primitives PUBLIC assm_core)
-target_compile_options(assm_primitives PRIVATE ${ASSM_WARNINGS})
+if(NOT ASSM_MODULE_ONLY)
+  add_library(assm_primitives STATIC native/core/primitives.cpp)
+  target_link_libraries(assm_primitives PUBLIC assm_core)
+  target_compile_options(assm_primitives PRIVATE ${ASSM_WARNINGS})
+endif()
 
 # --- CPU backend: the per-pixel stages on every core (oneTBB) ---------------
 add_library(assm_cpu STATIC
@@ -149,27 +165,42 @@ target_compile_options(assm_gl PRIVATE ${ASSM_WARNINGS})
 # The build writes nothing into the source tree: BUILD/addon/adaptive_ssm
 # holds the module beside links to the add-on's Python files, and that is
 # the folder tools/blender, the tests and tools/package.sh use.
-set(ASSM_STAGED_ADDON ${CMAKE_BINARY_DIR}/addon/adaptive_ssm)
-file(GLOB ASSM_ADDON_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/addon/adaptive_ssm/*.py)
-file(MAKE_DIRECTORY ${ASSM_STAGED_ADDON})
-foreach(_file IN LISTS ASSM_ADDON_FILES)
-  get_filename_component(_name ${_file} NAME)
-  file(CREATE_LINK ${_file} ${ASSM_STAGED_ADDON}/${_name} SYMBOLIC)
-endforeach()
-pybind11_add_module(_native
+set(ASSM_STAGED_ADDON ${CMAKE_BINARY_DIR}/addon/adaptive_ssm CACHE PATH "The staged add-on the module is written into")
+if(NOT ASSM_MODULE_ONLY)
+  file(GLOB ASSM_ADDON_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/addon/adaptive_ssm/*.py)
+  file(MAKE_DIRECTORY ${ASSM_STAGED_ADDON})
+  foreach(_file IN LISTS ASSM_ADDON_FILES)
+    get_filename_component(_name ${_file} NAME)
+    file(CREATE_LINK ${_file} ${ASSM_STAGED_ADDON}/${_name} SYMBOLIC)
+  endforeach()
+endif()
+set(ASSM_MODULE _native${ASSM_MODULE_SUFFIX})
+pybind11_add_module(${ASSM_MODULE}
   native/python/module.cpp
   native/python/bind_scene.cpp
   native/python/bind_context.cpp
   native/python/bind_settings.cpp)
-target_link_libraries(_native PRIVATE assm_gl)
+target_link_libraries(${ASSM_MODULE} PRIVATE assm_gl)
+target_compile_definitions(${ASSM_MODULE} PRIVATE ASSM_MODULE_NAME=${ASSM_MODULE} ASSM_CPU_LEVEL_NAME="${ASSM_CPU_LEVEL}")
 # pybind11 links Release modules with -flto, whose link-time code generation
 # then runs serially (and says so); GCC splits it over the make job server
 # or the cores with -flto=auto, given last.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_link_options(_native PRIVATE $<$<CONFIG:Release,MinSizeRel>:-flto=auto>)
+function(assm_parallel_lto target)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_link_options(${target} PRIVATE $<$<CONFIG:Release,MinSizeRel>:-flto=auto>)
+  endif()
+endfunction()
+assm_parallel_lto(${ASSM_MODULE})
+target_compile_options(${ASSM_MODULE} PRIVATE ${ASSM_WARNINGS})
+set_target_properties(${ASSM_MODULE} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ASSM_STAGED_ADDON})
+if(ASSM_MODULE_ONLY)
+  return()
 endif()
-target_compile_options(_native PRIVATE ${ASSM_WARNINGS})
-set_target_properties(_native PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ASSM_STAGED_ADDON})
+# adaptive_ssm._cpu: the CPU's x86-64 levels, for the add-on's choice of build.
+pybind11_add_module(_cpu native/python/cpu_levels.cpp)
+assm_parallel_lto(_cpu)
+target_compile_options(_cpu PRIVATE ${ASSM_WARNINGS})
+set_target_properties(_cpu PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ASSM_STAGED_ADDON})
 
 if(ASSM_BUILD_TESTS)
   enable_testing()
@@ -198,7 +229,6 @@ if(ASSM_BUILD_TESTS)
     tests/cpp/screen_selection_test.cpp
     tests/cpp/pull_push_test.cpp)
   target_link_libraries(assm_core_tests PRIVATE assm_core assm_primitives hwy::hwy GTest::gtest_main)
-  set_source_files_properties(tests/cpp/occlusion_row_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
   target_compile_options(assm_core_tests PRIVATE ${ASSM_WARNINGS})
   gtest_discover_tests(assm_core_tests)
 
@@ -219,3 +249,28 @@ endif()
 add_executable(assm_bench_visibility native/bench/bench_visibility.cpp)
 target_link_libraries(assm_bench_visibility PRIVATE assm_gl assm_primitives)
 target_compile_options(assm_bench_visibility PRIVATE ${ASSM_WARNINGS})
+
+# --- the module for newer x86-64 levels -------------------------------------
+# The same sources compiled again with -march=x86-64-v3 (AVX2, FMA, BMI:
+# CPUs since 2013) and -march=x86-64-v4 (AVX-512), each a nested build of
+# this project into its own folder, written beside _native as _native_v3
+# and _native_v4. GCC then vectorises the per-pixel code wider: the
+# visibility stage takes about 4% and 6% less (docs/performance.md), and
+# the images are the same to the bit (no contraction, above). The add-on
+# loads the best one the CPU runs, the baseline module on any other CPU.
+if(ASSM_CPU_LEVELS AND NOT ASSM_SANITIZE AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$"
+   AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  include(ExternalProject)
+  foreach(_level IN LISTS ASSM_CPU_LEVELS)
+    string(REGEX REPLACE "^x86-64-" "_" _suffix "${_level}")
+    ExternalProject_Add(native${_suffix}
+      SOURCE_DIR ${CMAKE_SOURCE_DIR}
+      BINARY_DIR ${CMAKE_BINARY_DIR}/cpu${_suffix}
+      CMAKE_ARGS -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -DCMAKE_CXX_FLAGS=-march=${_level}
+                 -DASSM_MODULE_ONLY=ON -DASSM_MODULE_SUFFIX=${_suffix} -DASSM_CPU_LEVEL=${_level}
+                 -DASSM_STAGED_ADDON=${ASSM_STAGED_ADDON} -DASSM_WERROR=${ASSM_WERROR}
+                 -DPython_EXECUTABLE=${Python_EXECUTABLE}
+      BUILD_ALWAYS ON
+      INSTALL_COMMAND "")
+  endforeach()
+endif()

@@ -14,7 +14,9 @@ import warnings
 
 import numpy as np
 
-from adaptive_ssm import _native as native
+from adaptive_ssm import native_builds
+
+native = native_builds.load()
 
 
 def look_at(eye, target, up=(0, 0, 1)):

@@ -12,7 +12,9 @@ import time
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-from adaptive_ssm import _native  # the build's staged add-on, on PYTHONPATH from tools/bench.sh
+from adaptive_ssm import native_builds  # the build's staged add-on, on PYTHONPATH from tools/bench.sh
+
+_native = native_builds.load()
 
 METHODS = ["HARD", "PCSS", "GBP06", "SSM", "ADAPTIVE"]
 

@@ -31,7 +31,7 @@ def version():
 def files():
     for path in sorted(glob.glob(os.path.join(ADDON, "*.py"))):
         yield path, os.path.basename(path)
-    for path in sorted(glob.glob(os.path.join(STAGED, "_native*.so"))):
+    for path in sorted(glob.glob(os.path.join(STAGED, "*.so"))):  # _native, its CPU levels' builds, _cpu
         yield path, os.path.basename(path)
 
 

@@ -1,9 +1,10 @@
 """Adaptive Soft Shadows: a Blender render engine for the soft shadow mapping of
 Guennebaud, Barthe and Paulin, "High-Quality Adaptive Soft Shadow Mapping" (EG 2007).
 
-The native core (`_native`, built by tools/setup.sh) renders; this package only
-translates Blender data for it. Blender-only modules are imported in register()
-so that `adaptive_ssm._native` can be used from plain Python too.
+The native core (`_native`, built by tools/setup.sh, and its builds for newer
+CPUs: native_builds.py) renders; this package only translates Blender data for
+it. Blender-only modules are imported in register() so that the native module
+can be used from plain Python too (`adaptive_ssm.native_builds.load()`).
 """
 
 bl_info = {

@@ -5,20 +5,20 @@ each file's scene uploaded between frames. The engine's callbacks
 (viewport.py)."""
 import bpy
 
-from . import export
+from . import export, native_builds
 
 _context = None  # one native Context per Blender session, reused by every render
 _final = {}  # (file, scene) -> export.Exporter of F12 and animation renders
 
 
 def native_module():
+    """The native module, in the build for this CPU (native_builds.py)."""
     try:
-        from . import _native
+        return native_builds.load()
     except ImportError as e:
         raise RuntimeError(
             "the native module adaptive_ssm._native is missing or does not match this "
             f"Blender's Python ({e}); build it with tools/setup.sh") from e
-    return _native
 
 
 def shared_context(threads=0):

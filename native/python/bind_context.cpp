@@ -168,6 +168,7 @@ class Context {
     stats["counters"] = r.counters;
     stats["warnings"] = r.warnings;
     stats["backend"] = render::to_string(r.backend);
+    stats["cpu_level"] = ASSM_CPU_LEVEL_NAME;  // the module's build (x86-64, x86-64-v3 or x86-64-v4)
     stats["software_gl_threads"] = gl::software_rasterizer_threads();
     py::dict settings = settings_dict(s);
     settings["width"] = r.width;

@@ -1,4 +1,6 @@
 // adaptive_ssm._native: the native core, drivable from plain Python + numpy.
+// The build names the module (ASSM_MODULE_NAME: _native, or _native_v3 and
+// _native_v4 for the newer x86-64 levels, CMakeLists.txt) and its level.
 #include "python/arrays.h"
 
 #include <cmath>
@@ -35,8 +37,9 @@ py::array_t<float> to_numpy(std::vector<float>&& data, std::vector<py::ssize_t> 
 
 }  // namespace assm::python
 
-PYBIND11_MODULE(_native, m) {
+PYBIND11_MODULE(ASSM_MODULE_NAME, m) {
   m.doc() = "Native core of the Adaptive Soft Shadows engine (Guennebaud et al., EG 2007)";
+  m.attr("cpu_level") = ASSM_CPU_LEVEL_NAME;  // the x86-64 level this build's code needs
   assm::python::bind_scene(m);
   assm::python::bind_context(m);
   assm::python::bind_settings(m);

@@ -15,8 +15,9 @@ import pytest
 
 @pytest.fixture(scope="session")
 def native():
-    from adaptive_ssm import _native
-    return _native
+    """The native module in the build this CPU runs, as the add-on loads it."""
+    from adaptive_ssm import native_builds
+    return native_builds.load()
 
 
 @pytest.fixture(scope="session")

@@ -38,7 +38,7 @@ def test_a_frame_is_bit_identical_in_one_process(native, context, method, device
 def test_frames_are_bit_identical_across_processes(native, context):
     here = {f"{m}_{d}": frame_digest(native, context, m, d) for m, d in CASES}
     code = ("import sys; sys.path.insert(0, %r); import conftest, test_determinism as t; "
-            "from adaptive_ssm import _native as n; c = n.Context(); "
+            "from adaptive_ssm import native_builds; n = native_builds.load(); c = n.Context(); "
             "print({f'{m}_{d}': t.frame_digest(n, c, m, d) for m, d in t.CASES})" % HERE)
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600, cwd=HERE)
     assert out.returncode == 0, out.stderr[-2000:]

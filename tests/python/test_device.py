@@ -140,7 +140,8 @@ RASTERIZER_THREADS = r"""
 import glob, json, re, sys
 sys.path[:0] = json.loads(sys.argv[1])
 import numpy as np
-from adaptive_ssm import _native as native
+from adaptive_ssm import native_builds
+native = native_builds.load()
 before = native.Context.software_gl_threads
 first = native.Context(threads=int(sys.argv[2]))
 second = native.Context(threads=int(sys.argv[3]))  # shares the first one's display

@@ -5,7 +5,11 @@ import os
 import subprocess
 import zipfile
 
+from adaptive_ssm import _cpu as cpu  # conftest makes the staged add-on importable
+from adaptive_ssm.native_builds import LEVELS
+
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+STAGED = os.path.join(ROOT, "build", "addon", "adaptive_ssm")
 
 INSTALL_AND_RENDER = r"""
 import bpy, addon_utils, json, sys
@@ -22,7 +26,9 @@ sc.adaptive_ssm.shadow_map_size = 256
 sc.render.image_settings.file_format = "OPEN_EXR_MULTILAYER"
 sc.render.filepath = image
 bpy.ops.render.render(write_still=True)
-json.dump({"module": adaptive_ssm.__file__, "method": sc.adaptive_ssm.method}, open(report, "w"))
+native = adaptive_ssm.native_builds.load()
+json.dump({"module": adaptive_ssm.__file__, "method": sc.adaptive_ssm.method, "native": native.__file__,
+           "cpu_level": native.cpu_level}, open(report, "w"))
 """ % os.path.join(ROOT, "blend_scenes", "contact.blend")
 
 
@@ -32,7 +38,8 @@ def test_zip_installs_into_a_clean_user_directory_and_renders(tmp_path):
     assert p.returncode == 0, p.stdout + p.stderr
     legacy, extension = p.stdout.split()
     names = zipfile.ZipFile(legacy).namelist()
-    assert "adaptive_ssm/__init__.py" in names and any(n.startswith("adaptive_ssm/_native") for n in names)
+    staged = sorted(f for f in os.listdir(STAGED) if f.endswith(".so"))  # _native, its CPU levels' builds, _cpu
+    assert "adaptive_ssm/__init__.py" in names and all(f"adaptive_ssm/{f}" in names for f in staged)
     ext = zipfile.ZipFile(extension).namelist()
     assert "blender_manifest.toml" in ext and "__init__.py" in ext
     manifest = zipfile.ZipFile(extension).read("blender_manifest.toml").decode()
@@ -49,5 +56,10 @@ def test_zip_installs_into_a_clean_user_directory_and_renders(tmp_path):
     assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
     info = json.loads(report.read_text())
     assert info["module"].startswith(str(user))  # the installed copy, not the repository's
+    assert info["native"].startswith(str(user))
+    # The installed add-on runs the build for the newest level this CPU has (native_builds.py).
+    expected = next(level for level, module in LEVELS
+                    if module == "_native" or (cpu.supports(level) and any(f.startswith(module + ".") for f in staged)))
+    assert info["cpu_level"] == expected
     assert info["method"] == "ADAPTIVE"
     assert image.stat().st_size > 1000

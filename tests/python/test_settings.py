@@ -68,8 +68,8 @@ def out_of_range(s):
 
 
 def non_boolean_settings():
-    from adaptive_ssm import _native  # conftest makes it importable
-    return [s for s in _native.settings_schema() if s["kind"] != "bool"]
+    from adaptive_ssm import native_builds  # conftest makes it importable
+    return [s for s in native_builds.load().settings_schema() if s["kind"] != "bool"]
 
 
 @pytest.mark.parametrize("s", non_boolean_settings(), ids=lambda s: s["name"])

@@ -14,8 +14,8 @@ ENGINE_METHODS = ["HARD", "PCSS", "GBP06", "SSM", "ADAPTIVE", "REFERENCE"]
 def engine_methods():
     """The methods the built engine offers (its settings schema), in
     ENGINE_METHODS' order."""
-    from adaptive_ssm import _native
-    method = next(s for s in _native.settings_schema() if s["name"] == "method")
+    from adaptive_ssm import native_builds
+    method = next(s for s in native_builds.load().settings_schema() if s["name"] == "method")
     offered = {item[0] for item in method["items"]}
     return [m for m in ENGINE_METHODS if m in offered]
 
