@@ -44,6 +44,9 @@ def main():
     ap.add_argument("--from-json", help="format an earlier run's metrics.json (no rendering)")
     ap.add_argument("--scaling", action="store_true",
                     help="only the CPU backend's frame time with 1 thread against 2 (Blender's render threads)")
+    ap.add_argument("--cpu-levels", action="store_true",
+                    help="only the CPU backend's frame time in each build of the module this CPU runs "
+                         "(x86-64, x86-64-v3, x86-64-v4: adaptive_ssm/native_builds.py)")
     a = ap.parse_args()
     if a.from_json:
         write_markdown(json.load(open(a.from_json)), a.markdown, a.from_json)
@@ -53,6 +56,9 @@ def main():
     res = (a.resolution, a.resolution)
     if a.scaling:
         scaling(a, names, scenes_dir, res)
+        return
+    if a.cpu_levels:
+        cpu_levels(a, names, scenes_dir, res)
         return
     cache = os.path.join(ROOT, "out", "cache", "bench_device")
     images = os.path.join(a.out, "images")
@@ -145,6 +151,38 @@ def scaling(a, names, scenes_dir, res):
                 native[n].append(stats.get("frame_seconds", rec["seconds"]))
         m, f, w = ({n: float(np.median(v[n])) for n in v} for v in (native, frame, whole))
         print(f"{name:16s} {m[1] / m[2]:6.2f}x {f[1] / f[2]:6.2f}x {w[1] / w[2]:6.2f}x", flush=True)
+
+
+def cpu_levels(a, names, scenes_dir, res):
+    """The CPU backend in each build of the module this CPU runs, capped by
+    ASSM_CPU_LEVEL: three rounds alternating the builds, each a warm render
+    in its own Blender process; the medians of the native frame, and their
+    ratios to the baseline build's."""
+    from adaptive_ssm import native_builds
+    staged = os.path.dirname(native_builds.__file__)
+    levels = [level for level, module in reversed(native_builds.LEVELS)
+              if module == "_native" or (native_builds.cpu_supports(level)
+                                         and any(f.startswith(module + ".") for f in os.listdir(staged)))]
+    images = os.path.join(a.out, "images")
+    os.makedirs(images, exist_ok=True)
+    print(f"CPU backend, {res[0]}x{res[1]}, engine defaults, {a.method}: the native frame in each build "
+          "(median of 3 warm renders, the builds alternating), and its ratio to the baseline's", flush=True)
+    print(f"{'scene':16s}" + "".join(f" {level:>20s}" for level in levels), flush=True)
+    for name in names:
+        scene = os.path.join(scenes_dir, name + ".blend")
+        frames = {level: [] for level in levels}
+        for _ in range(3):
+            for level in levels:
+                path = os.path.join(images, f"{name}_CPU_{level}.exr")
+                rec = render(scene, path, "ADAPTIVE_SSM", method=a.method, device="CPU", resolution=res, warm=True,
+                             env={"ASSM_CPU_LEVEL": level})
+                stats = rec.get("stats", {})
+                if stats.get("cpu_level") != level:
+                    raise RuntimeError(f"asked for the {level} build, {stats.get('cpu_level')} ran")
+                frames[level].append(stats["frame_seconds"])
+        m = {level: float(np.median(v)) for level, v in frames.items()}
+        print(f"{name:16s}" + "".join(f" {m[lv] * 1e3:9.1f} ms {m[lv] / m[levels[0]]:6.3f}x" for lv in levels),
+              flush=True)
 
 
 def write_markdown(rows, path, origin):

@@ -39,9 +39,10 @@ def blender_command(engine):
     return cmd
 
 
-def render(scene, out, engine, timeout=None, **kw):
-    """Runs tools/render_one.py; returns its JSON record, None when it ran
-    past `timeout` seconds, or raises RuntimeError."""
+def render(scene, out, engine, timeout=None, env=None, **kw):
+    """Runs tools/render_one.py (with `env`: variables added to the
+    environment); returns its JSON record, None when it ran past `timeout`
+    seconds, or raises RuntimeError."""
     args = ["--engine", engine, "--out", out]
     for k, v in kw.items():
         if v is True:
@@ -52,7 +53,8 @@ def render(scene, out, engine, timeout=None, **kw):
             args += ["--" + k.replace("_", "-"), str(v)]
     cmd = blender_command(engine) + ["-b", scene, "--python", os.path.join(TOOLS, "render_one.py"), "--"] + args
     try:
-        p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout,
+                           env=dict(os.environ, **env) if env else None)
     except subprocess.TimeoutExpired:
         return None
     if p.returncode != 0 or not os.path.exists(out + ".json"):
