@@ -255,7 +255,7 @@ target_compile_options(assm_bench_visibility PRIVATE ${ASSM_WARNINGS})
 # CPUs since 2013) and -march=x86-64-v4 (AVX-512), each a nested build of
 # this project into its own folder, written beside _native as _native_v3
 # and _native_v4. GCC then vectorises the per-pixel code wider: the
-# visibility stage takes about 4% and 6% less (docs/performance.md), and
+# visibility stage takes about 4% and 7% less (docs/performance.md), and
 # the images are the same to the bit (no contraction, above). The add-on
 # loads the best one the CPU runs, the baseline module on any other CPU.
 if(ASSM_CPU_LEVELS AND NOT ASSM_SANITIZE AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$"
@@ -272,5 +272,8 @@ if(ASSM_CPU_LEVELS AND NOT ASSM_SANITIZE AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x
                  -DPython_EXECUTABLE=${Python_EXECUTABLE}
       BUILD_ALWAYS ON
       INSTALL_COMMAND "")
+    # Building _native builds its newer levels too: the add-on would load a
+    # stale one otherwise (configure with -DASSM_CPU_LEVELS= to build none).
+    add_dependencies(_native native${_suffix})
   endforeach()
 endif()
