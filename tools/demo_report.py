@@ -47,7 +47,7 @@ def main():
     gpu = ", ".join(f"{k} {v:.1f} ms" for k, v in sorted(stats["stage_ms"].items()))
     print(f"scene: {stats['scene']} at {stats['settings']['width']}x{stats['settings']['height']}, "
           f"method {stats['method']}, shadow map {stats['settings']['shadow_map_size']}^2, "
-          f"on the {stats.get('backend', '?')} backend")
+          f"on the {stats.get('backend', '?')} backend ({stats.get('cpu_level', '?')} build of the module)")
     print(f"Adaptive Soft Shadows: {stats['wall_seconds']:.2f} s in Blender "
           f"(export {stats['export_seconds']:.2f} s); stages: {gpu}")
     print(f"Cycles ({cycles_info['samples']} spp, direct light): {cycles_info['seconds']:.1f} s "
