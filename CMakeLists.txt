@@ -23,7 +23,7 @@ option(ASSM_BUILD_TESTS "Build the GoogleTest suite" ON)
 # The Python module is also built for newer x86-64 levels, as separate
 # modules beside the baseline one (_native_v3, _native_v4; see the end of
 # this file), and the add-on loads the best one the CPU runs
-# (addon/adaptive_ssm/native.py). ASSM_MODULE_ONLY is such a nested
+# (addon/adaptive_ssm/native_builds.py). ASSM_MODULE_ONLY is such a nested
 # build: the module alone, named _native${ASSM_MODULE_SUFFIX}.
 set(ASSM_CPU_LEVELS "x86-64-v3;x86-64-v4" CACHE STRING "x86-64 levels the module is also built for (empty: none)")
 option(ASSM_MODULE_ONLY "Build only the Python module (a nested build for one CPU level)" OFF)

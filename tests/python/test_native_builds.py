@@ -1,12 +1,10 @@
 """The native module's builds for newer x86-64 levels (native_builds.py,
 CMakeLists.txt): which one loads, and that they all give the same bits."""
-import hashlib
 import json
 import os
 import subprocess
 import sys
 
-import numpy as np
 import pytest
 
 from adaptive_ssm import native_builds

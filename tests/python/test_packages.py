@@ -5,8 +5,7 @@ import os
 import subprocess
 import zipfile
 
-from adaptive_ssm import _cpu as cpu  # conftest makes the staged add-on importable
-from adaptive_ssm.native_builds import LEVELS
+from adaptive_ssm import native_builds  # conftest makes the staged add-on importable
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 STAGED = os.path.join(ROOT, "build", "addon", "adaptive_ssm")
@@ -58,8 +57,9 @@ def test_zip_installs_into_a_clean_user_directory_and_renders(tmp_path):
     assert info["module"].startswith(str(user))  # the installed copy, not the repository's
     assert info["native"].startswith(str(user))
     # The installed add-on runs the build for the newest level this CPU has (native_builds.py).
-    expected = next(level for level, module in LEVELS
-                    if module == "_native" or (cpu.supports(level) and any(f.startswith(module + ".") for f in staged)))
+    expected = next(level for level, module in native_builds.LEVELS
+                    if module == "_native" or (native_builds.cpu_supports(level)
+                                               and any(f.startswith(module + ".") for f in staged)))
     assert info["cpu_level"] == expected
     assert info["method"] == "ADAPTIVE"
     assert image.stat().st_size > 1000
