@@ -126,20 +126,32 @@ def main():
         write_markdown(rows, a.markdown, " ".join(sys.argv[1:]))
 
 
+# The stages GL runs, not the render threads: on a software GL (Mesa
+# llvmpipe) its rasteriser threads and the read-backs' copies
+# (native/render: the stage names of TimedStage).
+GL_STAGES = ("gbuffer", "shadow_map", "readback_gbuffer", "readback_map")
+
+
 def scaling(a, names, scenes_dir, res):
     """The CPU backend with 1 and with 2 render threads: three rounds that
     alternate the two (this machine's speed drifts over seconds), each a
-    warm render in its own Blender process; the medians' ratio."""
+    warm render in its own Blender process; the medians' ratio. The native
+    frame is also split into its GL stages (GL_STAGES) and the rest, and
+    the bound is the ratio the frame would reach if the rest scaled
+    perfectly: frame(1) / (GL(2) + rest(1) / 2)."""
     images = os.path.join(a.out, "images")
     os.makedirs(images, exist_ok=True)
     print(f"CPU backend, {res[0]}x{res[1]}, engine defaults, {a.method}: time with 1 thread / with 2, of the "
           "native frame alone, of the engine's frame with its passes written into Blender's result, and of "
           "Blender's whole F12 render (EXR file and Blender's own work included, which do not use the render "
-          "threads); medians of 3 warm renders each, the two thread counts alternating", flush=True)
-    print(f"{'scene':16s} {'native':>7s} {'frame':>7s} {'F12':>7s}", flush=True)
+          "threads); medians of 3 warm renders each, the two thread counts alternating. Of the native frame: "
+          "the rest beside GL's stages (" + ", ".join(GL_STAGES) + "), GL's stages in ms with 1 and 2 "
+          "threads, and the bound: the native ratio were the rest to scale perfectly", flush=True)
+    print(f"{'scene':16s} {'native':>7s} {'frame':>7s} {'F12':>7s} {'rest':>7s} {'GL 1':>7s} {'GL 2':>7s} "
+          f"{'bound':>7s}", flush=True)
     for name in names:
         scene = os.path.join(scenes_dir, name + ".blend")
-        native, frame, whole = {1: [], 2: []}, {1: [], 2: []}, {1: [], 2: []}
+        native, frame, whole, gl = ({1: [], 2: []} for _ in range(4))
         for _ in range(3):
             for n in (1, 2):
                 path = os.path.join(images, f"{name}_CPU_threads{n}.exr")
@@ -149,8 +161,12 @@ def scaling(a, names, scenes_dir, res):
                 stats = rec.get("stats", {})
                 frame[n].append(stats.get("render_seconds", rec["seconds"]))
                 native[n].append(stats.get("frame_seconds", rec["seconds"]))
-        m, f, w = ({n: float(np.median(v[n])) for n in v} for v in (native, frame, whole))
-        print(f"{name:16s} {m[1] / m[2]:6.2f}x {f[1] / f[2]:6.2f}x {w[1] / w[2]:6.2f}x", flush=True)
+                gl[n].append(sum(stats.get("stage_ms", {}).get(k, 0.0) for k in GL_STAGES) * 1e-3)
+        m, f, w, g = ({n: float(np.median(v[n])) for n in v} for v in (native, frame, whole, gl))
+        rest = {n: m[n] - g[n] for n in m}
+        bound = m[1] / (g[2] + rest[1] / 2)
+        print(f"{name:16s} {m[1] / m[2]:6.2f}x {f[1] / f[2]:6.2f}x {w[1] / w[2]:6.2f}x {rest[1] / rest[2]:6.2f}x "
+              f"{g[1] * 1e3:7.1f} {g[2] * 1e3:7.1f} {bound:6.2f}x", flush=True)
 
 
 def cpu_levels(a, names, scenes_dir, res):
