@@ -53,17 +53,18 @@ SHADOW_STAGES = ("discontinuity", "selection", "visibility", "pull_push")
 
 
 def render_times(ctx, scene, camera, kw):
-    """One frame: its wall seconds and its shadow stages' (stage_times)."""
+    """One frame: its wall seconds, its shadow stages' and each stage's
+    (stage_times, ms)."""
     t0 = time.perf_counter()
     result = ctx.render(scene, camera, stage_times=True, **kw)
     frame = time.perf_counter() - t0
     stage = result["stats"]["stage_ms"]
-    return frame, sum(stage.get(k, 0.0) for k in SHADOW_STAGES) / 1e3
+    return frame, sum(stage.get(k, 0.0) for k in SHADOW_STAGES) / 1e3, stage
 
 
 def measure_rounds(ctx, jobs, repeats, warm_up=True):
-    """Median (frame, shadow) seconds of each job, a dict key -> (scene,
-    camera, kw). Each job renders once to warm up (shader compilation,
+    """Median (frame, shadow, {stage: seconds}) of each job, a dict key ->
+    (scene, camera, kw). Each job renders once to warm up (shader compilation,
     uploads) unless warm_up is False (the caller has rendered them); then
     `repeats` rounds render every job once, in an order reversed from round
     to round, so that this machine's drift over the run (20% over minutes)
@@ -75,7 +76,22 @@ def measure_rounds(ctx, jobs, repeats, warm_up=True):
     for r in range(repeats):
         for key in (order if r % 2 == 0 else order[::-1]):
             times[key].append(render_times(ctx, *jobs[key]))
-    return {key: (statistics.median(f for f, _ in t), statistics.median(s for _, s in t)) for key, t in times.items()}
+
+    def stages(t):
+        names = set().union(*(st for _, _, st in t))
+        return {k: statistics.median(st.get(k, 0.0) for _, _, st in t) / 1e3 for k in names}
+    return {key: (statistics.median(f for f, _, _ in t), statistics.median(s for _, s, _ in t), stages(t))
+            for key, t in times.items()}
+
+
+def ratio_by_stage(a, b):
+    """a's frame over b's as 1 plus each stage's difference over b's frame
+    (the time outside every stage as "other"): where a's extra time goes."""
+    other = (a[0] - sum(a[2].values())) - (b[0] - sum(b[2].values()))
+    terms = {k: (a[2].get(k, 0.0) - b[2].get(k, 0.0)) / b[0] for k in sorted(set(a[2]) | set(b[2]))}
+    terms["other"] = other / b[0]
+    return "1 + " + " + ".join(f"{k} {v:.2f}" for k, v in sorted(terms.items(), key=lambda kv: -abs(kv[1]))
+                               if abs(v) >= 0.005)
 
 
 def section5_work(debug):
@@ -153,8 +169,9 @@ def per_scene(ctx, a, w, h, gpu):
                  t["ADAPTIVE"][0] / t["SSM"][0], t["ADAPTIVE"][0] / t["HARD"][0],
                  t["5.1 only"][0] / t["SSM"][0], t["5.2 only"][0] / t["SSM"][0]]
         print(f"{name:16s}" + "".join(f"{c:14.2f}x" for c in cells))
+        print(f"{'':16s}frame A/HARD by stage: {ratio_by_stage(t['ADAPTIVE'], t['HARD'])}")
         if gpu:
-            print(f"{'':16s}" + "".join(f"{v}: {1e3 * f:.2f} ms  " for v, (f, _) in t.items()))
+            print(f"{'':16s}" + "".join(f"{v}: {1e3 * f:.2f} ms  " for v, (f, _, _) in t.items()))
 
 
 def light_size_sweep(ctx, a):

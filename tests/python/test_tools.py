@@ -61,6 +61,21 @@ def test_bench_adaptive_prints_the_light_size_sweep_and_section5_work():
         assert 0 < int(done) <= int(pen) and float(kernel) > 0
 
 
+def test_bench_adaptive_splits_the_ratio_to_hard_by_stage():
+    p = subprocess.run([os.path.join(ROOT, "tools", "bench_adaptive.sh"), "--quick", "--only", "scenes"],
+                       capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stdout + p.stderr
+    row = next(line for line in p.stdout.splitlines() if line.startswith("large_penumbra"))
+    ratio = [float(x) for x in re.findall(r"([\d.]+)x", row)][3]  # frame A/HARD
+    split = re.search(r"frame A/HARD by stage: 1 \+ (.*)", p.stdout).group(1)
+    terms = dict((k, float(v)) for k, v in re.findall(r"([a-z_]+) (-?[\d.]+)", split))
+    # Every stage's difference over HARD's frame, less the terms under 0.005
+    # left out, adds up to the ratio; ADAPTIVE's extra time is mostly its
+    # visibility stage.
+    assert abs(1.0 + sum(terms.values()) - ratio) < 0.1, (ratio, terms)
+    assert terms["visibility"] > 0.5 * (ratio - 1.0), terms
+
+
 def test_backends_renders_random_scenes_on_both_backends():
     # Four random scenes (a sun, a point light with a radius, an ellipse and
     # a disk; HARD and ADAPTIVE): each agrees between the backends and
