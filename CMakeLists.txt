@@ -126,7 +126,8 @@ endif()
 add_library(assm_cpu STATIC
   native/cpu/tiles.cpp
   native/cpu/soft_shadow_pass.cpp
-  native/cpu/light_passes.cpp)
+  native/cpu/light_passes.cpp
+  native/cpu/map_raster.cpp)
 target_include_directories(assm_cpu PUBLIC ${CMAKE_SOURCE_DIR}/native)
 target_link_libraries(assm_cpu PUBLIC assm_core TBB::tbb)
 target_compile_options(assm_cpu PRIVATE ${ASSM_WARNINGS})
@@ -239,6 +240,7 @@ if(ASSM_BUILD_TESTS)
     tests/cpp/screen_adaptive_gltest.cpp
     tests/cpp/shadow_fit_gltest.cpp
     tests/cpp/backend_gltest.cpp
+    tests/cpp/map_raster_gltest.cpp
     tests/cpp/cpu_passes_test.cpp)
   target_link_libraries(assm_gl_tests PRIVATE assm_gl assm_primitives OpenImageIO::OpenImageIO GTest::gtest_main)
   target_compile_options(assm_gl_tests PRIVATE ${ASSM_WARNINGS})

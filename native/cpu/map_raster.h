@@ -1,0 +1,38 @@
+#pragma once
+// A shadow map rasterised on the cores: the twin of shadow_map.vert and
+// shadow_map.frag with GL_MIN blending (render/shadow_map_pass.h), for the
+// CPU backend where GL is a software rasteriser whose map neither scales
+// with its threads nor comes without a read-back (docs/performance.md,
+// "Threads").
+//
+// Each casting instance's triangles go to the light's clip space as the
+// vertex shader sends them (clip = shadow_view_proj * world, z_s =
+// -(shadow_view * world).z, the paper's linear depth of section 3), are
+// clipped to GL's depth range -w <= z <= w, and each texel centre a
+// triangle covers keeps the smallest z_s, interpolated perspective-
+// correctly as GL interpolates v_depth. Texels that no triangle covers are
+// +inf, the pass's clear. Both windings are drawn (no culling: open meshes
+// cast shadows from both sides).
+//
+// Coverage is tested in float at the texel centres, inclusive on every
+// edge: a texel on an edge two triangles share takes both, and the min
+// keeps the nearer (GL_MIN makes a double hit harmless, a gap would not
+// be). It therefore differs from GL's fixed-point rasterisation (llvmpipe
+// snaps vertices to 1/256 of a texel, with a top-left rule) at the texel
+// centres within about that of an edge, and its depths from GL's in their
+// last bits.
+#include "core/frame_control.h"
+#include "core/scene.h"
+#include "cpu/tiles.h"
+#include "shaders/gpu_types.h"
+
+#include <vector>
+
+namespace assm::cpu {
+
+// The map of `lp`'s view, resolution^2 texels, rows from the bottom (GL's
+// order, as the pass's read-back) into `depth`.
+void rasterise_shadow_map(const Scene& scene, const gpu::LightParams& lp, int resolution, std::vector<float>& depth,
+                          const TileRunner& run, const FrameToken& token);
+
+}  // namespace assm::cpu

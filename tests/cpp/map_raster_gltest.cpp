@@ -1,0 +1,86 @@
+// The shadow map rasterised on the cores (cpu/map_raster.h) against GL's
+// (needs EGL): the same casters at the same texels with the same depths,
+// but for texels whose centre lies within GL's rounding of an edge; the
+// same map on any thread count.
+#include "core/primitives.h"
+#include "cpu/map_raster.h"
+#include "gl_test_scene.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+using namespace assm;
+
+class MapRasterGLTest : public test::DeviceTest {};
+
+// A floor wider than any map, a tilted square above it and a sphere: large
+// triangles clipped by the map, small ones, both windings.
+Scene casters() {
+  Scene s;
+  s.add_instance({.mesh = s.add_mesh(test::square(20.0f, 0.0f))});
+  const uint32_t tilted = s.add_mesh(test::square(0.8f, 0.0f));
+  const glm::mat4 at = glm::translate(glm::mat4(1.0f), {0.4f, -0.3f, 0.7f});
+  s.add_instance({.mesh = tilted, .world = glm::rotate(at, 0.6f, glm::vec3(1, 1, 0))});
+  s.add_instance({.mesh = s.add_mesh(uv_sphere_mesh({-0.5f, 0.4f, 0.45f}, 0.3f))});
+  s.add_instance({.mesh = s.add_mesh(test::square(0.5f, 1.2f, 0.9f, 0.9f)), .cast_shadow = false});
+  return s;
+}
+
+std::vector<Light> lights() {
+  Light spot;
+  spot.type = LightType::Spot;
+  spot.radius = 0.1f;
+  spot.spot_size = 1.2f;
+  spot.world = glm::translate(glm::mat4(1.0f), {0.3f, 0.2f, 3.0f});
+  Light point = spot;
+  point.type = LightType::Point;
+  Light sun;
+  sun.type = LightType::Sun;
+  sun.angle = 0.05f;
+  sun.world = glm::rotate(glm::mat4(1.0f), 0.4f, glm::vec3(1, 0.3f, 0));
+  return {test::area_light(1.5f, 3.0f, 100.0f), spot, point, sun};
+}
+
+TEST_F(MapRasterGLTest, TheCoresRasteriseTheMapGLDoes) {
+  const cpu::TileRunner run(2);
+  for (const Light& light : lights()) {
+    Scene scene = casters();
+    scene.add_light(light);
+    render::RenderSettings rs{.method = render::Method::Hard, .shadow_map_size = 512};
+    rs.device = render::Backend::Cpu;
+    rs.capture_light = 0;
+    const render::RenderResult r = device.render(scene, test::top_camera(3.0f, 64), rs);
+    ASSERT_EQ(r.captured.resolution, 512) << int(light.type);
+    std::vector<float> cpu;
+    cpu::rasterise_shadow_map(scene, r.captured.params, 512, cpu, run, FrameToken{});
+    ASSERT_EQ(cpu.size(), r.captured.shadow_map.size());
+    size_t covered = 0, coverage_differs = 0, depth_differs = 0;
+    float worst = 0.0f;
+    for (size_t i = 0; i < cpu.size(); ++i) {
+      const float g = r.captured.shadow_map[i], c = cpu[i];
+      covered += std::isfinite(g);
+      if (std::isfinite(g) != std::isfinite(c)) {
+        ++coverage_differs;
+        continue;
+      }
+      if (!std::isfinite(g)) continue;
+      const float rel = std::abs(c - g) / g;
+      worst = std::max(worst, rel);
+      // Another caster at this texel (an edge between two) is no rounding.
+      depth_differs += rel > 1e-5f;
+    }
+    EXPECT_GT(covered, cpu.size() / 4) << int(light.type);
+    EXPECT_LE(coverage_differs, covered / 2000) << int(light.type) << ": " << coverage_differs << " of " << covered;
+    EXPECT_LE(depth_differs, covered / 1000) << int(light.type) << ": " << depth_differs << " of " << covered
+                                             << ", worst relative " << worst;
+    std::vector<float> one;
+    cpu::rasterise_shadow_map(scene, r.captured.params, 512, one, cpu::TileRunner(1), FrameToken{});
+    EXPECT_EQ(one, cpu) << "the thread count changed the map";
+  }
+}
+
+}  // namespace
