@@ -2,7 +2,9 @@
 // A shadow map rasterised on the cores: the twin of shadow_map.vert and
 // shadow_map.frag with GL_MIN blending (render/shadow_map_pass.h), for the
 // CPU backend where GL is a software rasteriser whose map neither scales
-// with its threads nor comes without a read-back (docs/performance.md,
+// with its threads nor comes without a read-back. The renderer does not
+// use it yet: both backends must then read the same map, since its
+// coverage differs from GL's at a few texels (docs/performance.md,
 // "Threads").
 //
 // Each casting instance's triangles go to the light's clip space as the
