@@ -175,7 +175,11 @@ void Renderer::begin_frame(Frame& f) {
   f.h = int(f.camera.height);
   f.cpu = s.device == Backend::Cpu || (s.device == Backend::Auto && software_gl_);
   r.backend = f.cpu ? Backend::Cpu : Backend::Gpu;
-  if (f.cpu) r.counters["threads"] = runner(s.threads).threads();
+  // A software GL's map neither scales with its threads nor comes without a
+  // read-back: the cores rasterise it (cpu/map_raster.h), for both backends.
+  f.maps_on_cores = s.map_device == Backend::Cpu || (s.map_device == Backend::Auto && software_gl_);
+  r.map_backend = f.maps_on_cores ? Backend::Cpu : Backend::Gpu;
+  if (f.cpu || f.maps_on_cores) r.counters["threads"] = runner(s.threads).threads();
   if (f.scene.instances().empty()) r.warnings.push_back("the scene is empty: rendering black");
   if (f.scene.lights().empty()) r.warnings.push_back("the scene has no lights: rendering black");
   f.bounds = f.scene.bounds();

@@ -68,7 +68,8 @@ struct RenderResult {
   std::map<std::string, double> stage_ms;  // per stage, wall time up to glFinish (with stage_times)
   std::map<std::string, double> counters;  // pixels, triangles, uploads, ...
   std::vector<std::string> warnings;
-  Backend backend = Backend::Gpu;  // the one that ran (AUTO resolved)
+  Backend backend = Backend::Gpu;      // the one that ran (AUTO resolved)
+  Backend map_backend = Backend::Gpu;  // where the shadow maps were rasterised (map_device resolved)
 };
 
 struct PartPlan;  // renderer_frame.h
@@ -131,8 +132,14 @@ class Renderer {
   // capture_light kept for tests.
   template <class PerMap>
   gpu::LightParams for_each_map(Frame& f, const Part& part, int map_size, PerMap&& per_map);
-  // The CPU backend's copy of the map just rasterised.
+  // The shadow map of view lp: GL's, or on the cores where they take it
+  // (Frame::maps_on_cores: then straight into the CPU backend's map).
+  void shadow_map(Frame& f, const gpu::LightParams& lp, int map_size);
+  // The CPU backend's copy of the map just rasterised (GL's read back, or
+  // the cores' as it is), and of GL's alone.
   void read_map(Frame& f, const gpu::LightParams& lp, int map_size);
+  void read_gl_map(Frame& f, const gpu::LightParams& lp, int map_size);
+  void set_map_view(const gpu::LightParams& lp, int map_size);  // the map's resolution and projection
 
   std::vector<ShadowFrustum> part_views(Frame& f, const Light& light, const PartPlan& plan);
   // The part's LightParams for one view, also written to the light UBO

@@ -1,7 +1,9 @@
-// The visibility techniques of the CPU backend: GL rasterises each shadow
-// map, which is read back once; every per-pixel stage runs on the CPU's
+// The visibility techniques of the CPU backend: each shadow map rasterised
+// by GL and read back once, or on the cores (map_device, for either
+// backend: Renderer::shadow_map); every per-pixel stage runs on the CPU's
 // cores (native/cpu/passes.h).
 #include "core/large_buffer.h"
+#include "cpu/map_raster.h"
 #include "cpu/passes.h"
 #include "render/light_params.h"
 #include "render/renderer.h"
@@ -11,15 +13,38 @@
 
 namespace assm::render {
 
+void Renderer::shadow_map(Frame& f, const gpu::LightParams& lp, int map_size) {
+  TimedStage t(timers_, "shadow_map");
+  if (f.maps_on_cores) {
+    cpu::rasterise_shadow_map(f.scene, lp, map_size, map_.map().depth, *runner_, f.token);
+    if (!f.cpu) shadow_map_.upload(map_.map().depth, map_size);  // the GPU backend's passes sample it
+  } else {
+    shadow_map_.execute(f.scene, gpu_scene_, map_size);
+  }
+  ++f.shadow_maps;
+}
+
 void Renderer::read_map(Frame& f, const gpu::LightParams& lp, int map_size) {
+  if (f.maps_on_cores) {  // rasterised into it
+    set_map_view(lp, map_size);
+    return;
+  }
+  read_gl_map(f, lp, map_size);
+}
+
+void Renderer::read_gl_map(Frame& f, const gpu::LightParams& lp, int map_size) {
+  set_map_view(lp, map_size);
   TimedStage t(timers_, "readback_map");
+  read_texture(shadow_map_.shadow_map(), GL_RED, 1, map_.map().depth);
+  check_gl("the shadow-map read-back");
+  f.token.check();
+}
+
+void Renderer::set_map_view(const gpu::LightParams& lp, int map_size) {
   ShadowMapData& map = map_.map();
   map.resolution = map_size;
   map.tan_half = lp.frustum_tan;
   map.orthographic = lp.orthographic > 0.0f;
-  read_texture(shadow_map_.shadow_map(), GL_RED, 1, map.depth);
-  check_gl("the shadow-map read-back");
-  f.token.check();
 }
 
 gpu::LightParams Renderer::unshadowed_cpu(Frame& f, const Part& part) {
@@ -103,10 +128,10 @@ gpu::LightParams Renderer::reference_cpu(Frame& f, const Part& part) {
           make_light_params(sample.light, view, true, s.shadow_map_size, s.bias_scale, 0.0f, int(s.integral));
       glNamedBufferSubData(light_ubo_.id(), 0, sizeof(lp), &lp);
       {
-        TimedStage t(timers_, "shadow_map");
+        TimedStage t(timers_, "shadow_map");  // GL's, as the GPU backend's REFERENCE (reference_pass.h)
         shadow_map_.execute(f.scene, gpu_scene_, s.shadow_map_size);
       }
-      read_map(f, lp, s.shadow_map_size);
+      read_gl_map(f, lp, s.shadow_map_size);
       TimedStage t(timers_, "visibility");
       cpu::reference_sums(g_, lp, map_.map(), reference_sums_, *runner_, f.token);
     }

@@ -22,6 +22,7 @@ struct Renderer::Frame {
   FrameToken& token;
   int w = 0, h = 0;
   bool cpu = false;              // the CPU backend runs the per-pixel stages
+  bool maps_on_cores = false;    // the cores rasterise the shadow maps (map_device; REFERENCE's: GL)
   bool soft = false;             // a soft method (SSM, GBP06, PCSS, ADAPTIVE)
   bool screen_adaptive = false;  // section 5.2 on
   int map_size = 0;              // soft maps: a power of two for the HSM
@@ -113,17 +114,17 @@ gpu::LightParams Renderer::for_each_map(Frame& f, const Part& part, int map_size
   // beside a fitted one), each shading the receivers it owns.
   for (size_t vi = 0; vi < part.views.size(); ++vi) {
     lp = part_params(f, part, part.views[vi]);
-    {
-      TimedStage t(timers_, "shadow_map");
-      shadow_map_.execute(f.scene, gpu_scene_, map_size);
-      ++f.shadow_maps;
-    }
+    shadow_map(f, lp, map_size);
     f.token.check();
     per_map(lp, shadow_map_.shadow_map(), vi);
     if (int(part.li) == f.s.capture_light && vi == 0 && f.r.captured.resolution == 0) {
       f.r.captured.params = lp;
       f.r.captured.resolution = map_size;
-      read_texture(shadow_map_.shadow_map(), GL_RED, 1, f.r.captured.shadow_map);
+      if (f.maps_on_cores) {
+        f.r.captured.shadow_map = map_.map().depth;
+      } else {
+        read_texture(shadow_map_.shadow_map(), GL_RED, 1, f.r.captured.shadow_map);
+      }
     }
     f.token.check();
   }

@@ -19,6 +19,12 @@ void ShadowMapPass::resize(int resolution) {
   glNamedFramebufferDrawBuffer(fbo_.id(), GL_COLOR_ATTACHMENT0);
 }
 
+void ShadowMapPass::upload(const std::vector<float>& depth, int resolution) {
+  resize(resolution);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTextureSubImage2D(depth_linear_.id(), 0, 0, 0, resolution, resolution, GL_RED, GL_FLOAT, depth.data());
+}
+
 void ShadowMapPass::execute(const Scene& scene, const GpuScene& gpu, int resolution) {
   resize(resolution);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());

@@ -20,6 +20,9 @@ class ShadowMapPass {
  public:
   ShadowMapPass();
   void execute(const Scene& scene, const GpuScene& gpu, int resolution);
+  // A map rasterised elsewhere (cpu/map_raster.h), resolution^2 texels from
+  // the bottom row, as the map.
+  void upload(const std::vector<float>& depth, int resolution);
   const gl::Texture2D& shadow_map() const { return depth_linear_; }
 
  private:
