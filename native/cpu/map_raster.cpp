@@ -84,11 +84,17 @@ bool set_up(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, int n
   return s.x0 <= s.x1 && s.y0 <= s.y1;
 }
 
-// The casters' triangles, clipped and set up.
-std::vector<Setup> triangles(const Scene& scene, const gpu::LightParams& lp, int n) {
+// The casters' triangles in scene order, clipped and set up, a batch at a
+// time: f(batch) with at most kBatch of them (a scene of millions of
+// triangles then holds a batch, not all, beside its meshes).
+constexpr size_t kBatch = size_t(1) << 16;
+
+template <class F>
+void for_each_batch(const Scene& scene, const gpu::LightParams& lp, int n, const F& f) {
   const glm::vec4 planes[] = {{0, 0, 1, 1},        {0, 0, -1, 1},       {1, 0, 0, kGuard},
                               {-1, 0, 0, kGuard}, {0, 1, 0, kGuard}, {0, -1, 0, kGuard}};
-  std::vector<Setup> out;
+  std::vector<Setup> batch;
+  batch.reserve(kBatch + 8);
   std::vector<ClipVertex> corners;
   for (const Instance& inst : scene.instances()) {
     if (!inst.cast_shadow) continue;
@@ -110,11 +116,15 @@ std::vector<Setup> triangles(const Scene& scene, const gpu::LightParams& lp, int
       }
       for (int k = 1; k + 1 < m; ++k) {
         Setup s;
-        if (set_up(poly[0], poly[size_t(k)], poly[size_t(k + 1)], n, s)) out.push_back(s);
+        if (set_up(poly[0], poly[size_t(k)], poly[size_t(k + 1)], n, s)) batch.push_back(s);
+      }
+      if (batch.size() >= kBatch) {
+        f(batch);
+        batch.clear();
       }
     }
   }
-  return out;
+  f(batch);  // the last, or the only one (empty where nothing casts: the clear alone)
 }
 
 // Triangle s into the tile at (tx, ty) of the map's rows `depth`, a min per
@@ -149,29 +159,33 @@ void draw(const Setup& s, int tx, int ty, int n, float* depth) {
 void rasterise_shadow_map(const Scene& scene, const gpu::LightParams& lp, int resolution, std::vector<float>& depth,
                           const TileRunner& run, const FrameToken& token) {
   const int n = resolution, tiles = (n + kTile - 1) / kTile;
-  const std::vector<Setup> tris = triangles(scene, lp, n);
-  // Each tile's triangles, in scene order.
-  std::vector<std::vector<std::uint32_t>> bins(size_t(tiles) * size_t(tiles));
-  for (size_t k = 0; k < tris.size(); ++k) {
-    const Setup& s = tris[k];
-    for (int j = s.y0 / kTile; j <= s.y1 / kTile; ++j)
-      for (int i = s.x0 / kTile; i <= s.x1 / kTile; ++i)
-        bins[size_t(j) * size_t(tiles) + size_t(i)].push_back(std::uint32_t(k));
-  }
   reserve_large(depth, size_t(n) * size_t(n));
   depth.resize(size_t(n) * size_t(n));
-  run.for_each(
-      tiles * tiles,
-      [&](int t0, int t1) {
-        for (int t = t0; t < t1; ++t) {
-          const int tx = (t % tiles) * kTile, ty = (t / tiles) * kTile;
-          const int w = std::min(kTile, n - tx);
-          for (int y = ty; y < std::min(ty + kTile, n); ++y)
-            std::fill_n(depth.data() + size_t(y) * size_t(n) + size_t(tx), w, std::numeric_limits<float>::infinity());
-          for (const std::uint32_t k : bins[size_t(t)]) draw(tris[k], tx, ty, n, depth.data());
-        }
-      },
-      token);
+  std::vector<std::vector<std::uint32_t>> bins(size_t(tiles) * size_t(tiles));  // each tile's triangles
+  bool first = true;
+  for_each_batch(scene, lp, n, [&](const std::vector<Setup>& tris) {
+    for (auto& bin : bins) bin.clear();
+    for (size_t k = 0; k < tris.size(); ++k) {
+      const Setup& s = tris[k];
+      for (int j = s.y0 / kTile; j <= s.y1 / kTile; ++j)
+        for (int i = s.x0 / kTile; i <= s.x1 / kTile; ++i)
+          bins[size_t(j) * size_t(tiles) + size_t(i)].push_back(std::uint32_t(k));
+    }
+    run.for_each(
+        tiles * tiles,
+        [&](int t0, int t1) {
+          for (int t = t0; t < t1; ++t) {
+            const int tx = (t % tiles) * kTile, ty = (t / tiles) * kTile;
+            const int w = std::min(kTile, n - tx);
+            for (int y = ty; first && y < std::min(ty + kTile, n); ++y)  // the pass's clear, while in cache
+              std::fill_n(depth.data() + size_t(y) * size_t(n) + size_t(tx), w,
+                          std::numeric_limits<float>::infinity());
+            for (const std::uint32_t k : bins[size_t(t)]) draw(tris[k], tx, ty, n, depth.data());
+          }
+        },
+        token);
+    first = false;
+  });
 }
 
 }  // namespace assm::cpu

@@ -90,6 +90,32 @@ TEST_F(MapRasterGLTest, TheCoresRasteriseTheMapGLDoes) {
   }
 }
 
+// A mesh of more triangles than one batch of the rasteriser (cpu/map_raster.cpp)
+// is drawn in several: the same map as GL's.
+TEST_F(MapRasterGLTest, AMeshOfManyTrianglesIsDrawnInBatches) {
+  Scene scene;
+  scene.add_instance({.mesh = scene.add_mesh(test::square(20.0f, 0.0f))});
+  const uint32_t sphere = scene.add_mesh(uv_sphere_mesh({0.0f, 0.0f, 0.6f}, 0.5f, 360, 120));
+  ASSERT_GT(scene.mesh(sphere).triangles.size(), size_t(1) << 16);
+  scene.add_instance({.mesh = sphere});
+  scene.add_light(test::area_light(1.5f, 3.0f, 100.0f));
+  render::RenderSettings rs{.method = render::Method::Hard, .shadow_map_size = 512};
+  rs.map_device = render::Backend::Gpu;
+  rs.capture_light = 0;
+  const render::RenderResult r = device.render(scene, test::top_camera(3.0f, 32), rs);
+  std::vector<float> cpu;
+  cpu::rasterise_shadow_map(scene, r.captured.params, 512, cpu, cpu::TileRunner(2), FrameToken{});
+  ASSERT_EQ(cpu.size(), r.captured.shadow_map.size());
+  size_t covered = 0, differs = 0;
+  for (size_t i = 0; i < cpu.size(); ++i) {
+    const float g = r.captured.shadow_map[i], c = cpu[i];
+    covered += std::isfinite(g);
+    differs += std::isfinite(g) != std::isfinite(c) || (std::isfinite(g) && std::abs(c - g) > 1e-5f * g);
+  }
+  EXPECT_GT(covered, cpu.size() / 4);
+  EXPECT_LE(differs, covered / 500) << differs << " of " << covered;
+}
+
 // Both backends read one map wherever it is rasterised: GL's read back by
 // the CPU backend, or the cores' uploaded by the GPU backend.
 TEST_F(MapRasterGLTest, BothBackendsReadTheSameMapFromEitherDevice) {
