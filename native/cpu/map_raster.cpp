@@ -20,6 +20,9 @@ constexpr int kTile = 64;
 // the map, as GL's own), so that a vertex near the light's plane cannot
 // throw window coordinates so far that float loses the edges.
 constexpr float kGuard = 2.0f;
+// How far beyond its edges a triangle covers texel centres, in texels: far
+// under GL's own rounding (llvmpipe snaps vertices to 1/256 of a texel).
+constexpr double kEdgeSlack = 1.0 / 4096.0;
 
 struct ClipVertex {
   glm::vec4 clip;  // shadow clip space
@@ -36,7 +39,11 @@ struct Setup {
   int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // the texels whose centres its box holds, clamped to the map
 };
 
-// Sutherland-Hodgman against the plane dot(plane, clip) >= 0.
+// Sutherland-Hodgman against the plane dot(plane, clip) >= 0. A crossing
+// edge's point is found from its inside end whichever way the polygon runs
+// along it, so that two triangles sharing the edge (which run along it in
+// opposite directions) clip it to the same point, to the bit: no crack
+// between them.
 int clip_polygon(const ClipVertex* in, int n, const glm::vec4& plane, ClipVertex* out) {
   int m = 0;
   for (int k = 0; k < n; ++k) {
@@ -45,8 +52,11 @@ int clip_polygon(const ClipVertex* in, int n, const glm::vec4& plane, ClipVertex
     const float da = glm::dot(plane, a.clip), db = glm::dot(plane, b.clip);
     if (da >= 0.0f) out[m++] = a;
     if ((da >= 0.0f) != (db >= 0.0f)) {
-      const float t = da / (da - db);
-      out[m++] = {a.clip + t * (b.clip - a.clip), a.z + t * (b.z - a.z)};
+      const ClipVertex& i = da >= 0.0f ? a : b;  // the inside end
+      const ClipVertex& o = da >= 0.0f ? b : a;
+      const float di = da >= 0.0f ? da : db, dout = da >= 0.0f ? db : da;
+      const float t = di / (di - dout);
+      out[m++] = {i.clip + t * (o.clip - i.clip), i.z + t * (o.z - i.z)};
     }
   }
   return m;
@@ -75,6 +85,11 @@ bool set_up(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, int n
     s.zw += zw[k] * s.edge[size_t(k)];
     s.iw += iw[k] * s.edge[size_t(k)];
   }
+  // A texel centre on an edge two triangles share (each normalises it by
+  // its own area, and rounds it in float) could fall outside both: each
+  // edge takes the centres within kEdgeSlack texels beyond it too. Texels
+  // covered twice keep the nearer depth (the pass's GL_MIN).
+  for (glm::dvec3& e : s.edge) e.z += kEdgeSlack * std::sqrt(e.x * e.x + e.y * e.y);
   const glm::dvec2 lo = glm::min(p[0], glm::min(p[1], p[2])), hi = glm::max(p[0], glm::max(p[1], p[2]));
   // Texel i's centre i + 0.5 lies in [lo, hi].
   s.x0 = int(std::max(std::ceil(lo.x - 0.5), 0.0));
