@@ -120,18 +120,25 @@ void for_each_batch(const Scene& scene, const gpu::LightParams& lp, int n, const
       corners[i] = {lp.shadow_view_proj * world, -(lp.shadow_view * world).z};
     }
     for (const glm::uvec3& t : mesh.triangles) {
-      // Up to 3 + 6 vertices after the six planes.
-      std::array<ClipVertex, 12> poly, next;
+      // Up to 3 + 6 vertices after the six planes, clipped from one buffer
+      // into the other; only by the planes a corner lies beyond (a plane
+      // all three are inside keeps the polygon as it is).
+      std::array<ClipVertex, 12> buffers[2];
+      ClipVertex* poly = buffers[0].data();
       poly[0] = corners[t.x], poly[1] = corners[t.y], poly[2] = corners[t.z];
       int m = 3;
       for (const glm::vec4& plane : planes) {
-        m = clip_polygon(poly.data(), m, plane, next.data());
+        const bool inside = glm::dot(plane, poly[0].clip) >= 0.0f && glm::dot(plane, poly[1].clip) >= 0.0f &&
+                            glm::dot(plane, poly[2].clip) >= 0.0f;
+        if (m == 3 && inside) continue;
+        ClipVertex* next = poly == buffers[0].data() ? buffers[1].data() : buffers[0].data();
+        m = clip_polygon(poly, m, plane, next);
         poly = next;
         if (m < 3) break;
       }
       for (int k = 1; k + 1 < m; ++k) {
         Setup s;
-        if (set_up(poly[0], poly[size_t(k)], poly[size_t(k + 1)], n, s)) batch.push_back(s);
+        if (set_up(poly[0], poly[k], poly[k + 1], n, s)) batch.push_back(s);
       }
       if (batch.size() >= kBatch) {
         f(batch);
