@@ -127,7 +127,8 @@ add_library(assm_cpu STATIC
   native/cpu/tiles.cpp
   native/cpu/soft_shadow_pass.cpp
   native/cpu/light_passes.cpp
-  native/cpu/map_raster.cpp)
+  native/cpu/map_raster.cpp
+  native/cpu/gbuffer_raster.cpp)
 target_include_directories(assm_cpu PUBLIC ${CMAKE_SOURCE_DIR}/native)
 target_link_libraries(assm_cpu PUBLIC assm_core TBB::tbb)
 target_compile_options(assm_cpu PRIVATE ${ASSM_WARNINGS})
@@ -241,6 +242,7 @@ if(ASSM_BUILD_TESTS)
     tests/cpp/shadow_fit_gltest.cpp
     tests/cpp/backend_gltest.cpp
     tests/cpp/map_raster_gltest.cpp
+    tests/cpp/gbuffer_raster_gltest.cpp
     tests/cpp/cpu_passes_test.cpp)
   target_link_libraries(assm_gl_tests PRIVATE assm_gl assm_primitives OpenImageIO::OpenImageIO GTest::gtest_main)
   target_compile_options(assm_gl_tests PRIVATE ${ASSM_WARNINGS})

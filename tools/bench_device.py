@@ -128,16 +128,19 @@ def main():
 
 # The stages GL runs, not the render threads: on a software GL (Mesa
 # llvmpipe) its rasteriser threads and the read-backs' copies
-# (native/render: the stage names of TimedStage). The shadow maps are GL's
-# only where the stats say so (map_backend GPU; CPU: rasterised by the
-# render threads, cpu/map_raster.h).
-GL_STAGES = ("gbuffer", "readback_gbuffer", "readback_map")
-GL_MAP_STAGE = "shadow_map"
+# (native/render: the stage names of TimedStage). The G-buffer and the
+# shadow maps are GL's only where the stats say so (raster_backend GPU;
+# CPU: rasterised by the render threads, cpu/gbuffer_raster.h and
+# cpu/map_raster.h); the read-backs are GL's wherever they run.
+GL_READBACK_STAGES = ("readback_gbuffer", "readback_map")
+GL_RASTER_STAGES = ("gbuffer", "shadow_map")
+GL_STAGES = GL_READBACK_STAGES + GL_RASTER_STAGES
 
 
 def gl_seconds(stats):
     """The native frame's seconds in GL's stages (GL_STAGES)."""
-    stages = GL_STAGES + ((GL_MAP_STAGE,) if stats.get("map_backend", "GPU") == "GPU" else ())
+    gl_raster = stats.get("raster_backend", "GPU") == "GPU"
+    stages = GL_READBACK_STAGES + (GL_RASTER_STAGES if gl_raster else ())
     return sum(stats.get("stage_ms", {}).get(k, 0.0) for k in stages) * 1e-3
 
 
@@ -154,9 +157,8 @@ def scaling(a, names, scenes_dir, res):
           "native frame alone, of the engine's frame with its passes written into Blender's result, and of "
           "Blender's whole F12 render (EXR file and Blender's own work included, which do not use the render "
           "threads); medians of 3 warm renders each, the two thread counts alternating. Of the native frame: "
-          "the rest beside GL's stages (" + ", ".join(GL_STAGES) + f", and {GL_MAP_STAGE} where GL rasterised "
-          "the maps), GL's stages in ms with 1 and 2 "
-          "threads, and the bound: the native ratio were the rest to scale perfectly", flush=True)
+          "the rest beside GL's stages (" + ", ".join(GL_READBACK_STAGES) + ", and " + ", ".join(GL_RASTER_STAGES) +
+          " where GL rasterised them), GL's stages in ms with 1 and 2 threads, and the bound: the native ratio were the rest to scale perfectly", flush=True)
     print(f"{'scene':16s} {'native':>7s} {'frame':>7s} {'F12':>7s} {'rest':>7s} {'GL 1':>7s} {'GL 2':>7s} "
           f"{'bound':>7s}", flush=True)
     for name in names:

@@ -142,7 +142,7 @@ def render(engine, depsgraph):
             "frame": scene.frame_current,
             "method": settings.method,
             "backend": stats["backend"],
-            "map_backend": stats["map_backend"],
+            "raster_backend": stats["raster_backend"],
             "cpu_level": stats["cpu_level"],
             "software_gl_threads": stats["software_gl_threads"],
             "settings": dict(render_kwargs(settings), threads=render_threads(scene), width=width, height=height),

@@ -3,6 +3,7 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <numbers>
@@ -19,6 +20,16 @@ bool finite(const glm::vec3& v) { return finite(v.x) && finite(v.y) && finite(v.
 std::atomic<uint64_t> g_next_scene_uid{1};
 
 }  // namespace
+
+bool face_normal(const Mesh& mesh, size_t t, glm::vec3& face) {
+  const glm::uvec3 tri = mesh.triangles[t];
+  const glm::vec3 a = mesh.positions[tri.x], b = mesh.positions[tri.y], c = mesh.positions[tri.z];
+  const glm::vec3 cr = glm::cross(b - a, c - a);
+  const float scale = std::max({glm::length(b - a), glm::length(c - a), 1e-30f});
+  if (!(glm::length(cr) > 1e-7f * scale * scale)) return false;
+  face = glm::normalize(cr);
+  return true;
+}
 
 void Bounds::extend(const glm::vec3& p) {
   lo = glm::min(lo, p);

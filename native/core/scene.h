@@ -36,6 +36,18 @@ struct Mesh {
   uint64_t version = 0;  // bumped on every update, for GPU caches
 };
 
+// Triangle t's face normal in the mesh's space, unit; false where it has
+// no area to speak of (below 1e-7 of its longer edge squared), which every
+// rasteriser skips: its normal is undefined.
+bool face_normal(const Mesh& mesh, size_t t, glm::vec3& face);
+// Its corner k's shading normal: the mesh's, or the face's where the mesh
+// is flat or gives a zero normal.
+inline glm::vec3 corner_normal(const Mesh& mesh, size_t t, int k, const glm::vec3& face) {
+  if (mesh.corner_normals.empty()) return face;
+  const glm::vec3 n = mesh.corner_normals[3 * t + size_t(k)];
+  return n.x * n.x + n.y * n.y + n.z * n.z > 1e-24f ? n : face;
+}
+
 struct Instance {
   uint32_t mesh = 0;
   glm::mat4 world{1.0f};

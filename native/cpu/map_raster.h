@@ -2,7 +2,7 @@
 // A shadow map rasterised on the cores: the twin of shadow_map.vert and
 // shadow_map.frag with GL_MIN blending (render/shadow_map_pass.h), where GL
 // is a software rasteriser whose map neither scales with its threads nor
-// comes without a read-back (map_device, docs/performance.md "Threads").
+// comes without a read-back (raster_device, docs/performance.md "Threads").
 // Both backends then read this map (the GPU backend uploads it), since its
 // coverage differs from GL's at a few texels, each of which moves a
 // contour by a texel.
@@ -16,14 +16,12 @@
 // +inf, the pass's clear. Both windings are drawn (no culling: open meshes
 // cast shadows from both sides).
 //
-// Coverage is tested in float at the texel centres, inclusive on every
-// edge and a 1/4096 texel beyond it, with shared edges clipped to the same
-// points: a texel on an edge two triangles share takes both, and the min
-// keeps the nearer (GL_MIN makes a double hit harmless, a gap would let
-// light through). It therefore differs from GL's fixed-point rasterisation (llvmpipe
-// snaps vertices to 1/256 of a texel, with a top-left rule) at the texel
-// centres within about that of an edge, and its depths from GL's in their
-// last bits.
+// Coverage and clipping are cpu/raster.h's: centres on a shared edge take
+// both triangles and the min keeps the nearer (GL_MIN makes a double hit
+// harmless, a gap would let light through). It therefore differs from
+// GL's fixed-point rasterisation (llvmpipe snaps vertices to 1/256 of a
+// texel, with a top-left rule) at the texel centres within about that of
+// an edge, and its depths from GL's in their last bits.
 #include "core/frame_control.h"
 #include "core/scene.h"
 #include "cpu/tiles.h"

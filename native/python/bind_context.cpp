@@ -168,7 +168,7 @@ class Context {
     stats["counters"] = r.counters;
     stats["warnings"] = r.warnings;
     stats["backend"] = render::to_string(r.backend);
-    stats["map_backend"] = render::to_string(r.map_backend);
+    stats["raster_backend"] = render::to_string(r.raster_backend);
     stats["cpu_level"] = ASSM_CPU_LEVEL_NAME;  // the module's build (x86-64, x86-64-v3 or x86-64-v4)
     stats["software_gl_threads"] = gl::software_rasterizer_threads();
     py::dict settings = settings_dict(s);
@@ -194,8 +194,8 @@ const std::string& render_doc() {
       "'combined' (H, W, 4) float32, 'visibility' (H, W), "
       "on request 'depth' (H, W), 'normal' (H, W, 3), 'position' (H, W, 3, world) and 'debug' (H, W, 4: class, "
       "lambda, kernel width, computed); 'light_visibility', one (H, W) array per light in 'light_names' order; "
-      "and 'stats': 'backend' (GPU or CPU, the one that ran), 'map_backend' (where the shadow maps were "
-      "rasterised), per-stage milliseconds from GPU timer queries "
+      "and 'stats': 'backend' (GPU or CPU, the one that ran), 'raster_backend' (where the G-buffer and the "
+      "shadow maps were rasterised), per-stage milliseconds from GPU timer queries "
       "('gpu_ms') and, with stage_times=True, as wall time up to glFinish ('stage_ms', which serialises GL; "
       "the one to read on llvmpipe), counters, warnings and settings.";
   return doc;

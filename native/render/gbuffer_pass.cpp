@@ -12,12 +12,15 @@ GBufferPass::GBufferPass() : program_(gl::make_graphics_program("gbuffer.vert", 
   u_albedo_ = glGetUniformLocation(program_.id(), "u_albedo");
 }
 
-void GBufferPass::resize(int width, int height) {
-  if (position_ && position_.width() == width && position_.height() == height) return;
+void GBufferPass::resize(int width, int height, bool uploaded) {
+  if (position_ && position_.width() == width && position_.height() == height && uploaded_ == uploaded) return;
+  uploaded_ = uploaded;
+  const GLenum small = uploaded ? GL_RGBA32F : GL_RGBA16F;
   position_ = gl::Texture2D(GL_RGBA32F, width, height);
-  normal_ = gl::Texture2D(GL_RGBA16F, width, height);
-  albedo_ = gl::Texture2D(GL_RGBA16F, width, height);
-  facet_ = gl::Texture2D(GL_RGBA16F, width, height);
+  normal_ = gl::Texture2D(small, width, height);
+  albedo_ = gl::Texture2D(small, width, height);
+  facet_ = gl::Texture2D(small, width, height);
+  if (uploaded) return;  // nothing draws into them
   depth_ = gl::Texture2D(GL_DEPTH_COMPONENT32F, width, height);
   fbo_ = gl::Framebuffer::create();
   glNamedFramebufferTexture(fbo_.id(), GL_COLOR_ATTACHMENT0, position_.id(), 0);
@@ -29,8 +32,20 @@ void GBufferPass::resize(int width, int height) {
   glNamedFramebufferDrawBuffers(fbo_.id(), 4, buffers);
 }
 
+void GBufferPass::upload(const cpu::GBuffer& g) {
+  resize(g.width, g.height, true);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  const auto put = [&](const gl::Texture2D& t, const std::vector<glm::vec4>& v) {
+    glTextureSubImage2D(t.id(), 0, 0, 0, g.width, g.height, GL_RGBA, GL_FLOAT, v.data());
+  };
+  put(position_, g.position);
+  put(normal_, g.normal);
+  put(facet_, g.facet);
+  put(albedo_, g.albedo);
+}
+
 void GBufferPass::execute(const Scene& scene, const GpuScene& gpu, int width, int height) {
-  resize(width, height);
+  resize(width, height, false);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
   glViewport(0, 0, width, height);
   const float zero[4] = {0, 0, 0, 0};

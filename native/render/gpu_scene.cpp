@@ -21,24 +21,16 @@ struct Corner {
 GpuMesh upload(const Mesh& mesh) {
   GpuMesh g;
   g.version = mesh.version;
-  const bool smooth = !mesh.corner_normals.empty();
   std::map<uint32_t, std::vector<Corner>> by_material;
   for (size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const glm::uvec3 tri = mesh.triangles[t];
-    const glm::vec3 a = mesh.positions[tri.x], b = mesh.positions[tri.y], c = mesh.positions[tri.z];
-    const glm::vec3 cr = glm::cross(b - a, c - a);
-    const float scale = std::max({glm::length(b - a), glm::length(c - a), 1e-30f});
-    if (!(glm::length(cr) > 1e-7f * scale * scale)) {
+    glm::vec3 face;
+    if (!face_normal(mesh, t, face)) {
       ++g.skipped_degenerate;
       continue;
     }
-    const glm::vec3 face = glm::normalize(cr);
+    const glm::uvec3 tri = mesh.triangles[t];
     std::vector<Corner>& corners = by_material[mesh.material_indices.empty() ? 0u : mesh.material_indices[t]];
-    for (int k = 0; k < 3; ++k) {
-      glm::vec3 n = smooth ? mesh.corner_normals[3 * t + k] : face;
-      if (!(glm::length(n) > 1e-12f)) n = face;
-      corners.push_back({mesh.positions[tri[k]], n});
-    }
+    for (int k = 0; k < 3; ++k) corners.push_back({mesh.positions[tri[k]], corner_normal(mesh, t, k, face)});
   }
   std::vector<Corner> corners;
   corners.reserve(3 * (mesh.triangles.size() - g.skipped_degenerate));

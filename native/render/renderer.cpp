@@ -175,11 +175,12 @@ void Renderer::begin_frame(Frame& f) {
   f.h = int(f.camera.height);
   f.cpu = s.device == Backend::Cpu || (s.device == Backend::Auto && software_gl_);
   r.backend = f.cpu ? Backend::Cpu : Backend::Gpu;
-  // A software GL's map neither scales with its threads nor comes without a
-  // read-back: the cores rasterise it (cpu/map_raster.h), for both backends.
-  f.maps_on_cores = s.map_device == Backend::Cpu || (s.map_device == Backend::Auto && software_gl_);
-  r.map_backend = f.maps_on_cores ? Backend::Cpu : Backend::Gpu;
-  if (f.cpu || f.maps_on_cores) r.counters["threads"] = runner(s.threads).threads();
+  // A software GL's rasterisation neither scales with its threads nor comes
+  // without a read-back: the cores rasterise the G-buffer and the maps
+  // (cpu/gbuffer_raster.h, cpu/map_raster.h), for both backends.
+  f.raster_on_cores = s.raster_device == Backend::Cpu || (s.raster_device == Backend::Auto && software_gl_);
+  r.raster_backend = f.raster_on_cores ? Backend::Cpu : Backend::Gpu;
+  if (f.cpu || f.raster_on_cores) r.counters["threads"] = runner(s.threads).threads();
   if (f.scene.instances().empty()) r.warnings.push_back("the scene is empty: rendering black");
   if (f.scene.lights().empty()) r.warnings.push_back("the scene has no lights: rendering black");
   f.bounds = f.scene.bounds();
@@ -216,14 +217,18 @@ void Renderer::gbuffer(Frame& f) {
   glBindBufferBase(GL_UNIFORM_BUFFER, ASSM_UBO_FRAME, frame_ubo_.id());
   glBindBufferBase(GL_UNIFORM_BUFFER, ASSM_UBO_LIGHT, light_ubo_.id());
   frame_params_ = frame;
-  {
+  if (f.raster_on_cores) {
+    TimedStage t(timers_, "gbuffer");
+    gbuffer_cpu_.execute(f.scene, frame, f.w, f.h, g_, *runner_, f.token);
+    if (!f.cpu) gbuffer_.upload(g_);  // the GPU backend's passes sample it
+  } else {
     TimedStage t(timers_, "gbuffer");
     gbuffer_.execute(f.scene, gpu_scene_, f.w, f.h);
   }
   check_gl("the G-buffer pass");
   const int radius = discontinuity_radius(f.s.pattern_size);
   if (f.cpu) {
-    read_gbuffer(f);
+    if (!f.raster_on_cores) read_gbuffer(f);
     surface_reconstruction_cpu_.begin_frame();  // a new G-buffer: the lattices' stencils are found again
     shade_cpu_.clear(g_.pixels());
     if (f.screen_adaptive) {

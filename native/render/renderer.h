@@ -22,6 +22,7 @@
 #include "core/frame_control.h"
 #include "render/driver_workarounds.h"
 #include "cpu/frame.h"
+#include "cpu/gbuffer_raster.h"
 #include "cpu/passes.h"
 #include "cpu/tiles.h"
 
@@ -69,7 +70,7 @@ struct RenderResult {
   std::map<std::string, double> counters;  // pixels, triangles, uploads, ...
   std::vector<std::string> warnings;
   Backend backend = Backend::Gpu;      // the one that ran (AUTO resolved)
-  Backend map_backend = Backend::Gpu;  // where the shadow maps were rasterised (map_device resolved)
+  Backend raster_backend = Backend::Gpu;  // where the G-buffer and maps were rasterised (raster_device resolved)
 };
 
 struct PartPlan;  // renderer_frame.h
@@ -98,7 +99,7 @@ class Renderer {
   // writes the Frame and the passes' buffers named in its comment.
   void begin_frame(Frame& f);    // settings resolved: backend, map size, method kind
   void upload_scene(Frame& f);   // scene -> gpu_scene_
-  void gbuffer(Frame& f);        // gpu_scene_ -> G-buffer (g_ on the CPU), section 5.2's discontinuity buffer
+  void gbuffer(Frame& f);        // scene -> G-buffer (GL's and/or g_), section 5.2's discontinuity buffer
   void light(Frame& f, size_t li);  // one light: its parts' visibility and shading, its Visibility pass
   void finish(Frame& f);         // shading sums and G-buffer -> RenderResult
 
@@ -133,7 +134,7 @@ class Renderer {
   template <class PerMap>
   gpu::LightParams for_each_map(Frame& f, const Part& part, int map_size, PerMap&& per_map);
   // The shadow map of view lp: GL's, or on the cores where they take it
-  // (Frame::maps_on_cores: then straight into the CPU backend's map).
+  // (Frame::raster_on_cores: then straight into the CPU backend's map).
   void shadow_map(Frame& f, const gpu::LightParams& lp, int map_size);
   // The CPU backend's copy of the map just rasterised (GL's read back, or
   // the cores' as it is), and of GL's alone.
@@ -180,6 +181,7 @@ class Renderer {
   // one part's v-buffer, the shading sums.
   std::unique_ptr<cpu::TileRunner> runner_;
   cpu::GBuffer g_;
+  cpu::GBufferRaster gbuffer_cpu_;
   std::vector<std::uint16_t> half_texels_;  // a half-float target read back raw
   cpu::ShadowMapHierarchy map_;
   cpu::VBuffer v_cpu_;

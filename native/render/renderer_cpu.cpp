@@ -1,5 +1,5 @@
 // The visibility techniques of the CPU backend: each shadow map rasterised
-// by GL and read back once, or on the cores (map_device, for either
+// by GL and read back once, or on the cores (raster_device, for either
 // backend: Renderer::shadow_map); every per-pixel stage runs on the CPU's
 // cores (native/cpu/passes.h).
 #include "core/large_buffer.h"
@@ -15,7 +15,7 @@ namespace assm::render {
 
 void Renderer::shadow_map(Frame& f, const gpu::LightParams& lp, int map_size) {
   TimedStage t(timers_, "shadow_map");
-  if (f.maps_on_cores) {
+  if (f.raster_on_cores) {
     cpu::rasterise_shadow_map(f.scene, lp, map_size, map_.map().depth, *runner_, f.token);
     if (!f.cpu) shadow_map_.upload(map_.map().depth, map_size);  // the GPU backend's passes sample it
   } else {
@@ -25,7 +25,7 @@ void Renderer::shadow_map(Frame& f, const gpu::LightParams& lp, int map_size) {
 }
 
 void Renderer::read_map(Frame& f, const gpu::LightParams& lp, int map_size) {
-  if (f.maps_on_cores) {  // rasterised into it
+  if (f.raster_on_cores) {  // rasterised into it
     set_map_view(lp, map_size);
     return;
   }

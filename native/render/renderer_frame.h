@@ -22,7 +22,7 @@ struct Renderer::Frame {
   FrameToken& token;
   int w = 0, h = 0;
   bool cpu = false;              // the CPU backend runs the per-pixel stages
-  bool maps_on_cores = false;    // the cores rasterise the shadow maps (map_device; REFERENCE's: GL)
+  bool raster_on_cores = false;  // the cores rasterise the G-buffer and maps (raster_device; REFERENCE's maps: GL)
   bool soft = false;             // a soft method (SSM, GBP06, PCSS, ADAPTIVE)
   bool screen_adaptive = false;  // section 5.2 on
   int map_size = 0;              // soft maps: a power of two for the HSM
@@ -120,7 +120,7 @@ gpu::LightParams Renderer::for_each_map(Frame& f, const Part& part, int map_size
     if (int(part.li) == f.s.capture_light && vi == 0 && f.r.captured.resolution == 0) {
       f.r.captured.params = lp;
       f.r.captured.resolution = map_size;
-      if (f.maps_on_cores) {
+      if (f.raster_on_cores) {
         f.r.captured.shadow_map = map_.map().depth;
       } else {
         read_texture(shadow_map_.shadow_map(), GL_RED, 1, f.r.captured.shadow_map);

@@ -25,11 +25,12 @@ enum class Method : uint32_t {
   Adaptive = ASSM_METHOD_ADAPTIVE     // SSM with section 5's light- and screen-space multi-resolution
 };
 
-// Where the per-pixel stages run (`device`), and where the shadow maps are
-// rasterised (`map_device`). GL always rasterises the G-buffer; CPU reads
-// it back and runs every other stage on the CPU's cores (native/cpu), GPU
-// runs them as compute shaders. AUTO picks CPU where the GL renderer is a
-// software rasteriser (driver_workarounds.h).
+// Where the per-pixel stages run (`device`), and where the G-buffer and
+// the shadow maps are rasterised (`raster_device`). CPU runs every
+// per-pixel stage on the CPU's cores (native/cpu), GPU runs them as compute
+// shaders; both read the same rasterised images, GL's or the cores'. AUTO
+// picks CPU where the GL renderer is a software rasteriser
+// (driver_workarounds.h).
 enum class Backend : uint32_t { Auto = 0, Gpu = 1, Cpu = 2 };
 
 // One value of an enumerated setting (or an allowed value of an integer
@@ -74,17 +75,18 @@ inline constexpr EnumItem kBackendItems[] = {
      "without a GPU driver), else the GPU"},
     {int(Backend::Gpu), "GPU", "GPU", "Every per-pixel stage as OpenGL compute shaders"},
     {int(Backend::Cpu), "CPU", "CPU",
-     "OpenGL rasterises the G-buffer; every other stage runs on all render threads of the CPU (the shadow "
-     "maps too, where Shadow Map Device picks the CPU)"},
+     "Every per-pixel stage on all render threads of the CPU (the G-buffer and shadow maps too, where "
+     "Raster Device picks the CPU)"},
 };
 
-inline constexpr EnumItem kMapDeviceItems[] = {
+inline constexpr EnumItem kRasterDeviceItems[] = {
     {int(Backend::Auto), "AUTO", "Automatic",
-     "The CPU where OpenGL is a software rasteriser (Mesa llvmpipe, whose maps neither scale with its "
-     "threads nor come without a copy), else the GPU"},
-    {int(Backend::Gpu), "GPU", "GPU", "OpenGL rasterises each shadow map; the CPU backend reads it back"},
+     "The CPU where OpenGL is a software rasteriser (Mesa llvmpipe, whose rasterisation neither scales with "
+     "its threads nor comes without a copy), else the GPU"},
+    {int(Backend::Gpu), "GPU", "GPU", "OpenGL rasterises the G-buffer and each shadow map; the CPU backend reads "
+     "them back"},
     {int(Backend::Cpu), "CPU", "CPU",
-     "Every render thread of the CPU rasterises each shadow map; the GPU backend uploads it"},
+     "Every render thread of the CPU rasterises the G-buffer and each shadow map; the GPU backend uploads them"},
 };
 
 inline constexpr EnumItem kLightSplitItems[] = {

@@ -31,7 +31,7 @@ def test_cpu_and_gpu_backends_render_the_same_visibility(tmp_path, name):
     cpu_v = cpu["Visibility"][..., 0]
     assert gpu_stats["backend"] == "GPU" and cpu_stats["backend"] == "CPU"
     assert cpu_stats["settings"]["device"] == "CPU"
-    assert gpu_stats["map_backend"] == cpu_stats["map_backend"]  # one map for both (map_device AUTO)
+    assert gpu_stats["raster_backend"] == cpu_stats["raster_backend"]  # one G-buffer and map for both (raster_device AUTO)
     d = np.abs(gpu_v - cpu_v)
     print(f"{name}: {int((d > 1e-4).sum())} of {d.size} pixels differ by over 1e-4, largest {d.max():.2e}")
     # Stated bound: 1e-4 on all but 0.5% of the pixels (float on the GPU,

@@ -52,11 +52,11 @@ TEST_F(MapRasterGLTest, TheCoresRasteriseTheMapGLDoes) {
     scene.add_light(light);
     render::RenderSettings rs{.method = render::Method::Hard, .shadow_map_size = 512};
     rs.device = render::Backend::Cpu;
-    rs.map_device = render::Backend::Gpu;  // GL's map, read back
+    rs.raster_device = render::Backend::Gpu;  // GL's map, read back
     rs.capture_light = 0;
     const render::RenderResult r = device.render(scene, test::top_camera(3.0f, 64), rs);
     ASSERT_EQ(r.captured.resolution, 512) << int(light.type);
-    ASSERT_EQ(r.map_backend, render::Backend::Gpu);
+    ASSERT_EQ(r.raster_backend, render::Backend::Gpu);
     std::vector<float> cpu;
     cpu::rasterise_shadow_map(scene, r.captured.params, 512, cpu, run, FrameToken{});
     ASSERT_EQ(cpu.size(), r.captured.shadow_map.size());
@@ -79,10 +79,10 @@ TEST_F(MapRasterGLTest, TheCoresRasteriseTheMapGLDoes) {
     EXPECT_LE(coverage_differs, covered / 2000) << int(light.type) << ": " << coverage_differs << " of " << covered;
     EXPECT_LE(depth_differs, covered / 1000) << int(light.type) << ": " << depth_differs << " of " << covered
                                              << ", worst relative " << worst;
-    // The renderer's own (map_device CPU) is that map.
-    rs.map_device = render::Backend::Cpu;
+    // The renderer's own (raster_device CPU) is that map.
+    rs.raster_device = render::Backend::Cpu;
     const render::RenderResult own = device.render(scene, test::top_camera(3.0f, 64), rs);
-    EXPECT_EQ(own.map_backend, render::Backend::Cpu);
+    EXPECT_EQ(own.raster_backend, render::Backend::Cpu);
     EXPECT_EQ(own.captured.shadow_map, cpu) << int(light.type);
     std::vector<float> one;
     cpu::rasterise_shadow_map(scene, r.captured.params, 512, one, cpu::TileRunner(1), FrameToken{});
@@ -100,7 +100,7 @@ TEST_F(MapRasterGLTest, AMeshOfManyTrianglesIsDrawnInBatches) {
   scene.add_instance({.mesh = sphere});
   scene.add_light(test::area_light(1.5f, 3.0f, 100.0f));
   render::RenderSettings rs{.method = render::Method::Hard, .shadow_map_size = 512};
-  rs.map_device = render::Backend::Gpu;
+  rs.raster_device = render::Backend::Gpu;
   rs.capture_light = 0;
   const render::RenderResult r = device.render(scene, test::top_camera(3.0f, 32), rs);
   std::vector<float> cpu;
@@ -126,11 +126,11 @@ TEST_F(MapRasterGLTest, BothBackendsReadTheSameMapFromEitherDevice) {
     for (const render::Backend backend : {render::Backend::Cpu, render::Backend::Gpu}) {
       render::RenderSettings rs{.method = render::Method::Ssm, .shadow_map_size = 256};
       rs.device = backend;
-      rs.map_device = maps;
+      rs.raster_device = maps;
       rs.light_split = 1;
       const render::RenderResult r = device.render(scene, test::top_camera(3.0f, 48), rs);
       EXPECT_EQ(r.backend, backend);
-      EXPECT_EQ(r.map_backend, maps);
+      EXPECT_EQ(r.raster_backend, maps);
       v[backend == render::Backend::Gpu] = r.visibility;
     }
     ASSERT_EQ(v[0].size(), v[1].size());

@@ -1,7 +1,8 @@
-"""The device and map_device settings through the Python API: AUTO picks
-the CPU backend and the cores' shadow maps on a software rasteriser, both
-backends render the same image from either device's maps, the CPU's does
-not depend on its thread count, and cancel() stops a running frame."""
+"""The device and raster_device settings through the Python API: AUTO picks
+the CPU backend and the cores' G-buffer and shadow maps on a software
+rasteriser, both backends render the same image from either device's
+rasterisation, the CPU's does not depend on its thread count, and cancel()
+stops a running frame."""
 import json
 import os
 import subprocess
@@ -34,23 +35,23 @@ def test_auto_picks_the_cpu_on_a_software_rasteriser(native, context):
                           device="GPU")["stats"]["backend"] == "GPU"
 
 
-def test_auto_rasterises_the_maps_on_the_cores_on_a_software_rasteriser(native, context):
+def test_auto_rasterises_on_the_cores_on_a_software_rasteriser(native, context):
     out = context.render(wide_light_scene(native), camera(native), method="ADAPTIVE")
-    assert out["stats"]["map_backend"] == ("CPU" if context.software_gl else "GPU")
-    assert out["stats"]["settings"]["map_device"] == "AUTO"
+    assert out["stats"]["raster_backend"] == ("CPU" if context.software_gl else "GPU")
+    assert out["stats"]["settings"]["raster_device"] == "AUTO"
     for device in ("GPU", "CPU"):
-        for maps in ("GPU", "CPU"):
+        for raster in ("GPU", "CPU"):
             stats = context.render(wide_light_scene(native), camera(native), method="HARD", device=device,
-                                   map_device=maps)["stats"]
-            assert (stats["backend"], stats["map_backend"]) == (device, maps)
-    with pytest.raises(ValueError, match="map_device"):
-        context.render(wide_light_scene(native), camera(native), map_device="TPU")
+                                   raster_device=raster)["stats"]
+            assert (stats["backend"], stats["raster_backend"]) == (device, raster)
+    with pytest.raises(ValueError, match="raster_device"):
+        context.render(wide_light_scene(native), camera(native), raster_device="TPU")
 
 
-@pytest.mark.parametrize("maps", ["GPU", "CPU"])
+@pytest.mark.parametrize("raster", ["GPU", "CPU"])
 @pytest.mark.parametrize("method", ["HARD", "SSM", "ADAPTIVE", "PCSS"])
-def test_both_backends_render_the_same_image(native, context, method, maps):
-    kw = dict(method=method, shadow_map_size=256, map_device=maps)
+def test_both_backends_render_the_same_image(native, context, method, raster):
+    kw = dict(method=method, shadow_map_size=256, raster_device=raster)
     gpu = context.render(wide_light_scene(native), camera(native), device="GPU", **kw)
     cpu = context.render(wide_light_scene(native), camera(native), device="CPU", **kw)
     assert cpu["stats"]["backend"] == "CPU" and gpu["stats"]["backend"] == "GPU"
