@@ -49,10 +49,10 @@ bool set_up(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, int n
 // The casters' triangles in scene order, clipped and set up, a batch at a
 // time: f(batch) with at most raster::kBatch of them.
 template <class F>
-void for_each_batch(const Scene& scene, const gpu::LightParams& lp, int n, const F& f) {
-  std::vector<Setup> batch;
+void for_each_batch(const Scene& scene, const gpu::LightParams& lp, int n, std::vector<Setup>& batch,
+                    std::vector<ClipVertex>& corners, const F& f) {
   batch.reserve(raster::kBatch + 8);
-  std::vector<ClipVertex> corners;
+  batch.clear();
   for (const Instance& inst : scene.instances()) {
     if (!inst.cast_shadow) continue;
     const Mesh& mesh = scene.mesh(inst.mesh);
@@ -107,14 +107,23 @@ void draw(const Setup& s, int tx, int ty, int n, float* depth) {
 
 }  // namespace
 
-void rasterise_shadow_map(const Scene& scene, const gpu::LightParams& lp, int resolution, std::vector<float>& depth,
-                          const TileRunner& run, const FrameToken& token) {
+struct ShadowMapRaster::Scratch {
+  std::vector<Setup> batch;
+  std::vector<ClipVertex> corners;
+  raster::Bins bins;
+};
+
+ShadowMapRaster::ShadowMapRaster() : scratch_(std::make_unique<Scratch>()) {}
+ShadowMapRaster::~ShadowMapRaster() = default;
+
+void ShadowMapRaster::execute(const Scene& scene, const gpu::LightParams& lp, int resolution,
+                              std::vector<float>& depth, const TileRunner& run, const FrameToken& token) {
   const int n = resolution;
   reserve_large(depth, size_t(n) * size_t(n));
   depth.resize(size_t(n) * size_t(n));
-  raster::Bins bins;
+  raster::Bins& bins = scratch_->bins;
   bool first = true;
-  for_each_batch(scene, lp, n, [&](const std::vector<Setup>& tris) {
+  for_each_batch(scene, lp, n, scratch_->batch, scratch_->corners, [&](const std::vector<Setup>& tris) {
     bins.reset(n, n);
     for (size_t k = 0; k < tris.size(); ++k) bins.add(tris[k].win, std::uint32_t(k));
     bins.for_each(run, token, [&](int tx, int ty, const std::vector<std::uint32_t>& bin) {

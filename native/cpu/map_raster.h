@@ -27,13 +27,27 @@
 #include "cpu/tiles.h"
 #include "shaders/gpu_types.h"
 
+#include <memory>
 #include <vector>
 
 namespace assm::cpu {
 
-// The map of `lp`'s view, resolution^2 texels, rows from the bottom (GL's
-// order, as the pass's read-back) into `depth`.
-void rasterise_shadow_map(const Scene& scene, const gpu::LightParams& lp, int resolution, std::vector<float>& depth,
-                          const TileRunner& run, const FrameToken& token);
+class ShadowMapRaster {
+ public:
+  ShadowMapRaster();
+  ~ShadowMapRaster();
+  // The map of `lp`'s view, resolution^2 texels, rows from the bottom (GL's
+  // order, as the pass's read-back) into `depth`.
+  void execute(const Scene& scene, const gpu::LightParams& lp, int resolution, std::vector<float>& depth,
+               const TileRunner& run, const FrameToken& token);
+
+ private:
+  // Kept from map to map: the triangles set up and their tiles (a batch
+  // allocated afresh for each map cost its first touch, page faults of
+  // some 15 us each on this machine, 2.5 ms of a 2048^2 map of 5k
+  // triangles).
+  struct Scratch;
+  std::unique_ptr<Scratch> scratch_;
+};
 
 }  // namespace assm::cpu

@@ -23,6 +23,7 @@
 #include "render/driver_workarounds.h"
 #include "cpu/frame.h"
 #include "cpu/gbuffer_raster.h"
+#include "cpu/map_raster.h"
 #include "cpu/passes.h"
 #include "cpu/tiles.h"
 
@@ -182,6 +183,7 @@ class Renderer {
   std::unique_ptr<cpu::TileRunner> runner_;
   cpu::GBuffer g_;
   cpu::GBufferRaster gbuffer_cpu_;
+  cpu::ShadowMapRaster map_raster_;
   std::vector<std::uint16_t> half_texels_;  // a half-float target read back raw
   cpu::ShadowMapHierarchy map_;
   cpu::VBuffer v_cpu_;

@@ -16,7 +16,7 @@ namespace assm::render {
 void Renderer::shadow_map(Frame& f, const gpu::LightParams& lp, int map_size) {
   TimedStage t(timers_, "shadow_map");
   if (f.raster_on_cores) {
-    cpu::rasterise_shadow_map(f.scene, lp, map_size, map_.map().depth, *runner_, f.token);
+    map_raster_.execute(f.scene, lp, map_size, map_.map().depth, *runner_, f.token);
     if (!f.cpu) shadow_map_.upload(map_.map().depth, map_size);  // the GPU backend's passes sample it
   } else {
     shadow_map_.execute(f.scene, gpu_scene_, map_size);

@@ -58,7 +58,7 @@ TEST_F(MapRasterGLTest, TheCoresRasteriseTheMapGLDoes) {
     ASSERT_EQ(r.captured.resolution, 512) << int(light.type);
     ASSERT_EQ(r.raster_backend, render::Backend::Gpu);
     std::vector<float> cpu;
-    cpu::rasterise_shadow_map(scene, r.captured.params, 512, cpu, run, FrameToken{});
+    cpu::ShadowMapRaster().execute(scene, r.captured.params, 512, cpu, run, FrameToken{});
     ASSERT_EQ(cpu.size(), r.captured.shadow_map.size());
     size_t covered = 0, coverage_differs = 0, depth_differs = 0;
     float worst = 0.0f;
@@ -85,7 +85,7 @@ TEST_F(MapRasterGLTest, TheCoresRasteriseTheMapGLDoes) {
     EXPECT_EQ(own.raster_backend, render::Backend::Cpu);
     EXPECT_EQ(own.captured.shadow_map, cpu) << int(light.type);
     std::vector<float> one;
-    cpu::rasterise_shadow_map(scene, r.captured.params, 512, one, cpu::TileRunner(1), FrameToken{});
+    cpu::ShadowMapRaster().execute(scene, r.captured.params, 512, one, cpu::TileRunner(1), FrameToken{});
     EXPECT_EQ(one, cpu) << "the thread count changed the map";
   }
 }
@@ -104,7 +104,7 @@ TEST_F(MapRasterGLTest, AMeshOfManyTrianglesIsDrawnInBatches) {
   rs.capture_light = 0;
   const render::RenderResult r = device.render(scene, test::top_camera(3.0f, 32), rs);
   std::vector<float> cpu;
-  cpu::rasterise_shadow_map(scene, r.captured.params, 512, cpu, cpu::TileRunner(2), FrameToken{});
+  cpu::ShadowMapRaster().execute(scene, r.captured.params, 512, cpu, cpu::TileRunner(2), FrameToken{});
   ASSERT_EQ(cpu.size(), r.captured.shadow_map.size());
   size_t covered = 0, differs = 0;
   for (size_t i = 0; i < cpu.size(); ++i) {
