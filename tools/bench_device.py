@@ -24,7 +24,7 @@ import sys
 
 import numpy as np
 
-from assm_tools import ROOT, TOOLS, imaging
+from assm_tools import ROOT, TOOLS, imaging, machine
 from assm_tools import renders as compare
 
 
@@ -158,12 +158,15 @@ def scaling(a, names, scenes_dir, res):
           "Blender's whole F12 render (EXR file and Blender's own work included, which do not use the render "
           "threads); medians of 3 warm renders each, the two thread counts alternating. Of the native frame: "
           "the rest beside GL's stages (" + ", ".join(GL_READBACK_STAGES) + ", and " + ", ".join(GL_RASTER_STAGES) +
-          " where GL rasterised them), GL's stages in ms with 1 and 2 threads, and the bound: the native ratio were the rest to scale perfectly", flush=True)
+          " where GL rasterised them), GL's stages in ms with 1 and 2 threads, and the bound: the native ratio were the rest to scale perfectly; "
+          "cores: the fewest this machine gave two processes of a CPU loop just before and just after the scene's rounds "
+          "(2.00 on an idle machine: lower, and a virtual machine's host took part of a core)", flush=True)
     print(f"{'scene':16s} {'native':>7s} {'frame':>7s} {'F12':>7s} {'rest':>7s} {'GL 1':>7s} {'GL 2':>7s} "
-          f"{'bound':>7s}", flush=True)
+          f"{'bound':>7s} {'cores':>6s}", flush=True)
     for name in names:
         scene = os.path.join(scenes_dir, name + ".blend")
         native, frame, whole, gl = ({1: [], 2: []} for _ in range(4))
+        free = machine.cores_free()
         for _ in range(3):
             for n in (1, 2):
                 path = os.path.join(images, f"{name}_CPU_threads{n}.exr")
@@ -174,11 +177,12 @@ def scaling(a, names, scenes_dir, res):
                 frame[n].append(stats.get("render_seconds", rec["seconds"]))
                 native[n].append(stats.get("frame_seconds", rec["seconds"]))
                 gl[n].append(gl_seconds(stats))
+        free = min(free, machine.cores_free())
         m, f, w, g = ({n: float(np.median(v[n])) for n in v} for v in (native, frame, whole, gl))
         rest = {n: m[n] - g[n] for n in m}
         bound = m[1] / (g[2] + rest[1] / 2)
         print(f"{name:16s} {m[1] / m[2]:6.2f}x {f[1] / f[2]:6.2f}x {w[1] / w[2]:6.2f}x {rest[1] / rest[2]:6.2f}x "
-              f"{g[1] * 1e3:7.1f} {g[2] * 1e3:7.1f} {bound:6.2f}x", flush=True)
+              f"{g[1] * 1e3:7.1f} {g[2] * 1e3:7.1f} {bound:6.2f}x {free:6.2f}", flush=True)
 
 
 def cpu_levels(a, names, scenes_dir, res):

@@ -181,3 +181,16 @@ def test_orbit_resolved_receivers_leave_out_where_reference_moves():
     assert abs(everywhere["max"] - 0.1) < 1e-9 and abs(kept["max"] - 0.01) < 1e-9
     assert kept["compared"] == everywhere["compared"] - 1
     assert abs(kept["compared_share"] - kept["compared"] / everywhere["compared"]) < 1e-12
+
+
+def test_bench_device_scaling_prints_each_scene_with_the_cores_it_had(tmp_path):
+    p = subprocess.run(
+        [os.path.join(ROOT, "tools", "bench_device.sh"), "--scaling", "--scenes", "contact", "--resolution", "64",
+         "--out", str(tmp_path / "bd")],
+        capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stdout + p.stderr
+    row = next(line for line in p.stdout.splitlines() if line.startswith("contact"))
+    ratios = [float(v.rstrip("x")) for v in row.split()[1:]]
+    assert len(ratios) == 8, row  # native, frame, F12, rest, GL 1, GL 2, bound, cores
+    assert all(r > 0.2 for r in ratios[:4]), row  # 1 thread over 2: no frame took five times longer on two
+    assert 0.3 < ratios[7] <= 2.6, row  # what two processes of a loop got, out of 2
