@@ -64,7 +64,8 @@ ReferencePass::ReferencePass()
 
 void ReferencePass::execute(const Scene& scene, const GpuScene& gpu, const Light& light, const Bounds& bounds,
                             const gl::Texture2D& position, const gl::Texture2D& normal, const gl::Texture2D& facet,
-                            GLuint light_ubo, const ReferenceSettings& s, const FrameToken& token) {
+                            GLuint light_ubo, const ReferenceSettings& s, const FrameToken& token,
+                            const ReferenceMapSource& maps) {
   const int w = position.width(), h = position.height();
   if (!accum_ || accum_.width() != w || accum_.height() != h) {
     accum_ = gl::Texture2D(GL_RG32F, w, h);
@@ -90,12 +91,17 @@ void ReferencePass::execute(const Scene& scene, const GpuScene& gpu, const Light
     for (const ShadowFrustum& f : views) {
       const gpu::LightParams lp = make_light_params(at, f, true, s.shadow_map_size, s.bias_scale, 0.0f, s.integral);
       glNamedBufferSubData(light_ubo, 0, sizeof(lp), &lp);
-      shadow_map_.execute(scene, gpu, s.shadow_map_size);
+      const gl::Texture2D* map = &shadow_map_.shadow_map();
+      if (maps) {
+        map = &maps(lp, s.shadow_map_size);
+      } else {
+        shadow_map_.execute(scene, gpu, s.shadow_map_size);
+      }
       glUseProgram(accumulate_.id());
       glBindTextureUnit(ASSM_TEX_POSITION, position.id());
       glBindTextureUnit(ASSM_TEX_NORMAL, normal.id());
       glBindTextureUnit(ASSM_TEX_FACET, facet.id());
-      glBindTextureUnit(ASSM_TEX_SHADOW_MAP, shadow_map_.shadow_map().id());
+      glBindTextureUnit(ASSM_TEX_SHADOW_MAP, map->id());
       glBindImageTexture(ASSM_IMG_REFERENCE_SUMS, accum_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RG32F);
       dispatch_pixels(w, h);
       glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);

@@ -40,12 +40,18 @@ struct ReferenceSample {
 ReferenceSample reference_sample(const Light& light, glm::vec2 q, const Bounds& bounds, const Scene& scene,
                                  bool fit_to_view, const std::function<ReceiverWindow(const ShadowFrustum&)>& window);
 
+// A sample's map for view lp (its LightParams, also in the light UBO),
+// size^2 texels, where another rasteriser draws it (the cores', uploaded:
+// cpu/map_raster.h); empty: this pass's own GL map pass.
+using ReferenceMapSource = std::function<const gl::Texture2D&(const gpu::LightParams& lp, int size)>;
+
 class ReferencePass {
  public:
   ReferencePass();
   void execute(const Scene& scene, const GpuScene& gpu, const Light& light, const Bounds& bounds,
                const gl::Texture2D& position, const gl::Texture2D& normal, const gl::Texture2D& facet,
-               GLuint light_ubo, const ReferenceSettings& settings, const FrameToken& token = FrameToken());
+               GLuint light_ubo, const ReferenceSettings& settings, const FrameToken& token = FrameToken(),
+               const ReferenceMapSource& maps = {});
   const gl::Texture2D& v_buffer() const { return v_buffer_; }
 
  private:

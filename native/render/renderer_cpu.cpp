@@ -104,9 +104,10 @@ gpu::LightParams Renderer::soft_cpu(Frame& f, const Part& part) {
   return lp;
 }
 
-// REFERENCE: each light sample's hard maps rasterised by GL, read back, and
+// REFERENCE: each light sample's hard maps rasterised where the frame
+// rasterises (raster_device: on the cores, or by GL and read back), and
 // depth-tested per pixel on the cores (cpu::reference_sums). Testing a map
-// while GL rasterises the next saved nothing measurable: a software GL's
+// while GL rasterised the next saved nothing measurable: a software GL's
 // threads already take every core.
 gpu::LightParams Renderer::reference_cpu(Frame& f, const Part& part) {
   const RenderSettings& s = f.s;
@@ -126,12 +127,18 @@ gpu::LightParams Renderer::reference_cpu(Frame& f, const Part& part) {
     for (const ShadowFrustum& view : sample.views) {
       const gpu::LightParams lp =
           make_light_params(sample.light, view, true, s.shadow_map_size, s.bias_scale, 0.0f, int(s.integral));
-      glNamedBufferSubData(light_ubo_.id(), 0, sizeof(lp), &lp);
-      {
-        TimedStage t(timers_, "shadow_map");  // GL's, as the GPU backend's REFERENCE (reference_pass.h)
-        shadow_map_.execute(f.scene, gpu_scene_, s.shadow_map_size);
+      if (f.raster_on_cores) {
+        TimedStage t(timers_, "shadow_map");
+        map_raster_.execute(f.scene, lp, s.shadow_map_size, map_.map().depth, *runner_, f.token);
+        set_map_view(lp, s.shadow_map_size);
+      } else {
+        glNamedBufferSubData(light_ubo_.id(), 0, sizeof(lp), &lp);
+        {
+          TimedStage t(timers_, "shadow_map");  // as the GPU backend's REFERENCE (reference_pass.h)
+          shadow_map_.execute(f.scene, gpu_scene_, s.shadow_map_size);
+        }
+        read_gl_map(f, lp, s.shadow_map_size);
       }
-      read_gl_map(f, lp, s.shadow_map_size);
       TimedStage t(timers_, "visibility");
       cpu::reference_sums(g_, lp, map_.map(), reference_sums_, *runner_, f.token);
     }

@@ -22,7 +22,7 @@ struct Renderer::Frame {
   FrameToken& token;
   int w = 0, h = 0;
   bool cpu = false;              // the CPU backend runs the per-pixel stages
-  bool raster_on_cores = false;  // the cores rasterise the G-buffer and maps (raster_device; REFERENCE's maps: GL)
+  bool raster_on_cores = false;  // the cores rasterise the G-buffer and every map (raster_device)
   bool soft = false;             // a soft method (SSM, GBP06, PCSS, ADAPTIVE)
   bool screen_adaptive = false;  // section 5.2 on
   int map_size = 0;              // soft maps: a power of two for the HSM

@@ -91,9 +91,17 @@ gpu::LightParams Renderer::reference(Frame& f, const Part& part) {
   if (!reference_) reference_ = std::make_unique<ReferencePass>();
   {
     TimedStage t(timers_, "visibility");
+    // Each sample's map where the frame rasterises (raster_device): the
+    // cores' uploaded, as the CPU backend's REFERENCE reads it.
+    const ReferenceMapSource cores = [&](const gpu::LightParams& lp, int size) -> const gl::Texture2D& {
+      map_raster_.execute(f.scene, lp, size, map_.map().depth, *runner_, f.token);
+      shadow_map_.upload(map_.map().depth, size);
+      return shadow_map_.shadow_map();
+    };
     reference_->execute(f.scene, gpu_scene_, part.light, f.bounds, gbuffer_.position(), gbuffer_.normal(),
                         gbuffer_.facet(), light_ubo_.id(),
-                        {s.light_samples, s.shadow_map_size, s.bias_scale, int(s.integral), s.fit_to_view}, f.token);
+                        {s.light_samples, s.shadow_map_size, s.bias_scale, int(s.integral), s.fit_to_view}, f.token,
+                        f.raster_on_cores ? cores : ReferenceMapSource{});
   }
   v_gl_ = &reference_->v_buffer();
   f.shadow_maps += uint32_t(s.light_samples);

@@ -49,9 +49,11 @@ def test_auto_rasterises_on_the_cores_on_a_software_rasteriser(native, context):
 
 
 @pytest.mark.parametrize("raster", ["GPU", "CPU"])
-@pytest.mark.parametrize("method", ["HARD", "SSM", "ADAPTIVE", "PCSS"])
+@pytest.mark.parametrize("method", ["HARD", "SSM", "ADAPTIVE", "PCSS", "REFERENCE"])
 def test_both_backends_render_the_same_image(native, context, method, raster):
     kw = dict(method=method, shadow_map_size=256, raster_device=raster)
+    if method == "REFERENCE":
+        kw["light_samples"] = 64  # each sample's maps where the frame rasterises, read by both backends
     gpu = context.render(wide_light_scene(native), camera(native), device="GPU", **kw)
     cpu = context.render(wide_light_scene(native), camera(native), device="CPU", **kw)
     assert cpu["stats"]["backend"] == "CPU" and gpu["stats"]["backend"] == "GPU"
