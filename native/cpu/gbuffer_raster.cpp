@@ -153,9 +153,9 @@ void GBufferRaster::execute(const Scene& scene, const gpu::FrameParams& frame, i
     sc.bins.for_each(run, token, [&](int tx, int ty, const std::vector<std::uint32_t>& bin) {
       const int x1 = std::min(tx + kTile, width), y1 = std::min(ty + kTile, height);
       for (int y = ty; y < y1; ++y) {  // the pass's depth clear (first batch), no triangle kept yet
-        const size_t row = size_t(y) * size_t(width);
-        if (first) std::fill(sc.depth.begin() + ptrdiff_t(row + size_t(tx)), sc.depth.begin() + ptrdiff_t(row + size_t(x1)), 1.0f);
-        std::fill(sc.kept.begin() + ptrdiff_t(row + size_t(tx)), sc.kept.begin() + ptrdiff_t(row + size_t(x1)), kNone);
+        const size_t row = size_t(y) * size_t(width), a = row + size_t(tx), b = row + size_t(x1);
+        if (first) std::fill(sc.depth.data() + a, sc.depth.data() + b, 1.0f);
+        std::fill(sc.kept.data() + a, sc.kept.data() + b, kNone);
       }
       draw(sc.batch, bin, tx, ty, width, sc.depth.data(), sc.kept.data());
       for (int y = ty; y < y1; ++y)

@@ -39,6 +39,7 @@ GpuMesh upload(const Mesh& mesh) {
     corners.insert(corners.end(), run.begin(), run.end());
   }
   g.corner_count = static_cast<int32_t>(corners.size());
+  g.uploaded = true;
   g.vertices = gl::Buffer::create();
   glNamedBufferStorage(g.vertices.id(), std::max<GLsizeiptr>(GLsizeiptr(corners.size() * sizeof(Corner)), 16),
                        corners.empty() ? nullptr : corners.data(), 0);
@@ -54,9 +55,19 @@ GpuMesh upload(const Mesh& mesh) {
   return g;
 }
 
+// The counts of upload() alone: its corners and the triangles it drops.
+GpuMesh count(const Mesh& mesh) {
+  GpuMesh g;
+  g.version = mesh.version;
+  glm::vec3 face;
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) g.skipped_degenerate += !face_normal(mesh, t, face);
+  g.corner_count = int32_t(3 * (mesh.triangles.size() - g.skipped_degenerate));
+  return g;
+}
+
 }  // namespace
 
-SyncStats GpuScene::sync(const Scene& scene) {
+SyncStats GpuScene::sync(const Scene& scene, bool upload_meshes) {
   SyncStats stats;
   if (scene.uid() != scene_uid_) {  // another scene: nothing cached applies
     meshes_.clear();
@@ -66,8 +77,9 @@ SyncStats GpuScene::sync(const Scene& scene) {
     it = scene.meshes().count(it->first) ? std::next(it) : meshes_.erase(it);
   for (const auto& [id, mesh] : scene.meshes()) {
     auto it = meshes_.find(id);
-    if (it != meshes_.end() && it->second.version == mesh->version) continue;
-    GpuMesh g = upload(*mesh);
+    const bool current = it != meshes_.end() && it->second.version == mesh->version;
+    if (current && (it->second.uploaded || !upload_meshes)) continue;
+    GpuMesh g = upload_meshes ? upload(*mesh) : count(*mesh);
     ++stats.meshes_uploaded;
     stats.triangles_uploaded += mesh->triangles.size();
     meshes_[id] = std::move(g);

@@ -2,6 +2,9 @@
 // GPU copies of the scene's meshes and materials, kept in sync incrementally:
 // a mesh is re-uploaded only when its version changed, so moving an instance
 // or changing a light uploads no geometry (the viewport relies on this).
+// Where nothing GL draws needs them (the cores rasterise: raster_device),
+// a sync counts each changed mesh's triangles and uploads nothing; a later
+// sync that needs them uploads what was only counted.
 #include "core/scene.h"
 #include "gl/handles.h"
 
@@ -26,18 +29,20 @@ struct GpuMesh {
   gl::VertexArray vao;
   int32_t corner_count = 0;
   uint32_t skipped_degenerate = 0;
+  bool uploaded = false;  // the buffers hold the corners (false: only counted)
 };
 
 struct SyncStats {
-  uint32_t meshes_uploaded = 0;
+  uint32_t meshes_uploaded = 0;      // synced: uploaded, or counted only
   uint64_t triangles_uploaded = 0;
   uint32_t degenerate_skipped = 0;
 };
 
 class GpuScene {
  public:
-  // Brings the GPU copy up to date with `scene`; binds nothing.
-  SyncStats sync(const Scene& scene);
+  // Brings the GPU copy up to date with `scene` (with `upload_meshes` false: its
+  // counts alone, see above); binds nothing.
+  SyncStats sync(const Scene& scene, bool upload_meshes = true);
   const GpuMesh& mesh(uint32_t id) const { return meshes_.at(id); }
   // A material's albedo (the default grey for an index past the scene's).
   glm::vec4 albedo(uint32_t material) const {

@@ -197,7 +197,9 @@ void Renderer::begin_frame(Frame& f) {
 void Renderer::upload_scene(Frame& f) {
   RenderResult& r = f.r;
   const auto t0 = std::chrono::steady_clock::now();
-  const SyncStats sync = gpu_scene_.sync(f.scene);
+  // GL draws nothing where the cores rasterise: the meshes are counted,
+  // not uploaded (a million triangles took about 0.5 s to upload).
+  const SyncStats sync = gpu_scene_.sync(f.scene, !f.raster_on_cores);
   check_gl("scene upload");
   r.counters["upload_ms"] =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

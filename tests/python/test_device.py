@@ -227,3 +227,19 @@ def test_blender_minus_t_sets_the_renders_threads_and_the_software_rasterizers(t
     if out["backend"] == "CPU":
         assert out["counters"]["threads"] == 1
     assert out["software_gl_threads"] == 1
+
+
+def test_meshes_are_uploaded_to_gl_only_when_gl_rasterises(native, context):
+    scene = wide_light_scene(native)
+
+    def synced(raster):
+        out = context.render(scene, camera(native), method="HARD", raster_device=raster)
+        assert out["combined"][..., 3].mean() > 0.5  # the floor drawn, by either rasteriser
+        return out["stats"]["counters"]["meshes_uploaded"]
+
+    first = synced("CPU")  # counted, not uploaded
+    assert first >= 1
+    assert synced("CPU") == 0
+    assert synced("GPU") == first  # GL needs them now: every counted mesh uploaded
+    assert synced("GPU") == 0
+    assert synced("CPU") == 0
