@@ -198,7 +198,8 @@ void Renderer::upload_scene(Frame& f) {
   RenderResult& r = f.r;
   const auto t0 = std::chrono::steady_clock::now();
   // GL draws nothing where the cores rasterise: the meshes are counted,
-  // not uploaded (a million triangles took about 0.5 s to upload).
+  // not uploaded (a mesh of a million triangles: 0.72 s to upload, 0.03 s
+  // to count; docs/performance.md, "The first frame of a process").
   const SyncStats sync = gpu_scene_.sync(f.scene, !f.raster_on_cores);
   check_gl("scene upload");
   r.counters["upload_ms"] =
