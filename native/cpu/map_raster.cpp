@@ -81,21 +81,17 @@ void for_each_batch(const Scene& scene, const gpu::LightParams& lp, int n, std::
 // Triangle s into the tile at (tx, ty) of the map's rows `depth`, a min per
 // texel centre it covers.
 void draw(const Setup& s, int tx, int ty, int n, float* depth) {
-  const raster::Window& w = s.win;
-  const int x0 = std::max(w.x0, tx), x1 = std::min(w.x1, tx + kTile - 1);
-  const int y0 = std::max(w.y0, ty), y1 = std::min(w.y1, ty + kTile - 1);
-  if (x0 > x1 || y0 > y1) return;
-  const glm::vec3 e0 = raster::at_tile(w.edge[0], tx, ty, w.slack[0]);
-  const glm::vec3 e1 = raster::at_tile(w.edge[1], tx, ty, w.slack[1]);
-  const glm::vec3 e2 = raster::at_tile(w.edge[2], tx, ty, w.slack[2]);
+  const raster::TileSpan t = raster::in_tile(s.win, tx, ty);
+  if (t.empty()) return;
+  const glm::vec3 &e0 = t.e[0], &e1 = t.e[1], &e2 = t.e[2];
   const glm::vec3 zw = raster::at_tile(s.zw, tx, ty), iw = raster::at_tile(s.iw, tx, ty);
-  for (int y = y0; y <= y1; ++y) {
+  for (int y = t.y0; y <= t.y1; ++y) {
     const float dy = float(y - ty);
     const float c0 = e0.y * dy + e0.z, c1 = e1.y * dy + e1.z, c2 = e2.y * dy + e2.z;
     const float cz = zw.y * dy + zw.z, cw = iw.y * dy + iw.z;
     float* row = depth + size_t(y) * size_t(n);
 #pragma GCC ivdep
-    for (int x = x0; x <= x1; ++x) {
+    for (int x = t.x0; x <= t.x1; ++x) {
       const float dx = float(x - tx);
       const bool inside = (e0.x * dx + c0 >= 0.0f) & (e1.x * dx + c1 >= 0.0f) & (e2.x * dx + c2 >= 0.0f);
       const float z = (zw.x * dx + cz) / (iw.x * dx + cw);

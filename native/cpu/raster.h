@@ -135,6 +135,22 @@ inline glm::vec3 at_tile(const glm::dvec3& e, int tx, int ty, double extra = 0.0
   return {float(e.x), float(e.y), float(e.x * (tx + 0.5) + e.y * (ty + 0.5) + e.z + extra)};
 }
 
+// A window's pixels within the tile at (tx, ty), and its edges taken
+// there (at_tile), each widened by its slack.
+struct TileSpan {
+  int x0 = 0, x1 = -1, y0 = 0, y1 = -1;
+  std::array<glm::vec3, 3> e;
+  bool empty() const { return x0 > x1 || y0 > y1; }
+};
+
+inline TileSpan in_tile(const Window& w, int tx, int ty) {
+  TileSpan t;
+  t.x0 = std::max(w.x0, tx), t.x1 = std::min(w.x1, tx + kTile - 1);
+  t.y0 = std::max(w.y0, ty), t.y1 = std::min(w.y1, ty + kTile - 1);
+  for (size_t k = 0; k < 3; ++k) t.e[k] = at_tile(w.edge[k], tx, ty, w.slack[k]);
+  return t;
+}
+
 // The tiles of a width x height target, and the triangles of a batch each
 // one's box touches, in batch order.
 struct Bins {
