@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <map>
 
 namespace assm::cpu {
 namespace {
@@ -61,9 +62,9 @@ bool set_up(const ClipVertex* v, int width, int height, Triangle& s) {
 struct GBufferRaster::Scratch {
   std::vector<float> depth;         // z / w of the nearest triangle so far (1: the clear)
   std::vector<std::uint32_t> kept;  // its index in the batch being drawn, or kNone
-  std::vector<Triangle> batch;
-  std::vector<ClipVertex> corners;
-  std::vector<std::uint32_t> order, count;
+  raster::Batches<Triangle> batches;
+  std::map<std::uint32_t, std::vector<std::uint32_t>> order;  // per mesh with materials: GL's draw order
+  std::vector<std::uint32_t> count;
   raster::Bins bins;
 };
 
@@ -74,10 +75,10 @@ namespace {
 
 // The batch's triangles in tile (tx, ty): a depth test per pixel centre
 // each covers (GL_LESS), the winner's index kept.
-void draw(const std::vector<Triangle>& tris, const std::vector<std::uint32_t>& bin, int tx, int ty, int width,
-          float* depth, std::uint32_t* kept) {
+void draw(const std::vector<const Triangle*>& tris, const std::vector<std::uint32_t>& bin, int tx, int ty,
+          int width, float* depth, std::uint32_t* kept) {
   for (const std::uint32_t k : bin) {
-    const Triangle& s = tris[k];
+    const Triangle& s = *tris[k];
     const raster::TileSpan t = raster::in_tile(s.win, tx, ty);
     if (t.empty()) continue;
     const glm::vec3 &e0 = t.e[0], &e1 = t.e[1], &e2 = t.e[2];
@@ -124,6 +125,60 @@ void shade(const Triangle& s, const gpu::FrameParams& frame, int x, int y, GBuff
   g.albedo[i] = s.albedo;
 }
 
+// GL's draw order of a mesh's triangles: by material (a stable counting
+// sort), as render/gpu_scene.cpp uploads them.
+void material_order(const Mesh& mesh, std::vector<std::uint32_t>& count, std::vector<std::uint32_t>& order) {
+  const std::uint32_t top = *std::max_element(mesh.material_indices.begin(), mesh.material_indices.end());
+  count.assign(size_t(top) + 2, 0);
+  for (const std::uint32_t m : mesh.material_indices) ++count[size_t(m) + 1];
+  for (size_t m = 1; m < count.size(); ++m) count[m] += count[m - 1];
+  order.resize(mesh.triangles.size());
+  for (size_t t = 0; t < order.size(); ++t) order[count[mesh.material_indices[t]]++] = std::uint32_t(t);
+}
+
+// Block b's triangles (b.t0 to b.t1 in `order`, or in the mesh's order
+// where it is null) clipped and set up into `out`, their corners as
+// gbuffer.vert sends them.
+void set_up_block(const Scene& scene, const gpu::FrameParams& frame, int width, int height, const raster::Block& b,
+                  const std::vector<std::uint32_t>* order, std::vector<Triangle>& out) {
+  const Instance& inst = scene.instances()[b.instance];
+  const Mesh& mesh = scene.mesh(inst.mesh);
+  const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(inst.world)));
+  const bool mirrored = glm::determinant(glm::mat3(inst.world)) < 0.0f;
+  const glm::vec4 grey(0.8f, 0.8f, 0.8f, 1.0f);  // render/gpu_scene.h's albedo past the scene's materials
+  for (uint32_t i = b.t0; i < b.t1; ++i) {
+    const std::uint32_t t = order ? (*order)[i] : i;
+    glm::vec3 face;
+    if (!face_normal(mesh, t, face)) continue;
+    const glm::uvec3 tri = mesh.triangles[t];
+    std::array<ClipVertex, 3> v;
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec4 world = inst.world * glm::vec4(mesh.positions[tri[k]], 1.0f);
+      v[size_t(k)] = {frame.view_proj * world, glm::vec3(world), normal_matrix * corner_normal(mesh, t, k, face)};
+    }
+    // The plane of the world triangle (the shader's dFdx x dFdy).
+    const glm::dvec3 w0(v[0].world), cr = glm::cross(glm::dvec3(v[1].world) - w0, glm::dvec3(v[2].world) - w0);
+    const double cl = glm::length(cr);
+    const glm::vec3 facet = cl > 0.0 ? glm::vec3(cr / cl) : glm::vec3(0.0f);
+    const std::uint32_t material = mesh.material_indices.empty() ? 0u : mesh.material_indices[t];
+    const glm::vec4 albedo =
+        material < scene.materials().size() ? glm::vec4(scene.materials()[material].albedo, 1.0f) : grey;
+    std::array<ClipVertex, 12> buffers[2];
+    const ClipVertex* poly = nullptr;
+    const int m = raster::clip_triangle(v[0], v[1], v[2], buffers, poly);
+    for (int k = 1; k + 1 < m; ++k) {
+      const ClipVertex fan[3] = {poly[0], poly[k], poly[k + 1]};
+      Triangle s;
+      if (!set_up(fan, width, height, s)) continue;
+      s.facet = facet;
+      s.albedo = albedo;
+      s.flip = (s.win.area > 0.0) == mirrored;  // gl_FrontFacing == u_mirrored: counter-clockwise is front
+      s.cast_shadow = inst.cast_shadow;
+      out.push_back(s);
+    }
+  }
+}
+
 }  // namespace
 
 void GBufferRaster::execute(const Scene& scene, const gpu::FrameParams& frame, int width, int height, GBuffer& g,
@@ -140,12 +195,23 @@ void GBufferRaster::execute(const Scene& scene, const gpu::FrameParams& frame, i
   sc.depth.resize(n);
   reserve_large(sc.kept, n);
   sc.kept.resize(n);
-  sc.batch.reserve(raster::kBatch + 8);
-  sc.batch.clear();
+  // The meshes' draw orders first: the blocks then read them in parallel.
+  sc.order.clear();
+  for (const Instance& inst : scene.instances()) {
+    const Mesh& mesh = scene.mesh(inst.mesh);
+    if (inst.camera_visible && !mesh.material_indices.empty() && sc.order[inst.mesh].empty())
+      material_order(mesh, sc.count, sc.order[inst.mesh]);
+  }
   bool first = true;
-  const auto draw_batch = [&] {
+  const auto seen = [](const Instance& i) { return i.camera_visible; };
+  const auto set_up = [&](const raster::Block& b, std::vector<Triangle>& out) {
+    const Instance& inst = scene.instances()[b.instance];
+    const bool sorted = !scene.mesh(inst.mesh).material_indices.empty();
+    set_up_block(scene, frame, width, height, b, sorted ? &sc.order.at(inst.mesh) : nullptr, out);
+  };
+  sc.batches.run(scene, seen, run, token, set_up, [&](const std::vector<const Triangle*>& tris) {
     sc.bins.reset(width, height);
-    for (size_t k = 0; k < sc.batch.size(); ++k) sc.bins.add(sc.batch[k].win, std::uint32_t(k));
+    for (size_t k = 0; k < tris.size(); ++k) sc.bins.add(tris[k]->win, std::uint32_t(k));
     sc.bins.for_each(run, token, [&](int tx, int ty, const std::vector<std::uint32_t>& bin) {
       const int x1 = std::min(tx + kTile, width), y1 = std::min(ty + kTile, height);
       for (int y = ty; y < y1; ++y) {  // the pass's depth clear (first batch), no triangle kept yet
@@ -153,78 +219,19 @@ void GBufferRaster::execute(const Scene& scene, const gpu::FrameParams& frame, i
         if (first) std::fill(sc.depth.data() + a, sc.depth.data() + b, 1.0f);
         std::fill(sc.kept.data() + a, sc.kept.data() + b, kNone);
       }
-      draw(sc.batch, bin, tx, ty, width, sc.depth.data(), sc.kept.data());
+      draw(tris, bin, tx, ty, width, sc.depth.data(), sc.kept.data());
       for (int y = ty; y < y1; ++y)
         for (int x = tx; x < x1; ++x) {
           const size_t i = size_t(y) * size_t(width) + size_t(x);
           if (sc.kept[i] != kNone) {
-            shade(sc.batch[sc.kept[i]], frame, x, y, g, i);
+            shade(*tris[sc.kept[i]], frame, x, y, g, i);
           } else if (first) {  // the pass's colour clear
             g.position[i] = g.normal[i] = g.facet[i] = g.albedo[i] = glm::vec4(0.0f);
           }
         }
     });
     first = false;
-    sc.batch.clear();
-  };
-
-  const glm::vec4 grey(0.8f, 0.8f, 0.8f, 1.0f);  // render/gpu_scene.h's albedo past the scene's materials
-  for (const Instance& inst : scene.instances()) {
-    if (!inst.camera_visible) continue;
-    const Mesh& mesh = scene.mesh(inst.mesh);
-    sc.corners.resize(mesh.positions.size());
-    for (size_t i = 0; i < sc.corners.size(); ++i) {  // as gbuffer.vert, the normal per corner below
-      const glm::vec4 world = inst.world * glm::vec4(mesh.positions[i], 1.0f);
-      sc.corners[i] = {frame.view_proj * world, glm::vec3(world), glm::vec3(0.0f)};
-    }
-    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(inst.world)));
-    const bool mirrored = glm::determinant(glm::mat3(inst.world)) < 0.0f;
-    // GL's draw order: the mesh's triangles by material (a stable counting
-    // sort), as render/gpu_scene.cpp uploads them.
-    const size_t tris = mesh.triangles.size();
-    sc.order.resize(tris);
-    if (mesh.material_indices.empty()) {
-      for (size_t t = 0; t < tris; ++t) sc.order[t] = std::uint32_t(t);
-    } else {
-      const std::uint32_t top = *std::max_element(mesh.material_indices.begin(), mesh.material_indices.end());
-      sc.count.assign(size_t(top) + 2, 0);
-      for (const std::uint32_t m : mesh.material_indices) ++sc.count[size_t(m) + 1];
-      for (size_t m = 1; m < sc.count.size(); ++m) sc.count[m] += sc.count[m - 1];
-      for (size_t t = 0; t < tris; ++t) sc.order[sc.count[mesh.material_indices[t]]++] = std::uint32_t(t);
-    }
-    for (const std::uint32_t t : sc.order) {
-      glm::vec3 face;
-      if (!face_normal(mesh, t, face)) continue;
-      const glm::uvec3 tri = mesh.triangles[t];
-      std::array<ClipVertex, 3> v;
-      for (int k = 0; k < 3; ++k) {
-        v[size_t(k)] = sc.corners[tri[k]];
-        v[size_t(k)].normal = normal_matrix * corner_normal(mesh, t, k, face);
-      }
-      // The plane of the world triangle (the shader's dFdx x dFdy).
-      const glm::dvec3 w0(v[0].world), cr = glm::cross(glm::dvec3(v[1].world) - w0, glm::dvec3(v[2].world) - w0);
-      const double cl = glm::length(cr);
-      const glm::vec3 facet = cl > 0.0 ? glm::vec3(cr / cl) : glm::vec3(0.0f);
-      const std::uint32_t material = mesh.material_indices.empty() ? 0u : mesh.material_indices[t];
-      const glm::vec4 albedo =
-          material < scene.materials().size() ? glm::vec4(scene.materials()[material].albedo, 1.0f) : grey;
-      std::array<ClipVertex, 12> buffers[2];
-      const ClipVertex* poly = nullptr;
-      const int m = raster::clip_triangle(v[0], v[1], v[2], buffers, poly);
-      for (int k = 1; k + 1 < m; ++k) {
-        const ClipVertex fan[3] = {poly[0], poly[k], poly[k + 1]};
-        Triangle s;
-        if (!set_up(fan, width, height, s)) continue;
-        s.facet = facet;
-        s.albedo = albedo;
-        s.flip = (s.win.area > 0.0) == mirrored;  // gl_FrontFacing == u_mirrored: counter-clockwise is front
-        s.cast_shadow = inst.cast_shadow;
-        sc.batch.push_back(s);
-      }
-      if (sc.batch.size() >= raster::kBatch) draw_batch();
-    }
-  }
-  draw_batch();  // the last, or the only one (empty where nothing is seen: the clear alone)
+  });
 }
 
 }  // namespace assm::cpu

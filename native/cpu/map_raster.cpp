@@ -46,36 +46,27 @@ bool set_up(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, int n
   return true;
 }
 
-// The casters' triangles in scene order, clipped and set up, a batch at a
-// time: f(batch) with at most raster::kBatch of them.
-template <class F>
-void for_each_batch(const Scene& scene, const gpu::LightParams& lp, int n, std::vector<Setup>& batch,
-                    std::vector<ClipVertex>& corners, const F& f) {
-  batch.reserve(raster::kBatch + 8);
-  batch.clear();
-  for (const Instance& inst : scene.instances()) {
-    if (!inst.cast_shadow) continue;
-    const Mesh& mesh = scene.mesh(inst.mesh);
-    corners.resize(mesh.positions.size());
-    for (size_t i = 0; i < corners.size(); ++i) {  // as shadow_map.vert
-      const glm::vec4 world = inst.world * glm::vec4(mesh.positions[i], 1.0f);
-      corners[i] = {lp.shadow_view_proj * world, -(lp.shadow_view * world).z};
-    }
-    for (const glm::uvec3& t : mesh.triangles) {
-      std::array<ClipVertex, 12> buffers[2];
-      const ClipVertex* poly = nullptr;
-      const int m = raster::clip_triangle(corners[t.x], corners[t.y], corners[t.z], buffers, poly);
-      for (int k = 1; k + 1 < m; ++k) {
-        Setup s;
-        if (set_up(poly[0], poly[k], poly[k + 1], n, s)) batch.push_back(s);
-      }
-      if (batch.size() >= raster::kBatch) {
-        f(batch);
-        batch.clear();
-      }
+// Block b's triangles clipped and set up into `out`, their corners as
+// shadow_map.vert sends them (per triangle: a task then needs nothing
+// shared beyond the mesh).
+void set_up_block(const Scene& scene, const gpu::LightParams& lp, int n, const raster::Block& b,
+                  std::vector<Setup>& out) {
+  const Instance& inst = scene.instances()[b.instance];
+  const Mesh& mesh = scene.mesh(inst.mesh);
+  const auto corner = [&](uint32_t v) {
+    const glm::vec4 world = inst.world * glm::vec4(mesh.positions[v], 1.0f);
+    return ClipVertex{lp.shadow_view_proj * world, -(lp.shadow_view * world).z};
+  };
+  for (uint32_t t = b.t0; t < b.t1; ++t) {
+    const glm::uvec3 tri = mesh.triangles[t];
+    std::array<ClipVertex, 12> buffers[2];
+    const ClipVertex* poly = nullptr;
+    const int m = raster::clip_triangle(corner(tri.x), corner(tri.y), corner(tri.z), buffers, poly);
+    for (int k = 1; k + 1 < m; ++k) {
+      Setup s;
+      if (set_up(poly[0], poly[k], poly[k + 1], n, s)) out.push_back(s);
     }
   }
-  f(batch);  // the last, or the only one (empty where nothing casts: the clear alone)
 }
 
 // Triangle s into the tile at (tx, ty) of the map's rows `depth`, a min per
@@ -104,8 +95,7 @@ void draw(const Setup& s, int tx, int ty, int n, float* depth) {
 }  // namespace
 
 struct ShadowMapRaster::Scratch {
-  std::vector<Setup> batch;
-  std::vector<ClipVertex> corners;
+  raster::Batches<Setup> batches;
   raster::Bins bins;
 };
 
@@ -119,14 +109,16 @@ void ShadowMapRaster::execute(const Scene& scene, const gpu::LightParams& lp, in
   depth.resize(size_t(n) * size_t(n));
   raster::Bins& bins = scratch_->bins;
   bool first = true;
-  for_each_batch(scene, lp, n, scratch_->batch, scratch_->corners, [&](const std::vector<Setup>& tris) {
+  const auto casts = [](const Instance& i) { return i.cast_shadow; };
+  const auto set_up = [&](const raster::Block& b, std::vector<Setup>& out) { set_up_block(scene, lp, n, b, out); };
+  scratch_->batches.run(scene, casts, run, token, set_up, [&](const std::vector<const Setup*>& tris) {
     bins.reset(n, n);
-    for (size_t k = 0; k < tris.size(); ++k) bins.add(tris[k].win, std::uint32_t(k));
+    for (size_t k = 0; k < tris.size(); ++k) bins.add(tris[k]->win, std::uint32_t(k));
     bins.for_each(run, token, [&](int tx, int ty, const std::vector<std::uint32_t>& bin) {
       const int w = std::min(kTile, n - tx);
       for (int y = ty; first && y < std::min(ty + kTile, n); ++y)  // the pass's clear, while in cache
         std::fill_n(depth.data() + size_t(y) * size_t(n) + size_t(tx), w, std::numeric_limits<float>::infinity());
-      for (const std::uint32_t k : bin) draw(tris[k], tx, ty, n, depth.data());
+      for (const std::uint32_t k : bin) draw(*tris[k], tx, ty, n, depth.data());
     });
     first = false;
   });

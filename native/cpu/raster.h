@@ -9,6 +9,7 @@
 // points: a centre on an edge two triangles share takes both (the depth
 // test keeps one), so that no centre falls between them.
 #include "core/frame_control.h"
+#include "core/scene.h"
 #include "cpu/tiles.h"
 
 #include <glm/geometric.hpp>
@@ -37,6 +38,8 @@ constexpr double kEdgeSlack = 1.0 / 4096.0;
 // Triangles set up at a time: a scene of millions of triangles then holds
 // a batch of them, not all, beside its meshes.
 constexpr size_t kBatch = size_t(1) << 16;
+// Triangles one task sets up (Batches below).
+constexpr uint32_t kBlock = 2048;
 
 // GL's clip volume: -w <= z <= w, and the guard band in x and y.
 inline constexpr glm::vec4 kClipPlanes[6] = {{0, 0, 1, 1},        {0, 0, -1, 1},      {1, 0, 0, kGuard},
@@ -150,6 +153,65 @@ inline TileSpan in_tile(const Window& w, int tx, int ty) {
   for (size_t k = 0; k < 3; ++k) t.e[k] = at_tile(w.edge[k], tx, ty, w.slack[k]);
   return t;
 }
+
+// A run of one instance's triangles [t0, t1) (in the order its
+// rasteriser draws them), set up by one task.
+struct Block {
+  uint32_t instance = 0, t0 = 0, t1 = 0;
+};
+
+// The triangles of the scene's instances that `take` accepts, in scene
+// order, a batch of at most kBatch at a time: each batch's blocks set up
+// in parallel (set_up(block, out) appends a block's set-up triangles to
+// `out`, one vector per block, kept from batch to batch), then draw(tris)
+// with the batch's set-up triangles in order. Set up on one thread, the
+// 5k triangles of a 2048^2 map took 0.2 ms, a mesh of a million 90 ms.
+// draw is called at least once (an empty batch where nothing is taken).
+template <class Tri>
+class Batches {
+ public:
+  template <class Take, class SetUp, class Draw>
+  void run(const Scene& scene, const Take& take, const TileRunner& runner, const FrameToken& token,
+           const SetUp& set_up, const Draw& draw) {
+    blocks_.clear();
+    size_t held = 0;
+    const auto flush = [&] {
+      if (set_up_.size() < blocks_.size()) set_up_.resize(blocks_.size());
+      runner.for_each(
+          int(blocks_.size()),
+          [&](int b0, int b1) {
+            for (int b = b0; b < b1; ++b) {
+              set_up_[size_t(b)].clear();
+              set_up(blocks_[size_t(b)], set_up_[size_t(b)]);
+            }
+          },
+          token);
+      tris_.clear();
+      for (size_t b = 0; b < blocks_.size(); ++b)
+        for (const Tri& t : set_up_[b]) tris_.push_back(&t);
+      draw(tris_);
+      blocks_.clear();
+      held = 0;
+    };
+    const std::vector<Instance>& instances = scene.instances();
+    for (uint32_t i = 0; i < uint32_t(instances.size()); ++i) {
+      if (!take(instances[i])) continue;
+      const uint32_t n = uint32_t(scene.mesh(instances[i].mesh).triangles.size());
+      for (uint32_t t0 = 0; t0 < n; t0 += kBlock) {
+        const uint32_t t1 = std::min(n, t0 + kBlock);
+        if (held + (t1 - t0) > kBatch) flush();
+        blocks_.push_back({i, t0, t1});
+        held += t1 - t0;
+      }
+    }
+    flush();
+  }
+
+ private:
+  std::vector<Block> blocks_;
+  std::vector<std::vector<Tri>> set_up_;  // per block of the batch
+  std::vector<const Tri*> tris_;          // the batch's, in order
+};
 
 // The tiles of a width x height target, and the triangles of a batch each
 // one's box touches, in batch order.
