@@ -114,6 +114,26 @@ TEST_F(GBufferRasterGLTest, AMeshOfManyTrianglesIsDrawnInBatches) {
   EXPECT_LE(c.normal, c.covered / 200) << c.normal << " of " << c.covered;
 }
 
+// Many instances of small meshes, each a block of its own in the same
+// batch (raster::Batches): each drawn where GL draws it.
+TEST_F(GBufferRasterGLTest, ManySmallInstancesAreDrawnInSceneOrder) {
+  Scene scene;
+  scene.add_instance({.mesh = scene.add_mesh(test::square(20.0f, 0.0f))});
+  const uint32_t tile = scene.add_mesh(test::square(0.08f, 0.0f));
+  for (int i = 0; i < 30; ++i)
+    for (int j = 0; j < 30; ++j) {
+      const glm::vec3 at(-1.2f + 0.083f * float(i), -1.2f + 0.083f * float(j), 0.02f + 0.002f * float((i + j) % 7));
+      scene.add_instance({.mesh = tile, .world = glm::rotate(glm::translate(glm::mat4(1.0f), at), 0.3f * float(i),
+                                                             glm::vec3(0, 0, 1))});
+    }
+  scene.add_light(test::area_light(1.0f, 3.0f, 100.0f));
+  const Compared c = compare(device, scene, perspective(160, 120));
+  EXPECT_GT(c.covered, size_t(160 * 120) / 2);
+  EXPECT_LE(c.coverage, c.covered / 1000) << c.coverage << " of " << c.covered;
+  EXPECT_LE(c.position, c.covered / 100) << c.position << " of " << c.covered;
+  EXPECT_LE(c.normal, c.covered / 100) << c.normal << " of " << c.covered;
+}
+
 TEST(GBufferRasterTest, OneAndTwoThreadsGiveTheSameGBuffer) {
   const Scene scene = surfaces();
   const Camera camera = perspective(200, 150);
