@@ -1,7 +1,7 @@
 #pragma once
-// The CPU backend's frame data: what GL rasterised (the camera G-buffer and
-// each shadow map), read back once, and the per-pixel buffers the CPU passes
-// share. Images keep GL's row order (row 0 at the bottom), as the GPU
+// The CPU backend's frame data: the camera G-buffer and each shadow map
+// (rasterised on the cores in place, or by GL and read back once), and the
+// per-pixel buffers the CPU passes share. Images keep GL's row order (row 0 at the bottom), as the GPU
 // passes see them, so pixel (x, y) means the same on both backends.
 #include "core/soft_visibility.h"
 #include "core/surface_lattice.h"
