@@ -84,15 +84,21 @@ Compared compare(render::Device& device, const Scene& scene, const Camera& camer
   return c;
 }
 
+// Half the image covered, and coverage differing at no more than one in
+// `coverage` of the covered pixels, positions and normals at one in
+// `surfaces` (an edge between two surfaces, GL's rounding of the normals).
+void expect_close(const Compared& c, size_t pixels, size_t coverage, size_t surfaces) {
+  EXPECT_GT(c.covered, pixels / 2);
+  EXPECT_LE(c.coverage, c.covered / coverage) << c.coverage << " of " << c.covered;
+  EXPECT_LE(c.position, c.covered / surfaces) << c.position << " of " << c.covered;
+  EXPECT_LE(c.normal, c.covered / surfaces) << c.normal << " of " << c.covered;
+}
+
 TEST_F(GBufferRasterGLTest, TheCoresRasteriseTheGBufferGLDoes) {
   const Scene scene = surfaces();
   for (const Camera& camera : {perspective(160, 120), test::top_camera(2.5f, 128)}) {
     const Compared c = compare(device, scene, camera);
-    const size_t n = size_t(camera.width) * size_t(camera.height);
-    EXPECT_GT(c.covered, n / 2);
-    EXPECT_LE(c.coverage, c.covered / 2000) << c.coverage << " of " << c.covered;
-    EXPECT_LE(c.position, c.covered / 500) << c.position << " of " << c.covered;
-    EXPECT_LE(c.normal, c.covered / 500) << c.normal << " of " << c.covered;
+    expect_close(c, size_t(camera.width) * size_t(camera.height), 2000, 500);
     // Shadow edges move where the cores' map covers a texel GL's does not.
     EXPECT_LE(c.colour, c.covered / 100) << c.colour << " of " << c.covered;
   }
@@ -107,11 +113,7 @@ TEST_F(GBufferRasterGLTest, AMeshOfManyTrianglesIsDrawnInBatches) {
   ASSERT_GT(scene.mesh(sphere).triangles.size(), size_t(1) << 16);
   scene.add_instance({.mesh = sphere});
   scene.add_light(test::area_light(1.0f, 3.0f, 100.0f));
-  const Compared c = compare(device, scene, perspective(128, 96));
-  EXPECT_GT(c.covered, size_t(128 * 96) / 2);
-  EXPECT_LE(c.coverage, c.covered / 1000) << c.coverage << " of " << c.covered;
-  EXPECT_LE(c.position, c.covered / 200) << c.position << " of " << c.covered;
-  EXPECT_LE(c.normal, c.covered / 200) << c.normal << " of " << c.covered;
+  expect_close(compare(device, scene, perspective(128, 96)), 128 * 96, 1000, 200);
 }
 
 // Many instances of small meshes, each a block of its own in the same
@@ -127,11 +129,7 @@ TEST_F(GBufferRasterGLTest, ManySmallInstancesAreDrawnInSceneOrder) {
                                                              glm::vec3(0, 0, 1))});
     }
   scene.add_light(test::area_light(1.0f, 3.0f, 100.0f));
-  const Compared c = compare(device, scene, perspective(160, 120));
-  EXPECT_GT(c.covered, size_t(160 * 120) / 2);
-  EXPECT_LE(c.coverage, c.covered / 1000) << c.coverage << " of " << c.covered;
-  EXPECT_LE(c.position, c.covered / 100) << c.position << " of " << c.covered;
-  EXPECT_LE(c.normal, c.covered / 100) << c.normal << " of " << c.covered;
+  expect_close(compare(device, scene, perspective(160, 120)), 160 * 120, 1000, 100);
 }
 
 TEST(GBufferRasterTest, OneAndTwoThreadsGiveTheSameGBuffer) {
