@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <iterator>
 #include <map>
 
 namespace assm::cpu {
@@ -63,7 +64,14 @@ struct GBufferRaster::Scratch {
   std::vector<float> depth;         // z / w of the nearest triangle so far (1: the clear)
   std::vector<std::uint32_t> kept;  // its index in the batch being drawn, or kNone
   raster::Batches<Triangle> batches;
-  std::map<std::uint32_t, std::vector<std::uint32_t>> order;  // per mesh with materials: GL's draw order
+  // Per mesh with materials: GL's draw order, kept while the mesh's
+  // version stands (a mesh of a million triangles takes milliseconds).
+  struct Order {
+    uint64_t version = 0;
+    std::vector<std::uint32_t> triangles;
+  };
+  uint64_t scene_uid = 0;
+  std::map<std::uint32_t, Order> order;
   std::vector<std::uint32_t> count;
   raster::Bins bins;
 };
@@ -196,18 +204,23 @@ void GBufferRaster::execute(const Scene& scene, const gpu::FrameParams& frame, i
   reserve_large(sc.kept, n);
   sc.kept.resize(n);
   // The meshes' draw orders first: the blocks then read them in parallel.
-  sc.order.clear();
+  if (scene.uid() != sc.scene_uid) sc.order.clear();  // another scene: its ids mean other meshes
+  sc.scene_uid = scene.uid();
+  for (auto it = sc.order.begin(); it != sc.order.end();)
+    it = scene.meshes().count(it->first) ? std::next(it) : sc.order.erase(it);
   for (const Instance& inst : scene.instances()) {
     const Mesh& mesh = scene.mesh(inst.mesh);
-    if (inst.camera_visible && !mesh.material_indices.empty() && sc.order[inst.mesh].empty())
-      material_order(mesh, sc.count, sc.order[inst.mesh]);
+    if (!inst.camera_visible || mesh.material_indices.empty()) continue;
+    Scratch::Order& o = sc.order[inst.mesh];
+    if (o.triangles.empty() || o.version != mesh.version) material_order(mesh, sc.count, o.triangles);
+    o.version = mesh.version;
   }
   bool first = true;
   const auto seen = [](const Instance& i) { return i.camera_visible; };
   const auto set_up = [&](const raster::Block& b, std::vector<Triangle>& out) {
     const Instance& inst = scene.instances()[b.instance];
     const bool sorted = !scene.mesh(inst.mesh).material_indices.empty();
-    set_up_block(scene, frame, width, height, b, sorted ? &sc.order.at(inst.mesh) : nullptr, out);
+    set_up_block(scene, frame, width, height, b, sorted ? &sc.order.at(inst.mesh).triangles : nullptr, out);
   };
   sc.batches.run(scene, seen, run, token, set_up, [&](const std::vector<const Triangle*>& tris) {
     sc.bins.reset(width, height);

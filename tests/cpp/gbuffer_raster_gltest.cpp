@@ -132,6 +132,27 @@ TEST_F(GBufferRasterGLTest, ManySmallInstancesAreDrawnInSceneOrder) {
   expect_close(compare(device, scene, perspective(160, 120)), 160 * 120, 1000, 100);
 }
 
+// A mesh of two materials updated to one of more triangles: the cores'
+// draw order (by material, kept while a mesh's version stands) follows.
+TEST_F(GBufferRasterGLTest, AnUpdatedMeshIsDrawnInItsNewOrder) {
+  Scene scene;
+  scene.set_materials({{.albedo = {0.8f, 0.8f, 0.8f}}, {.albedo = {0.2f, 0.5f, 0.9f}}});
+  scene.add_instance({.mesh = scene.add_mesh(test::square(20.0f, 0.0f))});
+  Mesh two = test::square(0.6f, 0.1f);
+  two.material_indices = {1u, 0u};
+  const uint32_t id = scene.add_mesh(std::move(two));
+  scene.add_instance({.mesh = id});
+  scene.add_light(test::area_light(1.0f, 3.0f, 100.0f));
+  expect_close(compare(device, scene, perspective(96, 72)), 96 * 72, 1000, 100);
+  Mesh sphere = uv_sphere_mesh({0.0f, 0.0f, 0.4f}, 0.35f);
+  sphere.material_indices.resize(sphere.triangles.size());
+  for (size_t t = 0; t < sphere.triangles.size(); ++t) sphere.material_indices[t] = uint32_t(t % 3 == 0);
+  scene.update_mesh(id, std::move(sphere));
+  const Compared c = compare(device, scene, perspective(96, 72));
+  expect_close(c, 96 * 72, 1000, 100);
+  EXPECT_LE(c.colour, c.covered / 50) << c.colour << " of " << c.covered;
+}
+
 TEST(GBufferRasterTest, OneAndTwoThreadsGiveTheSameGBuffer) {
   const Scene scene = surfaces();
   const Camera camera = perspective(200, 150);
