@@ -138,9 +138,8 @@ class Renderer {
   // (Frame::raster_on_cores: then straight into the CPU backend's map).
   void shadow_map(Frame& f, const gpu::LightParams& lp, int map_size);
   // The CPU backend's copy of the map just rasterised (GL's read back, or
-  // the cores' as it is), and of GL's alone.
+  // the cores' as it is).
   void read_map(Frame& f, const gpu::LightParams& lp, int map_size);
-  void read_gl_map(Frame& f, const gpu::LightParams& lp, int map_size);
   void set_map_view(const gpu::LightParams& lp, int map_size);  // the map's resolution and projection
 
   std::vector<ShadowFrustum> part_views(Frame& f, const Light& light, const PartPlan& plan);

@@ -21,19 +21,11 @@ void Renderer::shadow_map(Frame& f, const gpu::LightParams& lp, int map_size) {
   } else {
     shadow_map_.execute(f.scene, gpu_scene_, map_size);
   }
-  ++f.shadow_maps;
 }
 
 void Renderer::read_map(Frame& f, const gpu::LightParams& lp, int map_size) {
-  if (f.raster_on_cores) {  // rasterised into it
-    set_map_view(lp, map_size);
-    return;
-  }
-  read_gl_map(f, lp, map_size);
-}
-
-void Renderer::read_gl_map(Frame& f, const gpu::LightParams& lp, int map_size) {
   set_map_view(lp, map_size);
+  if (f.raster_on_cores) return;  // rasterised into it
   TimedStage t(timers_, "readback_map");
   read_texture(shadow_map_.shadow_map(), GL_RED, 1, map_.map().depth);
   check_gl("the shadow-map read-back");
@@ -127,18 +119,9 @@ gpu::LightParams Renderer::reference_cpu(Frame& f, const Part& part) {
     for (const ShadowFrustum& view : sample.views) {
       const gpu::LightParams lp =
           make_light_params(sample.light, view, true, s.shadow_map_size, s.bias_scale, 0.0f, int(s.integral));
-      if (f.raster_on_cores) {
-        TimedStage t(timers_, "shadow_map");
-        map_raster_.execute(f.scene, lp, s.shadow_map_size, map_.map().depth, *runner_, f.token);
-        set_map_view(lp, s.shadow_map_size);
-      } else {
-        glNamedBufferSubData(light_ubo_.id(), 0, sizeof(lp), &lp);
-        {
-          TimedStage t(timers_, "shadow_map");  // as the GPU backend's REFERENCE (reference_pass.h)
-          shadow_map_.execute(f.scene, gpu_scene_, s.shadow_map_size);
-        }
-        read_gl_map(f, lp, s.shadow_map_size);
-      }
+      glNamedBufferSubData(light_ubo_.id(), 0, sizeof(lp), &lp);  // GL's map pass reads it there
+      shadow_map(f, lp, s.shadow_map_size);
+      read_map(f, lp, s.shadow_map_size);
       TimedStage t(timers_, "visibility");
       cpu::reference_sums(g_, lp, map_.map(), reference_sums_, *runner_, f.token);
     }

@@ -115,6 +115,7 @@ gpu::LightParams Renderer::for_each_map(Frame& f, const Part& part, int map_size
   for (size_t vi = 0; vi < part.views.size(); ++vi) {
     lp = part_params(f, part, part.views[vi]);
     shadow_map(f, lp, map_size);
+    ++f.shadow_maps;
     f.token.check();
     per_map(lp, shadow_map_.shadow_map(), vi);
     if (int(part.li) == f.s.capture_light && vi == 0 && f.r.captured.resolution == 0) {

@@ -94,8 +94,7 @@ gpu::LightParams Renderer::reference(Frame& f, const Part& part) {
     // Each sample's map where the frame rasterises (raster_device): the
     // cores' uploaded, as the CPU backend's REFERENCE reads it.
     const ReferenceMapSource cores = [&](const gpu::LightParams& lp, int size) -> const gl::Texture2D& {
-      map_raster_.execute(f.scene, lp, size, map_.map().depth, *runner_, f.token);
-      shadow_map_.upload(map_.map().depth, size);
+      shadow_map(f, lp, size);  // rasterised on the cores, uploaded
       return shadow_map_.shadow_map();
     };
     reference_->execute(f.scene, gpu_scene_, part.light, f.bounds, gbuffer_.position(), gbuffer_.normal(),
